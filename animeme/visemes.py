@@ -1,0 +1,119 @@
+"""Phone -> viseme maps, one per viseme scheme a timing input can arrive in.
+
+A viseme-only input (Amazon Polly viseme marks, Azure viseme events, Rhubarb mouth cues) names
+mouth shapes, not phones. The model builder derives a viseme-level animeme table per scheme
+(inventory ``"visemes:<scheme>"``) by relabelling every phone occurrence of the corpus through
+``SCHEMES[scheme]``; the timing parsers emit segments whose labels are that scheme's viseme
+labels, and synthesis picks the matching inventory.
+
+Every map covers every phone of :data:`animeme.phones.PHONES` (ARPAbet without stress, plus
+``SIL`` and ``SP``). Labels are case-sensitive strings exactly as the vendor writes them
+(Polly has both ``"s"`` and ``"S"``); Azure's integer ids are kept as decimal strings.
+
+Sources and the choices they leave open:
+
+``polly``
+    Amazon Polly's en-US phoneme/viseme table (docs.aws.amazon.com/polly, "English (US)").
+    ARPAbet ``AH`` is both stressed /ʌ/ (Polly ``E``) and schwa /ə/ (Polly ``@``): mapped to
+    ``@``, because unstressed AH dominates aligned English. ``ER`` (/ɝ/ ``E``, /ɚ/ ``@``) is
+    mapped to ``E``. ``HH`` is ``k`` and ``Y`` is ``i`` as in the table. Silence is ``sil``.
+``azure``
+    Azure Speech viseme ids 0-21 for en-US (the "Map phonemes to visemes" table of the
+    viseme how-to; the same grouping as SAPI's Disney-based SPVISEMES). Diphthongs that the
+    table gives as two ids (e.g. /ju/ -> [6, 7]) do not arise: ARPAbet splits them already.
+``rhubarb``
+    Rhubarb Lip Sync's mouth shapes A-H and X as its README describes them: A closed lips
+    (P B M), B slightly open with clenched teeth (most consonants, "EE"), C open (EH, AE),
+    D wide open (AA), E slightly rounded (AO, ER), F puckered (UW, OW, W), G upper teeth on
+    lower lip (F V), H tongue raised (long L), X idle (silence). Diphthongs take the shape of
+    their first, more open part (AW, AY -> D/C; OY -> E); R is rounded (E); HH and the
+    dentals take the neutral consonant shape B.
+"""
+
+from __future__ import annotations
+
+from animeme.errors import InvalidInput
+from animeme.phones import PHONES
+
+POLLY: dict[str, str] = {
+    "AA": "a", "AE": "a", "AH": "@", "AO": "O", "AW": "a", "AY": "a", "EH": "E", "ER": "E",
+    "EY": "e", "IH": "i", "IY": "i", "OW": "o", "OY": "O", "UH": "u", "UW": "u",
+    "B": "p", "M": "p", "P": "p", "D": "t", "N": "t", "T": "t", "CH": "S", "JH": "S",
+    "SH": "S", "ZH": "S", "DH": "T", "TH": "T", "F": "f", "V": "f", "G": "k", "HH": "k",
+    "K": "k", "NG": "k", "Y": "i", "L": "l", "R": "r", "S": "s", "Z": "s", "W": "u",
+    "SIL": "sil", "SP": "sil",
+}
+
+AZURE: dict[str, str] = {
+    "SIL": "0", "SP": "0",
+    "AE": "1", "AH": "1", "AA": "2", "AO": "3", "EH": "4", "EY": "4", "UH": "4", "ER": "5",
+    "IH": "6", "IY": "6", "Y": "6", "UW": "7", "W": "7", "OW": "8", "AW": "9", "OY": "10",
+    "AY": "11", "HH": "12", "R": "13", "L": "14", "S": "15", "Z": "15", "CH": "16",
+    "JH": "16", "SH": "16", "ZH": "16", "DH": "17", "TH": "17", "F": "18", "V": "18",
+    "D": "19", "N": "19", "T": "19", "G": "20", "K": "20", "NG": "20", "B": "21", "M": "21",
+    "P": "21",
+}
+
+RHUBARB: dict[str, str] = {
+    "B": "A", "M": "A", "P": "A",
+    "CH": "B", "D": "B", "DH": "B", "G": "B", "HH": "B", "IH": "B", "IY": "B", "JH": "B",
+    "K": "B", "N": "B", "NG": "B", "S": "B", "SH": "B", "T": "B", "TH": "B", "Y": "B",
+    "Z": "B", "ZH": "B",
+    "AE": "C", "AH": "C", "AY": "C", "EH": "C", "EY": "C",
+    "AA": "D", "AW": "D",
+    "AO": "E", "ER": "E", "OY": "E", "R": "E",
+    "OW": "F", "UH": "F", "UW": "F", "W": "F",
+    "F": "G", "V": "G",
+    "L": "H",
+    "SIL": "X", "SP": "X",
+}
+
+SCHEMES: dict[str, dict[str, str]] = {"polly": POLLY, "azure": AZURE, "rhubarb": RHUBARB}
+
+# Labels a vendor may write that are spellings of one of the scheme's visemes.
+ALIASES: dict[str, dict[str, str]] = {
+    "polly": {"SIL": "sil"},
+    "azure": {},
+    # Rhubarb's extended shapes G, H and X can be disabled; lower case is tolerated.
+    "rhubarb": {c.lower(): c for c in "ABCDEFGHX"},
+}
+
+def inventory_name(scheme: str) -> str:
+    """Return the model inventory that holds ``scheme``'s viseme tables: ``"visemes:<scheme>"``."""
+    check_scheme(scheme)
+    return f"visemes:{scheme}"
+
+
+def check_scheme(scheme: str) -> str:
+    """Return ``scheme`` if it is known; else raise InvalidInput listing the schemes."""
+    if scheme not in SCHEMES:
+        raise InvalidInput(f"viseme scheme {scheme!r} is unknown; allowed: {', '.join(SCHEMES)}")
+    return scheme
+
+
+def labels(scheme: str) -> list[str]:
+    """The distinct viseme labels of ``scheme``, in first-seen order of the phone set."""
+    return list(dict.fromkeys(SCHEMES[check_scheme(scheme)][p] for p in PHONES))
+
+
+def phone_to_viseme(phone: str, scheme: str) -> str:
+    """Map one canonical phone (``"AH"``, ``"SIL"``) to its viseme label in ``scheme``."""
+    table = SCHEMES[check_scheme(scheme)]
+    if phone not in table:
+        raise InvalidInput(f"phone {phone!r} is not in the phone set: {' '.join(PHONES)}")
+    return table[phone]
+
+
+def normalize_viseme(label: str, scheme: str, *, field: str = "viseme") -> str:
+    """Return the scheme's canonical spelling of ``label`` or raise InvalidInput naming ``field``."""
+    allowed = labels(scheme)
+    if not isinstance(label, str):
+        raise InvalidInput(f"`{field}` must be a string, got {type(label).__name__}")
+    if label in allowed:
+        return label
+    alias = ALIASES[scheme].get(label.strip())
+    if alias is not None:
+        return alias
+    raise InvalidInput(
+        f"`{field}` {label!r} is not a {scheme} viseme; allowed: {' '.join(allowed)}"
+    )
