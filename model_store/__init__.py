@@ -1,0 +1,1 @@
+"""Corpus -> model building and the HDF5 model format."""

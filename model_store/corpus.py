@@ -1,0 +1,289 @@
+"""Corpora: captured utterances with frames, channels and a phone alignment.
+
+On disk a corpus is a directory (documented in docs/ARCHITECTURE.md):
+
+- ``corpus.json``: format tag, version, the channel sets (kind, channel names, meta), the
+  default channel set and the utterance list (id, fps, frames, transcript, audio);
+- ``ID.SET.npy``: the (T, C) float32 frames of utterance ID in channel set SET;
+- ``ID.align.json``: ``{"phones": [[phone, start_s, end_s], ...], "words": [...]}``.
+
+Loading validates everything once and names the utterance and the problem.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from animeme.errors import CorpusError
+from animeme.phones import normalize_phone
+
+FORMAT = "animeme-corpus"
+VERSION = 1
+KINDS = ("points", "weights")
+# Phones may end up to this long after the last frame (GRID's alignments end at 2.98 s of a
+# 75-frame, 3.00 s clip); beyond it the frames are shorter than the alignment.
+_END_SLACK_FRAMES = 1.0
+_TILE_TOL_S = 1e-4
+
+
+@dataclass(frozen=True)
+class Utterance:
+    """One captured utterance.
+
+    Parameters
+    ----------
+    id : str
+    fps : float, frames per second (> 0). Frame k is at time ``k / fps``.
+    X : (T, C) float array of channel values.
+    phones : list of (phone, start_s, end_s), contiguous, tiling ``[0, end]``.
+    """
+
+    id: str
+    fps: float
+    X: np.ndarray
+    phones: list[tuple[str, float, float]]
+    transcript: str | None = None
+    audio: str | None = None
+    words: list[tuple[str, float, float]] = field(default_factory=list)
+
+    @property
+    def n_frames(self) -> int:
+        return int(self.X.shape[0])
+
+    @property
+    def duration(self) -> float:
+        return float(self.phones[-1][2]) if self.phones else self.n_frames / self.fps
+
+
+@dataclass(frozen=True)
+class Corpus:
+    """Utterances sharing one channel set.
+
+    ``meta`` for points: ``lip_points`` (point indices), ``closure_pair`` ([i, j], the inner
+    lip points whose distance is the lip gap), ``units`` ("mm"), ``scale_reference``.
+    """
+
+    kind: str
+    channels: list[str]
+    utterances: list[Utterance]
+    meta: dict = field(default_factory=dict)
+    channel_set: str = "default"
+    synthetic: bool = False
+
+    @property
+    def n_channels(self) -> int:
+        return len(self.channels)
+
+    @property
+    def ids(self) -> list[str]:
+        return [u.id for u in self.utterances]
+
+    def subset(self, ids: Iterable[str]) -> "Corpus":
+        """The corpus restricted to ``ids`` (kept in corpus order)."""
+        keep = set(ids)
+        missing = keep - set(self.ids)
+        if missing:
+            raise CorpusError(f"utterance ids not in the corpus: {sorted(missing)[:10]}")
+        utts = [u for u in self.utterances if u.id in keep]
+        return Corpus(self.kind, self.channels, utts, self.meta, self.channel_set, self.synthetic)
+
+
+def validate_utterance(u: Utterance, n_channels: int) -> Utterance:
+    """Check one utterance and return it with normalised phones and float64 frames."""
+    where = f"utterance {u.id!r}"
+    if not isinstance(u.fps, (int, float)) or not math.isfinite(u.fps) or u.fps <= 0:
+        raise CorpusError(f"{where}: `fps` must be a positive number, got {u.fps!r}")
+    X = np.asarray(u.X, dtype=np.float64)
+    if X.ndim != 2 or X.shape[1] != n_channels:
+        raise CorpusError(f"{where}: frames must be (T, {n_channels}), got shape {X.shape}")
+    if X.shape[0] == 0:
+        raise CorpusError(f"{where}: has no frames")
+    bad = ~np.isfinite(X)
+    if bad.any():
+        t = int(np.argwhere(bad)[0][0])
+        raise CorpusError(f"{where}: frames contain NaN or inf (first at frame {t})")
+    phones = _validate_phones(u.phones, where)
+    last_end = phones[-1][2]
+    if last_end > (X.shape[0] - 1 + _END_SLACK_FRAMES) / u.fps + _TILE_TOL_S:
+        raise CorpusError(
+            f"{where}: frames are shorter than the alignment: {X.shape[0]} frames at "
+            f"{u.fps:g} fps end at {X.shape[0] / u.fps:.3f} s, phones end at {last_end:.3f} s"
+        )
+    return Utterance(u.id, float(u.fps), X, phones, u.transcript, u.audio, list(u.words))
+
+
+def _validate_phones(phones: Sequence, where: str) -> list[tuple[str, float, float]]:
+    if not phones:
+        raise CorpusError(f"{where}: has no phones")
+    out: list[tuple[str, float, float]] = []
+    prev_end = 0.0
+    for i, item in enumerate(phones):
+        try:
+            p, s, e = item
+            s, e = float(s), float(e)
+        except (TypeError, ValueError):
+            raise CorpusError(f"{where}: phone {i} must be [phone, start_s, end_s], got {item!r}")
+        ph = normalize_phone(p, field=f"{where} phone {i}")
+        if not (math.isfinite(s) and math.isfinite(e)) or e < s:
+            raise CorpusError(f"{where}: phone {i} ({p}) has end {e} before start {s}")
+        if i == 0 and s < -_TILE_TOL_S:
+            raise CorpusError(f"{where}: phone 0 starts before 0 s ({s})")
+        if i > 0 and s < prev_end - _TILE_TOL_S:
+            raise CorpusError(
+                f"{where}: phones {i - 1} and {i} overlap ({out[-1][0]} ends at {prev_end:.4f} s, "
+                f"{ph} starts at {s:.4f} s)"
+            )
+        if i > 0 and s > prev_end + _TILE_TOL_S:
+            raise CorpusError(
+                f"{where}: gap between phones {i - 1} and {i} ({prev_end:.4f} s to {s:.4f} s); "
+                "phones must tile the utterance (label pauses SP or SIL)"
+            )
+        s = prev_end if i > 0 else max(s, 0.0)
+        out.append((ph, s, e))
+        prev_end = e
+    return out
+
+
+# ----------------------------------------------------------------------------- disk format
+
+
+def write_corpus(
+    path: str | os.PathLike,
+    corpora: Corpus | Mapping[str, Corpus],
+    default: str | None = None,
+) -> Path:
+    """Write one corpus, or several channel sets over the same utterances, to ``path``."""
+    path = Path(path)
+    sets = {corpora.channel_set: corpora} if isinstance(corpora, Corpus) else dict(corpora)
+    if not sets:
+        raise CorpusError("nothing to write: no channel sets")
+    first = next(iter(sets.values()))
+    for name, c in sets.items():
+        if c.ids != first.ids:
+            raise CorpusError(f"channel set {name!r} has other utterances than {first.channel_set!r}")
+    path.mkdir(parents=True, exist_ok=True)
+    for name, c in sets.items():
+        for u in c.utterances:
+            np.save(path / f"{u.id}.{name}.npy", np.asarray(u.X, dtype=np.float32))
+    for u in first.utterances:
+        align = {"phones": [list(p) for p in u.phones], "words": [list(w) for w in u.words]}
+        (path / f"{u.id}.align.json").write_text(json.dumps(align))
+    manifest = {
+        "format": FORMAT,
+        "version": VERSION,
+        "synthetic": any(c.synthetic for c in sets.values()),
+        "default_channel_set": default or first.channel_set,
+        "channel_sets": {
+            n: {"kind": c.kind, "channels": list(c.channels), "meta": c.meta} for n, c in sets.items()
+        },
+        "utterances": [
+            {"id": u.id, "fps": u.fps, "frames": u.n_frames, "transcript": u.transcript, "audio": u.audio}
+            for u in first.utterances
+        ],
+    }
+    tmp = path / "corpus.json.tmp"
+    tmp.write_text(json.dumps(manifest, indent=1))
+    tmp.replace(path / "corpus.json")
+    return path
+
+
+def read_manifest(path: str | os.PathLike) -> dict:
+    """The validated ``corpus.json`` of the corpus directory ``path``."""
+    mpath = Path(path) / "corpus.json"
+    if not mpath.is_file():
+        raise CorpusError(f"{path}: not a corpus directory (no corpus.json)")
+    try:
+        m = json.loads(mpath.read_text())
+    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
+        raise CorpusError(f"{mpath}: not valid JSON ({exc})") from None
+    if not isinstance(m, dict) or m.get("format") != FORMAT:
+        raise CorpusError(f"{mpath}: `format` must be {FORMAT!r}")
+    if m.get("version") != VERSION:
+        raise CorpusError(f"{mpath}: unsupported corpus `version` {m.get('version')!r}; supported: {VERSION}")
+    if not isinstance(m.get("channel_sets"), dict) or not m["channel_sets"]:
+        raise CorpusError(f"{mpath}: `channel_sets` must be a non-empty object")
+    if not isinstance(m.get("utterances"), list):
+        raise CorpusError(f"{mpath}: `utterances` must be a list")
+    return m
+
+
+def load_corpus(path: str | os.PathLike, channel_set: str | None = None, kind: str | None = None) -> Corpus:
+    """Load and validate the corpus at ``path``.
+
+    ``channel_set`` picks a set by name; ``kind`` ("points" or "weights") picks the first set
+    of that kind; otherwise the default set.
+    """
+    path = Path(path)
+    m = read_manifest(path)
+    name = _pick_set(m, channel_set, kind, path)
+    cs = m["channel_sets"][name]
+    if cs.get("kind") not in KINDS:
+        raise CorpusError(f"{path}: channel set {name!r} `kind` must be one of {KINDS}, got {cs.get('kind')!r}")
+    channels = list(cs.get("channels") or [])
+    if not channels:
+        raise CorpusError(f"{path}: channel set {name!r} has no `channels`")
+    utts = [_load_utterance(path, entry, name, len(channels)) for entry in m["utterances"]]
+    if not utts:
+        raise CorpusError(f"{path}: the corpus has no utterances")
+    seen: set[str] = set()
+    for u in utts:
+        if u.id in seen:
+            raise CorpusError(f"{path}: utterance id {u.id!r} appears twice")
+        seen.add(u.id)
+    return Corpus(cs["kind"], channels, utts, dict(cs.get("meta") or {}), name, bool(m.get("synthetic")))
+
+
+def _pick_set(m: dict, channel_set: str | None, kind: str | None, path: Path) -> str:
+    sets = m["channel_sets"]
+    if channel_set is not None:
+        if channel_set not in sets:
+            raise CorpusError(f"{path}: no channel set {channel_set!r}; available: {sorted(sets)}")
+        return channel_set
+    if kind is not None:
+        for n, cs in sets.items():
+            if cs.get("kind") == kind:
+                return n
+        raise CorpusError(f"{path}: no channel set of kind {kind!r}; available: "
+                          f"{ {n: cs.get('kind') for n, cs in sets.items()} }")
+    name = m.get("default_channel_set") or next(iter(sets))
+    if name not in sets:
+        raise CorpusError(f"{path}: `default_channel_set` {name!r} is not among {sorted(sets)}")
+    return name
+
+
+def _load_utterance(path: Path, entry: dict, set_name: str, n_channels: int) -> Utterance:
+    if not isinstance(entry, dict) or not isinstance(entry.get("id"), str) or not entry["id"]:
+        raise CorpusError(f"{path}: every utterance needs a string `id`, got {entry!r}")
+    uid = entry["id"]
+    if "/" in uid or "\\" in uid or uid.startswith("."):
+        raise CorpusError(f"{path}: utterance id {uid!r} must be a plain file name")
+    fpath = path / f"{uid}.{set_name}.npy"
+    apath = path / f"{uid}.align.json"
+    for p in (fpath, apath):
+        if not p.is_file():
+            raise CorpusError(f"utterance {uid!r}: missing file {p.name}")
+    try:
+        X = np.load(fpath, allow_pickle=False)
+    except (ValueError, OSError) as exc:
+        raise CorpusError(f"utterance {uid!r}: {fpath.name} is not a readable .npy array ({exc})") from None
+    try:
+        align = json.loads(apath.read_text())
+    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
+        raise CorpusError(f"utterance {uid!r}: {apath.name} is not valid JSON ({exc})") from None
+    if not isinstance(align, dict) or not isinstance(align.get("phones"), list):
+        raise CorpusError(f"utterance {uid!r}: {apath.name} needs a `phones` list")
+    words = [tuple(w) for w in align.get("words") or []]
+    u = Utterance(uid, entry.get("fps"), X, align["phones"], entry.get("transcript"), entry.get("audio"), words)
+    return validate_utterance(u, n_channels)
+
+
+def point_channels(n_points: int) -> list[str]:
+    """Channel names of a point set: ``p0.x p0.y p0.z p1.x ...``."""
+    return [f"p{i}.{a}" for i in range(n_points) for a in "xyz"]

@@ -1,0 +1,252 @@
+"""The animeme model: an immutable in-memory object and its one-file HDF5 format.
+
+Layout (format_version 1)::
+
+    /                    attrs: format="animeme-model", format_version, name, kind, created,
+                                params (JSON: lam per method, var_floor, av_lead_s, dominance,
+                                solve_rate, diff_order), meta (JSON)
+    /channels            (C,) str
+    /basis/{x0,B,lower,upper,explained}    (C,), (N, C), (N,), (N,), (N,)
+    /neutral             (C,)  the rest face (mean of SIL frames), the metrics' reference
+    /weight_var          (N,)  variance of each basis weight over the training frames
+    /train_ids           (U,) str
+    /inventories/NAME/{tri,bi,uni}/{keys,count,coef,var}   (K,), (K,), (K,6,N), (K,G,N)
+    /inventories/NAME/flat/{keys,count,mean,var}           (K,), (K,), (K,N), (K,N)
+    /inventories/NAME/durations/{keys,mean,std,count}      (K,) each
+
+``NAME`` is ``phones`` and, optionally, ``visemes:SCHEME``. ``load_model`` reads everything
+into numpy arrays (no h5py handle escapes), checks shapes against each other and returns a
+frozen ``Model`` whose arrays are read-only. Anything else raises ``ModelFormatError``.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from dataclasses import dataclass, field
+from functools import cached_property
+from pathlib import Path
+from types import MappingProxyType
+from typing import Mapping
+
+import h5py
+import numpy as np
+
+from animeme.errors import ModelFormatError
+from model_store.animemes import GRID, N_COEF, Flat, Inventory, Level
+
+FORMAT = "animeme-model"
+FORMAT_VERSION = 1
+_STR = h5py.string_dtype(encoding="utf-8")
+
+
+@dataclass(frozen=True)
+class Model:
+    """A built model. Construct through ``build`` or ``load_model``; never mutated."""
+
+    name: str
+    kind: str                         # "points" | "weights"
+    channels: tuple[str, ...]
+    x0: np.ndarray                    # (C,)
+    B: np.ndarray                     # (N, C)
+    lower: np.ndarray                 # (N,)
+    upper: np.ndarray                 # (N,)
+    explained: np.ndarray             # (N,)
+    neutral: np.ndarray               # (C,)
+    weight_var: np.ndarray            # (N,)
+    inventories: Mapping[str, Inventory]
+    params: Mapping
+    train_ids: tuple[str, ...]
+    meta: Mapping = field(default_factory=dict)
+    created: str = ""
+
+    @property
+    def n_basis(self) -> int:
+        return int(self.B.shape[0])
+
+    @property
+    def lam(self) -> Mapping[str, float]:
+        return self.params["lam"]
+
+    @property
+    def phones(self) -> tuple[str, ...]:
+        return self.inventories["phones"].units
+
+    @cached_property
+    def durations(self) -> dict[str, tuple[float, float, int]]:
+        """Per-phone duration statistics: phone -> (mean_s, std_s, count)."""
+        inv = self.inventories["phones"]
+        return {k: (float(m), float(s), int(c))
+                for k, m, s, c in zip(inv.dur_keys, inv.dur_mean, inv.dur_std, inv.dur_count)}
+
+    @cached_property
+    def indices(self) -> Mapping[str, tuple[dict, dict, dict, dict]]:
+        """Key -> row lookups per inventory: (tri, bi, uni, flat)."""
+        return {n: (inv.tri.index(), inv.bi.index(), inv.uni.index(),
+                    {k: i for i, k in enumerate(inv.flat.keys)})
+                for n, inv in self.inventories.items()}
+
+    def decode(self, W: np.ndarray) -> np.ndarray:
+        """(T, N) basis weights -> (T, C) channel values (weights clipped to [0, 1])."""
+        X = self.x0 + np.asarray(W) @ self.B
+        if self.kind == "weights":
+            np.clip(X, 0.0, 1.0, out=X)
+        return X
+
+    def info(self) -> dict:
+        """A summary: kind, channels, basis size, lambda, coverage, training size."""
+        inv = self.inventories["phones"]
+        return {
+            "name": self.name, "kind": self.kind, "channels": len(self.channels),
+            "basis": self.n_basis, "lam": dict(self.lam), "var_floor": self.params.get("var_floor"),
+            "av_lead_s": self.params.get("av_lead_s"),
+            "triphones": int(inv.tri.count.size), "triphones_ge2": int((inv.tri.count >= 2).sum()),
+            "biphones": int(inv.bi.count.size), "biphones_ge2": int((inv.bi.count >= 2).sum()),
+            "phones": len(inv.uni.keys), "train_utterances": len(self.train_ids),
+            "inventories": sorted(self.inventories), "synthetic": bool(self.meta.get("synthetic")),
+            "created": self.created,
+        }
+
+
+def _ro(a) -> np.ndarray:
+    a = np.array(a)
+    a.setflags(write=False)
+    return a
+
+
+def freeze(model: Model) -> Model:
+    """Make a model's arrays read-only (used by build and load)."""
+    for f in ("x0", "B", "lower", "upper", "explained", "neutral", "weight_var"):
+        getattr(model, f).setflags(write=False)
+    return model
+
+
+# ------------------------------------------------------------------------------- writing
+
+
+def _write_level(g: h5py.Group, lv: Level) -> None:
+    g.create_dataset("keys", data=np.array(lv.keys, dtype=object), dtype=_STR)
+    g.create_dataset("count", data=lv.count.astype(np.int32))
+    g.create_dataset("coef", data=lv.coef.astype(np.float32), compression="gzip", shuffle=True)
+    g.create_dataset("var", data=lv.var.astype(np.float32), compression="gzip", shuffle=True)
+
+
+def save_model(model: Model, path: str | os.PathLike) -> Path:
+    """Write ``model`` to ``path`` atomically (temp file in the same folder, then rename)."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=".tmp-", suffix=".h5", dir=path.parent)
+    os.close(fd)
+    try:
+        with h5py.File(tmp, "w") as f:
+            f.attrs.update(format=FORMAT, format_version=FORMAT_VERSION, name=model.name,
+                           kind=model.kind, created=model.created,
+                           params=json.dumps(dict(model.params)), meta=json.dumps(dict(model.meta)))
+            f.create_dataset("channels", data=np.array(model.channels, dtype=object), dtype=_STR)
+            b = f.create_group("basis")
+            for k in ("x0", "B", "lower", "upper", "explained"):
+                b.create_dataset(k, data=getattr(model, k).astype(np.float64))
+            f.create_dataset("neutral", data=model.neutral.astype(np.float64))
+            f.create_dataset("weight_var", data=model.weight_var.astype(np.float64))
+            f.create_dataset("train_ids", data=np.array(model.train_ids, dtype=object), dtype=_STR)
+            for name, inv in model.inventories.items():
+                g = f.create_group(f"inventories/{name}")
+                for lvl in ("tri", "bi", "uni"):
+                    _write_level(g.create_group(lvl), getattr(inv, lvl))
+                fl = g.create_group("flat")
+                fl.create_dataset("keys", data=np.array(inv.flat.keys, dtype=object), dtype=_STR)
+                fl.create_dataset("count", data=inv.flat.count.astype(np.int32))
+                fl.create_dataset("mean", data=inv.flat.mean.astype(np.float32))
+                fl.create_dataset("var", data=inv.flat.var.astype(np.float32))
+                d = g.create_group("durations")
+                d.create_dataset("keys", data=np.array(inv.dur_keys, dtype=object), dtype=_STR)
+                d.create_dataset("mean", data=inv.dur_mean.astype(np.float64))
+                d.create_dataset("std", data=inv.dur_std.astype(np.float64))
+                d.create_dataset("count", data=inv.dur_count.astype(np.int32))
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+    return path
+
+
+# ------------------------------------------------------------------------------- loading
+
+
+def _strs(ds) -> tuple[str, ...]:
+    return tuple(ds.asstr()[()].tolist()) if ds.shape != (0,) else ()
+
+
+def _read_level(g: h5py.Group, N: int, where: str) -> Level:
+    keys = _strs(g["keys"])
+    count, coef, var = g["count"][()], g["coef"][()].astype(np.float64), g["var"][()].astype(np.float64)
+    K = len(keys)
+    if count.shape != (K,) or coef.shape != (K, N_COEF, N) or var.shape != (K, GRID, N):
+        raise ModelFormatError(f"{where}: inconsistent shapes (keys {K}, count {count.shape}, "
+                               f"coef {coef.shape}, var {var.shape}; basis N={N})")
+    return Level(keys, _ro(count), _ro(coef), _ro(var))
+
+
+def _read_inventory(g: h5py.Group, N: int, where: str) -> Inventory:
+    tri, bi, uni = (_read_level(g[lv], N, f"{where}/{lv}") for lv in ("tri", "bi", "uni"))
+    fl = g["flat"]
+    fkeys = _strs(fl["keys"])
+    flat = Flat(fkeys, _ro(fl["count"][()]), _ro(fl["mean"][()].astype(np.float64)),
+                _ro(fl["var"][()].astype(np.float64)))
+    if flat.mean.shape != (len(fkeys), N) or flat.var.shape != (len(fkeys), N):
+        raise ModelFormatError(f"{where}/flat: inconsistent shapes")
+    d = g["durations"]
+    return Inventory(tri, bi, uni, flat, _strs(d["keys"]), _ro(d["mean"][()]), _ro(d["std"][()]),
+                     _ro(d["count"][()]))
+
+
+def load_model(path: str | os.PathLike) -> Model:
+    """Read and validate a model file; raise ``ModelFormatError`` for anything else."""
+    path = Path(path)
+    if not path.is_file():
+        raise ModelFormatError(f"{path}: no such model file")
+    try:
+        f = h5py.File(path, "r")
+    except OSError as exc:
+        raise ModelFormatError(f"{path}: not an HDF5 file ({exc.__class__.__name__})") from None
+    try:
+        with f:
+            return _read(f, path)
+    except ModelFormatError:
+        raise
+    except (KeyError, OSError, ValueError, TypeError, json.JSONDecodeError) as exc:
+        raise ModelFormatError(f"{path}: corrupt or incomplete animeme model ({exc})") from None
+
+
+def _read(f: h5py.File, path: Path) -> Model:
+    if f.attrs.get("format") != FORMAT:
+        raise ModelFormatError(f"{path}: not an animeme model (format attribute is "
+                               f"{f.attrs.get('format')!r}, expected {FORMAT!r})")
+    version = int(f.attrs.get("format_version", -1))
+    if version != FORMAT_VERSION:
+        raise ModelFormatError(f"{path}: unsupported model format_version {version}; "
+                               f"this animeme reads {FORMAT_VERSION}")
+    channels = _strs(f["channels"])
+    b = f["basis"]
+    x0, B = b["x0"][()], b["B"][()]
+    C, N = len(channels), B.shape[0]
+    if x0.shape != (C,) or B.shape != (N, C):
+        raise ModelFormatError(f"{path}: basis shapes {x0.shape}, {B.shape} do not fit {C} channels")
+    invs = {n: _read_inventory(f["inventories"][n], N, f"{path}:inventories/{n}")
+            for n in f["inventories"]}
+    if "phones" not in invs:
+        raise ModelFormatError(f"{path}: the model has no `phones` inventory")
+    kind = str(f.attrs["kind"])
+    if kind not in ("points", "weights"):
+        raise ModelFormatError(f"{path}: unknown model kind {kind!r}")
+    params = json.loads(f.attrs["params"])
+    model = Model(
+        name=str(f.attrs["name"]), kind=kind, channels=channels, x0=x0, B=B,
+        lower=b["lower"][()], upper=b["upper"][()], explained=b["explained"][()],
+        neutral=f["neutral"][()], weight_var=f["weight_var"][()],
+        inventories=MappingProxyType(invs), params=MappingProxyType(params),
+        train_ids=_strs(f["train_ids"]), meta=MappingProxyType(json.loads(f.attrs["meta"])),
+        created=str(f.attrs.get("created", "")),
+    )
+    return freeze(model)

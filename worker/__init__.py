@@ -1,0 +1,1 @@
+"""Synthesis solver, evaluation and the queue's job functions."""

@@ -1,0 +1,85 @@
+"""The banded regularised least-squares solve shared by every method.
+
+For each basis dimension ``d`` independently (METHOD.md, Synthesis)::
+
+    E_d = sum_t a_t (y_t - mu_t)^2 + lam_d * sum_t (Delta^k y_t)^2,   a_t = sum D_t / V_t
+
+whose normal equations are ``(diag(a) + lam_d K) y = b`` with ``K = (Delta^k)^T Delta^k``
+(symmetric positive semi-definite, bandwidth k) and ``b_t = sum D_t mu_t / V_t``. All N
+dimensions are stacked into one block-diagonal banded system (no coupling between blocks)
+and solved with one banded Cholesky, ``scipy.linalg.solveh_banded``: cost O(N T k^2).
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+import numpy as np
+from scipy.linalg import LinAlgError, solveh_banded
+from scipy.special import comb
+
+from animeme.errors import SolverError
+
+
+def difference_stencil(k: int) -> np.ndarray:
+    """Coefficients of the k-th forward difference: k=2 -> [1, -2, 1]."""
+    j = np.arange(k + 1)
+    return ((-1.0) ** (k - j)) * comb(k, j)
+
+
+@lru_cache(maxsize=64)
+def _k_bands(J: int, k: int) -> np.ndarray:
+    """(k+1, J) bands of K = D^T D: row m holds K[i, i+m] at column i (upper diagonals)."""
+    c = difference_stencil(k)
+    bands = np.zeros((k + 1, J))
+    rows = J - k                       # rows of the difference operator D
+    if rows <= 0:
+        bands.setflags(write=False)
+        return bands
+    for m in range(k + 1):
+        for a in range(k + 1 - m):
+            # row r of D touches columns r..r+k: contributes c[a] c[a+m] to K[r+a, r+a+m]
+            bands[m, a:a + rows] += c[a] * c[a + m]
+    bands.setflags(write=False)
+    return bands
+
+
+def smooth_solve(a: np.ndarray, b: np.ndarray, lam: np.ndarray, k: int = 2) -> np.ndarray:
+    """Solve ``(diag(a[:, d]) + lam[d] K) y[:, d] = b[:, d]`` for every dimension d.
+
+    Parameters
+    ----------
+    a : (J, N) non-negative data weights (``sum D/V`` per frame).
+    b : (J, N) right-hand sides (``sum D mu / V`` per frame).
+    lam : (N,) smoothness weight per dimension (already scaled).
+    k : order of the difference operator.
+
+    Returns
+    -------
+    y : (J, N)
+    """
+    J, N = a.shape
+    kb = _k_bands(J, k)
+    ab = np.zeros((k + 1, N, J))
+    for m in range(1, k + 1):
+        # upper form: ab[k - m, col] = A[col - m, col]; the first m columns of each block
+        # stay 0, so the stacked blocks do not couple.
+        ab[k - m, :, m:] = lam[:, None] * kb[m, None, : J - m]
+    ab[k] = a.T + lam[:, None] * kb[0][None, :]
+    ab[k] += 1e-10 * (ab[k].max(axis=1, keepdims=True) + 1e-300)   # guard a zero data row
+    try:
+        y = solveh_banded(ab.reshape(k + 1, N * J), b.T.reshape(-1), overwrite_ab=True,
+                          overwrite_b=True, check_finite=False)
+    except LinAlgError as exc:
+        raise SolverError(f"banded Cholesky failed ({exc}); the data weights are degenerate") from exc
+    return y.reshape(N, J).T
+
+
+def normal_matrix(a: np.ndarray, lam: float, k: int = 2) -> np.ndarray:
+    """Dense ``diag(a) + lam K`` for one dimension (tests only; never used to solve)."""
+    J = a.shape[0]
+    D = np.zeros((max(J - k, 0), J))
+    c = difference_stencil(k)
+    for r in range(J - k):
+        D[r, r:r + k + 1] = c
+    return np.diag(a) + lam * D.T @ D

@@ -1,0 +1,259 @@
+"""Phone timings -> basis-weight curves -> channel values (METHOD.md, Synthesis).
+
+Decisions the paper leaves open, fixed here:
+
+- **Internal grid.** The solve runs on a grid of ``max(solve_rate, fps)`` Hz (100 Hz by
+  default) and is resampled linearly to the output frame times ``k / fps``; so a 40 ms
+  phone never loses its target at 25 fps and lambda means the same at every output rate.
+  A phone too short to own a grid frame still contributes its target (at tau = 0.5) to the
+  nearest frame.
+- **Weights.** ``D_t = 1 / n_i`` for the n_i grid frames of phone i (equal total weight per
+  phone). The smoothness term is scaled to be independent of the grid and of each
+  dimension's scale: ``lam * (tau0 * rate)^(2k-1) / weight_var_d`` with tau0 = 0.1 s, i.e. lam
+  weighs the integrated squared k-th derivative, in units of a typical phone and of the
+  dimension's spread, against the per-phone normalised target error.
+- **Variance floor.** ``V_t >= var_floor * weight_var_d``.
+- **Audio-visual lead.** Phone windows are moved ``av_lead_s`` earlier (lips lead sound),
+  the same shift the build applied when it cut the occurrences.
+- **Context.** cstv takes, per phone, the triphone statistics when their count >= min_count,
+  else the left biphone's, else the phone's (silence pads both edges). citv takes the phone's,
+  flat its constant mean/variance (Ezzat's MMM). ``dominance`` is a Cohen-Massaro blend of
+  the flat targets (no solve). The level used is returned per phone.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from animeme.errors import InvalidInput
+from animeme.phones import SIL
+from model_store.animemes import GRID, N_COEF, bi_key, tri_key
+from model_store.format import Model
+from worker.inputs import Segment
+from worker.solver import smooth_solve
+
+METHODS = ("cstv", "citv", "flat", "dominance")
+TAU0_S = 0.1
+_POW = np.arange(N_COEF)
+
+
+@dataclass
+class Synthesis:
+    """The result of one synthesis."""
+
+    times: np.ndarray                 # (T,) seconds
+    weights: np.ndarray               # (T, N) basis weights
+    values: np.ndarray                # (T, C) channel values
+    segments: list[dict]              # {"phoneme", "start", "end", "context"}
+    method: str
+    fps: float
+    duration: float
+    inventory: str = "phones"
+    clipped: float = 0.0              # share of weight samples the bounds changed by > 1 %
+    lam: float | None = None
+    extras: dict = field(default_factory=dict)
+
+    def to_json(self, model_name: str, channels: Sequence[str]) -> dict:
+        """The CLI's OUT.json / the API's curves result."""
+        return {
+            "model": model_name, "method": self.method, "fps": self.fps, "duration": self.duration,
+            "inventory": self.inventory, "lambda": self.lam, "clipped": self.clipped,
+            "channels": list(channels),
+            "frames": np.round(self.values, 5).tolist(),
+            "phonemes": self.segments,
+        }
+
+
+def _silence_unit(inventory: str) -> str:
+    if inventory == "phones":
+        return SIL
+    try:
+        from animeme.visemes import SCHEMES
+        return SCHEMES[inventory.split(":", 1)[1]][SIL]
+    except (ImportError, KeyError, IndexError):
+        return SIL
+
+
+def _tile(segments: Sequence, inventory: str) -> list[tuple[str, float, float]]:
+    """Segments as (unit, start, end) tiling [0, end]; gaps become silence."""
+    sil = _silence_unit(inventory)
+    out: list[tuple[str, float, float]] = []
+    t = 0.0
+    for sg in segments:
+        ph, s, e = (sg.phoneme, sg.start, sg.end) if isinstance(sg, Segment) else sg
+        if s > t + 1e-6:
+            out.append((sil, t, s))
+        s = max(s, t)
+        out.append((ph, s, max(e, s)))
+        t = max(e, s)
+    return out
+
+
+def _check_units(model: Model, phones: list[tuple[str, float, float]], inventory: str) -> None:
+    if inventory not in model.inventories:
+        raise InvalidInput(f"`inventory` {inventory!r} is not in model {model.name!r}; "
+                           f"available: {sorted(model.inventories)}")
+    units = set(model.inventories[inventory].uni.keys)
+    for i, (p, _, _) in enumerate(phones):
+        if p not in units:
+            raise InvalidInput(f"`phonemes`: {p!r} has no data in model {model.name!r} "
+                               f"(inventory {inventory}); its units are: {' '.join(sorted(units))}")
+
+
+def _choose(model: Model, phones, method: str, inventory: str):
+    """Per phone: (level name, table, row) following the context hierarchy."""
+    inv = model.inventories[inventory]
+    tri_ix, bi_ix, uni_ix, flat_ix = model.indices[inventory]
+    min_count = int(model.params.get("min_count", 2))
+    names = [p[0] for p in phones]
+    prev = [SIL if inventory == "phones" else _silence_unit(inventory)] + names[:-1]
+    nxt = names[1:] + [prev[0]]
+    picks = []
+    for p, a, c in zip(names, prev, nxt):
+        if method in ("flat", "dominance"):
+            picks.append(("flat", inv.flat, flat_ix[p]))
+            continue
+        if method == "cstv":
+            r = tri_ix.get(tri_key(a, p, c))
+            if r is not None and inv.tri.count[r] >= min_count:
+                picks.append(("triphone", inv.tri, r))
+                continue
+            r = bi_ix.get(bi_key(a, p))
+            if r is not None and inv.bi.count[r] >= min_count:
+                picks.append(("biphone", inv.bi, r))
+                continue
+        picks.append(("phone", inv.uni, uni_ix[p]))
+    return picks
+
+
+def _targets(model: Model, phones, picks, t: np.ndarray, lead: float):
+    """Per grid frame: a = sum D/V and b = sum D mu/V, (J, N) each."""
+    s = np.array([p[1] for p in phones]) - lead
+    e = np.array([p[2] for p in phones]) - lead
+    L, J = len(phones), t.shape[0]
+    i = np.clip(np.searchsorted(e, t, side="right"), 0, L - 1)       # owning phone per frame
+    dur = e - s
+    with np.errstate(divide="ignore", invalid="ignore"):             # zero-length phones: tau 0.5
+        tau = np.where(dur[i] > 0, np.clip((t - s[i]) / dur[i], 0.0, 1.0), 0.5)
+    n = np.bincount(i, minlength=L)
+    empty = np.flatnonzero(n == 0)
+    # phones that own no grid frame add their tau=0.5 target to the nearest frame
+    rate = 1.0 / (t[1] - t[0]) if J > 1 else 1.0
+    near = np.clip(np.rint((0.5 * (s[empty] + e[empty]) - t[0]) * rate).astype(int), 0, J - 1)
+    fi = np.concatenate([np.arange(J), near])
+    pi = np.concatenate([i, empty])
+    ti = np.concatenate([tau, np.full(empty.size, 0.5)])
+    n[empty] = 1
+    D = 1.0 / n[pi]
+    mu, V = _eval_stats(model, picks, pi, ti)
+    floor = model.params["var_floor"] * model.weight_var
+    V = np.maximum(V, floor)
+    N = model.n_basis
+    a = np.zeros((J, N))
+    b = np.zeros((J, N))
+    w = D[:, None] / V
+    np.add.at(a, fi, w)
+    np.add.at(b, fi, w * mu)
+    return a, b
+
+
+def _eval_stats(model: Model, picks, pi: np.ndarray, ti: np.ndarray):
+    """mu and V (len(pi), N) for the (phone index, tau) pairs."""
+    if all(p[0] == "flat" for p in picks):
+        mean = np.stack([p[1].mean[p[2]] for p in picks])            # (L, N)
+        var = np.stack([p[1].var[p[2]] for p in picks])
+        return mean[pi], var[pi]
+    coef = np.stack([p[1].coef[p[2]] for p in picks])               # (L, 6, N)
+    grid = np.stack([p[1].var[p[2]] for p in picks])                # (L, G, N)
+    mu = np.einsum("jk,jkd->jd", ti[:, None] ** _POW, coef[pi])
+    g = ti * (GRID - 1)
+    g0 = np.minimum(np.floor(g).astype(int), GRID - 2)
+    f = (g - g0)[:, None]
+    V = grid[pi, g0] * (1 - f) + grid[pi, g0 + 1] * f
+    return mu, V
+
+
+def _dominance(model: Model, phones, picks, t: np.ndarray, lead: float) -> np.ndarray:
+    """Cohen-Massaro: y(t) = sum_i D_i(t) T_i / sum_i D_i(t), D_i = exp(-theta (|t-c_i|/w_i)^c)."""
+    theta = float(model.params["dominance"]["theta"])
+    c = float(model.params["dominance"]["c"])
+    T = np.stack([p[1].mean[p[2]] for p in picks])                  # (L, N) flat targets
+    s = np.array([p[1] for p in phones]) - lead
+    e = np.array([p[2] for p in phones]) - lead
+    centre, half = 0.5 * (s + e), np.maximum(0.5 * (e - s), 0.01)
+    out = np.empty((t.size, T.shape[1]))
+    for a in range(0, t.size, 2048):                                # bounded memory
+        tt = t[a:a + 2048]
+        dist = np.abs(tt[None, :] - centre[:, None]) / half[:, None]
+        logd = -theta * dist ** c
+        logd -= logd.max(axis=0, keepdims=True)
+        Dm = np.exp(logd)
+        out[a:a + 2048] = (Dm.T @ T) / Dm.sum(axis=0)[:, None]
+    return out
+
+
+def _resample(y: np.ndarray, t_in: np.ndarray, t_out: np.ndarray) -> np.ndarray:
+    if t_in.size == t_out.size and np.allclose(t_in, t_out):
+        return y
+    rate = 1.0 / (t_in[1] - t_in[0]) if t_in.size > 1 else 1.0
+    pos = np.clip((t_out - t_in[0]) * rate, 0, t_in.size - 1)
+    i0 = np.minimum(np.floor(pos).astype(int), max(t_in.size - 2, 0))
+    i1 = np.minimum(i0 + 1, t_in.size - 1)
+    f = (pos - i0)[:, None]
+    return y[i0] * (1 - f) + y[i1] * f
+
+
+def synthesize(model: Model, segments: Sequence, fps: float = 60.0, method: str = "cstv",
+               lam: float | None = None, inventory: str = "phones",
+               n_frames: int | None = None) -> Synthesis:
+    """Synthesise basis-weight curves for timed phones.
+
+    Parameters
+    ----------
+    model : the built model.
+    segments : ``Segment`` list (from ``worker.inputs.parse_phonemes``) or (unit, start_s,
+        end_s) tuples, sorted and non-overlapping; gaps are filled with silence.
+    fps : output frame rate (> 0); frame k is at ``k / fps``.
+    method : one of METHODS.
+    lam : override the model's lambda for this method (>= 0).
+    inventory : "phones" or a model's "visemes:SCHEME" inventory (viseme-labelled input).
+    n_frames : output frame count (default ``ceil(duration * fps)``, at least 1).
+    """
+    if method not in METHODS:
+        raise InvalidInput(f"`method` must be one of {', '.join(METHODS)}; got {method!r}")
+    if isinstance(fps, bool) or not isinstance(fps, (int, float)) or not (0 < fps <= 1000):
+        raise InvalidInput(f"`fps` must be a number in (0, 1000], got {fps!r}")
+    if lam is not None and (isinstance(lam, bool) or not np.isfinite(lam) or lam < 0):
+        raise InvalidInput(f"`lambda` must be a finite number >= 0, got {lam!r}")
+    if not segments:
+        raise InvalidInput("`phonemes` must not be empty")
+    phones = _tile(segments, inventory)
+    _check_units(model, phones, inventory)
+    duration = phones[-1][2]
+    if n_frames is None:
+        n_frames = max(1, int(np.ceil(duration * fps - 1e-9)))
+    t_out = np.arange(n_frames) / fps
+    rate = max(float(model.params.get("solve_rate", 100.0)), float(fps))
+    J = max(2, int(np.ceil(max(duration, t_out[-1]) * rate - 1e-9)) + 1)
+    t = np.arange(J) / rate
+    lead = float(model.params.get("av_lead_s", 0.0))
+    picks = _choose(model, phones, method, inventory)
+    used_lam = None
+    if method == "dominance":
+        y = _dominance(model, phones, picks, t_out, lead)
+    else:
+        a, b = _targets(model, phones, picks, t, lead)
+        k = int(model.params.get("diff_order", 2))
+        used_lam = float(model.lam[method] if lam is None else lam)
+        lam_d = used_lam * (TAU0_S * rate) ** (2 * k - 1) / model.weight_var
+        y = _resample(smooth_solve(a, b, lam_d, k), t, t_out)
+    W = np.clip(y, model.lower, model.upper)
+    span = np.maximum(model.upper - model.lower, 1e-12)
+    clipped = float(np.mean(np.abs(W - y) > 0.01 * span))
+    segs = [{"phoneme": p, "start": round(s, 6), "end": round(e, 6), "context": pk[0]}
+            for (p, s, e), pk in zip(phones, picks)]
+    return Synthesis(t_out, W, model.decode(W), segs, method, float(fps), float(duration),
+                     inventory, clipped, used_lam)
