@@ -1,0 +1,192 @@
+// Drive the demo page in real headless Chromium (Debian's /usr/bin/chromium through
+// playwright-core; no browser download) and print one JSON object of observations on stdout.
+// Usage: node tests/demo/drive.mjs URL AVATAR.glb ARTIFACT_DIR
+// The assertions live in tests/demo/test_demo_page.py; this script only looks and records.
+
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { chromium } from 'playwright-core';
+
+const [url, avatarPath, artifacts] = process.argv.slice(2);
+fs.mkdirSync(artifacts, { recursive: true });
+const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), 'animeme-chromium-'));
+const out = { phases: {}, console: [], pageErrors: [], failedRequests: [] };
+let phase = 'load';
+
+const context = await chromium.launchPersistentContext(userDataDir, {
+  executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
+  headless: true,
+  viewport: { width: 1400, height: 900 },
+  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+    '--disable-background-networking', '--disable-component-update', '--disable-sync'],
+});
+
+// Sample morph-target influences in the page on every animation frame while it plays.
+// Returns [{t, v: {panelKey: [[...influences per mesh]]}}] and the final state.
+async function sampleWhilePlaying(page, keys, maxMs = 15000) {
+  return page.evaluate(async ({ keys, maxMs }) => {
+    const d = window.animemeDemo;
+    const t0 = performance.now();
+    while (d.state !== 'playing') {
+      if (d.state === 'error' || performance.now() - t0 > maxMs) return { state: d.state, error: d.lastError, samples: [] };
+      await new Promise((r) => setTimeout(r, 20));
+    }
+    const samples = [];
+    while (d.state === 'playing' && performance.now() - t0 < maxMs) {
+      await new Promise((r) => requestAnimationFrame(r));
+      const v = {};
+      for (const k of keys) v[k] = d.influences(k);
+      samples.push({ t: d.clock.t, v });
+    }
+    return { state: d.state, error: d.lastError, clockSource: d.clock.source, samples };
+  }, { keys, maxMs });
+}
+
+// How much each panel's influences varied over the samples: max over targets of (max - min).
+function spread(samples, key) {
+  let best = 0;
+  const rows = samples.map((s) => (s.v[key] || []).flat());
+  if (!rows.length || !rows[0].length) return 0;
+  for (let i = 0; i < rows[0].length; i++) {
+    const col = rows.map((r) => r[i]);
+    best = Math.max(best, Math.max(...col) - Math.min(...col));
+  }
+  return best;
+}
+
+const summary = (res, keys) => ({
+  state: res.state,
+  error: res.error,
+  clockSource: res.clockSource,
+  n: res.samples.length,
+  tLast: res.samples.length ? res.samples[res.samples.length - 1].t : null,
+  distinct: Object.fromEntries(keys.map((k) => [k, new Set(res.samples.map((s) => JSON.stringify(s.v[k]))).size])),
+  spread: Object.fromEntries(keys.map((k) => [k, spread(res.samples, k)])),
+});
+
+try {
+  const page = await context.newPage();
+  page.on('console', (m) => {
+    if (m.type() === 'error' || m.type() === 'warning') out.console.push({ phase, type: m.type(), text: m.text() });
+  });
+  page.on('pageerror', (e) => out.pageErrors.push({ phase, text: String(e) }));
+  page.on('requestfailed', (r) => out.failedRequests.push({ phase, url: r.url(), error: r.failure() && r.failure().errorText }));
+
+  // 1. Load: the model list arrives and the page says it is ready.
+  await page.goto(url, { waitUntil: 'load' });
+  await page.waitForFunction(() => window.animemeDemo && window.animemeDemo.state !== 'starting', null, { timeout: 20000 });
+  out.phases.load = await page.evaluate(() => ({
+    state: window.animemeDemo.state,
+    error: window.animemeDemo.lastError,
+    models: [...document.querySelectorAll('#model option')].map((o) => o.value),
+    methods: [...document.querySelectorAll('#method option')].map((o) => o.value),
+    status: document.querySelector('#status').textContent,
+  }));
+
+  // 2. Speak: one face, its weights animation moves, the curves are drawn.
+  phase = 'speak';
+  await page.fill('#text', "Don't be afraid, the bear is friendly.");
+  await page.click('#speak');
+  const speak = await sampleWhilePlaying(page, ['a']);
+  out.phases.speak = summary(speak, ['a']);
+  out.phases.speak.audioNote = await page.textContent('#audio-note');
+  out.phases.speak.glbHref = await page.getAttribute('#dl-glb', 'href');
+  out.phases.speak.targetCount = await page.evaluate(() => window.animemeDemo.influences('a').flat().length);
+  out.phases.speak.curvesInk = await page.evaluate(() => {
+    const c = document.querySelector('#view-a canvas.curves');
+    const px = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    let lit = 0;
+    for (let i = 0; i < px.length; i += 4) if (px[i] + px[i + 1] + px[i + 2] > 300) lit += 1;
+    return lit;
+  });
+  // The CSV download: a real file with a header row and one row per frame.
+  const [download] = await Promise.all([page.waitForEvent('download', { timeout: 20000 }), page.click('#dl-csv')]);
+  const csvPath = path.join(artifacts, 'demo.csv');
+  await download.saveAs(csvPath);
+  const csv = fs.readFileSync(csvPath, 'utf8').trim().split('\n');
+  out.phases.speak.csv = { rows: csv.length, header: csv[0].slice(0, 200) };
+  out.phases.speak.error = await page.evaluate(() => window.animemeDemo.lastError);
+
+  // 3. Side by side: cstv and flat on the same sentence.
+  phase = 'compare';
+  await page.check('#compare');
+  await page.click('#speak');
+  const compare = await sampleWhilePlaying(page, ['a', 'b']);
+  out.phases.compare = summary(compare, ['a', 'b']);
+  out.phases.compare.titles = await page.evaluate(() => [...document.querySelectorAll('.view:not([hidden]) .title')].map((e) => e.textContent));
+  // cstv and flat are different methods: their poses should differ somewhere during the utterance.
+  out.phases.compare.maxDiff = Math.max(0, ...compare.samples.map((s) => {
+    const a = (s.v.a || []).flat();
+    const b = (s.v.b || []).flat();
+    return Math.max(0, ...a.map((x, i) => Math.abs(x - (b[i] ?? 0))));
+  }));
+
+  // 4. Drop the ARKit avatar onto the page (a real drop event carrying a File).
+  phase = 'avatar';
+  const b64 = fs.readFileSync(avatarPath).toString('base64');
+  await page.evaluate(async (b64) => {
+    const bytes = Uint8Array.from(atob(b64), (c) => c.charCodeAt(0));
+    const file = new File([bytes], 'my-avatar.glb', { type: 'model/gltf-binary' });
+    const dt = new DataTransfer();
+    dt.items.add(file);
+    const target = document.querySelector('#drop');
+    for (const type of ['dragenter', 'dragover', 'drop']) {
+      target.dispatchEvent(new DragEvent(type, { bubbles: true, cancelable: true, dataTransfer: dt }));
+    }
+  }, b64);
+  await page.waitForFunction(() => window.animemeDemo.avatar.name === 'my-avatar.glb', null, { timeout: 20000 });
+  // Sample the avatar by target name, mid-playback take the screenshot.
+  const avatar = await page.evaluate(async () => {
+    const d = window.animemeDemo;
+    const t0 = performance.now();
+    while (d.state !== 'playing' && performance.now() - t0 < 30000) {
+      if (d.state === 'error') return { state: d.state, error: d.lastError, samples: [] };
+      await new Promise((r) => setTimeout(r, 20));
+    }
+    const view = d.panels.avatar.view;
+    const mesh = view.meshes[0];
+    const names = Object.keys(mesh.morphTargetDictionary);
+    const samples = [];
+    while (d.state === 'playing' && performance.now() - t0 < 30000) {
+      await new Promise((r) => requestAnimationFrame(r));
+      samples.push({ t: d.clock.t, byName: Object.fromEntries(names.map((n) => [n, mesh.morphTargetInfluences[mesh.morphTargetDictionary[n]]])) });
+    }
+    return { state: d.state, error: d.lastError, names, matched: d.avatar.matched, unmatched: d.avatar.unmatched, samples };
+  });
+  const ranges = {};
+  for (const n of avatar.names || []) {
+    const col = avatar.samples.map((s) => s.byName[n]);
+    ranges[n] = col.length ? Math.max(...col) - Math.min(...col) : 0;
+  }
+  out.phases.avatar = { state: avatar.state, error: avatar.error, names: avatar.names, matched: avatar.matched, unmatched: avatar.unmatched, n: avatar.samples.length, ranges };
+
+  // A screenshot of all three faces mid-sentence: replay and grab it near the middle.
+  phase = 'screenshot';
+  await page.click('#replay');
+  await page.waitForFunction(() => window.animemeDemo.state === 'playing' && window.animemeDemo.clock.t > 0.6, null, { timeout: 20000 });
+  await page.screenshot({ path: path.join(artifacts, 'demo.png'), fullPage: true });
+  await page.waitForFunction(() => window.animemeDemo.state !== 'playing', null, { timeout: 20000 });
+
+  // 5. An API error is shown in words: an unknown model.
+  phase = 'error';
+  await page.uncheck('#compare');
+  await page.evaluate(() => {
+    const sel = document.querySelector('#model');
+    sel.add(new Option('no-such-model', 'no-such-model'));
+    sel.value = 'no-such-model';
+  });
+  await page.click('#speak');
+  await page.waitForFunction(() => window.animemeDemo.state === 'error', null, { timeout: 20000 });
+  out.phases.error = await page.evaluate(() => ({
+    shown: !document.querySelector('#error').hidden,
+    text: document.querySelector('#error').textContent,
+  }));
+  await page.screenshot({ path: path.join(artifacts, 'demo-error.png') });
+} catch (e) {
+  out.crash = String(e && e.stack ? e.stack : e);
+} finally {
+  await context.close();
+  fs.rmSync(userDataDir, { recursive: true, force: true });
+}
+process.stdout.write(JSON.stringify(out));

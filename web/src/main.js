@@ -1,0 +1,424 @@
+// The demo page: wires the form to the API, the views and the audio clock.
+// Built by `npm run build:web` into service/static/app.js (committed; the service needs no node).
+
+import { ApiError, audioOf, curvesOf, glbBytesOf, listModels, phonemesOf, synthesize } from './api.js';
+import { CurvesPlot } from './curves.js';
+import { AvatarView, FaceView } from './face.js';
+
+const AVATAR_MODEL = 'grid-s1-arkit';
+const FPS = 60;
+const $ = (sel) => document.querySelector(sel);
+
+const ui = {
+  form: $('#controls'),
+  text: $('#text'),
+  model: $('#model'),
+  method: $('#method'),
+  compare: $('#compare'),
+  speak: $('#speak'),
+  replay: $('#replay'),
+  error: $('#error'),
+  status: $('#status'),
+  audio: $('#audio'),
+  audioNote: $('#audio-note'),
+  drop: $('#drop'),
+  avatarFile: $('#avatar-file'),
+  dlGlb: $('#dl-glb'),
+  dlGlbB: $('#dl-glb-b'),
+  dlCsv: $('#dl-csv'),
+};
+
+function makePanel(id) {
+  const fig = document.getElementById(id);
+  return {
+    fig,
+    title: fig.querySelector('.title'),
+    sub: fig.querySelector('.sub'),
+    gl: fig.querySelector('.gl'),
+    plot: new CurvesPlot(fig.querySelector('canvas.curves')),
+    view: null,
+  };
+}
+
+const panels = { a: makePanel('view-a'), b: makePanel('view-b'), avatar: makePanel('view-avatar') };
+
+/** What the tests (and a curious developer, from the console) can read. */
+const demo = {
+  state: 'starting',
+  lastError: null,
+  models: [],
+  panels,
+  clock: { t: 0, playing: false, source: 'none' },
+  avatar: { name: null, targets: [], matched: [], unmatched: [] },
+  influences(key) {
+    const p = panels[key];
+    return p && p.view ? p.view.influences() : [];
+  },
+};
+window.animemeDemo = demo;
+
+let models = [];
+let last = null; // the last spoken request and its answers
+let avatarBytes = null;
+let blobUrls = [];
+
+// ---- messages ---------------------------------------------------------------------------------
+
+function showError(message) {
+  demo.lastError = message;
+  ui.error.textContent = message;
+  ui.error.hidden = false;
+}
+
+function clearError() {
+  demo.lastError = null;
+  ui.error.hidden = true;
+  ui.error.textContent = '';
+}
+
+function say(text) {
+  ui.status.textContent = text;
+}
+
+const words = (e) => (e instanceof ApiError ? e.message : `Something went wrong in the page: ${e.message ?? e}`);
+
+// ---- models -----------------------------------------------------------------------------------
+
+function methodsFor(modelName) {
+  const m = models.find((x) => x.name === modelName) ?? models.find((x) => x.isDefault);
+  return (m && m.methods) || ['cstv', 'flat'];
+}
+
+function fillMethods() {
+  const keep = ui.method.value;
+  const methods = methodsFor(ui.model.value);
+  ui.method.replaceChildren(...methods.map((m) => new Option(m, m)));
+  ui.method.value = methods.includes(keep) ? keep : methods.includes('cstv') ? 'cstv' : methods[0];
+}
+
+async function loadModels() {
+  try {
+    models = await listModels();
+    demo.models = models;
+  } catch (e) {
+    showError(`${words(e)}\nThe page will still try the service's default model.`);
+    say('Could not list the models.');
+    return;
+  }
+  const names = [...new Set(models.map((m) => m.name))];
+  const opts = names.map((n) => {
+    const vs = models.filter((m) => m.name === n);
+    const latest = vs[vs.length - 1];
+    const bits = [latest.kind, latest.version ? `v${latest.version}` : null, vs.some((m) => m.isDefault) ? 'default' : null].filter(Boolean);
+    return new Option(bits.length ? `${n} (${bits.join(', ')})` : n, n);
+  });
+  if (!names.length) {
+    say('The service lists no models yet.');
+    return;
+  }
+  ui.model.replaceChildren(...opts);
+  const def = models.find((m) => m.isDefault);
+  ui.model.value = def ? def.name : names[0];
+  fillMethods();
+  say(`${names.length} model${names.length === 1 ? '' : 's'} available. Type a sentence and press Speak.`);
+}
+
+// ---- playback ---------------------------------------------------------------------------------
+
+const clock = {
+  t0: 0,
+  duration: 0,
+  audio: null,
+  playing: false,
+  now() {
+    if (!this.playing) return demo.clock.t;
+    const a = this.audio;
+    let t;
+    if (a && !a.paused && !a.ended && a.currentTime > 0) t = a.currentTime;
+    else t = (performance.now() - this.t0) / 1000;
+    if (a && a.ended) t = Math.max(t, this.duration);
+    return t;
+  },
+};
+
+function activeViews() {
+  return Object.values(panels).filter((p) => p.view && !p.fig.hidden);
+}
+
+async function play() {
+  const views = activeViews();
+  clock.duration = Math.max(0, ...views.map((p) => p.view.duration));
+  clock.audio = null;
+  demo.clock.source = 'timer';
+  if (last && last.audioUrl) {
+    ui.audio.src = last.audioUrl;
+    ui.audio.currentTime = 0;
+    try {
+      await ui.audio.play();
+      clock.audio = ui.audio;
+      demo.clock.source = 'audio';
+    } catch (e) {
+      ui.audioNote.textContent = `The browser would not play the speech (${e.message}); the face moves on a timer instead.`;
+    }
+  }
+  clock.t0 = performance.now();
+  clock.playing = true;
+  demo.clock.playing = true;
+  demo.state = 'playing';
+}
+
+function tick() {
+  const t = clock.now();
+  if (clock.playing && t >= clock.duration + 0.05 && (!clock.audio || clock.audio.ended || clock.audio.paused)) {
+    clock.playing = false;
+    demo.clock.playing = false;
+    demo.state = 'done';
+  }
+  demo.clock.t = Math.min(t, clock.duration || t);
+  for (const p of Object.values(panels)) {
+    if (!p.view || p.fig.hidden) continue;
+    p.view.setTime(demo.clock.t);
+    p.view.render();
+    if (p.plot.data) p.plot.setTime(demo.clock.t);
+  }
+  requestAnimationFrame(tick);
+}
+
+// ---- speaking ---------------------------------------------------------------------------------
+
+function baseRequest() {
+  return { text: ui.text.value.trim(), model: ui.model.value || 'default', fps: FPS };
+}
+
+async function loadFace(panel, bytes, label, segments) {
+  if (!panel.view) panel.view = new FaceView(panel.gl);
+  panel.fig.hidden = false;
+  panel.view.resize();
+  const meshes = await panel.view.load(bytes);
+  if (!meshes.length) throw new ApiError(`The ${label} GLB has no mesh with morph targets`);
+  if (!panel.view.clip) throw new ApiError(`The ${label} GLB has no animation`);
+  const track = panel.view.weightsTrack();
+  if (track) panel.plot.set(track, segments);
+  panel.title.textContent = label;
+  const n = meshes[0].morphTargetInfluences.length;
+  panel.sub.textContent = `${n} morph targets · ${track ? track.times.length : '?'} frames · ${panel.view.duration.toFixed(2)} s`;
+}
+
+function setDownload(a, bytes, filename) {
+  const url = URL.createObjectURL(new Blob([bytes], { type: 'model/gltf-binary' }));
+  blobUrls.push(url);
+  a.href = url;
+  a.download = filename;
+  a.setAttribute('aria-disabled', 'false');
+}
+
+function resetDownloads() {
+  for (const u of blobUrls) URL.revokeObjectURL(u);
+  blobUrls = [];
+  for (const a of [ui.dlGlb, ui.dlGlbB]) {
+    a.removeAttribute('href');
+    a.setAttribute('aria-disabled', 'true');
+  }
+  ui.dlCsv.disabled = true;
+}
+
+async function speak() {
+  clearError();
+  const req = baseRequest();
+  if (!req.text) {
+    showError('Type a sentence first.');
+    return;
+  }
+  const compare = ui.compare.checked;
+  const methods = compare ? ['cstv', 'flat'] : [ui.method.value || 'cstv'];
+  ui.speak.disabled = true;
+  ui.replay.disabled = true;
+  demo.state = 'loading';
+  clock.playing = false;
+  ui.audio.pause();
+  resetDownloads();
+  say(`Synthesising “${req.text}” with ${req.model} (${methods.join(' and ')})…`);
+  try {
+    const progress = (job) => say(`Job ${job.status}${job.stage ? ` (${job.stage})` : ''}${job.progress != null ? ` ${Math.round(job.progress * 100)}%` : ''}…`);
+    const curvesP = synthesize({ ...req, method: methods[0], output: 'curves' }, { what: 'Synthesis (curves)', onProgress: progress });
+    const glbPs = methods.map((m) => synthesize({ ...req, method: m, output: 'glb' }, { what: `Synthesis (GLB, ${m})` }));
+    const avatarP = avatarBytes ? avatarCurves(req.text) : Promise.resolve(null);
+    // Wait for all of them together, so that a failure of one is never left unhandled.
+    const [curves, avatarAnswer, ...glbs] = await Promise.all([curvesP, avatarP, ...glbPs]);
+    const json = curves.kind === 'json' ? curves.json : {};
+    const audio = audioOf(json, curves.headers);
+    const segments = phonemesOf(json);
+    last = { req, methods, json, audioUrl: audio ? audio.url : null, glbs: glbs.map(glbBytesOf) };
+    await loadFace(panels.a, last.glbs[0], `${req.model} · ${methods[0]}`, segments);
+    setDownload(ui.dlGlb, last.glbs[0], `animeme-${methods[0]}.glb`);
+    if (compare) {
+      await loadFace(panels.b, last.glbs[1], `${req.model} · ${methods[1]}`, segments);
+      setDownload(ui.dlGlbB, last.glbs[1], `animeme-${methods[1]}.glb`);
+      ui.dlGlbB.hidden = false;
+    } else {
+      panels.b.fig.hidden = true;
+      ui.dlGlbB.hidden = true;
+    }
+    ui.dlCsv.disabled = false;
+    if (avatarAnswer) await driveAvatar(avatarAnswer);
+    const path = json.text_source ?? json.timing_source ?? json.timings ?? json.source ?? (json.tts && json.tts.engine) ?? null;
+    ui.audioNote.textContent = audio
+      ? `Speech: ${path ? `timings and audio from ${typeof path === 'string' ? path : JSON.stringify(path)}` : 'the service\'s synthesised WAV'}.`
+      : 'The service returned no speech audio for this request, so the face moves in silence on a timer.';
+    say(`Speaking “${req.text}”: ${panels.a.view.duration.toFixed(2)} s${segments ? `, ${segments.length} phones` : ''}.`);
+    ui.replay.disabled = false;
+    await play();
+  } catch (e) {
+    demo.state = 'error';
+    showError(words(e));
+    say('Nothing to play.');
+  } finally {
+    ui.speak.disabled = false;
+  }
+}
+
+// ---- the user's avatar ------------------------------------------------------------------------
+
+async function avatarCurves(text) {
+  if (models.length && !models.some((m) => m.name === AVATAR_MODEL)) {
+    throw new ApiError(`Your avatar needs the ${AVATAR_MODEL} model, and this service does not have it (it has: ${[...new Set(models.map((m) => m.name))].join(', ')}).`);
+  }
+  const method = ui.compare.checked ? 'cstv' : ui.method.value || 'cstv';
+  const ans = await synthesize({ text, model: AVATAR_MODEL, method, fps: FPS, output: 'curves' }, { what: `Synthesis for your avatar (${AVATAR_MODEL})` });
+  if (ans.kind !== 'json') throw new ApiError('The service answered a curves request with no JSON');
+  return { curves: curvesOf(ans.json), segments: phonemesOf(ans.json) };
+}
+
+async function driveAvatar({ curves, segments }) {
+  const p = panels.avatar;
+  const res = p.view.bind(curves);
+  demo.avatar.matched = res.matched;
+  demo.avatar.unmatched = res.unmatched;
+  const C = curves.channels.length;
+  const idx = curves.channels.map((c, j) => j).filter((j) => res.matched.includes(curves.channels[j]));
+  p.plot.set({ times: curves.times, values: curves.values.map((row) => idx.map((j) => row[j])), n: idx.length, names: idx.map((j) => curves.channels[j]) }, segments);
+  p.sub.textContent = `${res.matched.length} of ${C} ${AVATAR_MODEL} channels matched by name`;
+  if (!res.matched.length) {
+    showError(`None of your avatar's morph targets has an ARKit name that the ${AVATAR_MODEL} model drives (it drives: ${curves.channels.join(', ')}).`);
+  }
+}
+
+async function loadAvatar(file) {
+  clearError();
+  const p = panels.avatar;
+  if (!/\.glb$/i.test(file.name) && file.type !== 'model/gltf-binary') {
+    showError(`“${file.name}” is not a .glb file: drop a binary glTF avatar whose morph targets have ARKit names.`);
+    return;
+  }
+  try {
+    const bytes = await file.arrayBuffer();
+    if (!p.view) {
+      p.fig.hidden = false;
+      p.view = new AvatarView(p.gl);
+    }
+    p.fig.hidden = false;
+    p.view.resize();
+    const meshes = await p.view.load(bytes);
+    const targets = p.view.targetNames();
+    demo.avatar = { name: file.name, targets, matched: [], unmatched: [] };
+    p.title.textContent = `your avatar · ${file.name}`;
+    if (!meshes.length) {
+      showError(`“${file.name}” has no morph targets, so there is nothing to drive. An ARKit-rigged avatar has targets named jawOpen, mouthClose, mouthFunnel…`);
+      p.sub.textContent = 'no morph targets';
+      return;
+    }
+    p.sub.textContent = `${targets.length} morph targets`;
+    avatarBytes = bytes;
+    demo.state = 'avatar-loaded';
+    const text = ui.text.value.trim();
+    if (!text) {
+      say(`Loaded ${file.name}. Type a sentence and press Speak.`);
+      return;
+    }
+    say(`Loaded ${file.name} (${targets.length} morph targets); synthesising its curves…`);
+    if (last && last.req.text === text) {
+      await driveAvatar(await avatarCurves(text));
+      say(`Your avatar speaks “${text}” with ${AVATAR_MODEL}: ${demo.avatar.matched.length} targets matched by name.`);
+      await play();
+    } else {
+      await speak();
+    }
+  } catch (e) {
+    demo.state = 'error';
+    showError(e instanceof ApiError ? e.message : `Could not load “${file.name}”: ${e.message ?? e}`);
+  }
+}
+
+function setupDrop() {
+  let depth = 0;
+  const hasFiles = (e) => e.dataTransfer && [...(e.dataTransfer.types || [])].includes('Files');
+  document.addEventListener('dragenter', (e) => {
+    if (!hasFiles(e)) return;
+    e.preventDefault();
+    depth += 1;
+    document.body.classList.add('dragging');
+  });
+  document.addEventListener('dragleave', () => {
+    depth = Math.max(0, depth - 1);
+    if (!depth) document.body.classList.remove('dragging');
+  });
+  document.addEventListener('dragover', (e) => {
+    if (!hasFiles(e)) return;
+    e.preventDefault();
+    e.dataTransfer.dropEffect = 'copy';
+  });
+  document.addEventListener('drop', (e) => {
+    e.preventDefault();
+    depth = 0;
+    document.body.classList.remove('dragging');
+    const file = e.dataTransfer && e.dataTransfer.files && e.dataTransfer.files[0];
+    if (file) loadAvatar(file);
+  });
+  ui.avatarFile.addEventListener('change', () => {
+    if (ui.avatarFile.files[0]) loadAvatar(ui.avatarFile.files[0]);
+  });
+}
+
+// ---- downloads --------------------------------------------------------------------------------
+
+async function downloadCsv() {
+  if (!last) return;
+  clearError();
+  try {
+    const ans = await synthesize({ ...last.req, method: last.methods[0], output: 'csv' }, { what: 'CSV export' });
+    const body = ans.kind === 'binary' ? ans.bytes : JSON.stringify(ans.json);
+    const url = URL.createObjectURL(new Blob([body], { type: 'text/csv' }));
+    const a = document.createElement('a');
+    a.href = url;
+    a.download = `animeme-${last.methods[0]}.csv`;
+    document.body.appendChild(a);
+    a.click();
+    a.remove();
+    setTimeout(() => URL.revokeObjectURL(url), 10000);
+  } catch (e) {
+    showError(words(e));
+  }
+}
+
+// ---- start ------------------------------------------------------------------------------------
+
+ui.form.addEventListener('submit', (e) => {
+  e.preventDefault();
+  speak();
+});
+ui.replay.addEventListener('click', () => play());
+ui.model.addEventListener('change', fillMethods);
+ui.compare.addEventListener('change', () => {
+  ui.method.disabled = ui.compare.checked;
+});
+ui.dlCsv.addEventListener('click', downloadCsv);
+window.addEventListener('resize', () => {
+  for (const p of Object.values(panels)) if (p.view) p.view.resize();
+});
+setupDrop();
+panels.a.plot.draw();
+panels.a.view = new FaceView(panels.a.gl);
+requestAnimationFrame(tick);
+loadModels().then(() => {
+  demo.state = 'ready';
+});
