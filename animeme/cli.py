@@ -1,0 +1,286 @@
+"""The ``animeme`` command line.
+
+Core commands live here (build, synthesize, evaluate, info, synthetic-corpus); capture and
+service commands register themselves from their packages (``register(subparsers)``).
+Every AnimemeError becomes one line on stderr and exit status 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import json
+import os
+import sys
+from pathlib import Path
+
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
+from animeme.errors import AnimemeError, InvalidInput  # noqa: E402
+
+PLUGINS = ("model_store.capture.cli", "service.cli")
+
+
+def _progress_bar(desc: str):
+    from tqdm import tqdm
+
+    bar = tqdm(total=100, desc=desc, unit="%", file=sys.stderr, leave=False,
+               bar_format="{desc}: {percentage:3.0f}%|{bar}| {postfix}")
+
+    def note(stage: str, frac: float) -> None:
+        bar.set_postfix_str(stage)
+        bar.n = int(round(100 * frac))
+        bar.refresh()
+
+    return bar, note
+
+
+def _load_model(ref: str):
+    from model_store.format import load_model
+    from model_store.registry import resolve_model
+
+    return load_model(resolve_model(ref))
+
+
+# ------------------------------------------------------------------------------ commands
+
+
+def cmd_build(args) -> int:
+    from model_store.corpus import load_corpus
+    from model_store.format import save_model
+    from worker.tuning import build_tuned
+
+    corpus = load_corpus(args.corpus, channel_set=args.channel_set, kind=args.kind)
+    lam = None if args.lam == "auto" else _float(args.lam, "--lambda")
+    leads = tuple(_float(x, "--leads") for x in args.leads.split(",")) if args.leads else (0.0,)
+    name = args.name or Path(args.output).stem
+    bar, note = _progress_bar(f"build {name}")
+    try:
+        model = build_tuned(corpus, n_basis=args.basis, lam=lam, name=name, leads=leads, progress=note)
+    finally:
+        bar.close()
+    save_model(model, args.output)
+    info = model.info()
+    print(f"wrote {args.output}: {info['kind']} model, {info['channels']} channels, basis {info['basis']}, "
+          f"lambda {info['lam']}, {info['triphones_ge2']} triphones with >= 2 occurrences, "
+          f"{info['train_utterances']} training utterances", file=sys.stderr)
+    return 0
+
+
+def _float(text: str, flag: str) -> float:
+    try:
+        return float(text)
+    except ValueError:
+        raise InvalidInput(f"`{flag}` must be a number (or 'auto'), got {text!r}") from None
+
+
+def _read_json(path: str, flag: str):
+    try:
+        return json.loads(Path(path).read_text())
+    except OSError as exc:
+        raise InvalidInput(f"`{flag}`: cannot read {path} ({exc.strerror})") from None
+    except json.JSONDecodeError as exc:
+        raise InvalidInput(f"`{flag}`: {path} is not valid JSON (line {exc.lineno}: {exc.msg})") from None
+
+
+def cmd_synthesize(args) -> int:
+    from worker.inputs import parse_phonemes
+    from worker.synthesis import synthesize
+
+    model = _load_model(args.model)
+    sources = [x for x in (args.phonemes, args.text, args.timings) if x is not None]
+    if len(sources) != 1:
+        raise InvalidInput("give exactly one of --phonemes P.json, --text \"...\" or --timings FILE")
+    inventory, extra = "phones", {}
+    if args.phonemes is not None:
+        segments = parse_phonemes(_read_json(args.phonemes, "--phonemes"))
+    else:
+        formats = importlib.import_module("worker.formats")
+        if args.text is not None:
+            res = formats.text_to_segments(args.text, model)
+            segments, extra = res.segments, {"text_path": res.path}
+        else:
+            segments, inventory = formats.read_timings(Path(args.timings), args.timings_format)
+    result = synthesize(model, segments, fps=args.fps, method=args.method, lam=args.lam,
+                        inventory=inventory)
+    out = Path(args.output) if args.output else None
+    if out is not None and out.suffix.lower() in (".glb", ".csv"):
+        formats = importlib.import_module("worker.formats")
+        data, _ = formats.render(result, model, out.suffix.lower().lstrip("."))
+        out.write_bytes(data)
+    else:
+        doc = result.to_json(args.model, model.channels)
+        doc.update(extra)
+        text = json.dumps(doc)
+        if out is None:
+            print(text)
+        else:
+            out.write_text(text)
+    if out is not None:
+        levels = {}
+        for s in result.segments:
+            levels[s["context"]] = levels.get(s["context"], 0) + 1
+        print(f"wrote {out}: {len(result.times)} frames at {result.fps:g} fps, method {result.method}, "
+              f"contexts {levels}", file=sys.stderr)
+    return 0
+
+
+def cmd_evaluate(args) -> int:
+    from tqdm import tqdm
+
+    from model_store.corpus import load_corpus
+    from worker.evaluate import evaluate_model, plot_figure1
+    from worker.synthesis import METHODS
+
+    model = _load_model(args.model)
+    corpus = load_corpus(args.corpus, kind=model.kind)
+    methods = [m.strip() for m in args.methods.split(",") if m.strip()]
+    for m in methods:
+        if m not in METHODS:
+            raise InvalidInput(f"`--methods`: {m!r} is not one of {', '.join(METHODS)}")
+    bar = tqdm(total=len(corpus.utterances), desc="evaluate", unit="utt", file=sys.stderr, leave=False)
+
+    def step(n, total):
+        bar.n = n
+        bar.refresh()
+
+    try:
+        result = evaluate_model(model, corpus, methods, allow_train=args.allow_train, progress=step)
+    finally:
+        bar.close()
+    if args.plot:
+        u = corpus.utterances[0]
+        if args.utterance:
+            u = next((x for x in corpus.utterances if x.id == args.utterance), None)
+            if u is None:
+                raise InvalidInput(f"`--utterance` {args.utterance!r} is not in the corpus")
+        plot_figure1(model, u, methods, args.plot)
+    if args.json:
+        print(json.dumps(result))
+    else:
+        print(format_table(result))
+    return 0
+
+
+def format_table(result: dict) -> str:
+    """A plain-text table of an evaluation result."""
+    cols = ("gamma", "disp_error", "lip_disp_error", "lve_mm", "closure_rate", "rmse")
+    rows = [("method",) + cols]
+    allm = dict(result["methods"]) | dict(result.get("references", {}))
+    for m, f in allm.items():
+        rows.append((m,) + tuple("-" if f.get(c) is None else f"{f[c]:.3f}" for c in cols))
+    widths = [max(len(r[i]) for r in rows) for i in range(len(rows[0]))]
+    lines = [f"{result['n_utterances']} held-out utterances, model {result.get('model')}"]
+    lines += ["  ".join(c.ljust(w) for c, w in zip(r, widths)) for r in rows]
+    return "\n".join(lines)
+
+
+def cmd_info(args) -> int:
+    model = _load_model(args.model)
+    info = model.info()
+    if args.json:
+        print(json.dumps(info | {"meta": {k: v for k, v in model.meta.items() if k != "mesh_faces"}},
+                         default=float))
+        return 0
+    for k, v in info.items():
+        print(f"{k:>18}: {v}")
+    inv = model.inventories["phones"]
+    print(f"{'coverage':>18}: {len(inv.tri.keys)} triphones ({int((inv.tri.count >= 2).sum())} with >= 2), "
+          f"{len(inv.bi.keys)} left biphones ({int((inv.bi.count >= 2).sum())} with >= 2), "
+          f"{len(inv.uni.keys)} phones")
+    if model.meta.get("attribution"):
+        print(f"{'attribution':>18}: {model.meta['attribution']}")
+    return 0
+
+
+def cmd_synthetic_corpus(args) -> int:
+    from model_store.corpus import write_corpus
+    from model_store.synthetic import synthetic_corpus
+
+    if args.utterances < 1:
+        raise InvalidInput(f"`--utterances` must be >= 1, got {args.utterances}")
+    c = synthetic_corpus(args.utterances, seed=args.seed, kind=args.kind)
+    write_corpus(args.output, c)
+    frames = sum(u.n_frames for u in c.utterances)
+    print(f"wrote SYNTHETIC corpus {args.output}: {len(c.utterances)} utterances, {frames} frames "
+          f"({c.kind}, virtual speaker, seed {args.seed})", file=sys.stderr)
+    return 0
+
+
+# ------------------------------------------------------------------------------- parser
+
+
+def build_parser() -> argparse.ArgumentParser:
+    from worker.synthesis import METHODS
+
+    p = argparse.ArgumentParser(prog="animeme", description="Data-faithful 3D lip-sync.")
+    sub = p.add_subparsers(dest="command", required=True)
+
+    b = sub.add_parser("build", help="corpus -> model (HDF5), lambda chosen on held-out data")
+    b.add_argument("corpus")
+    b.add_argument("-o", "--output", required=True)
+    b.add_argument("--basis", type=int, default=None, help="basis size (points; default: 99%% variance)")
+    b.add_argument("--lambda", dest="lam", default="auto", help="auto (held-out) or a number")
+    b.add_argument("--name", default=None)
+    b.add_argument("--channel-set", default=None)
+    b.add_argument("--kind", choices=("points", "weights"), default=None)
+    b.add_argument("--leads", default=None, help="audio-visual lead candidates in s, e.g. 0,0.02,0.04")
+    b.set_defaults(func=cmd_build)
+
+    s = sub.add_parser("synthesize", help="phone timings or text -> curves JSON / CSV / GLB")
+    s.add_argument("--model", default="default")
+    s.add_argument("--phonemes", default=None, help='{"phonemes": [{"phoneme","start","end"}]}')
+    s.add_argument("--text", default=None, help="text, timed by TTS")
+    s.add_argument("--timings", default=None, help="Polly/Azure/TextGrid/Rhubarb timing file")
+    s.add_argument("--timings-format", default=None)
+    s.add_argument("--method", choices=METHODS, default="cstv")
+    s.add_argument("--fps", type=float, default=60.0)
+    s.add_argument("--lambda", dest="lam", type=float, default=None)
+    s.add_argument("-o", "--output", default=None, help="OUT.json|.csv|.glb (default: JSON to stdout)")
+    s.set_defaults(func=cmd_synthesize)
+
+    e = sub.add_parser("evaluate", help="held-out figures per method")
+    e.add_argument("--model", default="default")
+    e.add_argument("--corpus", required=True)
+    e.add_argument("--methods", default=",".join(METHODS))
+    e.add_argument("--json", action="store_true")
+    e.add_argument("--plot", default=None, help="write the Figure 1 analogue (PNG)")
+    e.add_argument("--utterance", default=None, help="utterance for --plot")
+    e.add_argument("--allow-train", action="store_true", help="score training utterances too")
+    e.set_defaults(func=cmd_evaluate)
+
+    i = sub.add_parser("info", help="model summary and context coverage")
+    i.add_argument("model", nargs="?", default="default")
+    i.add_argument("--json", action="store_true")
+    i.set_defaults(func=cmd_info)
+
+    g = sub.add_parser("synthetic-corpus", help="write a SYNTHETIC virtual-speaker corpus (tests, benchmarks)")
+    g.add_argument("-o", "--output", required=True)
+    g.add_argument("--utterances", type=int, default=100)
+    g.add_argument("--seed", type=int, default=0)
+    g.add_argument("--kind", choices=("points", "weights"), default="points")
+    g.set_defaults(func=cmd_synthetic_corpus)
+
+    for mod in PLUGINS:
+        try:
+            plugin = importlib.import_module(mod)
+        except ModuleNotFoundError as exc:
+            if exc.name != mod:
+                raise
+            continue
+        plugin.register(sub)
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return int(args.func(args) or 0)
+    except AnimemeError as exc:
+        print(f"animeme: error: {exc}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())
