@@ -189,7 +189,8 @@ export function phonemesOf(json) {
 
 /** Curves of a curves answer: {times: Float64Array(T), channels: [C names], values: [T][C]}. */
 export function curvesOf(json) {
-  const values = json.values ?? (json.curves && json.curves.values) ?? null;
+  // OUT.json (worker.synthesis.Synthesis.to_json): `frames` (T, C) at `fps`, `channels`.
+  const values = json.frames ?? json.values ?? (json.curves && json.curves.values) ?? null;
   const channels = json.channels ?? (json.curves && json.curves.channels) ?? null;
   let times = json.times ?? (json.curves && json.curves.times) ?? null;
   if (!values || !channels) throw new ApiError('The curves answer has no `values`/`channels`');

@@ -86,7 +86,8 @@ const words = (e) => (e instanceof ApiError ? e.message : `Something went wrong 
 
 function methodsFor(modelName) {
   const m = models.find((x) => x.name === modelName) ?? models.find((x) => x.isDefault);
-  return (m && m.methods) || ['cstv', 'flat'];
+  // The API's methods (service/schemas.py `Method`) unless the model lists its own.
+  return (m && m.methods) || ['cstv', 'citv', 'flat'];
 }
 
 function fillMethods() {
@@ -261,10 +262,12 @@ async function speak() {
     }
     ui.dlCsv.disabled = false;
     if (avatarAnswer) await driveAvatar(avatarAnswer);
-    const path = json.text_source ?? json.timing_source ?? json.timings ?? json.source ?? (json.tts && json.tts.engine) ?? null;
+    // The response's `text` block says which path timed the phones (worker/formats/text.py).
+    const textInfo = json.text && typeof json.text === 'object' ? json.text : {};
+    const path = textInfo.path ?? json.text_path ?? (json.tts && json.tts.engine) ?? null;
     ui.audioNote.textContent = audio
       ? `Speech: ${path ? `timings and audio from ${typeof path === 'string' ? path : JSON.stringify(path)}` : 'the service\'s synthesised WAV'}.`
-      : 'The service returned no speech audio for this request, so the face moves in silence on a timer.';
+      : `The service returned no speech audio for this request${path ? ` (timings from ${path})` : ''}, so the face moves in silence on a timer.`;
     say(`Speaking “${req.text}”: ${panels.a.view.duration.toFixed(2)} s${segments ? `, ${segments.length} phones` : ''}.`);
     ui.replay.disabled = false;
     await play();

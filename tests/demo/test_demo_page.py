@@ -1,0 +1,174 @@
+"""The demo page in real headless Chromium against a real `animeme serve` (issue 6).
+
+Starts `animeme serve` (uvicorn, embedded queue) on a free port, then runs tests/demo/drive.mjs
+(playwright-core driving Debian's /usr/bin/chromium; no browser download), which loads the page,
+speaks a sentence, turns on side-by-side, drops an ARKit-named avatar GLB built here, provokes
+an API error, and reports what it saw as JSON. Screenshots and the downloaded CSV are written
+to tests/artifacts/demo/ (gitignored).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import socket
+import subprocess
+import sys
+import time
+import urllib.request
+from pathlib import Path
+
+import pytest
+
+sys.path.insert(0, str(Path(__file__).parent))
+from glb_fixtures import ARKIT_TARGETS, DECOY_TARGET, avatar_glb  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[2]
+ARTIFACTS = ROOT / "tests" / "artifacts" / "demo"
+CHROMIUM = Path(os.environ.get("CHROMIUM", "/usr/bin/chromium"))
+MOVES = 0.02  # an influence that varies by less than this over a sentence did not move
+
+pytestmark = pytest.mark.slow
+
+
+def _need(ok: bool, what: str) -> None:
+    """Skip on a developer machine without `what`; fail in CI, where bootstrap installs it."""
+    if ok:
+        return
+    if os.environ.get("CI"):
+        pytest.fail(f"{what} is missing; scripts/bootstrap.sh should have installed it")
+    pytest.skip(f"{what} is missing (run scripts/bootstrap.sh)")
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def _wait_ready(url: str, proc: subprocess.Popen, timeout_s: float = 90.0) -> None:
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        if proc.poll() is not None:
+            raise AssertionError(f"`animeme serve` exited with {proc.returncode} before it was ready")
+        try:
+            with urllib.request.urlopen(url + "/healthz", timeout=2) as r:
+                if r.status == 200:
+                    return
+        except OSError:
+            pass
+        time.sleep(0.3)
+    raise AssertionError(f"`animeme serve` was not up at {url} after {timeout_s:.0f} s")
+
+
+@pytest.fixture(scope="module")
+def server(tmp_path_factory: pytest.TempPathFactory):
+    if os.environ.get("ANIMEME_DEMO_URL"):  # a server already running (e.g. stub_server.py)
+        yield os.environ["ANIMEME_DEMO_URL"].rstrip("/")
+        return
+    exe = Path(sys.executable).with_name("animeme")
+    _need(exe.exists(), "the `animeme` console script")
+    port = _free_port()
+    data = tmp_path_factory.mktemp("serve")
+    env = {**os.environ, "OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1",
+           "ANIMEME_DATA_DIR": str(data / "var")}
+    log = open(data / "serve.log", "wb")
+    proc = subprocess.Popen([str(exe), "serve", "--host", "127.0.0.1", "--port", str(port)],
+                            cwd=data, env=env, stdout=log, stderr=subprocess.STDOUT)
+    url = f"http://127.0.0.1:{port}"
+    try:
+        _wait_ready(url, proc)
+        yield url
+    except AssertionError as e:
+        log.flush()
+        raise AssertionError(f"{e}\n--- serve log ---\n{(data / 'serve.log').read_text()[-4000:]}")
+    finally:
+        proc.terminate()
+        try:
+            proc.wait(timeout=15)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.wait()
+        log.close()
+
+
+@pytest.fixture(scope="module")
+def seen(server: str, tmp_path_factory: pytest.TempPathFactory) -> dict:
+    """Everything drive.mjs observed in the browser, as a dict."""
+    _need(CHROMIUM.exists(), str(CHROMIUM))
+    _need(shutil.which("node") is not None, "node")
+    _need((ROOT / "node_modules" / "playwright-core").is_dir(), "node_modules/playwright-core")
+    avatar = tmp_path_factory.mktemp("avatar") / "my-avatar.glb"
+    avatar.write_bytes(avatar_glb())
+    if ARTIFACTS.exists():
+        shutil.rmtree(ARTIFACTS)
+    env = {**os.environ, "CHROMIUM": str(CHROMIUM)}
+    run = subprocess.run(["node", str(ROOT / "tests" / "demo" / "drive.mjs"), server + "/",
+                          str(avatar), str(ARTIFACTS)],
+                         cwd=ROOT, env=env, capture_output=True, text=True, timeout=150)
+    assert run.returncode == 0, run.stderr[-4000:]
+    out = json.loads(run.stdout)
+    (ARTIFACTS / "observed.json").write_text(json.dumps(out, indent=1))
+    assert "crash" not in out, out["crash"]
+    return out
+
+
+def test_page_loads_without_console_errors(seen: dict) -> None:
+    load = seen["phases"]["load"]
+    assert load["state"] == "ready", load
+    assert load["error"] is None, load["error"]
+    assert "grid-s1" in load["models"] and "grid-s1-arkit" in load["models"], load["models"]
+    assert {"cstv", "flat"} <= set(load["methods"]), load["methods"]
+    # Only the deliberate bad request at the end may log (the browser's own 4xx line).
+    errors = [c for c in seen["console"] if c["type"] == "error"
+              and not (c["phase"] == "error" and c["text"].startswith("Failed to load resource"))]
+    assert errors == [], errors
+    assert seen["pageErrors"] == [], seen["pageErrors"]
+
+
+def test_speak_animates_the_face_in_sync_with_the_speech(seen: dict) -> None:
+    speak = seen["phases"]["speak"]
+    assert speak["state"] == "done" and speak["error"] is None, speak
+    assert speak["targetCount"] > 0
+    assert speak["n"] >= 10 and speak["distinct"]["a"] >= 5, speak
+    assert speak["spread"]["a"] > MOVES, speak
+    assert speak["tLast"] > 0.5, speak
+    assert speak["curvesInk"] > 500, "the weight curves were not drawn"
+    assert speak["glbHref"].startswith("blob:"), speak["glbHref"]
+    assert speak["csv"]["rows"] > 10, speak["csv"]
+    if speak["audioNote"].startswith("Speech:"):
+        # The service sent the speech: the face must follow the audio clock.
+        assert speak["clockSource"] == "audio", speak
+
+
+def test_side_by_side_shows_cstv_and_flat(seen: dict) -> None:
+    cmp_ = seen["phases"]["compare"]
+    assert cmp_["state"] == "done" and cmp_["error"] is None, cmp_
+    assert any("cstv" in t for t in cmp_["titles"]) and any("flat" in t for t in cmp_["titles"])
+    assert cmp_["spread"]["a"] > MOVES and cmp_["spread"]["b"] > MOVES, cmp_
+    assert cmp_["maxDiff"] > 1e-3, "cstv and flat gave the same pose throughout"
+
+
+def test_dropped_avatar_is_driven_by_target_name(seen: dict) -> None:
+    av = seen["phases"]["avatar"]
+    assert av["state"] == "done" and av["error"] is None, av
+    assert av["matched"], f"no ARKit name matched; the model's channels were {av['unmatched']}"
+    assert set(av["matched"]) <= set(ARKIT_TARGETS), av["matched"]
+    assert max(av["ranges"][n] for n in av["matched"]) > MOVES, av["ranges"]
+    assert av["ranges"][DECOY_TARGET] == 0, "a target with no ARKit name was driven"
+    for name in ARKIT_TARGETS:
+        if name not in av["matched"]:
+            assert av["ranges"][name] == 0, f"{name} moved but was not matched"
+
+
+def test_api_error_is_shown_in_words(seen: dict) -> None:
+    err = seen["phases"]["error"]
+    assert err["shown"], err
+    assert "no-such-model" in err["text"] and "HTTP 4" in err["text"], err["text"]
+
+
+def test_screenshot_saved(seen: dict) -> None:
+    png = ARTIFACTS / "demo.png"
+    assert png.exists() and png.stat().st_size > 10_000
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
