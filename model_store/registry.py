@@ -363,32 +363,21 @@ def describe_model_file(path: Path) -> dict[str, Any]:
 
 
 def describe_model(model: Any) -> dict[str, Any]:
-    """Listing metadata of a loaded Model (see docs/ARCHITECTURE.md)."""
+    """Listing metadata of a loaded ``Model``: kind, channels, basis size, lambda,
+    coverage (context-table sizes), training size and evaluation figures (if stored)."""
+    info = dict(model.info())
     meta = dict(getattr(model, "meta", {}) or {})
-    info: dict[str, Any] = {
-        "model_name": getattr(model, "name", None),
-        "kind": getattr(model, "kind", None),
-        "channels": list(getattr(model, "channels", [])),
-        "n_basis": int(len(getattr(model, "lower", []))),
-        "lam": {k: float(v) for k, v in dict(getattr(model, "lam", {}) or {}).items()},
-        "train_utterances": len(getattr(model, "train_ids", []) or []),
-        "coverage": _coverage(model),
-        "evaluation": _jsonable(meta.get("evaluation") or meta.get("heldout") or {}),
-    }
-    return info
-
-
-def _coverage(model: Any) -> dict[str, Any]:
-    tables = (getattr(model, "inventories", {}) or {}).get("phones")
-    out: dict[str, Any] = {}
-    if tables is None:
-        return out
-    for level in ("phone", "phones", "left", "biphone", "triphone", "tri", "bi", "uni"):
-        t = getattr(tables, level, None) if not isinstance(tables, dict) else tables.get(level)
-        if t is not None:
-            with contextlib.suppress(TypeError):
-                out[level] = len(t)
-    return out
+    coverage = {k: info.pop(k) for k in ("triphones", "triphones_ge2", "biphones",
+                                         "biphones_ge2", "phones") if k in info}
+    coverage["phone_set"] = list(getattr(model, "phones", ()))
+    info.pop("channels", None)
+    return _jsonable(info | {
+        "model_name": info.pop("name", None),
+        "channels": list(model.channels),
+        "n_basis": int(model.n_basis),
+        "coverage": coverage,
+        "evaluation": meta.get("evaluation") or meta.get("heldout") or {},
+    })
 
 
 def _jsonable(x: Any) -> Any:

@@ -1,0 +1,60 @@
+"""``create_app(settings)``: the FastAPI application, assembled in one place."""
+
+from __future__ import annotations
+
+import contextlib
+from pathlib import Path
+from typing import AsyncIterator
+
+from fastapi import FastAPI
+from fastapi.staticfiles import StaticFiles
+
+import animeme
+from service import errors
+from service.metrics import MetricsMiddleware
+from service.routers import health, jobs, models, synthesize
+from service.runtime import Runtime
+from service.settings import Settings, get_settings
+from service.uploads import UploadLimitMiddleware
+
+STATIC_DIR = Path(__file__).resolve().parent / "static"
+
+DESCRIPTION = """Data-faithful 3D lip-sync (Kim & Ko 2007): timed phonemes in, blendshape or
+landmark curves out. Authenticate with `Authorization: Bearer KEY` or `X-API-Key: KEY`
+(scopes `synthesize`, `admin`) unless the server runs open on localhost."""
+
+
+def create_app(settings: Settings | None = None, *, inprocess_workers: int = 0) -> FastAPI:
+    """The app for ``settings`` (default: from the environment).
+
+    ``inprocess_workers`` > 0 runs that many job threads inside this process (tests, or a
+    single-process deployment); otherwise queued jobs need ``animeme worker`` processes
+    (``animeme serve`` starts them on the embedded backend).
+    """
+    settings = settings or get_settings()
+    runtime = Runtime(settings, inprocess_workers=inprocess_workers)
+
+    @contextlib.asynccontextmanager
+    async def lifespan(app: FastAPI) -> AsyncIterator[None]:
+        runtime.start()
+        try:
+            yield
+        finally:
+            runtime.stop()
+
+    app = FastAPI(title="animeme", version=animeme.__version__, description=DESCRIPTION,
+                  lifespan=lifespan)
+    app.state.runtime = runtime
+    errors.install(app)
+    for r in (synthesize.router, jobs.router, models.router, health.router):
+        app.include_router(r)
+    app.add_middleware(UploadLimitMiddleware, max_bytes=settings.max_upload_bytes)
+    app.add_middleware(MetricsMiddleware, metrics=runtime.metrics)
+    if STATIC_DIR.is_dir():  # the demo page, when it is installed
+        app.mount("/", StaticFiles(directory=STATIC_DIR, html=True), name="static")
+    return app
+
+
+def app_factory() -> FastAPI:
+    """For ``uvicorn --factory service.app:app_factory`` (settings from the environment)."""
+    return create_app()

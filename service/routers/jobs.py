@@ -1,0 +1,44 @@
+"""GET /v1/jobs/{job_id} (status, progress, stage, error) and its result."""
+
+from __future__ import annotations
+
+from fastapi import APIRouter, Response
+
+from service.auth import SynthesizeScope
+from service.errors import JobNotReady
+from service.runtime import RuntimeDep
+from service.schemas import ErrorResponse, JobStatusResponse
+from worker.jobs import Job
+
+router = APIRouter(prefix="/v1/jobs", tags=["jobs"])
+
+
+def job_response(job: Job) -> JobStatusResponse:
+    return JobStatusResponse(
+        id=job.id, kind=job.kind, status=job.status, progress=job.progress, stage=job.stage,
+        error=job.error, attempts=job.attempts, created_at=job.created_at,
+        started_at=job.started_at, finished_at=job.finished_at,
+        result_url=f"/v1/jobs/{job.id}/result" if job.status == "succeeded" else None,
+        summary=job.summary)
+
+
+@router.get("/{job_id}", response_model=JobStatusResponse,
+            responses={404: {"model": ErrorResponse}})
+async def get_job(job_id: str, rt: RuntimeDep, _: SynthesizeScope) -> JobStatusResponse:
+    return job_response(rt.jobs.get(job_id))
+
+
+@router.get("/{job_id}/result", response_class=Response,
+            responses={200: {"description": "The job's result (curves JSON, CSV, GLB, or the "
+                             "new model version of a build)"},
+                       404: {"model": ErrorResponse},
+                       409: {"model": ErrorResponse, "description": "Not finished, or failed"}})
+async def get_result(job_id: str, rt: RuntimeDep, _: SynthesizeScope) -> Response:
+    job = rt.jobs.get(job_id)
+    if job.status != "succeeded":
+        why = f": {job.error}" if job.error else ""
+        exc = JobNotReady(f"job {job_id} is {job.status}{why}")
+        exc.job = job_response(job).model_dump()  # type: ignore[attr-defined]
+        raise exc
+    media, body = rt.jobs.result(job_id)
+    return Response(body, media_type=media)

@@ -1,0 +1,136 @@
+"""/v1/models: list versions, show one model, upload a corpus (-> build job), delete."""
+
+from __future__ import annotations
+
+import shutil
+import uuid
+from pathlib import Path
+from typing import Annotated
+
+from fastapi import APIRouter, File, Form, UploadFile
+from fastapi.concurrency import run_in_threadpool
+from fastapi.responses import JSONResponse
+
+from animeme.errors import InvalidInput
+from model_store.registry import ModelVersion, check_name
+from service.auth import AdminScope, SynthesizeScope
+from service.errors import LimitExceeded
+from service.routers.jobs import job_response
+from service.runtime import Runtime, RuntimeDep
+from service.schemas import (
+    DeletedResponse,
+    ErrorResponse,
+    JobStatusResponse,
+    ModelListResponse,
+    ModelResponse,
+    ModelVersionResponse,
+)
+from service.uploads import ArchiveLimits, extract
+from worker.jobs import JobKind
+from worker.tasks import find_corpus_root
+
+router = APIRouter(prefix="/v1/models", tags=["models"])
+VIDEO_SUFFIXES = {".mp4", ".mpg", ".mpeg", ".mov", ".avi", ".mkv", ".webm"}
+_META_FIELDS = {"created", "kind", "channels", "n_basis", "coverage", "evaluation"}
+
+
+def version_response(v: ModelVersion, default: ModelVersion | None) -> ModelVersionResponse:
+    meta = dict(v.meta)
+    return ModelVersionResponse(
+        name=v.name, version=v.version, ref=v.ref,
+        default=default is not None and default.path == v.path, builtin=v.builtin,
+        **{k: meta[k] for k in _META_FIELDS if meta.get(k) is not None},
+        meta={k: x for k, x in meta.items() if k not in _META_FIELDS})
+
+
+def _default(rt: Runtime) -> ModelVersion | None:
+    try:
+        return rt.registry.get("default")
+    except Exception:
+        return None
+
+
+@router.get("", response_model=ModelListResponse)
+async def list_models(rt: RuntimeDep, _: SynthesizeScope) -> ModelListResponse:
+    default = _default(rt)
+    versions = await run_in_threadpool(rt.registry.list)
+    return ModelListResponse(default=default.ref if default else rt.registry.default_ref(),
+                             models=[version_response(v, default) for v in versions])
+
+
+@router.get("/{ref}", response_model=ModelResponse, responses={404: {"model": ErrorResponse}})
+async def get_model(ref: str, rt: RuntimeDep, _: SynthesizeScope) -> ModelResponse:
+    """``name`` lists its versions; ``name@version`` (or ``default``) shows that one."""
+    default = _default(rt)
+    v = rt.registry.get(ref, field="model")  # 404 listing what exists
+    if v.version == "file":
+        raise InvalidInput(f"`model` {ref!r}: give a model name, not a path")
+    versions = rt.registry.versions(v.name)
+    if "@" in ref or ref == "default":
+        versions = [x for x in versions if x.path == v.path]
+    return ModelResponse(name=v.name, default=default.ref if default else "",
+                         versions=[version_response(x, default) for x in versions])
+
+
+@router.delete("/{name}/{version}", response_model=DeletedResponse,
+               responses={404: {"model": ErrorResponse}, 409: {"model": ErrorResponse}})
+async def delete_model(name: str, version: str, rt: RuntimeDep, _: AdminScope) -> DeletedResponse:
+    """Delete one version; refused (409) for a built-in model and for the default."""
+    v = await run_in_threadpool(rt.registry.delete, name, version)
+    return DeletedResponse(deleted=v.ref)
+
+
+def _stage(rt: Runtime, upload: UploadFile) -> tuple[str, Path]:
+    s = rt.settings
+    uploads = s.models_path / ".uploads"
+    uploads.mkdir(parents=True, exist_ok=True)
+    key = uuid.uuid4().hex
+    archive = uploads / f"{key}.archive"
+    size = 0
+    with open(archive, "xb") as out:
+        while chunk := upload.file.read(1 << 20):
+            size += len(chunk)
+            if size > s.max_upload_bytes:
+                out.close()
+                archive.unlink()
+                raise LimitExceeded("max_upload_bytes", f"the upload is larger than "
+                                    f"{s.max_upload_bytes} bytes (limit `max_upload_bytes`)", 413)
+            out.write(chunk)
+    dest = uploads / key
+    try:
+        extract(archive, dest, ArchiveLimits(s.max_unpacked_bytes, s.max_archive_members,
+                                             s.max_compression_ratio))
+    finally:
+        archive.unlink(missing_ok=True)
+    has_corpus = find_corpus_root(dest) is not None
+    has_video = any(p.suffix.lower() in VIDEO_SUFFIXES for p in dest.rglob("*"))
+    if not has_corpus and not has_video:
+        shutil.rmtree(dest, ignore_errors=True)
+        raise InvalidInput("`file` holds neither a prepared corpus (corpus.json) nor videos "
+                           f"({', '.join(sorted(VIDEO_SUFFIXES))}) with transcripts")
+    return key, dest
+
+
+@router.post("", status_code=202, response_model=JobStatusResponse,
+             responses={413: {"model": ErrorResponse}, 415: {"model": ErrorResponse},
+                        422: {"model": ErrorResponse}})
+async def upload_model(
+    rt: RuntimeDep,
+    _: AdminScope,
+    file: Annotated[UploadFile, File(description="zip/tar(.gz/.bz2/.xz) of a prepared corpus "
+                                                 "(corpus.json + frames) or videos + transcripts")],
+    name: Annotated[str, Form(description="model name; the build becomes its next version")],
+    make_default: Annotated[bool, Form(description="move `default` to the new version once "
+                                                   "the build succeeds")] = False,
+    n_basis: Annotated[int | None, Form(ge=1, le=256)] = None,
+    channel_set: Annotated[str | None, Form(max_length=64)] = None,
+) -> JSONResponse:
+    """Upload a corpus archive: 202 with a build job; the new version appears when it ends."""
+    check_name(name)
+    key, _dest = await run_in_threadpool(_stage, rt, file)
+    params = {"upload": key, "name": name, "make_default": make_default, "n_basis": n_basis,
+              "channel_set": channel_set, "filename": file.filename}
+    job = rt.jobs.create(JobKind.build.value, params)
+    rt.ctx.enqueue(job.id)
+    return JSONResponse(job_response(job).model_dump(), status_code=202,
+                        headers={"Location": f"/v1/jobs/{job.id}"})

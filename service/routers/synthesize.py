@@ -1,0 +1,98 @@
+"""POST /v1/synthesize: phone timings -> curves (OUT.json), CSV or GLB.
+
+Short requests (``duration <= inline_max_duration_s``, and ``wait_s > 0``) are solved in
+the API process: a queue round trip costs more than the solve itself (docs/service.md).
+Longer ones, or ``wait_s: 0``, become jobs; the request then waits up to ``wait_s`` for
+the result and answers 202 with ``Location: /v1/jobs/{id}`` if it is not ready.
+"""
+
+from __future__ import annotations
+
+import time
+
+from fastapi import APIRouter, Response
+from fastapi.responses import JSONResponse
+
+from animeme.errors import InvalidInput, ModelNotFound
+from service.auth import SynthesizeScope
+from service.errors import LimitExceeded
+from service.routers.jobs import job_response
+from service.runtime import Runtime, RuntimeDep
+from service.schemas import ErrorResponse, JobStatusResponse, SynthesisRequest
+from worker import tasks
+from worker.inputs import parse_phonemes
+from worker.jobs import JobKind
+
+router = APIRouter(prefix="/v1/synthesize", tags=["synthesize"])
+
+RESULT_TYPES = {"application/json": {"schema": {"type": "object", "description":
+                "the CLI's OUT.json: model, method, fps, duration, channels, frames, phonemes"}},
+                "text/csv": {"schema": {"type": "string"}},
+                "model/gltf-binary": {"schema": {"type": "string", "format": "binary"}}}
+
+
+def check_limits(req: SynthesisRequest, rt: Runtime) -> tuple[float, float]:
+    """Raise LimitExceeded naming the setting; return (duration, wait)."""
+    s = rt.settings
+    n = len(req.phonemes)
+    if n > s.max_phonemes:
+        raise LimitExceeded("max_phonemes", f"`phonemes` has {n} items; the limit "
+                            f"`max_phonemes` is {s.max_phonemes}")
+    duration = max(p.end for p in req.phonemes)
+    if duration > s.max_duration_s:
+        raise LimitExceeded("max_duration_s", f"the utterance lasts {duration:g} s; the limit "
+                            f"`max_duration_s` is {s.max_duration_s:g} s")
+    if req.fps > s.max_fps:
+        raise LimitExceeded("max_fps", f"`fps` {req.fps:g} is above the limit `max_fps` "
+                            f"({s.max_fps:g})")
+    wait = s.default_wait_s if req.wait_s is None else req.wait_s
+    if wait > s.max_wait_s:
+        raise LimitExceeded("max_wait_s", f"`wait_s` {wait:g} is above the limit `max_wait_s` "
+                            f"({s.max_wait_s:g} s)")
+    return duration, wait
+
+
+@router.post(
+    "",
+    summary="Synthesise curves for timed phonemes",
+    responses={200: {"description": "The result", "content": RESULT_TYPES},
+               202: {"model": JobStatusResponse, "description": "Not ready within `wait_s`: "
+                     "poll the job at `Location`"},
+               401: {"model": ErrorResponse}, 403: {"model": ErrorResponse},
+               422: {"model": ErrorResponse}},
+    response_class=Response,
+)
+async def synthesize(req: SynthesisRequest, rt: RuntimeDep, _: SynthesizeScope) -> Response:
+    duration, wait = check_limits(req, rt)
+    try:
+        version = rt.registry.get(req.model, field="model")
+    except ModelNotFound as e:
+        raise InvalidInput(str(e)) from None  # bad content of the request: 422
+    params = req.model_dump(exclude={"wait_s"})
+    params["model"] = version.ref  # pin the version now: a later upload does not change it
+    parse_phonemes(params["phonemes"], normalize=params.get("inventory", "phones") == "phones")
+    headers = {"X-Animeme-Model": version.ref}
+    if wait > 0 and duration <= rt.settings.inline_max_duration_s:
+        t0 = time.perf_counter()
+        outcome = "failed"
+        try:
+            media, body, _summary = tasks.synthesize_params(params, rt.registry, rt.ctx.cache)
+            outcome = "succeeded"
+        finally:
+            rt.metrics.jobs.labels(JobKind.synthesize.value, "inline", outcome).observe(
+                time.perf_counter() - t0)
+        return Response(body, media_type=media, headers=headers)
+    job = rt.jobs.create(JobKind.synthesize.value, params)
+    rt.ctx.enqueue(job.id)
+    if wait > 0:
+        job = await rt.wait(job.id, wait)
+    headers["X-Animeme-Job"] = job.id
+    if job.status == "succeeded":
+        media, body = rt.jobs.result(job.id)
+        return Response(body, media_type=media, headers=headers)
+    if job.status == "failed":
+        code = 422 if (job.error or "").startswith(("InvalidInput", "ModelNotFound")) else 500
+        return JSONResponse({"error": {"type": "JobFailed", "message": job.error,
+                                       "job": job.id}}, status_code=code, headers=headers)
+    headers["Location"] = f"/v1/jobs/{job.id}"
+    return JSONResponse(job_response(job).model_dump(), status_code=202, headers=headers)

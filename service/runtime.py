@@ -1,0 +1,125 @@
+"""The per-app runtime: settings, job store, queue, registry, model cache, metrics.
+
+``create_app`` builds one and keeps it in ``app.state.runtime``; routes reach it through
+``RuntimeDep``. The API process never runs queued jobs unless ``inprocess_workers`` is set
+(tests); ``animeme serve`` starts worker processes and ``animeme worker`` is one.
+"""
+
+from __future__ import annotations
+
+import logging
+import threading
+import time
+from typing import Annotated, Any
+
+from fastapi import Depends, Request
+
+from service.settings import Settings
+from worker import tasks
+from worker.queue import queue_depth
+
+logger = logging.getLogger("animeme.service")
+
+
+def queue_config(settings: Settings) -> tasks.QueueConfig:
+    """The worker-side configuration from the service settings."""
+    return tasks.QueueConfig(
+        redis_url=settings.redis_url, data_dir=settings.data_dir,
+        model_dir=settings.models_path, builtin_dir=settings.builtin_model_dir,
+        queue_name=settings.queue_name, stale_s=settings.job_stale_s,
+        heartbeat_s=settings.job_heartbeat_s, max_attempts=settings.job_max_attempts,
+        ttl_s=settings.job_ttl_s)
+
+
+class Runtime:
+    def __init__(self, settings: Settings, inprocess_workers: int = 0) -> None:
+        from service.metrics import Metrics
+
+        self.settings = settings
+        self.metrics = Metrics()
+        cache = tasks.ModelCache(on_lookup=self.metrics.cache_lookup)
+        self.ctx = tasks.configure(queue_config(settings), cache)
+        self.ctx.job_observers.append(self.metrics.observe_job("queue"))
+        self.metrics.track_queue(lambda: queue_depth(self.ctx.huey), self.ctx.jobs.counts)
+        self.inprocess_workers = inprocess_workers
+        self._stop = threading.Event()
+        self._threads: list[threading.Thread] = []
+
+    @property
+    def registry(self):
+        return self.ctx.registry
+
+    @property
+    def jobs(self):
+        return self.ctx.jobs
+
+    def start(self) -> None:
+        """Start the reaper (and in-process job threads when asked)."""
+        self._stop.clear()
+        self._threads = [tasks.start_reaper(self.ctx, self._stop)]
+        for i in range(self.inprocess_workers):
+            t = threading.Thread(target=self._consume, daemon=True, name=f"animeme-job-{i}")
+            t.start()
+            self._threads.append(t)
+
+    def stop(self) -> None:
+        self._stop.set()
+        for t in self._threads:
+            t.join(timeout=10)
+        self._threads = []
+
+    def _consume(self) -> None:
+        """A minimal huey consumer loop (no signal handling: it runs off the main thread)."""
+        huey = self.ctx.huey
+        delay = 0.002
+        while not self._stop.is_set():
+            try:
+                task = huey.dequeue()
+            except Exception:
+                logger.exception("dequeue failed")
+                task = None
+            if task is None:
+                self._stop.wait(delay)
+                delay = min(delay * 2, 0.05)
+                continue
+            delay = 0.002
+            try:
+                huey.execute(task)
+            except Exception:
+                logger.exception("task %s crashed", task)
+
+    def ready(self) -> dict[str, str]:
+        """Readiness checks: default model loaded, job store and queue reachable."""
+        checks: dict[str, str] = {}
+        try:
+            v = self.registry.get("default")
+            self.ctx.cache.get(v.path)
+            checks["default_model"] = f"ok ({v.ref})"
+        except Exception as e:
+            checks["default_model"] = f"failed: {type(e).__name__}: {e}"
+        try:
+            self.jobs.ping()
+            checks["queue"] = f"ok ({self.settings.backend}, depth {queue_depth(self.ctx.huey)})"
+        except Exception as e:
+            checks["queue"] = f"failed: {type(e).__name__}: {e}"
+        return checks
+
+    async def wait(self, job_id: str, timeout: float) -> Any:
+        """Poll the job store until the job is done or ``timeout`` seconds passed."""
+        import asyncio
+
+        deadline = time.monotonic() + timeout
+        delay = 0.001
+        while True:
+            job = self.jobs.get(job_id)
+            if job.done or time.monotonic() >= deadline:
+                return job
+            await asyncio.sleep(min(delay, max(0.0, deadline - time.monotonic())))
+            delay = min(delay * 1.5, 0.05)
+
+
+def get_runtime(request: Request) -> Runtime:
+    return request.app.state.runtime
+
+
+RuntimeDep = Annotated[Runtime, Depends(get_runtime)]

@@ -1,0 +1,109 @@
+"""Request and response schemas, one family per resource.
+
+Strict where a coercion would hide a client bug: ``"end": false`` or ``"start": "0.1"`` is a
+422, not 0 and 0.1. Unknown fields are rejected (a typo such as ``phonems`` is named).
+"""
+
+from __future__ import annotations
+
+from typing import Any, Literal
+
+from pydantic import BaseModel, ConfigDict, Field
+
+MODEL_REF = r"^[A-Za-z0-9][A-Za-z0-9._-]{0,63}(@[A-Za-z0-9]+)?$"
+Method = Literal["cstv", "citv", "flat", "dominance"]
+Output = Literal["curves", "csv", "glb"]
+Status = Literal["queued", "running", "succeeded", "failed"]
+
+
+class PhonemeItem(BaseModel):
+    """One timed phone: ARPAbet (stress digits optional), SIL or SP; seconds."""
+
+    model_config = ConfigDict(strict=True, extra="forbid")
+
+    phoneme: str = Field(min_length=1, max_length=16, examples=["AH0"])
+    start: float = Field(examples=[0.0])
+    end: float = Field(examples=[0.12])
+
+
+class SynthesisRequest(BaseModel):
+    """Phone timings in, curves (or CSV/GLB) out; the body of the CLI's phonemes.json works."""
+
+    model_config = ConfigDict(strict=True, extra="forbid")
+
+    phonemes: list[PhonemeItem] = Field(min_length=1)
+    model: str = Field("default", pattern=MODEL_REF,
+                       description="`default`, `name` (newest version) or `name@version`.")
+    method: Method = "cstv"
+    fps: float = Field(60.0, gt=0)
+    output: Output = "curves"
+    lam: float | None = Field(None, ge=0, description="Override the model's smoothness weight.")
+    inventory: str = Field("phones", pattern=r"^(phones|visemes:[A-Za-z0-9_-]{1,32})$",
+                           description="`phones`, or `visemes:SCHEME` for viseme-labelled input.")
+    wait_s: float | None = Field(None, ge=0, description="How long to wait for the result "
+                                 "before answering 202 with the job; 0: always a job. "
+                                 "Default: the server's `default_wait_s`.")
+
+
+class ErrorDetail(BaseModel):
+    type: str
+    message: str
+    limit: str | None = None
+
+
+class ErrorResponse(BaseModel):
+    error: ErrorDetail
+
+
+class JobStatusResponse(BaseModel):
+    id: str
+    kind: Literal["synthesize", "build"]
+    status: Status
+    progress: float = Field(ge=0, le=1)
+    stage: str
+    error: str | None = None
+    attempts: int
+    created_at: float
+    started_at: float | None = None
+    finished_at: float | None = None
+    result_url: str | None = None
+    summary: dict[str, Any] = Field(default_factory=dict)
+
+
+class ModelVersionResponse(BaseModel):
+    name: str
+    version: str
+    ref: str
+    default: bool
+    builtin: bool
+    created: str | None = None
+    kind: str | None = None
+    channels: list[str] = Field(default_factory=list)
+    n_basis: int | None = None
+    coverage: dict[str, Any] = Field(default_factory=dict)
+    evaluation: dict[str, Any] = Field(default_factory=dict)
+    meta: dict[str, Any] = Field(default_factory=dict)
+
+
+class ModelListResponse(BaseModel):
+    default: str
+    models: list[ModelVersionResponse]
+
+
+class ModelResponse(BaseModel):
+    name: str
+    default: str
+    versions: list[ModelVersionResponse]
+
+
+class DeletedResponse(BaseModel):
+    deleted: str
+
+
+class HealthResponse(BaseModel):
+    status: str
+
+
+class ReadyResponse(BaseModel):
+    status: Literal["ready", "not ready"]
+    checks: dict[str, str]

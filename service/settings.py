@@ -1,0 +1,103 @@
+"""The one settings object (pydantic-settings, environment prefix ``ANIMEME_``).
+
+Every limit the service enforces is a field here, and its error names the field, e.g.
+``max_duration_s``. Tests build ``Settings(...)`` directly and pass it to ``create_app``.
+"""
+
+from __future__ import annotations
+
+import json
+from functools import lru_cache
+from pathlib import Path
+from typing import Annotated, Literal
+
+from pydantic import Field, field_validator
+from pydantic_settings import BaseSettings, NoDecode, SettingsConfigDict
+
+Scope = Literal["synthesize", "admin"]
+SCOPES: tuple[str, ...] = ("synthesize", "admin")
+
+
+class Settings(BaseSettings):
+    """animeme service settings; each field is read from ``ANIMEME_<FIELD>``."""
+
+    model_config = SettingsConfigDict(env_prefix="ANIMEME_", extra="ignore")
+
+    # storage
+    data_dir: Path = Field(default_factory=lambda: Path.cwd() / "var",
+                           description="Queue and job databases (embedded backend), uploads.")
+    model_dir: Path | None = Field(None, description="Model registry; default DATA_DIR/models.")
+    builtin_model_dir: Path | None = Field(None, description="Built-in models; default the package's.")
+
+    # queue
+    redis_url: str | None = Field(None, description="Use Redis (huey RedisHuey) for queue and jobs.")
+    queue_name: str = "animeme"
+    embedded_workers: int = Field(1, ge=0, le=32,
+                                  description="`animeme serve` starts this many worker processes "
+                                  "on the embedded (SQLite) queue.")
+    worker_threads: int = Field(1, ge=1, le=64, description="Job threads per worker process.")
+    job_stale_s: float = Field(30.0, gt=0, description="A running job whose worker sent no "
+                               "heartbeat for this long is retried or failed.")
+    job_heartbeat_s: float = Field(2.0, gt=0)
+    job_max_attempts: int = Field(2, ge=1, le=10)
+    job_ttl_s: float = Field(7 * 86400.0, gt=0, description="Finished jobs are kept this long.")
+
+    # synthesis in the API process (see docs/service.md: latency)
+    inline_max_duration_s: float = Field(
+        10.0, ge=0, description="Synthesis requests up to this long run in the API process "
+        "(no queue round trip); 0 sends every request through the queue.")
+
+    # auth
+    api_keys: Annotated[dict[str, list[Scope]], NoDecode] = Field(
+        default_factory=dict,
+        description="`KEY:scope+scope,KEY2:scope` or a JSON object {key: [scopes]}; "
+        "empty: open mode, localhost only.")
+
+    # limits
+    max_duration_s: float = Field(120.0, gt=0, description="Longest utterance accepted.")
+    max_phonemes: int = Field(4000, ge=1, description="Most phonemes in one request.")
+    max_fps: float = Field(240.0, gt=0)
+    max_upload_bytes: int = Field(512 * 2**20, ge=1, description="Largest corpus archive.")
+    max_unpacked_bytes: int = Field(4 * 2**30, ge=1,
+                                    description="Largest total size an archive may unpack to.")
+    max_archive_members: int = Field(100_000, ge=1)
+    max_compression_ratio: float = Field(200.0, gt=1,
+                                         description="Unpacked/packed ratio above which an "
+                                         "archive is taken for a zip bomb.")
+    default_wait_s: float = Field(10.0, ge=0)
+    max_wait_s: float = Field(60.0, ge=0, description="Longest `wait_s` a request may ask for.")
+
+    @field_validator("api_keys", mode="before")
+    @classmethod
+    def _parse_keys(cls, v: object) -> object:
+        if isinstance(v, str):
+            v = v.strip()
+            if not v:
+                return {}
+            if v.startswith("{"):
+                return json.loads(v)
+            out: dict[str, list[str]] = {}
+            for item in v.split(","):
+                key, _, scopes = item.strip().partition(":")
+                if key:
+                    out[key] = [s for s in scopes.split("+") if s] or ["synthesize"]
+            return out
+        return v
+
+    @property
+    def models_path(self) -> Path:
+        return self.model_dir or self.data_dir / "models"
+
+    @property
+    def open_mode(self) -> bool:
+        return not self.api_keys
+
+    @property
+    def backend(self) -> str:
+        return "redis" if self.redis_url else "sqlite"
+
+
+@lru_cache
+def get_settings() -> Settings:
+    """The process's settings from the environment (tests pass their own to create_app)."""
+    return Settings()

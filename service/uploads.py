@@ -1,0 +1,243 @@
+"""Safe unpacking of uploaded corpus archives (zip, tar, tar.gz/bz2/xz).
+
+Rejected with a clear error, before anything is written outside a fresh staging folder:
+an unknown file type (by content, not by name), absolute or ``..`` member paths, links and
+device files, too many members, more unpacked bytes than ``max_unpacked_bytes`` (counted
+while writing, so a lying header does not help) and a compression ratio above
+``max_compression_ratio`` (a zip bomb). The size of the upload itself is limited by
+``UploadLimitMiddleware`` while the body is received.
+"""
+
+from __future__ import annotations
+
+import shutil
+import stat
+import tarfile
+import zipfile
+from dataclasses import dataclass
+from pathlib import Path, PurePosixPath
+from typing import IO, Iterator
+
+from starlette.types import ASGIApp, Message, Receive, Scope, Send
+
+from service.errors import InvalidInput, LimitExceeded, UnsupportedMedia, error_body
+
+ARCHIVE_TYPES = "zip, tar, tar.gz, tar.bz2, tar.xz"
+CHUNK = 1 << 20
+
+
+@dataclass(frozen=True)
+class ArchiveLimits:
+    max_unpacked_bytes: int
+    max_members: int
+    max_ratio: float
+
+
+def sniff(head: bytes) -> str:
+    """The archive type from its first bytes (at least 262), else UnsupportedMedia."""
+    if head.startswith(b"PK\x03\x04") or head.startswith(b"PK\x05\x06"):
+        return "zip"
+    if head.startswith(b"\x1f\x8b"):
+        return "tar.gz"
+    if head.startswith(b"BZh"):
+        return "tar.bz2"
+    if head.startswith(b"\xfd7zXZ\x00"):
+        return "tar.xz"
+    if len(head) >= 262 and head[257:262] == b"ustar":
+        return "tar"
+    raise UnsupportedMedia(f"`file` is not an accepted archive; accepted: {ARCHIVE_TYPES}")
+
+
+def _safe_name(name: str) -> PurePosixPath:
+    if not name or "\x00" in name or "\\" in name:
+        raise InvalidInput(f"`file`: archive member {name!r} has an invalid name")
+    p = PurePosixPath(name)
+    if p.is_absolute() or ".." in p.parts or (p.parts and p.parts[0].endswith(":")):
+        raise InvalidInput(f"`file`: archive member {name!r} points outside the archive "
+                           "(absolute path or '..'): rejected")
+    return p
+
+
+class _Budget:
+    def __init__(self, limits: ArchiveLimits, packed: int) -> None:
+        self.limits, self.packed = limits, max(packed, 1)
+        self.written = 0
+        self.members = 0
+
+    def member(self) -> None:
+        self.members += 1
+        if self.members > self.limits.max_members:
+            raise LimitExceeded("max_archive_members", f"`file` has more than "
+                                f"{self.limits.max_members} members (limit "
+                                "`max_archive_members`)", 413)
+
+    def declared(self, total: int) -> None:
+        self._check(total)
+
+    def add(self, n: int) -> None:
+        self.written += n
+        self._check(self.written)
+
+    def _check(self, total: int) -> None:
+        if total > self.limits.max_unpacked_bytes:
+            raise LimitExceeded("max_unpacked_bytes", f"`file` unpacks to more than "
+                                f"{self.limits.max_unpacked_bytes} bytes (limit "
+                                "`max_unpacked_bytes`): rejected", 413)
+        if total > 1_000_000 and total / self.packed > self.limits.max_ratio:
+            raise LimitExceeded("max_compression_ratio", f"`file` unpacks to {total} bytes "
+                                f"from {self.packed} (ratio above {self.limits.max_ratio:g}, "
+                                "limit `max_compression_ratio`): rejected as a zip bomb", 413)
+
+
+def _copy(src: IO[bytes], dest: Path, budget: _Budget, declared: int | None) -> None:
+    dest.parent.mkdir(parents=True, exist_ok=True)
+    n = 0
+    with open(dest, "xb") as out:
+        while chunk := src.read(CHUNK):
+            n += len(chunk)
+            budget.add(len(chunk))
+            if declared is not None and n > declared:
+                raise InvalidInput(f"`file`: member {dest.name!r} is larger than its header says")
+            out.write(chunk)
+
+
+def _zip_members(zf: zipfile.ZipFile) -> Iterator[zipfile.ZipInfo]:
+    for info in zf.infolist():
+        mode = info.external_attr >> 16
+        if mode and (stat.S_ISLNK(mode) or not (stat.S_ISREG(mode) or stat.S_ISDIR(mode))):
+            raise InvalidInput(f"`file`: archive member {info.filename!r} is a link or a "
+                               "device file: rejected")
+        yield info
+
+
+def extract(archive: Path, dest: Path, limits: ArchiveLimits) -> int:
+    """Unpack ``archive`` into the new folder ``dest``; returns the number of files.
+
+    On any error ``dest`` is removed and the error raised (InvalidInput, LimitExceeded,
+    UnsupportedMedia).
+    """
+    with open(archive, "rb") as f:
+        kind = sniff(f.read(512))
+    dest.mkdir(parents=True, exist_ok=False)
+    budget = _Budget(limits, archive.stat().st_size)
+    try:
+        n = _extract_zip(archive, dest, budget) if kind == "zip" else _extract_tar(archive, dest,
+                                                                                  budget)
+    except (zipfile.BadZipFile, tarfile.TarError, EOFError, OSError) as e:
+        shutil.rmtree(dest, ignore_errors=True)
+        if isinstance(e, FileExistsError):
+            raise InvalidInput("`file`: an archive member appears twice") from None
+        raise InvalidInput(f"`file` is a damaged or truncated {kind} archive: {e}") from None
+    except BaseException:
+        shutil.rmtree(dest, ignore_errors=True)
+        raise
+    if n == 0:
+        shutil.rmtree(dest, ignore_errors=True)
+        raise InvalidInput("`file`: the archive holds no files")
+    return n
+
+
+def _target(dest: Path, name: str) -> Path:
+    p = (dest / _safe_name(name)).resolve()
+    if not p.is_relative_to(dest.resolve()):
+        raise InvalidInput(f"`file`: archive member {name!r} points outside the archive")
+    return p
+
+
+def _extract_zip(archive: Path, dest: Path, budget: _Budget) -> int:
+    n = 0
+    with zipfile.ZipFile(archive) as zf:
+        members = list(_zip_members(zf))
+        budget.declared(sum(i.file_size for i in members))
+        for info in members:
+            budget.member()
+            target = _target(dest, info.filename)
+            if info.is_dir():
+                target.mkdir(parents=True, exist_ok=True)
+                continue
+            with zf.open(info) as src:
+                _copy(src, target, budget, info.file_size)
+            n += 1
+    return n
+
+
+def _extract_tar(archive: Path, dest: Path, budget: _Budget) -> int:
+    n = 0
+    declared = 0
+    with tarfile.open(archive, mode="r:*") as tf:
+        for member in tf:  # streaming: headers are read as we go
+            budget.member()
+            if not (member.isfile() or member.isdir()):
+                raise InvalidInput(f"`file`: archive member {member.name!r} is a link or a "
+                                   "device file: rejected")
+            target = _target(dest, member.name)
+            if member.isdir():
+                target.mkdir(parents=True, exist_ok=True)
+                continue
+            declared += member.size
+            budget.declared(declared)
+            src = tf.extractfile(member)
+            assert src is not None
+            _copy(src, target, budget, member.size)
+            n += 1
+    return n
+
+
+class UploadLimitMiddleware:
+    """Answers 413 naming ``max_upload_bytes`` as soon as a model upload's body is too big
+    (by its Content-Length, or while it streams in), before the app stores anything."""
+
+    def __init__(self, app: ASGIApp, max_bytes: int, path: str = "/v1/models") -> None:
+        self.app, self.max_bytes, self.path = app, max_bytes, path
+
+    def _too_big(self) -> LimitExceeded:
+        return LimitExceeded("max_upload_bytes", f"the upload is larger than {self.max_bytes} "
+                             "bytes (limit `max_upload_bytes`)", 413)
+
+    async def _reject(self, send: Send) -> None:
+        import json
+
+        body = json.dumps(error_body(self._too_big(), limit="max_upload_bytes")).encode()
+        await send({"type": "http.response.start", "status": 413,
+                    "headers": [(b"content-type", b"application/json"),
+                                (b"content-length", str(len(body)).encode()),
+                                (b"connection", b"close")]})
+        await send({"type": "http.response.body", "body": body})
+
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
+        if scope["type"] != "http" or scope["method"] != "POST" or \
+                scope["path"].rstrip("/") != self.path:
+            await self.app(scope, receive, send)
+            return
+        for k, v in scope.get("headers", []):
+            if k == b"content-length" and v.isdigit() and int(v) > self.max_bytes:
+                await self._reject(send)
+                return
+        seen = 0
+        exceeded = False
+        started = False
+
+        async def limited_receive() -> Message:
+            nonlocal seen, exceeded
+            message = await receive()
+            if message["type"] == "http.request":
+                seen += len(message.get("body", b""))
+                if seen > self.max_bytes:
+                    exceeded = True
+                    return {"type": "http.disconnect"}
+            return message
+
+        async def guarded_send(message: Message) -> None:
+            nonlocal started
+            if exceeded:
+                return  # the app's reply to a cut-off body is replaced by the 413 below
+            started = started or message["type"] == "http.response.start"
+            await send(message)
+
+        try:
+            await self.app(scope, limited_receive, guarded_send)
+        except Exception:
+            if not exceeded:
+                raise
+        if exceeded and not started:
+            await self._reject(send)

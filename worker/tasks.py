@@ -1,0 +1,330 @@
+"""Queue jobs: synthesis and model builds, the same code on the embedded and Redis backends.
+
+A job function takes only a job id; its parameters (JSON) are in the job store. A worker
+claims the job atomically, sends heartbeats from a side thread while it runs, and stores
+the result or the failure. A worker that dies leaves a ``running`` job without heartbeats:
+``reap`` (run periodically by the API and by every worker) re-queues it while attempts are
+left, else marks it ``failed`` with the reason, so no job stays ``running`` forever.
+
+Workers keep each loaded model version in a per-process cache (``ModelCache``).
+"""
+
+from __future__ import annotations
+
+import logging
+import shutil
+import tempfile
+import threading
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Callable
+
+from animeme.errors import AnimemeError, CorpusError, InvalidInput
+from model_store.registry import Registry, describe_model
+
+from worker import queue as q
+from worker.jobs import JobKind, JobStore, open_job_store, worker_id
+
+logger = logging.getLogger("animeme.worker")
+
+MEDIA_TYPES = {"curves": "application/json", "csv": "text/csv",
+               "glb": "model/gltf-binary"}
+
+
+@dataclass(frozen=True)
+class QueueConfig:
+    """Plain values a worker needs (the service builds this from its settings)."""
+
+    redis_url: str | None
+    data_dir: Path
+    model_dir: Path
+    builtin_dir: Path | None = None
+    queue_name: str = q.KEY_PREFIX
+    stale_s: float = 30.0
+    heartbeat_s: float = 2.0
+    max_attempts: int = 2
+    ttl_s: float = 7 * 86400.0
+
+
+class ModelCache:
+    """Loaded models by file (path, size, mtime), per process; counts hits and misses."""
+
+    def __init__(self, on_lookup: Callable[[bool], None] | None = None) -> None:
+        self._models: dict[tuple[str, int, float], Any] = {}
+        self._lock = threading.Lock()
+        self.hits = 0
+        self.misses = 0
+        self.on_lookup = on_lookup
+
+    def get(self, path: Path) -> Any:
+        from model_store.format import load_model
+
+        st = path.stat()
+        key = (str(path), st.st_size, st.st_mtime)
+        model = self._models.get(key)
+        hit = model is not None
+        if not hit:
+            with self._lock:
+                model = self._models.get(key)
+                if model is None:
+                    model = load_model(path)
+                    self._models[key] = model
+        self.hits += hit
+        self.misses += not hit
+        if self.on_lookup is not None:
+            self.on_lookup(hit)
+        return model
+
+    def __len__(self) -> int:
+        return len(self._models)
+
+
+class WorkerContext:
+    """What job code needs in one process: job store, queue, registry, model cache."""
+
+    def __init__(self, config: QueueConfig, cache: ModelCache | None = None) -> None:
+        self.config = config
+        self.jobs: JobStore = open_job_store(config.redis_url, config.data_dir,
+                                             prefix=config.queue_name, ttl_s=config.ttl_s)
+        self.huey = q.make_huey(config.redis_url, config.data_dir, name=config.queue_name)
+        self.task = q.register_task(self.huey, run_job)
+        self.registry = Registry(config.model_dir, config.builtin_dir)
+        self.cache = cache if cache is not None else ModelCache()
+        self.job_observers: list[Callable[[str, str, float], None]] = []
+
+    def enqueue(self, job_id: str) -> None:
+        self.task(job_id)
+
+    def uploads_dir(self) -> Path:
+        return self.config.model_dir / ".uploads"
+
+
+_context: WorkerContext | None = None
+
+
+def configure(config: QueueConfig, cache: ModelCache | None = None) -> WorkerContext:
+    """Set (and return) this process's context; ``run_job`` uses it."""
+    global _context
+    _context = WorkerContext(config, cache)
+    return _context
+
+
+def context() -> WorkerContext:
+    if _context is None:
+        raise RuntimeError("worker.tasks.configure(config) was not called in this process")
+    return _context
+
+
+# ---- synthesis ---------------------------------------------------------------------------
+def synthesize_params(params: dict[str, Any], registry: Registry, cache: ModelCache
+                      ) -> tuple[str, bytes, dict[str, Any]]:
+    """Run one synthesis request; returns (media type, body, summary).
+
+    ``params``: ``phonemes`` (list of dicts), ``model`` (a reference), ``method``, ``fps``,
+    ``output``, ``lam`` (or None). Raises InvalidInput/ModelNotFound for bad content.
+    """
+    from worker.inputs import parse_phonemes
+    from worker.synthesis import synthesize
+
+    version = registry.get(params["model"], field="model")
+    model = cache.get(version.path)
+    inventory = params.get("inventory") or "phones"
+    segments = parse_phonemes(params["phonemes"], normalize=inventory == "phones")
+    syn = synthesize(model, segments, fps=params.get("fps", 60), method=params.get("method", "cstv"),
+                     lam=params.get("lam"), inventory=inventory)
+    output = params.get("output", "curves")
+    body = render(syn, model, version.ref, output)
+    summary = {"model": version.ref, "method": syn.method, "fps": syn.fps,
+               "duration": float(syn.duration), "frames": int(len(syn.times)), "output": output}
+    return MEDIA_TYPES[output], body, summary
+
+
+def render(syn: Any, model: Any, model_ref: str, output: str) -> bytes:
+    """Serialise a Synthesis as ``curves`` (OUT.json), ``csv`` or ``glb``."""
+    import orjson
+
+    if output == "curves":
+        return orjson.dumps(syn.to_json(model_ref, model.channels),
+                            option=orjson.OPT_SERIALIZE_NUMPY)
+    if output == "csv":
+        from worker.formats import csv as csv_format  # written by the formats work
+
+        return _as_bytes(csv_format.to_csv(syn, model))
+    if output == "glb":
+        from worker.formats import glb as glb_format
+
+        return _as_bytes(glb_format.to_glb(syn, model))
+    raise InvalidInput(f"`output` {output!r} is not one of: {', '.join(MEDIA_TYPES)}")
+
+
+def _as_bytes(x: Any) -> bytes:
+    return x.encode() if isinstance(x, str) else bytes(x)
+
+
+# ---- builds ------------------------------------------------------------------------------
+def find_corpus_root(folder: Path) -> Path | None:
+    """The directory holding ``corpus.json`` (the upload's root or a single sub-folder)."""
+    hits = sorted(folder.rglob("corpus.json"), key=lambda p: len(p.parts))
+    return hits[0].parent if hits else None
+
+
+def build_params(job_id: str, params: dict[str, Any], ctx: WorkerContext,
+                 progress: Callable[[float, str], None]) -> tuple[str, bytes, dict[str, Any]]:
+    """Build a model from an uploaded corpus folder and register it as a new version."""
+    import orjson
+    from model_store.build import build_model
+    from model_store.corpus import load_corpus
+    from model_store.format import save_model
+
+    staging = ctx.uploads_dir() / params["upload"]
+    if not staging.is_dir():
+        raise CorpusError(f"upload {params['upload']!r} is gone (already built or cleaned)")
+    progress(0.02, "reading corpus")
+    root = find_corpus_root(staging)
+    if root is None:
+        root = _capture(staging, progress)
+    corpus = load_corpus(root, channel_set=params.get("channel_set"))
+    progress(0.1, f"building from {len(corpus.utterances)} utterances")
+
+    def on_build(stage: str, frac: float) -> None:  # build_model's progress(stage, frac)
+        progress(0.1 + 0.8 * float(frac), str(stage))
+
+    model = build_model(corpus, n_basis=params.get("n_basis"), name=params["name"],
+                        progress=on_build)
+    progress(0.92, "saving")
+    with tempfile.TemporaryDirectory(dir=ctx.uploads_dir()) as tmp:
+        path = Path(tmp) / "model.h5"
+        save_model(model, path)
+        meta = describe_model(model) | {"source": params.get("filename"), "job": job_id,
+                                        "n_utterances": len(corpus.utterances),
+                                        "channel_set": corpus.channel_set}
+        version = ctx.registry.register(params["name"], path, meta=meta,
+                                        make_default=bool(params.get("make_default")))
+    shutil.rmtree(staging, ignore_errors=True)
+    summary = {"model": version.ref, "name": version.name, "version": version.version,
+               "default": bool(params.get("make_default"))}
+    return "application/json", orjson.dumps(summary | {"meta": version.meta}), summary
+
+
+def _capture(folder: Path, progress: Callable[[float, str], None]) -> Path:
+    """Turn raw videos + transcripts into a corpus with model_store.capture, if present."""
+    try:
+        from model_store.capture import ingest  # type: ignore[attr-defined]
+    except ImportError:
+        raise CorpusError(
+            "the upload holds no corpus.json (a prepared corpus) and video capture is not "
+            "available in this installation"
+        ) from None
+    progress(0.03, "capturing video")
+    out = folder / "_corpus"
+    ingest(folder, out)
+    return out
+
+
+# ---- the job function --------------------------------------------------------------------
+class _Heartbeat:
+    """Sends heartbeats (with the latest progress and stage) while a job runs."""
+
+    def __init__(self, jobs: JobStore, job_id: str, worker: str, interval: float) -> None:
+        self.jobs, self.job_id, self.worker, self.interval = jobs, job_id, worker, interval
+        self.progress: float | None = None
+        self.stage: str | None = None
+        self.lost = False
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._run, daemon=True, name=f"hb-{job_id[:8]}")
+
+    def update(self, progress: float, stage: str) -> None:
+        self.progress, self.stage = max(0.0, min(1.0, progress)), stage
+
+    def _run(self) -> None:
+        while not self._stop.wait(self.interval):
+            self.beat()
+
+    def beat(self) -> None:
+        try:
+            if not self.jobs.heartbeat(self.job_id, self.worker, self.progress, self.stage):
+                self.lost = True
+        except Exception:  # a store hiccup must not kill the job; the next beat retries
+            logger.warning("heartbeat for job %s failed", self.job_id, exc_info=True)
+
+    def __enter__(self) -> "_Heartbeat":
+        self._thread.start()
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self._stop.set()
+        self._thread.join()
+
+
+def run_job(job_id: str) -> None:
+    """Claim, run and record one job (the huey task)."""
+    ctx = context()
+    me = worker_id()
+    job = ctx.jobs.claim(job_id, me)
+    if job is None:  # finished, or another worker holds it: a duplicate delivery
+        logger.info("job %s: not claimable, skipped", job_id)
+        return
+    t0 = time.perf_counter()
+    outcome = "failed"
+    with _Heartbeat(ctx.jobs, job_id, me, ctx.config.heartbeat_s) as hb:
+        def progress(frac: float, stage: str) -> None:
+            hb.update(frac, stage)
+
+        try:
+            if job.kind == JobKind.synthesize.value:
+                media, body, summary = synthesize_params(job.params, ctx.registry, ctx.cache)
+            elif job.kind == JobKind.build.value:
+                media, body, summary = build_params(job_id, job.params, ctx, progress)
+            else:
+                raise InvalidInput(f"job kind {job.kind!r} is unknown")
+        except AnimemeError as e:
+            logger.warning("job %s (%s) failed: %s", job_id, job.kind, e)
+            ctx.jobs.fail(job_id, f"{type(e).__name__}: {e}", me)
+            _cleanup_upload(job.params, ctx)
+        except Exception as e:
+            logger.exception("job %s (%s) crashed", job_id, job.kind)
+            ctx.jobs.fail(job_id, f"internal error: {type(e).__name__}: {e}", me)
+            _cleanup_upload(job.params, ctx)
+        else:
+            if ctx.jobs.finish(job_id, me, media, body, summary):
+                outcome = "succeeded"
+            else:
+                outcome = "lost"
+                logger.warning("job %s finished but was taken over (no heartbeat in time)", job_id)
+    for observe in ctx.job_observers:
+        observe(job.kind, outcome, time.perf_counter() - t0)
+
+
+def _cleanup_upload(params: dict[str, Any], ctx: WorkerContext) -> None:
+    if params.get("upload"):
+        shutil.rmtree(ctx.uploads_dir() / params["upload"], ignore_errors=True)
+
+
+def reap(ctx: WorkerContext) -> list[tuple[str, str]]:
+    """Re-queue or fail running jobs whose worker stopped sending heartbeats."""
+    done = ctx.jobs.reap(ctx.config.stale_s, ctx.config.max_attempts)
+    for job_id, action in done:
+        logger.warning("job %s: worker lost, %s", job_id, action)
+        if action == "requeued":
+            ctx.enqueue(job_id)
+        else:
+            job = ctx.jobs.get(job_id)
+            _cleanup_upload(job.params, ctx)
+    return done
+
+
+def start_reaper(ctx: WorkerContext, stop: threading.Event) -> threading.Thread:
+    """A daemon thread calling ``reap`` every few seconds until ``stop`` is set."""
+    interval = max(0.5, min(5.0, ctx.config.stale_s / 3))
+
+    def loop() -> None:
+        while not stop.wait(interval):
+            try:
+                reap(ctx)
+            except Exception:
+                logger.exception("reaper pass failed")
+
+    t = threading.Thread(target=loop, daemon=True, name="animeme-reaper")
+    t.start()
+    return t
