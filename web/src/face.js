@@ -113,8 +113,9 @@ export class FaceView {
   }
 
   /** Put the camera in front of the model (+z is the face's front in glTF) and aim at its middle. */
-  frame() {
-    const box = new Box3().setFromObject(this.root);
+  frame(objects = [this.root]) {
+    const box = new Box3();
+    for (const o of objects) box.expandByObject(o);
     if (box.isEmpty()) return;
     const size = box.getSize(new Vector3());
     const centre = box.getCenter(new Vector3());
@@ -184,6 +185,12 @@ export class AvatarView extends FaceView {
 
   async load(bytes) {
     const meshes = await super.load(bytes);
+    // A full-body avatar would show a tiny face: frame the meshes that carry morph targets
+    // (head, teeth, eyes), which is where the speech shows.
+    if (meshes.length) {
+      this.root.updateMatrixWorld(true);
+      this.frame(meshes);
+    }
     // Its own animations (if any) are not ours to play.
     if (this.mixer) this.mixer.stopAllAction();
     this.mixer = null;

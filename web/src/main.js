@@ -413,6 +413,10 @@ ui.replay.addEventListener('click', () => play());
 ui.model.addEventListener('change', fillMethods);
 ui.compare.addEventListener('change', () => {
   ui.method.disabled = ui.compare.checked;
+  if (!ui.compare.checked) {
+    panels.b.fig.hidden = true;
+    ui.dlGlbB.hidden = true;
+  }
 });
 ui.dlCsv.addEventListener('click', downloadCsv);
 window.addEventListener('resize', () => {
