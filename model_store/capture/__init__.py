@@ -1,0 +1,1 @@
+"""Video and ARKit capture: raw face tracking, phone alignment, head alignment, ingest."""

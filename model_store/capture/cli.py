@@ -1,0 +1,143 @@
+"""Capture commands of the ``animeme`` CLI: ``ingest-video``, ``ingest-arkit``, ``split-corpus``.
+
+``animeme/cli.py`` calls ``register(subparsers)``. Heavy imports (mediapipe, pocketsphinx,
+PyAV) happen inside the commands, so ``animeme --help`` works without the capture extra.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from animeme.errors import InvalidInput
+
+DEFAULT_SPLIT = Path(__file__).resolve().parents[1] / "models" / "grid-s1-split.json"
+
+
+def register(sub) -> None:
+    """Add the capture subcommands to an argparse ``add_subparsers()`` object."""
+    v = sub.add_parser("ingest-video", help="videos + transcripts -> landmark and ARKit corpus",
+                       description="Track faces (MediaPipe), align phones (pocketsphinx), remove "
+                                   "head motion, write a corpus with channel sets `landmarks` "
+                                   "and `arkit`. See docs/capture.md.")
+    v.add_argument("dir", help="GRID layout (manifest.csv, video/, align/) or ID.mp4 + ID.txt files")
+    v.add_argument("-o", "--output", required=True, help="corpus directory to write")
+    v.add_argument("--jobs", type=int, default=1, help="worker processes (default 1)")
+    v.add_argument("--limit", type=int, default=None, help="only the first K clips")
+    v.add_argument("--face-landmarker", default=None,
+                   help="face_landmarker.task (default: $ANIMEME_FACE_LANDMARKER, then "
+                        "../shared/models/face_landmarker.task)")
+    v.add_argument("--cache-dir", default=None, help="raw tracking cache (default: $ANIMEME_CACHE_DIR "
+                                                     "or ~/.cache/animeme)")
+    v.add_argument("--split", default=None,
+                   help="also write OUTPUT_train / OUTPUT_heldout from this split JSON "
+                        f"(e.g. {DEFAULT_SPLIT.relative_to(DEFAULT_SPLIT.parents[2])})")
+    v.add_argument("--no-filter", action="store_true", help="no temporal filtering of the tracks")
+    v.add_argument("--max-gap-s", type=float, default=0.2, help="longest tracking loss interpolated")
+    v.add_argument("--max-disagreement-ms", type=float, default=100.0,
+                   help="skip clips whose words disagree with the given alignment by more")
+    v.set_defaults(func=cmd_ingest_video)
+
+    a = sub.add_parser("ingest-arkit", help="Live Link Face CSV + TextGrid/phoneme JSON -> weight corpus")
+    a.add_argument("inputs", nargs="+", help="CSV files or directories of them; the alignment is "
+                                             "ID.TextGrid or ID.json beside ID.csv")
+    a.add_argument("-o", "--output", required=True)
+    a.add_argument("--fps", type=float, default=None, help="take frame rate (default: from timecodes)")
+    a.set_defaults(func=cmd_ingest_arkit)
+
+    s = sub.add_parser("split-corpus", help="corpus -> CORPUS_train and CORPUS_heldout by a split file")
+    s.add_argument("corpus")
+    s.add_argument("--split", default=str(DEFAULT_SPLIT), help='{"heldout": [...], "train": [...]}')
+    s.add_argument("-o", "--output-prefix", default=None, help="default: the corpus path")
+    s.set_defaults(func=cmd_split_corpus)
+
+
+def cmd_ingest_video(args) -> int:
+    from model_store.capture.video import Options, ingest_video
+
+    if args.jobs < 1:
+        raise InvalidInput(f"`--jobs` must be >= 1, got {args.jobs}")
+    opts = Options(max_gap_s=args.max_gap_s, max_disagreement_s=args.max_disagreement_ms / 1000.0,
+                   filter_window=1 if args.no_filter else 5, bundle=args.face_landmarker,
+                   cache=args.cache_dir)
+    report = ingest_video(args.dir, args.output, jobs=args.jobs, limit=args.limit, opts=opts)
+    _print_summary(report, args.output)
+    if args.split:
+        for name, n in split_corpus(args.output, args.split).items():
+            print(f"wrote {name}: {n} utterances", file=sys.stderr)
+    return 0
+
+
+def _print_summary(r: dict, out: str) -> None:
+    w = r.get("word_boundary_disagreement_ms") or {}
+    t = r["time_per_clip_s"]
+    lines = [
+        f"wrote {out}: {r['ingested']} of {r['clips']} clips ingested, {r['frames']} frames, "
+        f"{r['phones']} phones, {r['interpolated_frames']} frames interpolated",
+        f"skipped {r['skipped']}: {r['skipped_by_reason'] or '-'}",
+        f"word-boundary disagreement vs given alignment: mean {w.get('mean')} ms, "
+        f"median {w.get('median')} ms, p90 {w.get('p90')} ms over {w.get('n_utterances', 0)} utterances",
+        f"time per clip: tracking {t['tracking_uncached']} s ({t['n_tracked']} tracked, "
+        f"{t['n_from_cache']} from cache), alignment {t['alignment']} s, wall {t['wall_per_clip']} s "
+        f"with {t['jobs']} jobs",
+        f"stable-point jitter (mm): {r['stable_point_jitter_mm']}",
+        f"report: {Path(out) / 'ingest_report.json'}",
+    ]
+    print("\n".join(lines), file=sys.stderr)
+
+
+def cmd_ingest_arkit(args) -> int:
+    from model_store.capture.livelink import ingest_arkit
+
+    r = ingest_arkit(args.inputs, args.output, fps=args.fps)
+    print(f"wrote {args.output}: {r['ingested']} of {r['takes']} takes, {r['frames']} frames, "
+          f"{r['phones']} phones, fps {r['fps']}; skipped {r['skipped']}: {r['skipped_takes'] or '-'}",
+          file=sys.stderr)
+    return 0
+
+
+def cmd_split_corpus(args) -> int:
+    for name, n in split_corpus(args.corpus, args.split, args.output_prefix).items():
+        print(f"wrote {name}: {n} utterances", file=sys.stderr)
+    return 0
+
+
+def read_split(path: str | Path) -> tuple[list[str], list[str]]:
+    """``(train, heldout)`` ids of a split JSON; raises InvalidInput naming the problem."""
+    try:
+        doc = json.loads(Path(path).read_text())
+    except (OSError, json.JSONDecodeError) as exc:
+        raise InvalidInput(f"`--split`: cannot read {path} ({exc})") from None
+    if not isinstance(doc, dict) or not all(isinstance(doc.get(k), list) for k in ("train", "heldout")):
+        raise InvalidInput(f"`--split`: {path} must be {{\"heldout\": [...], \"train\": [...]}}")
+    overlap = set(doc["train"]) & set(doc["heldout"])
+    if overlap:
+        raise InvalidInput(f"`--split`: ids in both train and heldout: {sorted(overlap)[:10]}")
+    return list(doc["train"]), list(doc["heldout"])
+
+
+def split_corpus(corpus: str | Path, split: str | Path, prefix: str | Path | None = None) -> dict[str, int]:
+    """Write ``PREFIX_train`` and ``PREFIX_heldout`` (every channel set) from ``corpus``.
+
+    Split ids the corpus lacks (skipped at ingest) are left out; corpus ids the split does not
+    list go to neither part. Returns ``{path: n_utterances}``.
+    """
+    from model_store.corpus import load_corpus, read_manifest, write_corpus
+
+    train, held = read_split(split)
+    m = read_manifest(corpus)
+    sets = {name: load_corpus(corpus, channel_set=name) for name in m["channel_sets"]}
+    have = set(next(iter(sets.values())).ids)
+    prefix = str(prefix or str(corpus).rstrip("/"))
+    out = {}
+    for part, ids in (("train", train), ("heldout", held)):
+        keep = [i for i in ids if i in have]
+        if not keep:
+            raise InvalidInput(f"`--split`: none of the {part} ids are in {corpus}")
+        path = f"{prefix}_{part}"
+        write_corpus(path, {n: c.subset(keep) for n, c in sets.items()},
+                     default=m.get("default_channel_set"))
+        out[path] = len(keep)
+    return out
