@@ -1,0 +1,266 @@
+"""Text -> speech + timed phonemes through libespeak-ng (ctypes), and its phoneme -> ARPAbet table.
+
+The ``espeak-ng`` command prints phonemes but no timings; the library, initialised with
+``espeakINITIALIZE_PHONEME_EVENTS`` in synchronous mode, hands every audio buffer to a callback
+together with ``espeakEVENT_PHONEME`` events that carry the phoneme's start as a sample index.
+A phoneme lasts until the next phoneme event; the last one until the end of the audio.
+
+The library keeps global state, so one process-wide lock serialises synthesis; the library is
+initialised once, on first use.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import ctypes.util
+import io
+import threading
+import wave
+from dataclasses import dataclass
+
+import numpy as np
+
+from animeme.errors import AnimemeError
+
+# speak_lib.h constants (API revision 12).
+_AUDIO_OUTPUT_SYNCHRONOUS = 2
+_INITIALIZE_PHONEME_EVENTS = 0x0001
+_INITIALIZE_DONT_EXIT = 0x8000
+_POS_CHARACTER = 1
+_CHARS_UTF8 = 1
+_EVENT_LIST_TERMINATED = 0
+_EVENT_WORD = 1
+_EVENT_PHONEME = 7
+_PARAM_RATE = 1
+
+LIBRARY_NAMES = ("libespeak-ng.so.1", "libespeak-ng.so")
+
+# eSpeak NG en-us phoneme mnemonics (the names phoneme events carry, stress marks removed)
+# -> ARPAbet. Multi-phone mnemonics (r-coloured vowels, syllabic consonants) map to several
+# phones that share the mnemonic's duration. An empty tuple is a modifier with no sound of its
+# own (";" palatalisation): its time goes to the phone before it. "SIL"/"SP" are pauses.
+ESPEAK_TO_ARPABET: dict[str, tuple[str, ...]] = {
+    # consonants
+    "p": ("P",), "b": ("B",), "t": ("T",), "t#": ("T",), "t2": ("T",), "d": ("D",),
+    "d#": ("D",), "k": ("K",), "g": ("G",), "f": ("F",), "v": ("V",), "T": ("TH",),
+    "D": ("DH",), "s": ("S",), "z": ("Z",), "S": ("SH",), "Z": ("ZH",), "h": ("HH",),
+    "tS": ("CH",), "dZ": ("JH",), "m": ("M",), "n": ("N",), "N": ("NG",), "l": ("L",),
+    "l/": ("L",), "r": ("R",), "r-": ("R",), "w": ("W",), "j": ("Y",), "x": ("K",),
+    "?": ("T",), "n-": ("AH", "N"), "m-": ("AH", "M"), "@L": ("AH", "L"), "l-": ("AH", "L"),
+    "w#": ("W",), "z/": ("Z",), "s/": ("S",),
+    # vowels
+    "a": ("AE",), "aa": ("AE",), "A:": ("AA",), "A": ("AA",), "0": ("AA",), "V": ("AH",),
+    "@": ("AH",), "@-": ("AH",), "@2": ("AH",), "@5": ("AH",), "a#": ("AH",), "a2": ("AH",),
+    "3": ("ER",), "3:": ("ER",), "E": ("EH",), "e": ("EH",), "eI": ("EY",), "I": ("IH",),
+    "I2": ("IH",), "I#": ("IH",), "i": ("IY",), "i:": ("IY",), "O:": ("AO",), "O": ("AO",),
+    "O2": ("AO",), "oU": ("OW",), "o": ("OW",), "OI": ("OY",), "u:": ("UW",), "u": ("UW",),
+    "U": ("UH",), "aI": ("AY",), "aU": ("AW",),
+    # r-coloured vowels and triphthongs
+    "A@": ("AA", "R"), "e@": ("EH", "R"), "i@": ("IH", "R"), "i@3": ("IH", "R"),
+    "O@": ("AO", "R"), "o@": ("AO", "R"), "U@": ("UH", "R"), "aI@": ("AY", "ER"),
+    "aI3": ("AY", "ER"), "aU@": ("AW", "ER"),
+    # modifiers and pauses
+    ";": (), "_": ("SP",), "_:": ("SIL",), "_!": ("SP",), "_^": ("SP",), "_|": ("SP",),
+}
+
+_STRESS_MARKS = "'ˈˌ,%="
+
+
+class EspeakUnavailable(AnimemeError):
+    """libespeak-ng cannot be loaded or initialised (the fallback path is used instead)."""
+
+
+class _EventId(ctypes.Union):
+    _fields_ = [("number", ctypes.c_int), ("name", ctypes.c_char_p), ("string", ctypes.c_char * 8)]
+
+
+class _Event(ctypes.Structure):
+    _fields_ = [
+        ("type", ctypes.c_int),
+        ("unique_identifier", ctypes.c_uint),
+        ("text_position", ctypes.c_int),
+        ("length", ctypes.c_int),
+        ("audio_position", ctypes.c_int),
+        ("sample", ctypes.c_int),
+        ("user_data", ctypes.c_void_p),
+        ("id", _EventId),
+    ]
+
+
+_CALLBACK = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.POINTER(ctypes.c_short), ctypes.c_int,
+                             ctypes.POINTER(_Event))
+
+
+@dataclass(frozen=True)
+class EspeakOutput:
+    """What one synthesis produced.
+
+    phonemes : list of (espeak mnemonic, start sample) in order
+    words : list of (text character position, start sample)
+    samples : (S,) int16 mono audio
+    sample_rate : Hz
+    """
+
+    phonemes: list[tuple[str, int]]
+    words: list[tuple[int, int]]
+    samples: np.ndarray
+    sample_rate: int
+
+    def wav_bytes(self) -> bytes:
+        """The audio as a RIFF WAV file (16-bit PCM mono)."""
+        buf = io.BytesIO()
+        with wave.open(buf, "wb") as w:
+            w.setnchannels(1)
+            w.setsampwidth(2)
+            w.setframerate(self.sample_rate)
+            w.writeframes(self.samples.astype("<i2").tobytes())
+        return buf.getvalue()
+
+
+class _Espeak:
+    """The process-wide library handle (initialised once, used under a lock)."""
+
+    def __init__(self) -> None:
+        self.lock = threading.Lock()
+        self.lib: ctypes.CDLL | None = None
+        self.sample_rate = 0
+        self._chunks: list[bytes] = []
+        self._phonemes: list[tuple[str, int]] = []
+        self._words: list[tuple[int, int]] = []
+        self._callback = _CALLBACK(self._on_synth)  # kept alive as long as the library is
+
+    def load(self) -> ctypes.CDLL:
+        if self.lib is not None:
+            return self.lib
+        lib = None
+        for name in (*LIBRARY_NAMES, ctypes.util.find_library("espeak-ng")):
+            if not name:
+                continue
+            try:
+                lib = ctypes.CDLL(name)
+                break
+            except OSError:
+                continue
+        if lib is None:
+            raise EspeakUnavailable("libespeak-ng is not installed (Debian: apt-get install libespeak-ng1 espeak-ng)")
+        lib.espeak_Initialize.argtypes = [ctypes.c_int, ctypes.c_int, ctypes.c_char_p, ctypes.c_int]
+        lib.espeak_SetSynthCallback.argtypes = [_CALLBACK]
+        lib.espeak_SetVoiceByName.argtypes = [ctypes.c_char_p]
+        lib.espeak_SetParameter.argtypes = [ctypes.c_int, ctypes.c_int, ctypes.c_int]
+        lib.espeak_Synth.argtypes = [ctypes.c_char_p, ctypes.c_size_t, ctypes.c_uint, ctypes.c_int,
+                                     ctypes.c_uint, ctypes.c_uint, ctypes.c_void_p, ctypes.c_void_p]
+        rate = lib.espeak_Initialize(_AUDIO_OUTPUT_SYNCHRONOUS, 0, None,
+                                     _INITIALIZE_PHONEME_EVENTS | _INITIALIZE_DONT_EXIT)
+        if rate <= 0:
+            raise EspeakUnavailable("espeak_Initialize failed (is espeak-ng-data installed?)")
+        lib.espeak_SetSynthCallback(self._callback)
+        self.lib, self.sample_rate = lib, rate
+        return lib
+
+    def _on_synth(self, wav, n: int, events) -> int:
+        if wav and n > 0:
+            self._chunks.append(ctypes.string_at(wav, 2 * n))
+        i = 0
+        while events[i].type != _EVENT_LIST_TERMINATED:
+            ev = events[i]
+            if ev.type == _EVENT_PHONEME:
+                name = bytes(ev.id.string).split(b"\0", 1)[0].decode("utf-8", "replace")
+                self._phonemes.append((name, ev.sample))
+            elif ev.type == _EVENT_WORD:
+                self._words.append((ev.text_position, ev.sample))
+            i += 1
+        return 0
+
+    def synth(self, text: str, voice: str, rate_wpm: int | None) -> EspeakOutput:
+        with self.lock:
+            lib = self.load()
+            if lib.espeak_SetVoiceByName(voice.encode()) != 0:
+                raise EspeakUnavailable(f"espeak-ng has no voice {voice!r}")
+            if rate_wpm is not None:
+                lib.espeak_SetParameter(_PARAM_RATE, int(rate_wpm), 0)
+            self._chunks, self._phonemes, self._words = [], [], []
+            data = text.encode("utf-8")
+            err = lib.espeak_Synth(data, len(data) + 1, 0, _POS_CHARACTER, 0, _CHARS_UTF8, None, None)
+            if err != 0:
+                raise EspeakUnavailable(f"espeak_Synth failed with code {err}")
+            lib.espeak_Synchronize()
+            samples = np.frombuffer(b"".join(self._chunks), dtype=np.int16).copy()
+            return EspeakOutput(list(self._phonemes), list(self._words), samples, self.sample_rate)
+
+
+_ENGINE = _Espeak()
+
+
+def available() -> bool:
+    """Whether libespeak-ng can be loaded and initialised here."""
+    try:
+        with _ENGINE.lock:
+            _ENGINE.load()
+        return True
+    except EspeakUnavailable:
+        return False
+
+
+def synthesize_speech(text: str, *, voice: str = "en-us", rate_wpm: int | None = None) -> EspeakOutput:
+    """Speak ``text`` with eSpeak NG; return the audio and the phoneme events.
+
+    Raises EspeakUnavailable when the library is missing.
+    """
+    return _ENGINE.synth(text, voice, rate_wpm)
+
+
+def pad(out: EspeakOutput, lead_s: float, tail_s: float) -> EspeakOutput:
+    """``out`` with silence added before and after (events shifted), for clean SIL edges."""
+    lead, tail = int(round(lead_s * out.sample_rate)), int(round(tail_s * out.sample_rate))
+    samples = np.concatenate([np.zeros(lead, np.int16), out.samples, np.zeros(tail, np.int16)])
+    return EspeakOutput([(n, s + lead) for n, s in out.phonemes],
+                        [(p, s + lead) for p, s in out.words], samples, out.sample_rate)
+
+
+def to_arpabet(name: str) -> tuple[str, ...]:
+    """Map one espeak phoneme mnemonic to ARPAbet phones (``"oU" -> ("OW",)``).
+
+    Stress marks are dropped; an unknown mnemonic falls back to its longest known prefix
+    (espeak writes variants as a base name plus a digit or symbol), else to ``("SP",)``.
+    """
+    key = name.strip(_STRESS_MARKS)
+    if key in ESPEAK_TO_ARPABET:
+        return ESPEAK_TO_ARPABET[key]
+    for cut in range(len(key) - 1, 0, -1):
+        if key[:cut] in ESPEAK_TO_ARPABET:
+            return ESPEAK_TO_ARPABET[key[:cut]]
+    return ("SP",)
+
+
+def timed_phones(out: EspeakOutput) -> list[tuple[str, float, float]]:
+    """Phone segments ``(ARPAbet, start_s, end_s)`` tiling ``[0, duration]`` from ``out``.
+
+    Leading audio before the first phoneme is SIL; modifier mnemonics extend the previous phone;
+    multi-phone mnemonics split their interval evenly; adjacent pauses merge.
+    """
+    sr = float(out.sample_rate)
+    total = len(out.samples)
+    events = [(n, min(max(s, 0), total)) for n, s in out.phonemes]
+    segs: list[list] = []
+    if not events or events[0][1] > 0:
+        segs.append(["SIL", 0, events[0][1] if events else total])
+    for k, (name, start) in enumerate(events):
+        end = events[k + 1][1] if k + 1 < len(events) else total
+        phones = to_arpabet(name)
+        if not phones:
+            if segs:
+                segs[-1][2] = max(segs[-1][2], end)
+            continue
+        step = (end - start) / len(phones)
+        for j, p in enumerate(phones):
+            segs.append([p, start + j * step, start + (j + 1) * step])
+    out_segs: list[tuple[str, float, float]] = []
+    for p, s, e in segs:
+        if e <= s:
+            continue
+        if out_segs and p in ("SIL", "SP") and out_segs[-1][0] in ("SIL", "SP"):
+            prev = out_segs.pop()
+            p = "SIL" if "SIL" in (p, prev[0]) else "SP"
+            s = prev[1] * sr
+        out_segs.append((p, s / sr, e / sr))
+    return out_segs

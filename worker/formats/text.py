@@ -1,0 +1,131 @@
+"""Text -> timed phone segments (and speech), by eSpeak NG or, without it, the dictionary.
+
+Two paths, both reading the same normalised tokens (:mod:`worker.formats.normalize`):
+
+``"espeak-ng"``
+    libespeak-ng speaks the text; its phoneme events give the timings and the audio is returned
+    as a WAV so a client can play it in sync with the curves.
+``"cmudict"``
+    no TTS: CMU-dictionary pronunciations (letter-to-sound rules for unknown words), each phone
+    given the model's mean duration for it (``model.durations``), else a generic English
+    duration. No audio.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from animeme.errors import InvalidInput
+from worker.formats import espeak
+from worker.formats._segments import make_segments
+from worker.formats.lexicon import pronounce
+from worker.formats.normalize import PAUSE_LONG, PAUSE_SHORT, normalize_text, spoken_text
+
+MAX_TEXT_CHARS = 5000
+ENGINES = ("auto", "espeak-ng", "cmudict")
+
+# Generic American English phone durations in seconds (read speech, about 12 phones/s), used
+# when the model has no statistics for a phone.
+DEFAULT_DURATIONS: dict[str, float] = {
+    **dict.fromkeys("AA AE AO AW AY EY OW OY".split(), 0.120),
+    **dict.fromkeys("AH EH IH UH ER".split(), 0.075),
+    **dict.fromkeys("IY UW".split(), 0.100),
+    **dict.fromkeys("P B T D K G".split(), 0.065),
+    **dict.fromkeys("CH JH".split(), 0.090),
+    **dict.fromkeys("F V TH DH S Z SH ZH HH".split(), 0.085),
+    **dict.fromkeys("M N NG L R W Y".split(), 0.060),
+    "SP": 0.150, "SIL": 0.350,
+}
+EDGE_SIL_S = (0.15, 0.25)  # silence added before and after the utterance (both paths)
+MAX_PAUSE_S = {"SP": 0.30, "SIL": 0.60}  # model SIL statistics include long utterance edges
+
+
+@dataclass(frozen=True)
+class TextResult:
+    """Timed phones for a text.
+
+    segments : the core's ``Segment`` list (ARPAbet phones, SIL/SP pauses), tiling [0, end]
+    wav_bytes : the synthesised speech as a WAV file, or None on the dictionary path
+    path : "espeak-ng" or "cmudict" (which engine produced the timings)
+    tokens : the normalised words and pause marks that were spoken
+    oov : words the dictionary did not know (read by letter-to-sound rules; cmudict path only)
+    """
+
+    segments: list
+    wav_bytes: bytes | None
+    path: str
+    tokens: list[str] = field(default_factory=list)
+    oov: list[str] = field(default_factory=list)
+    sample_rate: int | None = None
+
+    def summary(self) -> dict[str, Any]:
+        """JSON-ready description (for a response's ``text`` block)."""
+        return {"path": self.path, "phones": len(self.segments), "oov": list(self.oov),
+                "duration": self.segments[-1].end if self.segments else 0.0,
+                "audio": self.wav_bytes is not None}
+
+
+def text_to_segments(text: str, model: Any = None, *, engine: str = "auto",
+                     voice: str = "en-us") -> TextResult:
+    """Timed phones for ``text``: eSpeak NG when available (``engine="auto"``), else the dictionary.
+
+    ``model`` supplies ``durations`` (phone -> (mean_s, std_s, count)) for the dictionary path.
+    Raises InvalidInput for empty or over-long text or an unknown ``engine``.
+    """
+    if not isinstance(text, str):
+        raise InvalidInput(f"`text` must be a string, got {type(text).__name__}")
+    if len(text) > MAX_TEXT_CHARS:
+        raise InvalidInput(f"`text` is {len(text)} characters; at most {MAX_TEXT_CHARS} are allowed")
+    if engine not in ENGINES:
+        raise InvalidInput(f"`engine` {engine!r} is unknown; allowed: {', '.join(ENGINES)}")
+    tokens = normalize_text(text)
+    if not any(t not in (PAUSE_SHORT, PAUSE_LONG) for t in tokens):
+        raise InvalidInput("`text` contains no words to speak")
+    if engine == "espeak-ng" or (engine == "auto" and espeak.available()):
+        return _espeak_path(tokens, voice)
+    return _dictionary_path(tokens, model)
+
+
+def _espeak_path(tokens: list[str], voice: str) -> TextResult:
+    out = espeak.synthesize_speech(spoken_text(tokens) + ".", voice=voice)
+    out = espeak.pad(out, *EDGE_SIL_S)
+    segs = make_segments(espeak.timed_phones(out), source="espeak-ng")
+    return TextResult(segs, out.wav_bytes(), "espeak-ng", tokens, [], out.sample_rate)
+
+
+def _duration(phone: str, durations: dict) -> float:
+    stats = durations.get(phone)
+    if stats and stats[2] >= 1 and stats[0] > 0:
+        d = float(stats[0])
+    else:
+        d = DEFAULT_DURATIONS[phone]
+    return min(d, MAX_PAUSE_S.get(phone, d))
+
+
+def _dictionary_path(tokens: list[str], model: Any) -> TextResult:
+    durations = dict(getattr(model, "durations", None) or {})
+    phones: list[str] = ["SIL"]
+    oov: list[str] = []
+    for tok in tokens:
+        if tok == PAUSE_SHORT:
+            phones.append("SP")
+        elif tok == PAUSE_LONG:
+            phones.append("SIL")
+        else:
+            pron, known = pronounce(tok)
+            phones += pron
+            if not known:
+                oov.append(tok)
+    if phones[-1] != "SIL":
+        phones.append("SIL")
+    triples, t = [], 0.0
+    for k, p in enumerate(phones):
+        d = _duration(p, durations)
+        if k == 0:
+            d = EDGE_SIL_S[0]
+        elif k == len(phones) - 1:
+            d = max(d, EDGE_SIL_S[1]) if p == "SIL" else d
+        triples.append((p, t, t + d))
+        t += d
+    return TextResult(make_segments(triples, source="text"), None, "cmudict", tokens, oov)
