@@ -154,6 +154,7 @@ def test_dropped_avatar_is_driven_by_target_name(seen: dict) -> None:
     av = seen["phases"]["avatar"]
     assert av["state"] == "done" and av["error"] is None, av
     assert av["matched"], f"no ARKit name matched; the model's channels were {av['unmatched']}"
+    assert "jawOpen" in av["matched"], av
     assert set(av["matched"]) <= set(ARKIT_TARGETS), av["matched"]
     assert max(av["ranges"][n] for n in av["matched"]) > MOVES, av["ranges"]
     assert av["ranges"][DECOY_TARGET] == 0, "a target with no ARKit name was driven"

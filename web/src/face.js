@@ -208,22 +208,29 @@ export class AvatarView extends FaceView {
 
   /**
    * Bind ARKit-named curves to the avatar's targets by name.
-   * curves: {times, channels, values}. Returns {matched: [names], unmatched: [curve channels]}.
+   * curves: {times, channels, values}. Returns {matched: [avatar target names driven],
+   * channels: [curve channels used], unmatched: [curve channels the avatar lacks]}.
    */
   bind(curves) {
     const byKey = new Map(curves.channels.map((c, j) => [targetKey(c), j]));
     const links = [];
     const matched = new Set();
+    const used = new Set();
     for (const mesh of this.meshes || []) {
       for (const [name, i] of Object.entries(mesh.morphTargetDictionary || {})) {
         const j = byKey.get(targetKey(name));
         if (j === undefined) continue;
         links.push({ mesh, i, j });
-        matched.add(curves.channels[j]);
+        matched.add(name);
+        used.add(curves.channels[j]);
       }
     }
     this.binding = { curves, links };
-    return { matched: [...matched], unmatched: curves.channels.filter((c) => !matched.has(c)) };
+    return {
+      matched: [...matched],
+      channels: [...used],
+      unmatched: curves.channels.filter((c) => !used.has(c) && !c.startsWith('_')),
+    };
   }
 
   get duration() {

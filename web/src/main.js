@@ -297,10 +297,11 @@ async function driveAvatar({ curves, segments }) {
   const res = p.view.bind(curves);
   demo.avatar.matched = res.matched;
   demo.avatar.unmatched = res.unmatched;
-  const C = curves.channels.length;
-  const idx = curves.channels.map((c, j) => j).filter((j) => res.matched.includes(curves.channels[j]));
+  demo.avatar.channels = res.channels;
+  const C = curves.channels.filter((c) => !c.startsWith('_')).length;
+  const idx = curves.channels.map((c, j) => j).filter((j) => res.channels.includes(curves.channels[j]));
   p.plot.set({ times: curves.times, values: curves.values.map((row) => idx.map((j) => row[j])), n: idx.length, names: idx.map((j) => curves.channels[j]) }, segments);
-  p.sub.textContent = `${res.matched.length} of ${C} ${AVATAR_MODEL} channels matched by name`;
+  p.sub.textContent = `${res.channels.length} of ${C} ${AVATAR_MODEL} channels drive ${res.matched.length} of its targets by name`;
   if (!res.matched.length) {
     showError(`None of your avatar's morph targets has an ARKit name that the ${AVATAR_MODEL} model drives (it drives: ${curves.channels.join(', ')}).`);
   }
