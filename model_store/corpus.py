@@ -21,7 +21,7 @@ from pathlib import Path
 
 import numpy as np
 
-from animeme.errors import CorpusError
+from animeme.errors import CorpusError, InvalidInput
 from animeme.phones import normalize_phone
 
 FORMAT = "animeme-corpus"
@@ -130,7 +130,10 @@ def _validate_phones(phones: Sequence, where: str) -> list[tuple[str, float, flo
             s, e = float(s), float(e)
         except (TypeError, ValueError):
             raise CorpusError(f"{where}: phone {i} must be [phone, start_s, end_s], got {item!r}")
-        ph = normalize_phone(p, field=f"{where} phone {i}")
+        try:
+            ph = normalize_phone(p, field=f"{where} phone {i}")
+        except InvalidInput as exc:
+            raise CorpusError(str(exc)) from None
         if not (math.isfinite(s) and math.isfinite(e)) or e < s:
             raise CorpusError(f"{where}: phone {i} ({p}) has end {e} before start {s}")
         if i == 0 and s < -_TILE_TOL_S:

@@ -65,8 +65,9 @@ def smooth_solve(a: np.ndarray, b: np.ndarray, lam: np.ndarray, k: int = 2) -> n
         # upper form: ab[k - m, col] = A[col - m, col]; the first m columns of each block
         # stay 0, so the stacked blocks do not couple.
         ab[k - m, :, m:] = lam[:, None] * kb[m, None, : J - m]
-    ab[k] = a.T + lam[:, None] * kb[0][None, :]
-    ab[k] += 1e-10 * (ab[k].max(axis=1, keepdims=True) + 1e-300)   # guard a zero data row
+    # a ridge of 1e-12 of the largest data weight keeps the system definite when fewer than
+    # k frames carry data (it moves the solution by ~1e-12 relative otherwise)
+    ab[k] = a.T + lam[:, None] * kb[0][None, :] + 1e-12 * (a.max(axis=0)[:, None] + 1e-300)
     try:
         y = solveh_banded(ab.reshape(k + 1, N * J), b.T.reshape(-1), overwrite_ab=True,
                           overwrite_b=True, check_finite=False)

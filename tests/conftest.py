@@ -1,0 +1,58 @@
+"""Shared fixtures: the repo, ../shared, and SYNTHETIC virtual-speaker models built once."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import pytest
+
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
+REPO = Path(__file__).resolve().parents[1]
+SHARED = REPO.parent / "shared"
+
+
+@pytest.fixture(scope="session")
+def repo() -> Path:
+    return REPO
+
+
+@pytest.fixture(scope="session")
+def shared() -> Path:
+    if not (SHARED / "corpora").is_dir():
+        pytest.skip(f"../shared is not beside the checkout ({SHARED})")
+    return SHARED
+
+
+@pytest.fixture(scope="session")
+def synthetic_train():
+    from model_store.synthetic import synthetic_corpus
+    return synthetic_corpus(300, seed=1)
+
+
+@pytest.fixture(scope="session")
+def synthetic_test():
+    from model_store.synthetic import synthetic_corpus
+    return synthetic_corpus(40, seed=2)
+
+
+@pytest.fixture(scope="session")
+def synthetic_model(synthetic_train):
+    """A tuned point model of the SYNTHETIC virtual speaker (300 utterances)."""
+    from worker.tuning import build_tuned
+    return build_tuned(synthetic_train, name="synthetic")
+
+
+@pytest.fixture(scope="session")
+def synthetic_model_path(synthetic_model, tmp_path_factory) -> Path:
+    from model_store.format import save_model
+    return save_model(synthetic_model, tmp_path_factory.mktemp("models") / "synthetic.h5")
+
+
+@pytest.fixture(scope="session")
+def synthetic_weights_model():
+    """A tuned weight (ARKit-named) model of the SYNTHETIC virtual speaker."""
+    from model_store.synthetic import synthetic_corpus
+    from worker.tuning import build_tuned
+    return build_tuned(synthetic_corpus(200, seed=11, kind="weights"), name="synthetic-arkit")

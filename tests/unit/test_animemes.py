@@ -1,0 +1,67 @@
+"""Animeme sampling and quintic fitting: planted coefficients are recovered."""
+
+import numpy as np
+import pytest
+
+from model_store.animemes import (N_SAMPLES, build_inventory, collect_occurrences, fit_quintics,
+                                  powers, sample_trajectory)
+
+
+def test_planted_quintic_recovered_at_high_rate():
+    """Frames follow a planted quintic over the phone (extended smoothly beyond it)."""
+    rng = np.random.default_rng(3)
+    fps, s, e = 1000.0, 0.3, 0.42
+    phones = [("SIL", 0.0, s), ("B", s, e), ("SIL", e, 1.0)]
+    coef = rng.normal(size=(6, 2)) * 0.3
+    t = np.arange(1001) / fps
+    W = powers((t - s) / (e - s)) @ coef
+    got = fit_quintics(sample_trajectory(W, fps, phones))[1]
+    np.testing.assert_allclose(got, coef, atol=1e-3)
+
+
+def test_low_frame_rate_two_frame_phone_still_sampled():
+    """A phone of two frames at 25 fps yields M samples, never a fit to 2 points."""
+    phones = [("SIL", 0.0, 0.04), ("P", 0.04, 0.08), ("SIL", 0.08, 0.2)]
+    W = np.linspace(0, 1, 6)[:, None]            # linear ramp: interpolation is exact
+    S = sample_trajectory(W, 25.0, phones)
+    assert S.shape == (3, N_SAMPLES, 1)
+    c = fit_quintics(S)[1, :, 0]
+    np.testing.assert_allclose(c, [0.2, 0.2, 0, 0, 0, 0], atol=1e-9)
+
+
+def test_lead_reads_earlier_frames():
+    W = np.arange(11.0)[:, None]                 # value = frame index, fps 10 -> value = 10 t
+    S = sample_trajectory(W, 10.0, [("AA", 0.5, 0.9)], lead_s=0.2)
+    np.testing.assert_allclose(S[0, [0, -1], 0], [3.0, 7.0])
+
+
+def test_context_tables_counts_means_and_variance():
+    phones = [[("SIL", 0, .2), ("B", .2, .3), ("AA", .3, .5), ("SIL", .5, .7)]] * 3 + \
+             [[("SIL", 0, .2), ("M", .2, .3), ("AA", .3, .5), ("SIL", .5, .7)]]
+    rng = np.random.default_rng(0)
+    Ws = [rng.normal(size=(71, 2)) for _ in phones]
+    occ = collect_occurrences(Ws, [100.0] * 4, phones)
+    inv = build_inventory(occ)
+    tri = dict(zip(inv.tri.keys, inv.tri.count))
+    assert tri["B-AA+SIL"] == 3 and tri["M-AA+SIL"] == 1 and tri["SIL-B+AA"] == 3
+    bi = dict(zip(inv.bi.keys, inv.bi.count))
+    assert bi["B-AA"] == 3 and bi["AA-SIL"] == 4 and bi["SIL-B"] == 3
+    uni = inv.uni.index()
+    assert inv.uni.count[uni["AA"]] == 4
+    # the AA mean coefficient is the mean over its 4 occurrences
+    aa = [i for i, p in enumerate(occ.phone) if p == "AA"]
+    np.testing.assert_allclose(inv.uni.coef[uni["AA"]], occ.coef[aa].mean(axis=0))
+    # single occurrences have zero variance (the synthesis floors it), groups do not
+    assert np.all(inv.tri.var[inv.tri.index()["M-AA+SIL"]] == 0)
+    assert np.all(inv.uni.var[uni["AA"]] > 0)
+    # durations
+    d = dict(zip(inv.dur_keys, inv.dur_mean))
+    assert d["AA"] == pytest.approx(0.2)
+
+
+def test_label_map_groups_visemes():
+    phones = [[("SIL", 0, .2), ("B", .2, .3), ("AA", .3, .5), ("SIL", .5, .7)],
+              [("SIL", 0, .2), ("M", .2, .3), ("AA", .3, .5), ("SIL", .5, .7)]]
+    occ = collect_occurrences([np.zeros((71, 1))] * 2, [100.0] * 2, phones)
+    inv = build_inventory(occ, lambda p: "PP" if p in ("B", "M", "P") else p)
+    assert dict(zip(inv.tri.keys, inv.tri.count))["SIL-PP+AA"] == 2

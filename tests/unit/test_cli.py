@@ -1,0 +1,52 @@
+"""The CLI end to end on the SYNTHETIC virtual speaker (issue 2's must-show)."""
+
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from animeme.cli import main
+
+
+def test_build_evaluate_synthesize_info(tmp_path, capsys):
+    assert main(["synthetic-corpus", "-o", str(tmp_path / "TRAIN"), "--utterances", "150", "--seed", "1"]) == 0
+    assert main(["synthetic-corpus", "-o", str(tmp_path / "TEST"), "--utterances", "25", "--seed", "2"]) == 0
+    assert main(["build", str(tmp_path / "TRAIN"), "-o", str(tmp_path / "M.h5")]) == 0
+    capsys.readouterr()
+    assert main(["evaluate", "--model", str(tmp_path / "M.h5"), "--corpus", str(tmp_path / "TEST"),
+                 "--json", "--plot", str(tmp_path / "fig.png")]) == 0
+    out = json.loads(capsys.readouterr().out)
+    f = out["methods"]
+    assert out["n_utterances"] == 25
+    assert f["cstv"]["lve_mm"] < f["citv"]["lve_mm"] < f["flat"]["lve_mm"]
+    assert f["cstv"]["lve_mm"] < f["dominance"]["lve_mm"]
+    assert (tmp_path / "fig.png").stat().st_size > 10_000
+    p = tmp_path / "p.json"
+    p.write_text(json.dumps({"phonemes": [{"phoneme": "B", "start": 0.0, "end": 0.08},
+                                          {"phoneme": "AA1", "start": 0.08, "end": 0.3}]}))
+    assert main(["synthesize", "--model", str(tmp_path / "M.h5"), "--phonemes", str(p), "--fps", "60",
+                 "-o", str(tmp_path / "out.json")]) == 0
+    doc = json.loads((tmp_path / "out.json").read_text())
+    assert set(doc) >= {"model", "method", "fps", "duration", "channels", "frames", "phonemes"}
+    assert np.array(doc["frames"]).shape == (18, 72)
+    assert [s["phoneme"] for s in doc["phonemes"]] == ["B", "AA"]
+    assert main(["info", str(tmp_path / "M.h5")]) == 0
+    assert "triphones" in capsys.readouterr().out
+
+
+def test_errors_are_one_line_exit_2(tmp_path, capsys):
+    p = tmp_path / "p.json"
+    p.write_text('{"phonemes": [{"phoneme": "QQ", "start": 0, "end": 0.1}]}')
+    assert main(["synthesize", "--model", str(tmp_path / "none.h5"), "--phonemes", str(p)]) == 2
+    err = capsys.readouterr().err
+    assert "animeme: error:" in err and "none.h5" in err
+
+
+def test_core_imports_no_web_or_queue_code():
+    code = ("import sys, model_store.build, model_store.format, worker.synthesis, worker.evaluate, "
+            "worker.tuning; bad = [m for m in ('fastapi', 'redis', 'huey', 'starlette', 'uvicorn') "
+            "if m in sys.modules]; print(bad); sys.exit(1 if bad else 0)")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert r.returncode == 0, r.stdout + r.stderr
