@@ -1,0 +1,140 @@
+"""Text -> timed phones: the eSpeak NG path, its phoneme table, and the dictionary fallback."""
+
+from __future__ import annotations
+
+import io
+import wave
+
+import pytest
+
+from animeme.errors import InvalidInput
+from animeme.phones import PHONES
+from worker.formats import espeak, text_to_segments
+from worker.formats.lexicon import letter_to_sound, pronounce
+from worker.formats.normalize import PAUSE_LONG, PAUSE_SHORT, normalize_text, number_words
+from worker.formats.text import DEFAULT_DURATIONS, EDGE_SIL_S
+
+needs_espeak = pytest.mark.skipif(not espeak.available(), reason="libespeak-ng1 not installed")
+AFRAID = "D OW N T B IY AH F R EY D".split()
+
+
+def _speech(segs):
+    return [s.phoneme for s in segs if s.phoneme not in ("SIL", "SP")]
+
+
+def _assert_tiles(segs):
+    assert segs[0].start == 0.0
+    for a, b in zip(segs, segs[1:]):
+        assert a.end == pytest.approx(b.start) and b.end > b.start
+
+
+@needs_espeak
+def test_espeak_dont_be_afraid():
+    r = text_to_segments("Don't be afraid")
+    assert r.path == "espeak-ng"
+    assert _speech(r.segments) == AFRAID
+    assert r.segments[0].phoneme == r.segments[-1].phoneme == "SIL"
+    _assert_tiles(r.segments)
+    with wave.open(io.BytesIO(r.wav_bytes)) as w:
+        assert (w.getnchannels(), w.getsampwidth()) == (1, 2)
+        seconds = w.getnframes() / w.getframerate()
+    assert seconds == pytest.approx(r.segments[-1].end, abs=1e-3)
+    assert 0.8 < seconds < 2.5
+    assert r.segments[0].end >= EDGE_SIL_S[0]  # the padded lead-in keeps the first SIL real
+
+
+@needs_espeak
+def test_espeak_punctuation_gives_pauses_and_numbers_are_read():
+    r = text_to_segments("Wait, 21 cats. Dr. Who!")
+    labels = [s.phoneme for s in r.segments]
+    assert "SP" in labels or labels.count("SIL") > 2
+    assert r.tokens == ["wait", PAUSE_SHORT, "twenty", "one", "cats", PAUSE_LONG, "doctor", "who",
+                        PAUSE_LONG]
+    assert "W" in labels and "UW" in labels
+
+
+def test_table_maps_to_the_phone_set():
+    for name, phones in espeak.ESPEAK_TO_ARPABET.items():
+        assert set(phones) <= set(PHONES), name
+    assert espeak.to_arpabet("'oU") == ("OW",)
+    assert espeak.to_arpabet("A@") == ("AA", "R")
+    assert espeak.to_arpabet(";") == ()
+    assert espeak.to_arpabet("t#") == ("T",)
+
+
+@needs_espeak
+def test_table_covers_every_mnemonic_espeak_emits_for_english():
+    text = ("The quick brown fox jumps over the lazy dog. Measure the thin pleasure of a "
+            "charming judge; why is your hour here near poor air? Boy, the singer ought to "
+            "fly far, wolf, and curious bird, tired fire, our cure, nation, button, little.")
+    out = espeak.synthesize_speech(text)
+    names = {n.strip("'ˈˌ,%=") for n, _ in out.phonemes}
+    assert names <= set(espeak.ESPEAK_TO_ARPABET), names - set(espeak.ESPEAK_TO_ARPABET)
+
+
+def test_fallback_with_espeak_hidden(monkeypatch, points_model):
+    hidden = espeak._Espeak()
+    monkeypatch.setattr(espeak, "_ENGINE", hidden)
+    monkeypatch.setattr(espeak, "LIBRARY_NAMES", ("libespeak-ng-hidden.so.9",))
+    monkeypatch.setattr(espeak.ctypes.util, "find_library", lambda name: None)
+    assert not espeak.available()
+    r = text_to_segments("Don't be afraid", points_model)
+    assert r.path == "cmudict" and r.wav_bytes is None
+    assert _speech(r.segments) == AFRAID
+    _assert_tiles(r.segments)
+    durations = points_model.durations
+    for s in r.segments[1:-1]:
+        mean, _, count = durations.get(s.phoneme, (DEFAULT_DURATIONS[s.phoneme], 0, 1))
+        assert s.end - s.start == pytest.approx(mean if count else DEFAULT_DURATIONS[s.phoneme])
+
+
+def test_fallback_without_a_model_uses_generic_durations():
+    r = text_to_segments("Hello, zorblat!", engine="cmudict")
+    assert r.oov == ["zorblat"]
+    labels = [s.phoneme for s in r.segments]
+    assert labels[:5] == ["SIL", "HH", "AH", "L", "OW"] and "SP" in labels
+    assert labels[-1] == "SIL"
+    assert r.segments[1].end - r.segments[1].start == pytest.approx(DEFAULT_DURATIONS["HH"])
+
+
+def test_letter_to_sound_gives_phones_of_the_set():
+    for word in ["zorblat", "kubernetes", "qwxz", "ae", "chthonic"]:
+        phones = letter_to_sound(word)
+        assert phones and set(phones) <= set(PHONES)
+    assert pronounce("gpt")[0] == ["JH", "IY", "P", "IY", "T", "IY"]
+    assert pronounce("lee's") == (["L", "IY", "Z"], True)
+
+
+@pytest.mark.parametrize("text,tokens", [
+    ("I have 3 cats.", ["i", "have", "three", "cats", PAUSE_LONG]),
+    ("It's $5.50", ["it's", "five", "dollars", "fifty", "cents"]),
+    ("at 10:05", ["at", "ten", "oh", "five"]),
+    ("the 21st", ["the", "twenty", "first"]),
+    ("1,200,000", ["one", "million", "two", "hundred", "thousand"]),
+    ("3.14", ["three", "point", "one", "four"]),
+    ("Mr. Smith vs. Dr. No", ["mister", "smith", "versus", "doctor", "no"]),
+    ("No. 7 in the U.S.", ["number", "seven", "in", "the", "u", "s"]),
+    ("salt & pepper; 50%", ["salt", "and", "pepper", PAUSE_SHORT, "fifty", "percent"]),
+    ("Wait... what?!", ["wait", PAUSE_LONG, "what", PAUSE_LONG]),
+])
+def test_normalize_text(text, tokens):
+    assert normalize_text(text) == tokens
+
+
+def test_number_words():
+    assert number_words(0) == ["zero"]
+    assert number_words(1042) == ["one", "thousand", "forty", "two"]
+    assert number_words(2_000_000_017) == ["two", "billion", "seventeen"]
+
+
+@pytest.mark.parametrize("text,match", [
+    ("", "no words"), ("?!...", "no words"), ("a" * 6000, "at most 5000"), (42, "must be a string"),
+])
+def test_bad_text(text, match):
+    with pytest.raises(InvalidInput, match=match):
+        text_to_segments(text, engine="cmudict")
+
+
+def test_unknown_engine():
+    with pytest.raises(InvalidInput, match="`engine` 'festival' is unknown"):
+        text_to_segments("hi", engine="festival")
