@@ -151,23 +151,34 @@ def _targets(model: Model, phones, picks, t: np.ndarray, lead: float):
     mu, V = _eval_stats(model, picks, pi, ti)
     floor = model.params["var_floor"] * model.weight_var
     V = np.maximum(V, floor)
-    N = model.n_basis
-    a = np.zeros((J, N))
-    b = np.zeros((J, N))
     w = D[:, None] / V
-    np.add.at(a, fi, w)
-    np.add.at(b, fi, w * mu)
+    a, b = w[:J].copy(), (w * mu)[:J]                    # the first J pairs are frames 0..J-1
+    if empty.size:
+        np.add.at(a, fi[J:], w[J:])
+        np.add.at(b, fi[J:], (w * mu)[J:])
     return a, b
+
+
+def _gather(picks, attr: str) -> np.ndarray:
+    """Stack ``attr`` of every pick's row, one fancy index per table (not one per phone)."""
+    first = getattr(picks[0][1], attr)
+    out = np.empty((len(picks),) + first.shape[1:])
+    by_table: dict[int, tuple[object, list[int], list[int]]] = {}
+    for n, (_, table, row) in enumerate(picks):
+        entry = by_table.setdefault(id(table), (table, [], []))
+        entry[1].append(n)
+        entry[2].append(row)
+    for table, where, rows in by_table.values():
+        out[where] = getattr(table, attr)[rows]
+    return out
 
 
 def _eval_stats(model: Model, picks, pi: np.ndarray, ti: np.ndarray):
     """mu and V (len(pi), N) for the (phone index, tau) pairs."""
     if all(p[0] == "flat" for p in picks):
-        mean = np.stack([p[1].mean[p[2]] for p in picks])            # (L, N)
-        var = np.stack([p[1].var[p[2]] for p in picks])
-        return mean[pi], var[pi]
-    coef = np.stack([p[1].coef[p[2]] for p in picks])               # (L, 6, N)
-    grid = np.stack([p[1].var[p[2]] for p in picks])                # (L, G, N)
+        return _gather(picks, "mean")[pi], _gather(picks, "var")[pi]
+    coef = _gather(picks, "coef")                                   # (L, 6, N)
+    grid = _gather(picks, "var")                                    # (L, G, N)
     mu = np.einsum("jk,jkd->jd", ti[:, None] ** _POW, coef[pi])
     g = ti * (GRID - 1)
     g0 = np.minimum(np.floor(g).astype(int), GRID - 2)
@@ -180,7 +191,7 @@ def _dominance(model: Model, phones, picks, t: np.ndarray, lead: float) -> np.nd
     """Cohen-Massaro: y(t) = sum_i D_i(t) T_i / sum_i D_i(t), D_i = exp(-theta (|t-c_i|/w_i)^c)."""
     theta = float(model.params["dominance"]["theta"])
     c = float(model.params["dominance"]["c"])
-    T = np.stack([p[1].mean[p[2]] for p in picks])                  # (L, N) flat targets
+    T = _gather(picks, "mean")                                      # (L, N) flat targets
     s = np.array([p[1] for p in phones]) - lead
     e = np.array([p[2] for p in phones]) - lead
     centre, half = 0.5 * (s + e), np.maximum(0.5 * (e - s), 0.01)
