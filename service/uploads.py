@@ -103,8 +103,8 @@ def _copy(src: IO[bytes], dest: Path, budget: _Budget, declared: int | None) -> 
 
 def _zip_members(zf: zipfile.ZipFile) -> Iterator[zipfile.ZipInfo]:
     for info in zf.infolist():
-        mode = info.external_attr >> 16
-        if mode and (stat.S_ISLNK(mode) or not (stat.S_ISREG(mode) or stat.S_ISDIR(mode))):
+        ftype = stat.S_IFMT(info.external_attr >> 16)  # 0: no Unix mode stored
+        if ftype and ftype not in (stat.S_IFREG, stat.S_IFDIR):
             raise InvalidInput(f"`file`: archive member {info.filename!r} is a link or a "
                                "device file: rejected")
         yield info

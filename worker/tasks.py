@@ -134,27 +134,28 @@ def synthesize_params(params: dict[str, Any], registry: Registry, cache: ModelCa
     syn = synthesize(model, segments, fps=params.get("fps", 60), method=params.get("method", "cstv"),
                      lam=params.get("lam"), inventory=inventory)
     output = params.get("output", "curves")
-    body = render(syn, model, version.ref, output)
+    body, media = render(syn, model, version.ref, output)
     summary = {"model": version.ref, "method": syn.method, "fps": syn.fps,
                "duration": float(syn.duration), "frames": int(len(syn.times)), "output": output}
-    return MEDIA_TYPES[output], body, summary
+    return media, body, summary
 
 
-def render(syn: Any, model: Any, model_ref: str, output: str) -> bytes:
-    """Serialise a Synthesis as ``curves`` (OUT.json), ``csv`` or ``glb``."""
+def render(syn: Any, model: Any, model_ref: str, output: str) -> tuple[bytes, str]:
+    """Serialise a Synthesis as ``curves`` (OUT.json), ``csv`` or ``glb``: (body, media type).
+
+    Curves go through orjson (about 10x faster than json for the frame lists: it matters at
+    hundreds of requests per second); csv/glb through ``worker.formats.render``."""
     import orjson
 
     if output == "curves":
-        return orjson.dumps(syn.to_json(model_ref, model.channels),
+        body = orjson.dumps(syn.to_json(model_ref, model.channels),
                             option=orjson.OPT_SERIALIZE_NUMPY)
-    if output == "csv":
-        from worker.formats import csv as csv_format  # written by the formats work
+        return body, MEDIA_TYPES["curves"]
+    if output in ("csv", "glb"):
+        from worker.formats.outputs import render as render_format
 
-        return _as_bytes(csv_format.to_csv(syn, model))
-    if output == "glb":
-        from worker.formats import glb as glb_format
-
-        return _as_bytes(glb_format.to_glb(syn, model))
+        data, media = render_format(syn, model, output)
+        return _as_bytes(data), media
     raise InvalidInput(f"`output` {output!r} is not one of: {', '.join(MEDIA_TYPES)}")
 
 

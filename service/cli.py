@@ -1,0 +1,155 @@
+"""``animeme serve`` and ``animeme worker`` (registered into ``animeme.cli``).
+
+``serve`` runs the API under uvicorn. On the embedded backend (no ``ANIMEME_REDIS_URL``) it
+also starts ``--workers`` worker processes on the SQLite queue and stops them when it
+exits; with Redis, run ``animeme worker`` processes anywhere that shares the model
+directory. With no API keys configured the service is open and binds to localhost only.
+"""
+
+from __future__ import annotations
+
+import argparse
+import ipaddress
+import logging
+import os
+import signal
+import subprocess
+import sys
+from typing import Any
+
+logger = logging.getLogger("animeme.service")
+
+
+def register(subparsers: Any) -> None:
+    """Add ``serve`` and ``worker`` to the ``animeme`` command's subparsers."""
+    s = subparsers.add_parser("serve", help="run the HTTP API (embedded queue unless "
+                              "ANIMEME_REDIS_URL is set)")
+    s.add_argument("--host", default="127.0.0.1", help="bind address (default 127.0.0.1)")
+    s.add_argument("--port", type=int, default=8000, help="port (default 8000)")
+    s.add_argument("--workers", type=int, default=None,
+                   help="job worker processes to start (default: ANIMEME_EMBEDDED_WORKERS on "
+                   "the embedded queue, 0 with Redis)")
+    s.add_argument("--api-workers", type=int, default=1,
+                   help="uvicorn worker processes for the API (default 1)")
+    s.add_argument("--access-log", action="store_true", help="log every request")
+    s.set_defaults(func=cmd_serve)
+
+    w = subparsers.add_parser("worker", help="consume queued jobs (synthesis, model builds)")
+    w.add_argument("--threads", type=int, default=None,
+                   help="job threads in this process (default ANIMEME_WORKER_THREADS)")
+    w.add_argument("--metrics-port", type=int, default=None,
+                   help="serve this worker's Prometheus metrics on this port")
+    w.set_defaults(func=cmd_worker)
+
+
+def _is_loopback(host: str) -> bool:
+    if host == "localhost":
+        return True
+    try:
+        return ipaddress.ip_address(host).is_loopback
+    except ValueError:
+        return False
+
+
+def _child_env() -> dict[str, str]:
+    env = dict(os.environ)
+    for k in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+        env.setdefault(k, "1")
+    return env
+
+
+def _die_with_parent() -> None:  # runs in the child before exec (Linux): no orphan workers
+    try:
+        import ctypes
+
+        ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
+    except OSError:
+        pass
+
+
+def start_workers(n: int) -> list[subprocess.Popen]:
+    """Start ``n`` ``animeme worker`` processes with this process's environment."""
+    cmd = [sys.executable, "-m", "animeme.cli", "worker"]
+    return [subprocess.Popen(cmd, env=_child_env(), preexec_fn=_die_with_parent)
+            for _ in range(n)]
+
+
+def stop_workers(procs: list[subprocess.Popen], timeout: float = 10.0) -> None:
+    for p in procs:
+        if p.poll() is None:
+            p.send_signal(signal.SIGINT)  # huey: graceful, finishes the running task
+    for p in procs:
+        try:
+            p.wait(timeout)
+        except subprocess.TimeoutExpired:
+            p.kill()
+            p.wait()
+
+
+def cmd_serve(args: argparse.Namespace) -> int:
+    import uvicorn
+
+    from service.settings import get_settings
+
+    logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(levelname)s %(message)s")
+    settings = get_settings()
+    if settings.open_mode:
+        if not _is_loopback(args.host):
+            print(f"animeme serve: refusing to bind {args.host}: no API keys are configured "
+                  "(set ANIMEME_API_KEYS, e.g. 'KEY:synthesize+admin'), and an open server "
+                  "binds to localhost only", file=sys.stderr)
+            return 2
+        print(f"animeme serve: running OPEN (no ANIMEME_API_KEYS): anyone on this machine can "
+              f"call it; bound to {args.host} only", file=sys.stderr)
+    n = args.workers if args.workers is not None else (
+        0 if settings.redis_url else settings.embedded_workers)
+    print(f"animeme serve: backend {settings.backend}, models in {settings.models_path}, "
+          f"{n} worker process(es), http://{args.host}:{args.port}", file=sys.stderr)
+    procs = start_workers(n)
+    try:
+        uvicorn.run("service.app:app_factory", factory=True, host=args.host, port=args.port,
+                    workers=args.api_workers, access_log=args.access_log, log_level="info",
+                    loop="auto", http="auto", timeout_graceful_shutdown=10)
+    finally:
+        stop_workers(procs)
+    return 0
+
+
+def cmd_worker(args: argparse.Namespace) -> int:
+    import threading
+
+    from service.runtime import queue_config
+    from service.settings import get_settings
+    from worker import tasks
+
+    logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(levelname)s %(message)s")
+    settings = get_settings()
+    threads = args.threads or settings.worker_threads
+    ctx = tasks.configure(queue_config(settings))
+    if args.metrics_port:
+        _worker_metrics(ctx, args.metrics_port)
+    stop = threading.Event()
+    tasks.start_reaper(ctx, stop)
+    logger.info("worker: backend %s, %d thread(s), models in %s", settings.backend, threads,
+                settings.models_path)
+    consumer = ctx.huey.create_consumer(workers=threads, worker_type="thread", periodic=False,
+                                        initial_delay=0.005, backoff=1.5, max_delay=0.1,
+                                        check_worker_health=True)
+    try:
+        consumer.run()
+    finally:
+        stop.set()
+    return 0
+
+
+def _worker_metrics(ctx: Any, port: int) -> None:
+    from prometheus_client import Counter, Histogram, start_http_server
+
+    from service.metrics import JOB_BUCKETS
+
+    jobs = Histogram("animeme_job_duration_seconds", "Job run time", ["kind", "where", "outcome"],
+                     buckets=JOB_BUCKETS)
+    cache = Counter("animeme_model_cache_lookups", "Model cache lookups", ["result"])
+    ctx.job_observers.append(lambda kind, outcome, s: jobs.labels(kind, "queue", outcome).observe(s))
+    ctx.cache.on_lookup = lambda hit: cache.labels("hit" if hit else "miss").inc()
+    start_http_server(port)

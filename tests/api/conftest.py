@@ -1,0 +1,93 @@
+"""API tests: ``TestClient(create_app(settings))`` on the embedded (SQLite) backend.
+
+The built-in models are SYNTHETIC virtual-speaker models built once per session (points
+as ``grid-s1``, ARKit-named weights as ``grid-s1-arkit``), so these tests do not depend on
+the real default models.
+"""
+
+from __future__ import annotations
+
+import io
+import tarfile
+import time
+import zipfile
+from pathlib import Path
+from typing import Any, Iterator
+
+import pytest
+from fastapi.testclient import TestClient
+
+from service.app import create_app
+from service.settings import Settings
+
+
+@pytest.fixture(scope="session")
+def builtin_dir(tmp_path_factory) -> Path:
+    from model_store.build import build_model
+    from model_store.format import save_model
+    from model_store.synthetic import synthetic_corpus
+
+    d = tmp_path_factory.mktemp("builtin")
+    save_model(build_model(synthetic_corpus(60, seed=3), name="grid-s1"), d / "grid-s1.h5")
+    save_model(build_model(synthetic_corpus(60, seed=4, kind="weights"), name="grid-s1-arkit"),
+               d / "grid-s1-arkit.h5")
+    return d
+
+
+@pytest.fixture(scope="session")
+def corpus_dir(tmp_path_factory) -> Path:
+    from model_store.corpus import write_corpus
+    from model_store.synthetic import synthetic_corpus
+
+    d = tmp_path_factory.mktemp("corpus") / "speaker"
+    write_corpus(d, synthetic_corpus(30, seed=5))
+    return d
+
+
+def make_settings(tmp_path: Path, builtin_dir: Path, **kw: Any) -> Settings:
+    base = dict(data_dir=tmp_path / "var", builtin_model_dir=builtin_dir, job_stale_s=1.0,
+                job_heartbeat_s=0.2)
+    return Settings(**(base | kw))
+
+
+@pytest.fixture
+def settings(tmp_path: Path, builtin_dir: Path) -> Settings:
+    return make_settings(tmp_path, builtin_dir)
+
+
+@pytest.fixture
+def client(settings: Settings) -> Iterator[TestClient]:
+    with TestClient(create_app(settings, inprocess_workers=1)) as c:
+        yield c
+
+
+def phonemes(duration: float = 0.9) -> list[dict]:
+    """SIL HH AH L OW SIL stretched to ``duration`` seconds."""
+    base = [("SIL", 0.0, 0.2), ("HH", 0.2, 0.3), ("AH0", 0.3, 0.45), ("L", 0.45, 0.55),
+            ("OW1", 0.55, 0.8), ("SIL", 0.8, 0.9)]
+    k = duration / 0.9
+    return [{"phoneme": p, "start": round(s * k, 6), "end": round(e * k, 6)} for p, s, e in base]
+
+
+def tar_gz(folder: Path, arcroot: str = "speaker") -> bytes:
+    buf = io.BytesIO()
+    with tarfile.open(fileobj=buf, mode="w:gz") as tf:
+        tf.add(folder, arcname=arcroot)
+    return buf.getvalue()
+
+
+def zip_bytes(folder: Path) -> bytes:
+    buf = io.BytesIO()
+    with zipfile.ZipFile(buf, "w", zipfile.ZIP_DEFLATED) as zf:
+        for p in sorted(folder.rglob("*")):
+            zf.write(p, p.relative_to(folder).as_posix())
+    return buf.getvalue()
+
+
+def wait_job(client: TestClient, job_id: str, timeout: float = 30.0, **kw: Any) -> dict:
+    deadline = time.monotonic() + timeout
+    while True:
+        body = client.get(f"/v1/jobs/{job_id}", **kw).json()
+        if body["status"] in ("succeeded", "failed") or time.monotonic() > deadline:
+            return body
+        time.sleep(0.05)

@@ -1,0 +1,88 @@
+"""Jobs: status, results, persistence across an API restart, lost workers."""
+
+from __future__ import annotations
+
+import time
+
+from fastapi.testclient import TestClient
+
+from service.app import create_app
+from tests.api.conftest import make_settings, phonemes, wait_job
+from worker.jobs import SqliteJobStore
+
+
+def test_unknown_job_is_404(client: TestClient) -> None:
+    r = client.get("/v1/jobs/nope")
+    assert r.status_code == 404 and "nope" in r.json()["error"]["message"]
+    assert client.get("/v1/jobs/nope/result").status_code == 404
+
+
+def test_result_of_unfinished_job_is_409(tmp_path, builtin_dir) -> None:
+    s = make_settings(tmp_path, builtin_dir)
+    with TestClient(create_app(s, inprocess_workers=0)) as c:
+        job = c.post("/v1/synthesize", json={"phonemes": phonemes(), "wait_s": 0}).json()
+        r = c.get(f"/v1/jobs/{job['id']}/result")
+        assert r.status_code == 409 and "queued" in r.json()["error"]["message"]
+        assert r.json()["error"]["job"]["status"] == "queued"
+
+
+def test_jobs_and_results_survive_an_api_restart(tmp_path, builtin_dir) -> None:
+    s = make_settings(tmp_path, builtin_dir)
+    with TestClient(create_app(s, inprocess_workers=0)) as c:  # queued, nobody consumes
+        job_id = c.post("/v1/synthesize", json={"phonemes": phonemes(), "wait_s": 0}).json()["id"]
+    with TestClient(create_app(s, inprocess_workers=1)) as c:  # restarted, with a worker
+        done = wait_job(c, job_id)
+        assert done["status"] == "succeeded"
+        first = c.get(f"/v1/jobs/{job_id}/result").content
+    with TestClient(create_app(s)) as c:  # and again: the result is still there
+        assert c.get(f"/v1/jobs/{job_id}").json()["status"] == "succeeded"
+        assert c.get(f"/v1/jobs/{job_id}/result").content == first
+
+
+def _claim_as_dead_worker(s, job_id: str) -> None:
+    store = SqliteJobStore(s.data_dir / "jobs.db")
+    assert store.claim(job_id, "deadhost:1:1") is not None  # a worker took it, then died
+
+
+def test_lost_worker_job_is_retried(tmp_path, builtin_dir) -> None:
+    s = make_settings(tmp_path, builtin_dir, job_stale_s=0.6, job_max_attempts=2)
+    with TestClient(create_app(s, inprocess_workers=0)) as c:
+        job_id = c.post("/v1/synthesize", json={"phonemes": phonemes(), "wait_s": 0}).json()["id"]
+    # the queued message is consumed by a worker that dies mid-job:
+    from worker import tasks
+    ctx = tasks.configure(tasks.QueueConfig(None, s.data_dir, s.models_path, builtin_dir))
+    assert ctx.huey.dequeue() is not None
+    _claim_as_dead_worker(s, job_id)
+    with TestClient(create_app(s, inprocess_workers=1)) as c:
+        assert c.get(f"/v1/jobs/{job_id}").json()["status"] == "running"
+        done = wait_job(c, job_id, timeout=20)
+        assert done["status"] == "succeeded", done
+        assert done["attempts"] == 2
+
+
+def test_lost_worker_job_fails_with_reason_after_max_attempts(tmp_path, builtin_dir) -> None:
+    s = make_settings(tmp_path, builtin_dir, job_stale_s=0.5, job_max_attempts=1)
+    with TestClient(create_app(s, inprocess_workers=0)) as c:
+        job_id = c.post("/v1/synthesize", json={"phonemes": phonemes(), "wait_s": 0}).json()["id"]
+        c.app.state.runtime.ctx.huey.dequeue()
+        _claim_as_dead_worker(s, job_id)
+        deadline = time.monotonic() + 15
+        while c.get(f"/v1/jobs/{job_id}").json()["status"] == "running":
+            assert time.monotonic() < deadline, "job stuck running"
+            time.sleep(0.1)
+        job = c.get(f"/v1/jobs/{job_id}").json()
+        assert job["status"] == "failed"
+        assert "worker lost" in job["error"] and "1 attempt" in job["error"]
+        r = c.get(f"/v1/jobs/{job_id}/result")
+        assert r.status_code == 409 and "worker lost" in r.json()["error"]["message"]
+
+
+def test_a_finished_job_cannot_be_claimed_again(tmp_path) -> None:
+    store = SqliteJobStore(tmp_path / "jobs.db")
+    job = store.create("synthesize", {})
+    assert store.claim(job.id, "w1") is not None
+    assert store.claim(job.id, "w2") is None  # duplicate delivery is skipped
+    assert not store.finish(job.id, "w2", "text/plain", b"x")  # only the holder may finish
+    assert store.finish(job.id, "w1", "text/plain", b"ok")
+    assert store.result(job.id) == ("text/plain", b"ok")
+    assert store.reap(0.0, 5) == []  # finished jobs are never reaped

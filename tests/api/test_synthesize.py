@@ -1,0 +1,151 @@
+"""POST /v1/synthesize: results, the queue path, and every bad input a client can send."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+from fastapi.testclient import TestClient
+
+from service.app import create_app
+from tests.api.conftest import make_settings, phonemes, wait_job
+
+
+def test_curves_from_default_model(client: TestClient) -> None:
+    r = client.post("/v1/synthesize", json={"phonemes": phonemes(0.9)})
+    assert r.status_code == 200, r.text
+    assert r.headers["content-type"].startswith("application/json")
+    assert r.headers["x-animeme-model"] == "grid-s1@builtin"
+    out = r.json()
+    assert out["model"] == "grid-s1@builtin" and out["method"] == "cstv" and out["fps"] == 60
+    assert len(out["channels"]) == 72  # 24 points x 3
+    assert len(out["frames"]) == math.ceil(0.9 * 60)
+    assert all(len(f) == 72 for f in out["frames"])
+    assert [p["phoneme"] for p in out["phonemes"]][:3] == ["SIL", "HH", "AH"]
+
+
+def test_model_method_fps_and_version(client: TestClient) -> None:
+    r = client.post("/v1/synthesize", json={"phonemes": phonemes(), "model": "grid-s1-arkit@builtin",
+                                            "method": "flat", "fps": 30})
+    assert r.status_code == 200, r.text
+    out = r.json()
+    assert out["model"] == "grid-s1-arkit@builtin" and out["method"] == "flat"
+    assert len(out["frames"]) == math.ceil(0.9 * 30) and "jawOpen" in out["channels"]
+    for method in ("citv", "dominance"):
+        assert client.post("/v1/synthesize", json={"phonemes": phonemes(), "method": method}
+                           ).status_code == 200
+
+
+def test_csv_and_glb_outputs(client: TestClient) -> None:
+    r = client.post("/v1/synthesize", json={"phonemes": phonemes(), "output": "csv",
+                                            "model": "grid-s1-arkit"})
+    assert r.status_code == 200, r.text
+    assert r.headers["content-type"].startswith("text/csv")
+    lines = r.text.strip().splitlines()
+    assert len(lines) >= 1 + math.ceil(0.9 * 60) - 1
+    pytest.importorskip("pygltflib")
+    r = client.post("/v1/synthesize", json={"phonemes": phonemes(), "output": "glb",
+                                            "model": "grid-s1-arkit"})
+    assert r.status_code == 200, r.text
+    assert r.headers["content-type"] == "model/gltf-binary" and r.content[:4] == b"glTF"
+
+
+def test_async_job_then_result_matches_inline(client: TestClient) -> None:
+    body = {"phonemes": phonemes()}
+    inline = client.post("/v1/synthesize", json=body).json()
+    r = client.post("/v1/synthesize", json=body | {"wait_s": 0})
+    assert r.status_code == 202, r.text
+    job = r.json()
+    assert r.headers["location"] == f"/v1/jobs/{job['id']}" and job["status"] == "queued"
+    done = wait_job(client, job["id"])
+    assert done["status"] == "succeeded" and done["progress"] == 1 and done["attempts"] == 1
+    res = client.get(done["result_url"])
+    assert res.status_code == 200 and res.json() == inline
+
+
+def test_long_utterance_goes_through_queue_and_waits(tmp_path, builtin_dir) -> None:
+    s = make_settings(tmp_path, builtin_dir, inline_max_duration_s=0.5)
+    with TestClient(create_app(s, inprocess_workers=1)) as c:
+        r = c.post("/v1/synthesize", json={"phonemes": phonemes(2.0)})
+        assert r.status_code == 200, r.text
+        assert "x-animeme-job" in r.headers  # it was a job
+        assert len(r.json()["frames"]) == 120
+
+
+def test_wait_expires_gives_202(tmp_path, builtin_dir) -> None:
+    s = make_settings(tmp_path, builtin_dir, inline_max_duration_s=0)
+    with TestClient(create_app(s, inprocess_workers=0)) as c:  # nobody consumes the queue
+        r = c.post("/v1/synthesize", json={"phonemes": phonemes(), "wait_s": 0.2})
+        assert r.status_code == 202
+        assert r.json()["status"] == "queued"
+        assert r.headers["location"].startswith("/v1/jobs/")
+
+
+def _err(r) -> str:
+    assert r.headers["content-type"].startswith("application/json")
+    return r.json()["error"]["message"]
+
+
+@pytest.mark.parametrize("items, pattern", [
+    ([{"phoneme": "XX", "start": 0, "end": 0.1}],
+     r"`phonemes\[0\]\.phoneme` 'XX' is not a known phone.*AA AE AH.*SIL SP"),
+    ([{"phoneme": "AH", "start": 0, "end": 0.3}, {"phoneme": "B", "start": 0.2, "end": 0.4}],
+     r"items 0 and 1 overlap"),
+    ([{"phoneme": "AH", "start": 0.3, "end": 0.1}], r"`phonemes\[0\]` is reversed"),
+    ([{"phoneme": "AH", "start": 0.3, "end": 0.4}, {"phoneme": "B", "start": 0.1, "end": 0.2}],
+     r"sorted by start"),
+    ([{"phoneme": "AH", "start": 0, "end": False}], r"`phonemes\[0\]\.end`.*got False"),
+    ([{"phoneme": "AH", "start": "0", "end": 0.1}], r"`phonemes\[0\]\.start`.*got '0'"),
+    ([{"phoneme": "AH", "start": 0}], r"`phonemes\[0\]\.end`: Field required"),
+    ([{"phoneme": "AH", "start": 0, "end": 0.1, "stress": 1}], r"`phonemes\[0\]\.stress`"),
+    ([{"phoneme": "AH", "start": -1, "end": 0.1}], r"`phonemes\[0\]\.start`"),
+    ([], r"`phonemes`"),
+])
+def test_bad_phonemes_are_422_naming_the_item(client: TestClient, items, pattern) -> None:
+    r = client.post("/v1/synthesize", json={"phonemes": items})
+    assert r.status_code == 422, r.text
+    assert _err(r) and __import__("re").search(pattern, _err(r)), _err(r)
+
+
+@pytest.mark.parametrize("extra, pattern", [
+    ({"model": "nope"}, r"`model` 'nope'.*available: default \(grid-s1@builtin\), "
+                        r"grid-s1@builtin, grid-s1-arkit@builtin"),
+    ({"model": "grid-s1@7"}, r"`model` 'grid-s1@7'.*available"),
+    ({"model": "../etc/passwd"}, r"`model`"),
+    ({"model": "/tmp/x.h5"}, r"`model`"),
+    ({"method": "magic"}, r"`method`.*cstv.*(got 'magic')"),
+    ({"output": "mp4"}, r"`output`.*(got 'mp4')"),
+    ({"fps": 0}, r"`fps`"),
+    ({"fps": "60"}, r"`fps`"),
+    ({"lam": -1}, r"`lam`"),
+    ({"wait_s": -1}, r"`wait_s`"),
+    ({"inventory": "visemes:nope"}, r"inventor"),
+    ({"phonems": []}, r"`phonems`"),
+])
+def test_bad_fields_are_422_naming_the_field(client: TestClient, extra, pattern) -> None:
+    r = client.post("/v1/synthesize", json={"phonemes": phonemes()} | extra)
+    assert r.status_code == 422, r.text
+    assert __import__("re").search(pattern, _err(r)), _err(r)
+
+
+def test_not_json_and_wrong_shape(client: TestClient) -> None:
+    r = client.post("/v1/synthesize", content=b"{nope", headers={"content-type": "application/json"})
+    assert r.status_code == 422
+    r = client.post("/v1/synthesize", json=[1, 2])
+    assert r.status_code == 422
+
+
+@pytest.mark.parametrize("kw, body, limit", [
+    ({"max_phonemes": 3}, {}, "max_phonemes"),
+    ({"max_duration_s": 0.5}, {}, "max_duration_s"),
+    ({"max_fps": 100}, {"fps": 120}, "max_fps"),
+    ({"max_wait_s": 5}, {"wait_s": 6}, "max_wait_s"),
+])
+def test_limits_are_4xx_naming_the_limit(tmp_path, builtin_dir, kw, body, limit) -> None:
+    with TestClient(create_app(make_settings(tmp_path, builtin_dir, **kw))) as c:
+        r = c.post("/v1/synthesize", json={"phonemes": phonemes()} | body)
+        assert r.status_code == 422, r.text
+        err = r.json()["error"]
+        assert err["limit"] == limit and limit in err["message"]
+        ok = c.post("/v1/synthesize", json={"phonemes": phonemes(0.45)[:3]})
+        assert ok.status_code == 200 or limit in ("max_fps", "max_wait_s")
