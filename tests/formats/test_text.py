@@ -138,3 +138,31 @@ def test_bad_text(text, match):
 def test_unknown_engine():
     with pytest.raises(InvalidInput, match="`engine` 'festival' is unknown"):
         text_to_segments("hi", engine="festival")
+
+
+@needs_espeak
+def test_espeak_word_timings_follow_the_phones():
+    r = text_to_segments("Don't be afraid, 21 cats.")
+    assert [w for w, _, _ in r.words] == ["don't", "be", "afraid", "twenty", "one", "cats"]
+    starts = [s.start for s in r.segments]
+    for (_, a, b), (_, c, _) in zip(r.words, r.words[1:]):
+        assert a < b <= c and a in starts
+    assert r.summary()["words"][0]["word"] == "don't"
+
+
+@needs_espeak
+def test_espeak_rate_and_voice():
+    slow = text_to_segments("Don't be afraid", rate=100).segments[-1].end
+    fast = text_to_segments("Don't be afraid", rate=300).segments[-1].end
+    assert slow > fast
+    assert _speech(text_to_segments("Don't be afraid").segments) == AFRAID  # rate reset
+    with pytest.raises(InvalidInput, match="`rate` must be 80-450"):
+        text_to_segments("hi", rate=1000)
+    with pytest.raises(InvalidInput, match="`voice` 'xx-nowhere' is not an espeak-ng voice"):
+        text_to_segments("hi", voice="xx-nowhere")
+
+
+def test_dictionary_word_timings():
+    r = text_to_segments("Don't be afraid", engine="cmudict")
+    assert [w for w, _, _ in r.words] == ["don't", "be", "afraid"]
+    assert r.words[0][1] == r.segments[1].start and r.words[-1][2] == r.segments[-2].end

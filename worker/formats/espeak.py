@@ -20,7 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from animeme.errors import AnimemeError
+from animeme.errors import AnimemeError, InvalidInput
 
 # speak_lib.h constants (API revision 12).
 _AUDIO_OUTPUT_SYNCHRONOUS = 2
@@ -32,6 +32,7 @@ _EVENT_LIST_TERMINATED = 0
 _EVENT_WORD = 1
 _EVENT_PHONEME = 7
 _PARAM_RATE = 1
+RATE_NORMAL = 175  # espeakRATE_NORMAL, words per minute
 
 LIBRARY_NAMES = ("libespeak-ng.so.1", "libespeak-ng.so")
 
@@ -96,13 +97,13 @@ class EspeakOutput:
     """What one synthesis produced.
 
     phonemes : list of (espeak mnemonic, start sample) in order
-    words : list of (text character position, start sample)
+    words : list of (1-based character position in the text, length, start sample)
     samples : (S,) int16 mono audio
     sample_rate : Hz
     """
 
     phonemes: list[tuple[str, int]]
-    words: list[tuple[int, int]]
+    words: list[tuple[int, int, int]]
     samples: np.ndarray
     sample_rate: int
 
@@ -126,7 +127,7 @@ class _Espeak:
         self.sample_rate = 0
         self._chunks: list[bytes] = []
         self._phonemes: list[tuple[str, int]] = []
-        self._words: list[tuple[int, int]] = []
+        self._words: list[tuple[int, int, int]] = []
         self._callback = _CALLBACK(self._on_synth)  # kept alive as long as the library is
 
     def load(self) -> ctypes.CDLL:
@@ -167,17 +168,17 @@ class _Espeak:
                 name = bytes(ev.id.string).split(b"\0", 1)[0].decode("utf-8", "replace")
                 self._phonemes.append((name, ev.sample))
             elif ev.type == _EVENT_WORD:
-                self._words.append((ev.text_position, ev.sample))
+                self._words.append((ev.text_position, ev.length, ev.sample))
             i += 1
         return 0
 
-    def synth(self, text: str, voice: str, rate_wpm: int | None) -> EspeakOutput:
+    def synth(self, text: str, voice: str, rate_wpm: int) -> EspeakOutput:
         with self.lock:
             lib = self.load()
             if lib.espeak_SetVoiceByName(voice.encode()) != 0:
-                raise EspeakUnavailable(f"espeak-ng has no voice {voice!r}")
-            if rate_wpm is not None:
-                lib.espeak_SetParameter(_PARAM_RATE, int(rate_wpm), 0)
+                raise InvalidInput(f"`voice` {voice!r} is not an espeak-ng voice (e.g. en-us, en-gb)")
+            # the library keeps parameters between calls: set the rate every time
+            lib.espeak_SetParameter(_PARAM_RATE, int(rate_wpm), 0)
             self._chunks, self._phonemes, self._words = [], [], []
             data = text.encode("utf-8")
             err = lib.espeak_Synth(data, len(data) + 1, 0, _POS_CHARACTER, 0, _CHARS_UTF8, None, None)
@@ -201,12 +202,17 @@ def available() -> bool:
         return False
 
 
-def synthesize_speech(text: str, *, voice: str = "en-us", rate_wpm: int | None = None) -> EspeakOutput:
+def synthesize_speech(text: str, *, voice: str = "en-us", rate_wpm: int = RATE_NORMAL) -> EspeakOutput:
     """Speak ``text`` with eSpeak NG; return the audio and the phoneme events.
 
-    Raises EspeakUnavailable when the library is missing.
+    ``rate_wpm`` is the speaking rate in words per minute (80-450). Raises EspeakUnavailable
+    when the library is missing, InvalidInput for an unknown voice or a rate out of range.
     """
-    return _ENGINE.synth(text, voice, rate_wpm)
+    if isinstance(rate_wpm, bool) or not isinstance(rate_wpm, (int, float)) or not 80 <= rate_wpm <= 450:
+        raise InvalidInput(f"`rate` must be 80-450 words per minute, got {rate_wpm!r}")
+    if not isinstance(voice, str) or not voice.replace("-", "").replace("+", "").isalnum():
+        raise InvalidInput(f"`voice` must be an espeak-ng voice name such as 'en-us', got {voice!r}")
+    return _ENGINE.synth(text, voice, int(rate_wpm))
 
 
 def pad(out: EspeakOutput, lead_s: float, tail_s: float) -> EspeakOutput:
@@ -214,7 +220,7 @@ def pad(out: EspeakOutput, lead_s: float, tail_s: float) -> EspeakOutput:
     lead, tail = int(round(lead_s * out.sample_rate)), int(round(tail_s * out.sample_rate))
     samples = np.concatenate([np.zeros(lead, np.int16), out.samples, np.zeros(tail, np.int16)])
     return EspeakOutput([(n, s + lead) for n, s in out.phonemes],
-                        [(p, s + lead) for p, s in out.words], samples, out.sample_rate)
+                        [(p, n, s + lead) for p, n, s in out.words], samples, out.sample_rate)
 
 
 def to_arpabet(name: str) -> tuple[str, ...]:

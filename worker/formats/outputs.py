@@ -60,7 +60,6 @@ def is_arkit(model: Any) -> bool:
 def format_for_path(path: str) -> str:
     """Output format from a file name's extension (``x.glb`` -> ``"glb"``)."""
     ext = str(path).rsplit(".", 1)[-1].lower() if "." in str(path) else ""
-    ext = {"gltf": "glb", "jsn": "json"}.get(ext, ext)
     if ext not in MEDIA_TYPES:
         raise InvalidInput(f"output {str(path)!r}: extension must be one of "
                            f".{', .'.join(OUTPUT_FORMATS)}")

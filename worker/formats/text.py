@@ -50,6 +50,8 @@ class TextResult:
     path : "espeak-ng" or "cmudict" (which engine produced the timings)
     tokens : the normalised words and pause marks that were spoken
     oov : words the dictionary did not know (read by letter-to-sound rules; cmudict path only)
+    words : (word, start_s, end_s) for each spoken word (captions, karaoke)
+    sample_rate : Hz of ``wav_bytes`` (None without audio)
     """
 
     segments: list
@@ -57,21 +59,24 @@ class TextResult:
     path: str
     tokens: list[str] = field(default_factory=list)
     oov: list[str] = field(default_factory=list)
+    words: list[tuple[str, float, float]] = field(default_factory=list)
     sample_rate: int | None = None
 
     def summary(self) -> dict[str, Any]:
-        """JSON-ready description (for a response's ``text`` block)."""
-        return {"path": self.path, "phones": len(self.segments), "oov": list(self.oov),
-                "duration": self.segments[-1].end if self.segments else 0.0,
-                "audio": self.wav_bytes is not None}
+        """JSON-ready description (for a response's ``text`` block); the audio is not included."""
+        return {"path": self.path, "duration": self.segments[-1].end if self.segments else 0.0,
+                "audio": self.wav_bytes is not None, "sample_rate": self.sample_rate,
+                "oov": list(self.oov),
+                "words": [{"word": w, "start": round(s, 4), "end": round(e, 4)} for w, s, e in self.words]}
 
 
 def text_to_segments(text: str, model: Any = None, *, engine: str = "auto",
-                     voice: str = "en-us") -> TextResult:
+                     voice: str = "en-us", rate: int = espeak.RATE_NORMAL) -> TextResult:
     """Timed phones for ``text``: eSpeak NG when available (``engine="auto"``), else the dictionary.
 
     ``model`` supplies ``durations`` (phone -> (mean_s, std_s, count)) for the dictionary path.
-    Raises InvalidInput for empty or over-long text or an unknown ``engine``.
+    ``voice`` and ``rate`` (words per minute, 80-450) apply to eSpeak NG only.
+    Raises InvalidInput for empty or over-long text, an unknown ``engine``, voice or rate.
     """
     if not isinstance(text, str):
         raise InvalidInput(f"`text` must be a string, got {type(text).__name__}")
@@ -83,15 +88,44 @@ def text_to_segments(text: str, model: Any = None, *, engine: str = "auto",
     if not any(t not in (PAUSE_SHORT, PAUSE_LONG) for t in tokens):
         raise InvalidInput("`text` contains no words to speak")
     if engine == "espeak-ng" or (engine == "auto" and espeak.available()):
-        return _espeak_path(tokens, voice)
+        return _espeak_path(tokens, voice, rate)
     return _dictionary_path(tokens, model)
 
 
-def _espeak_path(tokens: list[str], voice: str) -> TextResult:
-    out = espeak.synthesize_speech(spoken_text(tokens) + ".", voice=voice)
+def _espeak_path(tokens: list[str], voice: str, rate: int) -> TextResult:
+    spoken = spoken_text(tokens)
+    out = espeak.synthesize_speech(spoken + ".", voice=voice, rate_wpm=rate)
     out = espeak.pad(out, *EDGE_SIL_S)
     segs = make_segments(espeak.timed_phones(out), source="espeak-ng")
-    return TextResult(segs, out.wav_bytes(), "espeak-ng", tokens, [], out.sample_rate)
+    words = _espeak_words(out, spoken, segs)
+    return TextResult(segs, out.wav_bytes(), "espeak-ng", tokens, [], words, out.sample_rate)
+
+
+def _espeak_words(out: espeak.EspeakOutput, spoken: str, segs: list) -> list[tuple[str, float, float]]:
+    """Word timings from espeak's word events (which carry a 1-based character position).
+
+    An event names the token whose characters contain its position; the word starts at the
+    first sounding phone from the event on, and ends where the last sounding phone before the
+    next word's event ends.
+    """
+    spans, pos = [], 0
+    for tok in spoken.replace(",", " ").replace(".", " ").split():
+        at = spoken.index(tok, pos)
+        spans.append((tok, at, at + len(tok)))
+        pos = at + len(tok)
+    events = []
+    for p, _, sample in out.words:
+        hit = next((w for w, a, b in spans if a <= p - 1 < b), None)
+        if hit is not None and not (events and events[-1][0] == hit and events[-1][2] == p):
+            events.append((hit, sample / out.sample_rate, p))
+    sounding = [s for s in segs if s.phoneme not in ("SIL", "SP")]
+    words = []
+    for k, (word, t_ev, _) in enumerate(events):
+        t_next = events[k + 1][1] if k + 1 < len(events) else float("inf")
+        mine = [s for s in sounding if t_ev - 1e-6 <= s.start < t_next]
+        if mine:
+            words.append((word, mine[0].start, mine[-1].end))
+    return words
 
 
 def _duration(phone: str, durations: dict) -> float:
@@ -107,6 +141,7 @@ def _dictionary_path(tokens: list[str], model: Any) -> TextResult:
     durations = dict(getattr(model, "durations", None) or {})
     phones: list[str] = ["SIL"]
     oov: list[str] = []
+    spans: list[tuple[str, int, int]] = []  # word, first phone index, one past its last
     for tok in tokens:
         if tok == PAUSE_SHORT:
             phones.append("SP")
@@ -114,6 +149,7 @@ def _dictionary_path(tokens: list[str], model: Any) -> TextResult:
             phones.append("SIL")
         else:
             pron, known = pronounce(tok)
+            spans.append((tok, len(phones), len(phones) + len(pron)))
             phones += pron
             if not known:
                 oov.append(tok)
@@ -128,4 +164,5 @@ def _dictionary_path(tokens: list[str], model: Any) -> TextResult:
             d = max(d, EDGE_SIL_S[1]) if p == "SIL" else d
         triples.append((p, t, t + d))
         t += d
-    return TextResult(make_segments(triples, source="text"), None, "cmudict", tokens, oov)
+    words = [(w, triples[a][1], triples[b - 1][2]) for w, a, b in spans]
+    return TextResult(make_segments(triples, source="text"), None, "cmudict", tokens, oov, words)
