@@ -155,6 +155,17 @@ def test_polly_visemes_become_polly_units():
     assert set(_labels(segs)) <= set(labels("polly"))
 
 
+def test_polly_word_marks_alone_become_phones():
+    words = "\n".join(l for l in POLLY.splitlines() if '"viseme"' not in l)
+    segs, inv = read_timings(words.encode(), "polly")
+    assert inv == "phones"
+    labels = _labels(segs)
+    assert labels[0] == "SIL" and labels[-1] == "SIL"
+    assert [p for p in labels if p not in ("SIL", "SP")] == ["M", "EH", "R", "IY", "HH", "AE", "D"]
+    had = next(s for s in segs if s.phoneme == "HH")
+    assert had.start == pytest.approx(0.373)  # the word starts at its mark
+
+
 def test_azure_ticks_are_100ns():
     segs, inv = read_timings(AZURE.encode())
     assert inv == "visemes:azure"
@@ -205,7 +216,7 @@ def test_detect_format(text, fmt):
     ("polly", POLLY.replace('"value": "r"', '"value": "zz"'), r"line 5: `value` 'zz' is not a polly viseme"),
     ("polly", POLLY.replace('{"time": 292', '{"time: 292'), r"line 6: not a JSON object"),
     ("polly", POLLY.replace('"time": 292', '"time": 100'), r"line 6: time 0.100 s is before"),
-    ("polly", '{"time": 0, "type": "word", "value": "hi"}\n', r"no `\"type\": \"viseme\"` marks"),
+    ("polly", '{"time": 0, "type": "ssml", "value": "m1"}\n', r"no `\"type\": \"viseme\"` marks; request SpeechMarkTypes"),
     ("azure", AZURE.replace('"VisemeId": 13', '"VisemeId": 22'), r"item 3: `VisemeId` must be an integer 0-21"),
     ("azure", AZURE.replace('"AudioOffset": 2625000, ', ''), r"item 3: missing field `AudioOffset`"),
     ("textgrid", TEXTGRID.replace('text = "R"', 'text = "QX"'), r"line 48: `phone` 'QX' is not a known phone"),

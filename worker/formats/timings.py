@@ -5,7 +5,9 @@ format             what it is                                             invent
 =================  =====================================================  ==================
 ``polly``          Amazon Polly speech marks: JSON lines                  ``visemes:polly``
                    ``{"time": ms, "type": "viseme", "value": "p"}``
-                   (word/sentence/ssml marks are read and checked only)
+                   (word/sentence/ssml marks are checked; a file with ``phones``
+                   word marks only is read as dictionary phones in the
+                   words' time slots)
 ``azure``          Azure Speech viseme events as JSON: a list (or JSON    ``visemes:azure``
                    lines, or ``{"visemes": [...]}``) of
                    ``{"AudioOffset": ticks, "VisemeId": 0-21}``; 1 tick =
@@ -64,6 +66,10 @@ def read_timings(source: str | bytes | Path, fmt: str | None = None) -> tuple[li
     if fmt not in FORMATS:
         raise InvalidInput(f"`format` {fmt!r} is unknown; allowed: {', '.join(FORMATS)}, rhubarb")
     parse, inventory = _PARSERS[fmt]
+    if fmt == "polly":
+        visemes, _, words, _ = _polly_marks(text)
+        if words and not visemes:  # word marks only: dictionary phones, not visemes
+            parse, inventory = parse_polly_words, "phones"
     return make_segments(parse(text), source=fmt), inventory
 
 
@@ -150,9 +156,9 @@ def _monotonic(events: list[tuple[float, str]], where_of) -> None:
 # --------------------------------------------------------------------------- Polly
 
 
-def parse_polly(text: str) -> Triples:
-    """Amazon Polly speech marks (JSON lines) -> Polly viseme units."""
-    events, lines = [], []
+def _polly_marks(text: str) -> tuple[list, list, list, list]:
+    """Viseme and word marks of a speech-marks file, each as (time_s, value) with line numbers."""
+    visemes, vlines, words, wlines = [], [], [], []
     for lineno, line in enumerate(text.splitlines(), 1):
         if not line.strip():
             continue
@@ -171,13 +177,57 @@ def parse_polly(text: str) -> Triples:
         if kind not in ("viseme", "word", "sentence", "ssml"):
             raise InvalidInput(f"{where}: `type` {kind!r} is unknown; allowed: viseme, word, sentence, ssml")
         if kind == "viseme":
-            events.append((t, normalize_viseme(mark["value"], "polly", field="value", where=where)))
-            lines.append(lineno)
+            visemes.append((t, normalize_viseme(mark["value"], "polly", field="value", where=where)))
+            vlines.append(lineno)
+        elif kind == "word":
+            if not isinstance(mark["value"], str):
+                raise InvalidInput(f"{where}: `value` of a word mark must be a string")
+            words.append((t, mark["value"]))
+            wlines.append(lineno)
+    return visemes, vlines, words, wlines
+
+
+def parse_polly(text: str) -> Triples:
+    """Amazon Polly speech marks (JSON lines) -> Polly viseme units."""
+    events, lines, words, _ = _polly_marks(text)
     if not events:
+        hint = " (this file has word marks: they are read as phones)" if words else ""
         raise InvalidInput("polly speech marks: no `\"type\": \"viseme\"` marks; request "
-                           "SpeechMarkTypes=[\"viseme\"] (word marks alone carry no mouth shapes)")
+                           "SpeechMarkTypes=[\"viseme\"]" + hint)
     _monotonic(events, lambda k: f"polly speech marks line {lines[k]}")
     return _events_to_triples(events, _SIL["polly"], "polly speech marks")
+
+
+def parse_polly_words(text: str) -> Triples:
+    """Polly word marks alone -> phones: dictionary pronunciations fitted into each word's slot.
+
+    A word's slot runs from its mark to the next word's mark (the last: its natural length).
+    Its phones take their generic durations, scaled to fill the slot but never stretched
+    beyond 1.5x; the rest of the slot is a pause (SP).
+    """
+    from worker.formats.lexicon import pronounce
+    from worker.formats.normalize import PAUSE_LONG, PAUSE_SHORT, normalize_text
+    from worker.formats.text import DEFAULT_DURATIONS
+
+    _, _, words, lines = _polly_marks(text)
+    if not words:
+        raise InvalidInput("polly speech marks: no viseme or word marks")
+    _monotonic(words, lambda k: f"polly speech marks line {lines[k]}")
+    triples: Triples = [("SIL", 0.0, words[0][0])] if words[0][0] > 0 else []
+    for k, (t0, word) in enumerate(words):
+        phones = [p for tok in normalize_text(word) if tok not in (PAUSE_SHORT, PAUSE_LONG)
+                  for p in pronounce(tok)[0]]
+        natural = sum(DEFAULT_DURATIONS[p] for p in phones)
+        slot = words[k + 1][0] - t0 if k + 1 < len(words) else natural
+        scale = min(slot / natural, 1.5) if natural > 0 else 0.0
+        t = t0
+        for p in phones:
+            triples.append((p, t, t + DEFAULT_DURATIONS[p] * scale))
+            t += DEFAULT_DURATIONS[p] * scale
+        if t0 + slot - t > 1e-3:
+            triples.append(("SP", t, t0 + slot))
+    triples.append(("SIL", triples[-1][2], triples[-1][2] + LAST_UNIT_S))
+    return triples
 
 
 # --------------------------------------------------------------------------- Azure
