@@ -78,6 +78,8 @@ def test_fallback_with_espeak_hidden(monkeypatch, points_model):
     monkeypatch.setattr(espeak, "LIBRARY_NAMES", ("libespeak-ng-hidden.so.9",))
     monkeypatch.setattr(espeak.ctypes.util, "find_library", lambda name: None)
     assert not espeak.available()
+    with pytest.raises(InvalidInput, match="`engine` 'espeak-ng' is not installed"):
+        text_to_segments("hi", engine="espeak-ng")
     r = text_to_segments("Don't be afraid", points_model)
     assert r.path == "cmudict" and r.wav_bytes is None
     assert _speech(r.segments) == AFRAID
@@ -116,6 +118,7 @@ def test_letter_to_sound_gives_phones_of_the_set():
     ("No. 7 in the U.S.", ["number", "seven", "in", "the", "u", "s"]),
     ("salt & pepper; 50%", ["salt", "and", "pepper", PAUSE_SHORT, "fifty", "percent"]),
     ("Wait... what?!", ["wait", PAUSE_LONG, "what", PAUSE_LONG]),
+    ("Café, don’t", ["cafe", PAUSE_SHORT, "don't"]),
 ])
 def test_normalize_text(text, tokens):
     assert normalize_text(text) == tokens

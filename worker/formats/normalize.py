@@ -9,6 +9,7 @@ read the same tokens, so they agree on what is said.
 from __future__ import annotations
 
 import re
+import unicodedata
 
 PAUSE_SHORT = ","  # clause pause (comma, semicolon, colon, dash): an SP
 PAUSE_LONG = "."  # sentence pause (full stop, ?, !): a SIL
@@ -107,6 +108,9 @@ def normalize_text(text: str) -> list[str]:
     initialisms (``U.S.``), symbols (``&``, ``%``) and punctuation pauses. Characters it does
     not know (emoji, other scripts) are dropped.
     """
+    # fold accents and compatibility forms ("café" -> "cafe", "ﬁ" -> "fi"); typographic quotes
+    text = unicodedata.normalize("NFKD", text.replace("’", "'").replace("‘", "'"))
+    text = "".join(c for c in text if not unicodedata.combining(c))
     out: list[str] = []
     for m in _TOKEN.finditer(text):
         kind, tok = m.lastgroup, m.group()

@@ -87,6 +87,8 @@ def text_to_segments(text: str, model: Any = None, *, engine: str = "auto",
     tokens = normalize_text(text)
     if not any(t not in (PAUSE_SHORT, PAUSE_LONG) for t in tokens):
         raise InvalidInput("`text` contains no words to speak")
+    if engine == "espeak-ng" and not espeak.available():
+        raise InvalidInput("`engine` 'espeak-ng' is not installed on this server; use 'auto' or 'cmudict'")
     if engine == "espeak-ng" or (engine == "auto" and espeak.available()):
         return _espeak_path(tokens, voice, rate)
     return _dictionary_path(tokens, model)
