@@ -169,9 +169,9 @@ def test_polly_word_marks_alone_become_phones():
 def test_azure_ticks_are_100ns():
     segs, inv = read_timings(AZURE.encode())
     assert inv == "visemes:azure"
-    assert _labels(segs) == ["0", "0", "21", "4", "13", "6", "0"]
-    assert segs[1].start == pytest.approx(0.05) and segs[2].start == pytest.approx(0.1)
-    assert segs[3].start == pytest.approx(0.1875)
+    assert _labels(segs) == ["0", "21", "4", "13", "6", "0"]  # leading silence starts at 0
+    assert segs[0].start == 0 and segs[1].start == pytest.approx(0.1)
+    assert segs[2].start == pytest.approx(0.1875)
 
 
 def test_azure_sdk_spellings_and_json_lines():
@@ -232,6 +232,17 @@ def test_detect_format(text, fmt):
 def test_malformed_files_name_the_line_or_field(fmt, text, match):
     with pytest.raises(InvalidInput, match=match):
         read_timings(text.encode(), fmt)
+
+
+def test_path_string_bytes_and_content(tmp_path):
+    path = tmp_path / "speech.marks"
+    path.write_text(POLLY)
+    by_path, _ = read_timings(str(path))
+    by_bytes, _ = read_timings(POLLY.encode())
+    by_text, _ = read_timings(POLLY)
+    assert by_path == by_bytes == by_text
+    with pytest.raises(InvalidInput, match="missing.marks' does not exist"):
+        read_timings(str(tmp_path / "missing.marks"))
 
 
 def test_unknown_format_lists_the_formats():

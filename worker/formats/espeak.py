@@ -65,6 +65,7 @@ ESPEAK_TO_ARPABET: dict[str, tuple[str, ...]] = {
 }
 
 _STRESS_MARKS = "'ˈˌ,%="
+_PAUSES = ("SIL", "SP")
 
 
 class EspeakUnavailable(AnimemeError):
@@ -260,13 +261,13 @@ def timed_phones(out: EspeakOutput) -> list[tuple[str, float, float]]:
         step = (end - start) / len(phones)
         for j, p in enumerate(phones):
             segs.append([p, start + j * step, start + (j + 1) * step])
-    out_segs: list[tuple[str, float, float]] = []
+    merged: list[list] = []
     for p, s, e in segs:
         if e <= s:
             continue
-        if out_segs and p in ("SIL", "SP") and out_segs[-1][0] in ("SIL", "SP"):
-            prev = out_segs.pop()
-            p = "SIL" if "SIL" in (p, prev[0]) else "SP"
-            s = prev[1] * sr
-        out_segs.append((p, s / sr, e / sr))
-    return out_segs
+        if merged and p in _PAUSES and merged[-1][0] in _PAUSES:  # one pause, the longer kind
+            merged[-1][0] = "SIL" if "SIL" in (p, merged[-1][0]) else "SP"
+            merged[-1][2] = e
+            continue
+        merged.append([p, s, e])
+    return [(p, s / sr, e / sr) for p, s, e in merged]

@@ -76,8 +76,7 @@ def read_timings(source: str | bytes | Path, fmt: str | None = None) -> tuple[li
 def _read(source: str | bytes | Path) -> tuple[bytes, str]:
     if isinstance(source, (bytes, bytearray)):
         data, name = bytes(source), ""
-    elif isinstance(source, Path) or (isinstance(source, str) and "\n" not in source
-                                      and len(source) < 4096 and Path(source).is_file()):
+    elif isinstance(source, Path) or (isinstance(source, str) and _is_file(source)):
         path = Path(source)
         try:
             data = path.read_bytes()
@@ -91,6 +90,19 @@ def _read(source: str | bytes | Path) -> tuple[bytes, str]:
     if len(data) > MAX_BYTES:
         raise InvalidInput(f"timings file is {len(data)} bytes; at most {MAX_BYTES} are allowed")
     return data, name
+
+
+def _is_file(text: str) -> bool:
+    """Whether a string names a file (rather than holding the content itself).
+
+    One line without tabs that does not open a JSON value is a path; a missing one is an error.
+    """
+    stripped = text.strip()
+    if any(c in text for c in "\n\t\0") or len(text) > 4096 or stripped[:1] in ("{", "[", ""):
+        return False
+    if not Path(text).is_file():
+        raise InvalidInput(f"timings file {text!r} does not exist")
+    return True
 
 
 def _decode(data: bytes) -> str:
@@ -128,8 +140,10 @@ def detect_format(text: str, name: str = "") -> str:
 def _events_to_triples(events: list[tuple[float, str]], sil: str, where: str) -> Triples:
     """Start-time events -> units lasting until the next event; leading silence added."""
     triples: Triples = []
-    if events and events[0][0] > 0:
+    if events and events[0][0] > 0 and events[0][1] != sil:
         triples.append((sil, 0.0, events[0][0]))
+    elif events:
+        events = [(0.0, events[0][1])] + events[1:]  # a leading silence event starts at 0
     for k, (t, label) in enumerate(events):
         end = events[k + 1][0] if k + 1 < len(events) else t + LAST_UNIT_S
         triples.append((label, t, end))
