@@ -169,3 +169,9 @@ def test_dictionary_word_timings():
     r = text_to_segments("Don't be afraid", engine="cmudict")
     assert [w for w, _, _ in r.words] == ["don't", "be", "afraid"]
     assert r.words[0][1] == r.segments[1].start and r.words[-1][2] == r.segments[-2].end
+
+
+def test_warm_names_the_path_auto_takes():
+    from worker.formats import warm
+
+    assert warm() == ("espeak-ng" if espeak.available() else "cmudict")

@@ -4,6 +4,7 @@
     read_timings(path_or_bytes, fmt=None) -> (segments, inventory)
     render(synthesis, model, fmt) -> (bytes, media_type)        fmt: "json" | "csv" | "glb"
     format_for_path("out.glb") -> "glb"
+    warm() -> "espeak-ng" | "cmudict"      # load the text engine before the first request
 
 Typical use::
 
@@ -18,9 +19,9 @@ See docs/formats.md.
 """
 
 from worker.formats.outputs import OUTPUT_FORMATS, format_for_path, render
-from worker.formats.text import TextResult, text_to_segments
+from worker.formats.text import TextResult, text_to_segments, warm
 from worker.formats.timings import FORMATS as TIMING_FORMATS
 from worker.formats.timings import read_timings
 
 __all__ = ["OUTPUT_FORMATS", "TIMING_FORMATS", "TextResult", "format_for_path", "read_timings",
-           "render", "text_to_segments"]
+           "render", "text_to_segments", "warm"]

@@ -24,6 +24,7 @@ frame, and ``asset.extras`` records the model, method, fps and units.
 
 from __future__ import annotations
 
+import functools
 from typing import Any
 
 import numpy as np
@@ -75,7 +76,7 @@ def to_glb(synthesis: Any, model: Any) -> bytes:
         units = "m (model mm x 0.001)"
     elif model.kind == "weights":
         names = [arkit_name(c) or c for c in model.channels]
-        base, faces, targets = _stand_in_face(names)
+        base, faces, targets = _stand_in_face(tuple(names))
         W = np.asarray(synthesis.values, dtype=np.float64)
         units = "m (stand-in face)"
     else:
@@ -160,7 +161,8 @@ _MOUTH_Y = -0.045  # metres below the face centre
 _MOUTH_W = 0.026
 
 
-def _stand_in_face(names: list[str]) -> tuple[np.ndarray, np.ndarray, list[np.ndarray]]:
+@functools.lru_cache(maxsize=8)
+def _stand_in_face(names: tuple[str, ...]) -> tuple[np.ndarray, np.ndarray, list[np.ndarray]]:
     """A domed oval face 0.15 x 0.21 m with a mouth slit, and one target per name."""
     nx, ny = 25, 33
     xs = np.linspace(-0.075, 0.075, nx)

@@ -70,6 +70,15 @@ class TextResult:
                 "words": [{"word": w, "start": round(s, 4), "end": round(e, 4)} for w, s, e in self.words]}
 
 
+def warm() -> str:
+    """Load what the text path will use (eSpeak NG, else the ~1 s dictionary load) ahead of the
+    first request; returns the path ``"auto"`` will take."""
+    if espeak.available():
+        return "espeak-ng"
+    pronounce("warm")
+    return "cmudict"
+
+
 def text_to_segments(text: str, model: Any = None, *, engine: str = "auto",
                      voice: str = "en-us", rate: int = espeak.RATE_NORMAL) -> TextResult:
     """Timed phones for ``text``: eSpeak NG when available (``engine="auto"``), else the dictionary.
