@@ -58,6 +58,13 @@ def test_csv_one_column_per_channel_otherwise(points_model):
     assert float(rows[-1][0]) == pytest.approx(syn.times[-1], abs=1e-6)
 
 
+def test_csv_for_a_rig_that_is_not_arkit(weights_model):
+    custom = dataclasses.replace(weights_model, channels=("a", "b", "c", "d", "e", "f", "g", "h"))
+    assert not is_arkit(custom)
+    rows = list(csv.reader(io.StringIO(render(_synth(weights_model), custom, "csv")[0].decode())))
+    assert rows[0] == ["time", "a", "b", "c", "d", "e", "f", "g", "h"]
+
+
 def test_timecode():
     assert timecode(0.0, 60) == "00:00:00:00.000"
     assert timecode(61.5, 60) == "00:01:01:30.000"
@@ -107,6 +114,9 @@ def test_glbs_pass_the_khronos_validator(tmp_path, points_model, weights_model):
     cases["mesh_faces"] = (meshed, syn, points_model.n_basis + 1)
     one = synthesize(points_model, [("SIL", 0.0, 0.01)], fps=30)  # a single frame
     cases["one_frame"] = (points_model, one, points_model.n_basis + 1)
+    custom = dataclasses.replace(weights_model, channels=tuple(f"rig_{i}" for i in range(
+        len(weights_model.channels))))  # a rig that is not ARKit-named
+    cases["custom_rig"] = (custom, cases["arkit"][1], len(custom.channels))
     paths = []
     for name, (model, s, n_targets) in cases.items():
         body, media = render(s, model, "glb")
