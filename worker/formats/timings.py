@@ -53,8 +53,9 @@ Triples = list[tuple[str, float, float]]
 def read_timings(source: str | bytes | Path, fmt: str | None = None) -> tuple[list, str]:
     """Parse a timing file into ``(segments, inventory)``.
 
-    ``source`` is a path or the file's bytes (a ``str`` is taken as a path when such a file
-    exists, else as the content). ``fmt`` is one of :data:`FORMATS`, ``"rhubarb"`` (either
+    ``source`` is a path or the file's bytes; a ``str`` is a path when it is one line without
+    tabs that does not start a JSON value (a missing file is then an error), else the content.
+    ``fmt`` is one of :data:`FORMATS`, ``"rhubarb"`` (either
     Rhubarb form), or None to detect it from the content. Raises InvalidInput.
     """
     data, name = _read(source)
