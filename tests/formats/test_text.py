@@ -40,7 +40,7 @@ def test_espeak_dont_be_afraid():
         seconds = w.getnframes() / w.getframerate()
     assert seconds == pytest.approx(r.segments[-1].end, abs=1e-3)
     assert 0.8 < seconds < 2.5
-    assert r.segments[0].end >= EDGE_SIL_S[0]  # the padded lead-in keeps the first SIL real
+    assert r.segments[0].end >= EDGE_SIL_S[0] - espeak.INITIAL_CLOSURE_S  # a real leading SIL
 
 
 @needs_espeak
@@ -51,6 +51,23 @@ def test_espeak_punctuation_gives_pauses_and_numbers_are_read():
     assert r.tokens == ["wait", PAUSE_SHORT, "twenty", "one", "cats", PAUSE_LONG, "doctor", "who",
                         PAUSE_LONG]
     assert "W" in labels and "UW" in labels
+
+
+@needs_espeak
+def test_stop_closures_belong_to_the_stop():
+    """eSpeak puts a stop's event at its release; the silent closure before it is the stop's."""
+    import numpy as np
+
+    r = text_to_segments("Don't be a baby, Bob.")
+    with wave.open(io.BytesIO(r.wav_bytes)) as w:
+        sr, x = w.getframerate(), np.frombuffer(w.readframes(w.getnframes()), np.int16)
+    peak = np.abs(x).max()
+    inner = [s for s in r.segments[1:] if s.phoneme in ("B", "P")]
+    assert len(inner) == 5  # be, baby, Bob
+    for s in inner:  # the lips are shut (silence or voice bar) as the stop begins
+        a = int(s.start * sr)
+        assert np.abs(x[a: a + int(0.02 * sr)]).max() < 0.35 * peak, s
+        assert s.end - s.start >= 0.04, s
 
 
 def test_table_maps_to_the_phone_set():

@@ -239,15 +239,61 @@ def to_arpabet(name: str) -> tuple[str, ...]:
     return ("SP",)
 
 
+_STOPS = frozenset("P B T D K G CH JH".split())
+_FRAME_S = 0.005
+SILENCE_REL = 0.02  # a frame is closure silence below this share of the utterance's peak RMS
+MAX_CLOSURE_S = 0.15
+INITIAL_CLOSURE_S = 0.06  # an utterance-initial stop: its closure is indistinguishable from silence
+KEEP_PREV = 0.4  # the phone before a stop keeps at least this share of its interval
+
+
+def closure_onsets(out: EspeakOutput, events: list[tuple[str, int]]) -> list[tuple[str, int]]:
+    """Move each stop's start back to the onset of its closure silence.
+
+    eSpeak NG emits a stop's phoneme event at its release: the silent closure (lips shut for
+    P/B, tongue up for T/D/K/G) sits at the end of the previous phoneme's interval. Lip sync
+    needs the closure inside the stop, so the boundary moves back over the trailing run of
+    near-silent 5 ms frames (RMS < 2 % of the utterance's peak), by at most 0.15 s and leaving
+    the previous phone at least 40 % of its interval (an utterance-initial stop gets at most
+    0.06 s of the leading silence).
+    """
+    x = out.samples.astype(np.float64)
+    hop = max(1, int(round(_FRAME_S * out.sample_rate)))
+    n = len(x) // hop
+    if n == 0:
+        return events
+    rms = np.sqrt(np.mean(x[: n * hop].reshape(n, hop) ** 2, axis=1))
+    quiet = rms < SILENCE_REL * max(float(rms.max()), 1.0)
+    moved = list(events)
+    for k in range(len(events)):
+        name, start = events[k]
+        phones = to_arpabet(name)
+        if not phones or phones[0] not in _STOPS:
+            continue
+        if k == 0:
+            floor = max(0, start - int(INITIAL_CLOSURE_S * out.sample_rate))
+        else:
+            prev_start = moved[k - 1][1]
+            floor = max(prev_start + int(KEEP_PREV * (start - prev_start)),
+                        start - int(MAX_CLOSURE_S * out.sample_rate))
+        f = start // hop  # walk back over quiet frames that end at or before the release
+        while f - 1 >= 0 and (f - 1) * hop >= floor and quiet[f - 1]:
+            f -= 1
+        if f * hop < start - hop:  # at least one whole quiet frame
+            moved[k] = (name, f * hop)
+    return moved
+
+
 def timed_phones(out: EspeakOutput) -> list[tuple[str, float, float]]:
     """Phone segments ``(ARPAbet, start_s, end_s)`` tiling ``[0, duration]`` from ``out``.
 
     Leading audio before the first phoneme is SIL; modifier mnemonics extend the previous phone;
-    multi-phone mnemonics split their interval evenly; adjacent pauses merge.
+    multi-phone mnemonics split their interval evenly; adjacent pauses merge. Stop closures
+    move to their stop (:func:`closure_onsets`).
     """
     sr = float(out.sample_rate)
     total = len(out.samples)
-    events = [(n, min(max(s, 0), total)) for n, s in out.phonemes]
+    events = closure_onsets(out, [(n, min(max(s, 0), total)) for n, s in out.phonemes])
     segs: list[list] = []
     if not events or events[0][1] > 0:
         segs.append(["SIL", 0, events[0][1] if events else total])
