@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import contextlib
+import gc
 from pathlib import Path
 from typing import AsyncIterator
 
@@ -56,5 +57,15 @@ def create_app(settings: Settings | None = None, *, inprocess_workers: int = 0) 
 
 
 def app_factory() -> FastAPI:
-    """For ``uvicorn --factory service.app:app_factory`` (settings from the environment)."""
-    return create_app()
+    """For ``uvicorn --factory service.app:app_factory`` (settings from the environment).
+
+    Also tunes the garbage collector of the serving process: a curves reply allocates tens
+    of thousands of floats, and CPython's default generation-0 threshold (700) then runs a
+    collection several times per request; the objects are not cyclic, so a higher
+    threshold loses nothing and removes most collection pauses from the latency tail.
+    """
+    app = create_app()
+    gc.collect()
+    gc.freeze()  # what was loaded at start (modules, the app) is never scanned again
+    gc.set_threshold(100_000, 50, 50)
+    return app

@@ -117,8 +117,8 @@ def context() -> WorkerContext:
 
 
 # ---- synthesis ---------------------------------------------------------------------------
-def synthesize_params(params: dict[str, Any], registry: Registry, cache: ModelCache
-                      ) -> tuple[str, bytes, dict[str, Any]]:
+def synthesize_params(params: dict[str, Any], registry: Registry, cache: ModelCache,
+                      segments: list | None = None) -> tuple[str, bytes, dict[str, Any]]:
     """Run one synthesis request; returns (media type, body, summary).
 
     ``params``: ``phonemes`` (list of dicts), ``model`` (a reference), ``method``, ``fps``,
@@ -130,7 +130,8 @@ def synthesize_params(params: dict[str, Any], registry: Registry, cache: ModelCa
     version = registry.get(params["model"], field="model")
     model = cache.get(version.path)
     inventory = params.get("inventory") or "phones"
-    segments = parse_phonemes(params["phonemes"], normalize=inventory == "phones")
+    if segments is None:
+        segments = parse_phonemes(params["phonemes"], normalize=inventory == "phones")
     syn = synthesize(model, segments, fps=params.get("fps", 60), method=params.get("method", "cstv"),
                      lam=params.get("lam"), inventory=inventory)
     output = params.get("output", "curves")

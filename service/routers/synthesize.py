@@ -70,13 +70,14 @@ async def synthesize(req: SynthesisRequest, rt: RuntimeDep, _: SynthesizeScope) 
         raise InvalidInput(str(e)) from None  # bad content of the request: 422
     params = req.model_dump(exclude={"wait_s"})
     params["model"] = version.ref  # pin the version now: a later upload does not change it
-    parse_phonemes(params["phonemes"], normalize=params.get("inventory", "phones") == "phones")
+    segments = parse_phonemes(params["phonemes"], normalize=req.inventory == "phones")
     headers = {"X-Animeme-Model": version.ref}
     if wait > 0 and duration <= rt.settings.inline_max_duration_s:
         t0 = time.perf_counter()
         outcome = "failed"
         try:
-            media, body, _summary = tasks.synthesize_params(params, rt.registry, rt.ctx.cache)
+            media, body, _summary = tasks.synthesize_params(params, rt.registry, rt.ctx.cache,
+                                                            segments)
             outcome = "succeeded"
         finally:
             rt.metrics.jobs.labels(JobKind.synthesize.value, "inline", outcome).observe(
