@@ -195,6 +195,17 @@ def test_textgrid_short_format_ipa_and_utf16(tmp_path):
     assert _labels(segs) == ["SIL", "M", "EH", "R", "SP"] and inv == "phones"
 
 
+@pytest.mark.parametrize("label,phone", [
+    ("AH0", "AH"), ("ey1", "EY"), ("tʃ", "CH"), ("dʒ", "JH"), ("ɾ", "D"), ("ɑː", "AA"),
+    ("tʰ", "T"), ("n̩", "N"), ("ɚ", "ER"), ("ɜː", "ER"), ("aj", "AY"), ("əʊ", "OW"), ("", "SIL"),
+    ("spn", "SP"), ("<eps>", "SIL"),
+])
+def test_textgrid_phone_labels(label, phone):
+    from worker.formats.timings import phone_label
+
+    assert phone_label(label, "line 1") == phone
+
+
 def test_rhubarb_json_and_tsv_agree():
     j, inv_j = read_timings(RHUBARB_JSON.encode())
     t, inv_t = read_timings(RHUBARB_TSV.encode())

@@ -373,6 +373,9 @@ IPA_TO_ARPABET: dict[str, tuple[str, ...]] = {
     "ow": ("OW",), "oʊ": ("OW",), "əw": ("OW",), "ʊ": ("UH",), "u": ("UW",), "ʉ": ("UW",),
     "ʌ": ("AH",), "ə": ("AH",), "ɐ": ("AH",), "ɚ": ("ER",), "ɝ": ("ER",), "aj": ("AY",),
     "aɪ": ("AY",), "aw": ("AW",), "aʊ": ("AW",), "ɔj": ("OY",), "ɔɪ": ("OY",),
+    # British (english_uk_mfa): nurse vowel, centring diphthongs (their first part), GOAT
+    "ɜ": ("ER",), "ɪə": ("IH",), "eə": ("EH",), "ɛə": ("EH",), "ʊə": ("UH",), "əʊ": ("OW",),
+    "x": ("K",), "ɬ": ("L",),
 }
 _IPA_MARKS = re.compile("[ːˑʰʲʷ̩̥̃ˈˌ̚]")
 _MFA_SILENCE = {"", "sil", "sp", "spn", "<eps>", "<sil>", "silence"}
