@@ -9,9 +9,9 @@ from animeme.errors import InvalidInput
 from worker.formats import read_timings, text_to_segments
 from worker.formats.timings import FORMATS
 
-from .test_timings import AZURE, POLLY, RHUBARB_JSON, RHUBARB_TSV, TEXTGRID
+from .test_timings import AZURE, POLLY, RHUBARB_JSON, RHUBARB_TSV, RHUBARB_XML, TEXTGRID
 
-SAMPLES = [POLLY, AZURE, TEXTGRID, RHUBARB_JSON, RHUBARB_TSV]
+SAMPLES = [POLLY, AZURE, TEXTGRID, RHUBARB_JSON, RHUBARB_TSV, RHUBARB_XML]
 
 
 @st.composite

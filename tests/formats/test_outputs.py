@@ -17,7 +17,7 @@ from worker.formats.outputs import ARKIT_NAMES, LLF_BLENDSHAPES, is_arkit, timec
 from worker.synthesis import synthesize
 
 from .conftest import validate_glbs
-from .test_timings import AZURE, POLLY, RHUBARB_JSON, RHUBARB_TSV, TEXTGRID
+from .test_timings import AZURE, POLLY, RHUBARB_JSON, RHUBARB_TSV, RHUBARB_XML, TEXTGRID
 
 
 def _synth(model, text="Don't be afraid", fps=30, engine="cmudict"):
@@ -154,7 +154,7 @@ def test_point_glb_reproduces_the_decoded_frames(points_model):
     assert base.reshape(-1) * 1000 == pytest.approx(points_model.neutral, abs=1e-3)
 
 
-@pytest.mark.parametrize("sample", [POLLY, AZURE, TEXTGRID, RHUBARB_JSON, RHUBARB_TSV])
+@pytest.mark.parametrize("sample", [POLLY, AZURE, TEXTGRID, RHUBARB_JSON, RHUBARB_TSV, RHUBARB_XML])
 def test_timing_files_produce_curves(sample, weights_model):
     segs, inventory = read_timings(sample.encode())
     syn = synthesize(weights_model, segs, fps=30, inventory=inventory)

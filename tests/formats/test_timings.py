@@ -138,6 +138,23 @@ RHUBARB_JSON = json.dumps({
     ],
 }, indent=2)
 
+RHUBARB_XML = """<?xml version="1.0" encoding="utf-8"?>
+<rhubarbResult>
+  <metadata>
+    <soundFile>mary.wav</soundFile>
+    <duration>1.20</duration>
+  </metadata>
+  <mouthCues>
+    <mouthCue start="0.00" end="0.21">X</mouthCue>
+    <mouthCue start="0.21" end="0.35">A</mouthCue>
+    <mouthCue start="0.35" end="0.56">C</mouthCue>
+    <mouthCue start="0.56" end="0.70">E</mouthCue>
+    <mouthCue start="0.70" end="0.91">B</mouthCue>
+    <mouthCue start="0.91" end="1.20">X</mouthCue>
+  </mouthCues>
+</rhubarbResult>
+"""
+
 RHUBARB_TSV = "0.00\tX\n0.21\tA\n0.35\tC\n0.56\tE\n0.70\tB\n0.91\tX\n"
 
 
@@ -209,14 +226,17 @@ def test_textgrid_phone_labels(label, phone):
 def test_rhubarb_json_and_tsv_agree():
     j, inv_j = read_timings(RHUBARB_JSON.encode())
     t, inv_t = read_timings(RHUBARB_TSV.encode())
-    assert inv_j == inv_t == "visemes:rhubarb"
-    assert _labels(j) == _labels(t) == ["X", "A", "C", "E", "B", "X"]
+    x, inv_x = read_timings(RHUBARB_XML.encode())
+    assert inv_j == inv_t == inv_x == "visemes:rhubarb"
+    assert _labels(j) == _labels(t) == _labels(x) == ["X", "A", "C", "E", "B", "X"]
     assert [s.start for s in j] == pytest.approx([s.start for s in t])
+    assert [(s.start, s.end) for s in j] == [(s.start, s.end) for s in x]
+    assert read_timings(RHUBARB_XML.encode(), "rhubarb")[0] == x
 
 
 @pytest.mark.parametrize("text,fmt", [
     (POLLY, "polly"), (AZURE, "azure"), (TEXTGRID, "textgrid"),
-    (RHUBARB_JSON, "rhubarb-json"), (RHUBARB_TSV, "rhubarb-tsv"),
+    (RHUBARB_JSON, "rhubarb-json"), (RHUBARB_TSV, "rhubarb-tsv"), (RHUBARB_XML, "rhubarb-xml"),
 ])
 def test_detect_format(text, fmt):
     assert detect_format(text) == fmt
@@ -237,6 +257,9 @@ def test_detect_format(text, fmt):
     ("rhubarb-json", RHUBARB_JSON.replace('"value": "E"', '"value": "Q"'), r"mouthCues\[3\]: `value` 'Q' is not a rhubarb viseme"),
     ("rhubarb-json", RHUBARB_JSON.replace('"end": 0.56', '"end": 0.30'), r"mouthCues\[2\]: `end` 0.3 is before `start`"),
     ("rhubarb-json", '{"mouthCues": [', r"rhubarb json line 1: not JSON"),
+    ("rhubarb-xml", RHUBARB_XML.replace('start="0.56"', 'start="soon"'), r"mouthCue 4: `start` 'soon' is not a number"),
+    ("rhubarb-xml", RHUBARB_XML.replace(">E<", ">Q<"), r"mouthCue 4: `value` 'Q' is not a rhubarb viseme"),
+    ("rhubarb-xml", RHUBARB_XML.replace("</mouthCues>", ""), r"rhubarb xml line 1[56]: not well-formed"),
     ("rhubarb-tsv", RHUBARB_TSV.replace("0.56\tE", "0.5x\tE"), r"line 4: start time '0.5x' is not a number"),
     ("rhubarb-tsv", RHUBARB_TSV.replace("0.56\tE", "0.56 E"), r"line 4: expected `start<TAB>shape`"),
 ])

@@ -20,6 +20,7 @@ format             what it is                                             invent
                    "end", "value"}]}``
 ``rhubarb-tsv``    Rhubarb Lip Sync ``-f tsv``: ``start<TAB>shape`` lines;  ``visemes:rhubarb``
                    each cue lasts until the next
+``rhubarb-xml``    Rhubarb Lip Sync ``-f xml``: ``<mouthCue start end>``     ``visemes:rhubarb``
 =================  =====================================================  ==================
 
 Event formats (Polly, Azure, Rhubarb TSV) give only start times: a unit lasts until the next
@@ -39,7 +40,7 @@ from animeme.phones import normalize_phone
 from animeme.visemes import inventory_name, normalize_viseme
 from worker.formats._segments import make_segments
 
-FORMATS = ("polly", "azure", "textgrid", "rhubarb-json", "rhubarb-tsv")
+FORMATS = ("polly", "azure", "textgrid", "rhubarb-json", "rhubarb-tsv", "rhubarb-xml")
 LAST_UNIT_S = 0.12
 MAX_BYTES = 20 * 1024 * 1024
 _SIL = {"polly": "sil", "azure": "0", "rhubarb": "X"}
@@ -63,7 +64,8 @@ def read_timings(source: str | bytes | Path, fmt: str | None = None) -> tuple[li
     if fmt is None:
         fmt = detect_format(text, name)
     elif fmt == "rhubarb":
-        fmt = "rhubarb-json" if text.lstrip().startswith("{") else "rhubarb-tsv"
+        head = text.lstrip()[:1]
+        fmt = {"{": "rhubarb-json", "<": "rhubarb-xml"}.get(head, "rhubarb-tsv")
     if fmt not in FORMATS:
         raise InvalidInput(f"`format` {fmt!r} is unknown; allowed: {', '.join(FORMATS)}, rhubarb")
     parse, inventory = _PARSERS[fmt]
@@ -123,6 +125,8 @@ def detect_format(text: str, name: str = "") -> str:
         return "textgrid"
     if '"mouthCues"' in head or name.lower().endswith(".json") and "mouthCues" in text:
         return "rhubarb-json"
+    if head.startswith("<") and "<rhubarbResult" in head:
+        return "rhubarb-xml"
     if re.search(r'"(audio_?offset|AudioOffset|visemeId|VisemeId|viseme_id)"', head, re.I):
         return "azure"
     if re.search(r'"time"\s*:', head) and re.search(r'"type"\s*:', head):
@@ -314,9 +318,14 @@ def parse_rhubarb_json(text: str) -> Triples:
         raise InvalidInput(f"rhubarb json line {e.lineno}: not JSON ({e.msg})") from None
     if not isinstance(doc, dict) or not isinstance(doc.get("mouthCues"), list):
         raise InvalidInput("rhubarb json: expected an object with a `mouthCues` list")
+    return _rhubarb_cues(doc["mouthCues"], lambda k: f"rhubarb json mouthCues[{k}]", "rhubarb json")
+
+
+def _rhubarb_cues(cues: list, where_of, source: str) -> Triples:
+    """Rhubarb cues ``{"start", "end", "value"}`` -> shapes, checked; silence before the first."""
     triples: Triples = []
-    for k, cue in enumerate(doc["mouthCues"]):
-        where = f"rhubarb json mouthCues[{k}]"
+    for k, cue in enumerate(cues):
+        where = where_of(k)
         if not isinstance(cue, dict):
             raise InvalidInput(f"{where}: must be an object with start, end, value")
         for key in ("start", "end", "value"):
@@ -329,10 +338,37 @@ def parse_rhubarb_json(text: str) -> Triples:
             raise InvalidInput(f"{where}: `start` {start} overlaps the previous cue (ends {triples[-1][2]})")
         triples.append((normalize_viseme(cue["value"], "rhubarb", field="value", where=where), start, end))
     if not triples:
-        raise InvalidInput("rhubarb json: `mouthCues` is empty")
+        raise InvalidInput(f"{source}: `mouthCues` is empty")
     if triples[0][1] > 0:
         triples.insert(0, (_SIL["rhubarb"], 0.0, triples[0][1]))
     return triples
+
+
+def parse_rhubarb_xml(text: str) -> Triples:
+    """Rhubarb Lip Sync XML (``<mouthCue start= end=>shape</mouthCue>``) -> Rhubarb shapes."""
+    import xml.etree.ElementTree as ET
+
+    try:
+        root = ET.fromstring(text)
+    except ET.ParseError as e:
+        raise InvalidInput(f"rhubarb xml line {e.position[0]}: not well-formed XML") from None
+    cues = root.findall("./mouthCues/mouthCue")
+    if root.tag != "rhubarbResult" or not cues:
+        raise InvalidInput("rhubarb xml: expected <rhubarbResult><mouthCues><mouthCue start=... end=...>")
+    as_json = []
+    for k, cue in enumerate(cues):
+        where = f"rhubarb xml mouthCue {k + 1}"
+        item = {"value": (cue.text or "").strip()}
+        for key in ("start", "end"):
+            raw = cue.get(key)
+            if raw is None:
+                raise InvalidInput(f"{where}: missing attribute `{key}`")
+            try:
+                item[key] = float(raw)
+            except ValueError:
+                raise InvalidInput(f"{where}: `{key}` {raw!r} is not a number") from None
+        as_json.append(item)
+    return _rhubarb_cues(as_json, lambda k: f"rhubarb xml mouthCue {k + 1}", "rhubarb xml")
 
 
 def parse_rhubarb_tsv(text: str) -> Triples:
@@ -536,4 +572,5 @@ _PARSERS = {
     "textgrid": (parse_textgrid, "phones"),
     "rhubarb-json": (parse_rhubarb_json, inventory_name("rhubarb")),
     "rhubarb-tsv": (parse_rhubarb_tsv, inventory_name("rhubarb")),
+    "rhubarb-xml": (parse_rhubarb_xml, inventory_name("rhubarb")),
 }
