@@ -65,6 +65,18 @@ def test_csv_for_a_rig_that_is_not_arkit(weights_model):
     assert rows[0] == ["time", "a", "b", "c", "d", "e", "f", "g", "h"]
 
 
+def test_mediapipe_neutral_channel_keeps_a_model_arkit(weights_model):
+    chans = ("_neutral", *weights_model.channels[1:])
+    mp = dataclasses.replace(weights_model, channels=chans)
+    assert is_arkit(mp)
+    syn = _synth(weights_model)
+    g = pygltflib.GLTF2.load_from_bytes(render(syn, mp, "glb")[0])
+    neutral = _floats(g, g.meshes[0].primitives[0].targets[0]["POSITION"], (-1, 3))
+    assert not neutral.any()  # "_neutral" moves nothing
+    header = render(syn, mp, "csv")[0].decode().splitlines()[0]
+    assert "_neutral" not in header
+
+
 def test_timecode():
     assert timecode(0.0, 60) == "00:00:00:00.000"
     assert timecode(61.5, 60) == "00:01:01:30.000"

@@ -256,6 +256,8 @@ def _bump(v: np.ndarray, ax: float, ay: float, r: float, d: tuple[float, float, 
 def _displacement(name: str, v: np.ndarray, is_lower: np.ndarray) -> np.ndarray:
     """The stand-in's displacement for one target (jaw targets move everything below the mouth)."""
     # the jaw carries the lower lip and chin fully, the sides of the face less
+    if name.startswith("_"):  # MediaPipe's "_neutral" score: no shape of its own
+        return np.zeros_like(v)
     below = is_lower.astype(float) * (1.0 - 0.7 * np.clip(np.abs(v[:, 0]) / 0.075, 0.0, 1.0) ** 2)
     jaw = {"jawOpen": (0.0, -0.025, -0.004), "jawForward": (0.0, 0.0, 0.008),
            "jawLeft": (0.008, 0.0, 0.0), "jawRight": (-0.008, 0.0, 0.0)}
