@@ -75,7 +75,20 @@ def ordinal_words(n: int) -> list[str]:
     return words
 
 
+def year_words(n: int) -> list[str]:
+    """A year read in pairs: ``1999 -> nineteen ninety nine``, ``1905 -> nineteen oh five``,
+    ``1900 -> nineteen hundred``; 2000-2009 stay cardinals (``two thousand five``)."""
+    hi, lo = divmod(n, 100)
+    if 2000 <= n <= 2009:
+        return number_words(n)
+    if lo == 0:
+        return number_words(hi) + ["hundred"]
+    return number_words(hi) + (["oh"] if lo < 10 else []) + number_words(lo)
+
+
 def _decimal_words(text: str) -> list[str]:
+    if re.fullmatch(r"1[1-9]\d\d|20\d\d", text):
+        return year_words(int(text))  # a bare 4-digit number in 1100-2099 is most often a year
     whole, _, frac = text.replace(",", "").partition(".")
     words = number_words(int(whole))
     if frac:
@@ -103,7 +116,8 @@ def _time_words(text: str) -> list[str]:
 def normalize_text(text: str) -> list[str]:
     """Lower-case word tokens plus PAUSE_SHORT / PAUSE_LONG markers for ``text``.
 
-    Handles cardinals (with thousands separators and decimals), ordinals (``21st``), money
+    Handles cardinals (with thousands separators and decimals), years (a bare 4-digit number
+    in 1100-2099: ``1999`` -> nineteen ninety nine), ordinals (``21st``), money
     (``$5.50``), clock times (``10:30``), common abbreviations (``Dr.``, ``e.g.``), spelled
     initialisms (``U.S.``), symbols (``&``, ``%``) and punctuation pauses. Characters it does
     not know (emoji, other scripts) are dropped.
