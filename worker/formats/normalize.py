@@ -34,10 +34,10 @@ _CURRENCY = {"$": ("dollar", "dollars", "cent", "cents"), "£": ("pound", "pound
              "€": ("euro", "euros", "cent", "cents")}
 
 _TOKEN = re.compile(
-    r"(?P<money>[$£€]\d[\d,]*(?:\.\d+)?)"
+    r"(?P<money>[$£€](?:\d{1,3}(?:,\d{3})+|\d+)(?:\.\d+)?)"
     r"|(?P<time>\d{1,2}:\d{2})"
     r"|(?P<ordinal>\d+(?:st|nd|rd|th))\b"
-    r"|(?P<number>\d[\d,]*(?:\.\d+)?)"
+    r"|(?P<number>(?:\d{1,3}(?:,\d{3})+|\d+)(?:\.\d+)?)"
     r"|(?P<numabbr>\b[Nn]o\.(?=\s*\d))"
     r"|(?P<abbr>(?:[A-Za-z]\.){2,}|[A-Za-z]+\.(?=\s|$))"
     r"|(?P<word>[A-Za-z]+(?:['’][A-Za-z]+)*)"
