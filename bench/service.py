@@ -62,7 +62,8 @@ def tree_cpu(pid: int) -> float:
     for d in os.listdir("/proc"):
         if d.isdigit():
             try:
-                f = open(f"/proc/{d}/stat").read().rsplit(")", 1)[1].split()
+                with open(f"/proc/{d}/stat") as fh:
+                    f = fh.read().rsplit(")", 1)[1].split()
             except OSError:
                 continue
             stats[int(d)] = (int(f[1]), (int(f[11]) + int(f[12])) / tck)
