@@ -29,6 +29,7 @@ def load_or_build_model(ref: str | None):
     return build_tuned(synthetic_corpus(300, seed=1), name="synthetic")
 
 
+
 def random_utterance(model, seconds: float, seed: int = 0):
     """Phones drawn from the model's inventory, timed by its duration statistics."""
     rng = np.random.default_rng(seed)

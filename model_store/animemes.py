@@ -22,6 +22,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from animeme.phones import BILABIALS
+
 DEGREE = 5
 N_COEF = DEGREE + 1
 N_SAMPLES = 21
@@ -58,6 +60,8 @@ class Occurrences:
     pose: np.ndarray        # (n, N) mean pose over the occurrence (flat statistics)
     duration: np.ndarray    # (n,) seconds
     utt: np.ndarray         # (n,) index of the utterance each came from
+    key_pose: np.ndarray | None = None   # (n, N) pose at the bilabial closure (NaN elsewhere)
+    key_tau: np.ndarray | None = None    # (n,) its normalised time within the phone
 
 
 def sample_trajectory(W: np.ndarray, fps: float, phones: Sequence[tuple[str, float, float]],
@@ -84,15 +88,50 @@ def fit_quintics(samples: np.ndarray) -> np.ndarray:
     return np.einsum("km,nmd->nkd", _PINV, samples)
 
 
+KEY_WINDOW_S = 0.04    # the closure is looked for this far beyond each side of the phone
+
+
+def closure_keyposes(W: np.ndarray, fps: float, phones, aperture: np.ndarray,
+                     lead_s: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+    """Pose and normalised time of the tightest lip closure of every bilabial occurrence.
+
+    ``aperture`` : (T,) lip opening per frame (e.g. the inner-lip gap). Averaging trajectories
+    whose closures are not simultaneous fills the closure in; the keypose keeps it.
+    """
+    n, N = len(phones), W.shape[1]
+    pose, tau = np.full((n, N), np.nan), np.full(n, np.nan)
+    t = np.arange(W.shape[0]) / fps
+    for k, (p, s, e) in enumerate(phones):
+        if p not in BILABIALS:
+            continue
+        s, e = s - lead_s, e - lead_s
+        sel = np.flatnonzero((t >= s - KEY_WINDOW_S) & (t <= e + KEY_WINDOW_S))
+        if sel.size == 0:
+            sel = np.array([int(np.clip(round(0.5 * (s + e) * fps), 0, W.shape[0] - 1))])
+        f = sel[np.argmin(aperture[sel])]
+        pose[k] = W[f]
+        tau[k] = (t[f] - s) / (e - s) if e > s else 0.5
+    return pose, tau
+
+
 def collect_occurrences(weights: Sequence[np.ndarray], fps: Sequence[float],
                         phones: Sequence[Sequence[tuple[str, float, float]]],
-                        lead_s: float = 0.0) -> Occurrences:
-    """Occurrences of every phone of every utterance (SIL pads both edges as context)."""
+                        lead_s: float = 0.0,
+                        apertures: Sequence[np.ndarray] | None = None) -> Occurrences:
+    """Occurrences of every phone of every utterance (SIL pads both edges as context).
+
+    With ``apertures`` (per utterance (T,) lip openings), bilabial closure keyposes too.
+    """
     labels, prevs, nexts, coefs, poses, durs, utt = [], [], [], [], [], [], []
+    kposes, ktaus = [], []
     for u, (W, f, ph) in enumerate(zip(weights, fps, phones)):
         S = sample_trajectory(W, f, ph, lead_s)
         coefs.append(fit_quintics(S))
         poses.append(S.mean(axis=1))
+        if apertures is not None:
+            kp, kt = closure_keyposes(W, f, ph, apertures[u], lead_s)
+            kposes.append(kp)
+            ktaus.append(kt)
         names = [p[0] for p in ph]
         labels += names
         prevs += ["SIL"] + names[:-1]
@@ -100,7 +139,9 @@ def collect_occurrences(weights: Sequence[np.ndarray], fps: Sequence[float],
         durs.append([p[2] - p[1] for p in ph])
         utt.append(np.full(len(ph), u))
     return Occurrences(labels, prevs, nexts, np.concatenate(coefs), np.concatenate(poses),
-                       np.concatenate(durs).astype(np.float64), np.concatenate(utt))
+                       np.concatenate(durs).astype(np.float64), np.concatenate(utt),
+                       np.concatenate(kposes) if kposes else None,
+                       np.concatenate(ktaus) if ktaus else None)
 
 
 @dataclass(frozen=True)
@@ -125,6 +166,20 @@ class Flat:
 
 
 @dataclass(frozen=True)
+class KeyLevel:
+    """Closure keyposes of one context level: keys, counts, mean pose, its variance, tau."""
+
+    keys: tuple[str, ...]
+    count: np.ndarray       # (K,)
+    pose: np.ndarray        # (K, N)
+    var: np.ndarray         # (K, N)
+    tau: np.ndarray         # (K,)
+
+    def index(self) -> dict[str, int]:
+        return {k: i for i, k in enumerate(self.keys)}
+
+
+@dataclass(frozen=True)
 class Inventory:
     """The statistics of one unit inventory (phones, or the visemes of one scheme)."""
 
@@ -136,6 +191,7 @@ class Inventory:
     dur_mean: np.ndarray    # (K,) seconds
     dur_std: np.ndarray     # (K,)
     dur_count: np.ndarray   # (K,)
+    keyposes: dict | None = None   # {"tri"|"bi"|"uni": KeyLevel} for bilabial units
 
     @property
     def units(self) -> tuple[str, ...]:
@@ -182,4 +238,61 @@ def build_inventory(occ: Occurrences, label_map: Callable[[str], str] | None = N
     dmean = np.array([occ.duration[g].mean() for g in groups])
     dstd = np.array([occ.duration[g].std(ddof=1) if len(g) > 1 else 0.0 for g in groups])
     flat = Flat(tuple(names), fcount, fmean, fvar)
-    return Inventory(tri, bi, uni, flat, tuple(names), dmean, dstd, fcount)
+    keys = None
+    if occ.key_pose is not None:
+        keys = {"tri": [tri_key(a, b, c) for a, b, c in zip(pv, ph, nx)],
+                "bi": [bi_key(a, b) for a, b in zip(pv, ph)], "uni": ph}
+        keys = _key_levels(occ, keys, ph)
+    return Inventory(tri, bi, uni, flat, tuple(names), dmean, dstd, fcount, keys)
+
+
+def _key_levels(occ: Occurrences, keys: dict[str, list[str]], units: list[str]) -> dict | None:
+    """Keypose tables for the units all of whose occurrences are bilabial."""
+    has = ~np.isnan(occ.key_tau)
+    pure = {u for u in set(units)} - {u for u, h in zip(units, has) if not h}
+    if not pure:
+        return None
+    out = {}
+    for level, lk in keys.items():
+        sel = [i for i, u in enumerate(units) if u in pure]
+        names, groups = _group([lk[i] for i in sel])
+        idx = [np.asarray(sel)[g] for g in groups]
+        out[level] = KeyLevel(
+            tuple(names), np.array([len(g) for g in idx], dtype=np.int64),
+            np.stack([occ.key_pose[g].mean(axis=0) for g in idx]),
+            np.stack([occ.key_pose[g].var(axis=0, ddof=1) if len(g) > 1 else np.zeros(occ.key_pose.shape[1])
+                      for g in idx]),
+            np.array([occ.key_tau[g].mean() for g in idx]))
+    return out
+
+
+def _shrink_level(child: Level, parent: Level, parent_key, kappa: float) -> Level:
+    """Shrink each child group toward its parent group (empirical-Bayes style).
+
+    mu' = (n mu + kappa mu_parent) / (n + kappa);  V' = ((n-1) V + kappa V_parent) / (n-1+kappa).
+    The counts stay the raw counts (they decide which level synthesis uses).
+    """
+    pix = parent.index()
+    coef, var = child.coef.copy(), child.var.copy()
+    for k, key in enumerate(child.keys):
+        r = pix.get(parent_key(key))
+        if r is None:
+            continue
+        n = float(child.count[k])
+        coef[k] = (n * child.coef[k] + kappa * parent.coef[r]) / (n + kappa)
+        var[k] = ((n - 1) * child.var[k] + kappa * parent.var[r]) / max(n - 1 + kappa, 1e-12)
+    return Level(child.keys, child.count, coef, var)
+
+
+def shrink_inventory(inv: Inventory, kappa: float) -> Inventory:
+    """Context tables whose sparse groups borrow strength from the coarser level.
+
+    ``kappa`` = 0 is the paper (each level's own statistics); kappa > 0 shrinks biphones toward
+    their phone and triphones toward their (shrunk) left biphone, by kappa pseudo-occurrences.
+    """
+    if kappa <= 0:
+        return inv
+    bi = _shrink_level(inv.bi, inv.uni, lambda k: k.split("-", 1)[1], kappa)
+    tri = _shrink_level(inv.tri, bi, lambda k: k.split("+", 1)[0], kappa)
+    return Inventory(tri, bi, inv.uni, inv.flat, inv.dur_keys, inv.dur_mean, inv.dur_std,
+                     inv.dur_count, inv.keyposes)

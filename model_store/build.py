@@ -19,7 +19,7 @@ import numpy as np
 
 from animeme.errors import InvalidInput
 from animeme.phones import SIL
-from model_store.animemes import build_inventory, collect_occurrences
+from model_store.animemes import build_inventory, collect_occurrences, shrink_inventory
 from model_store.basis import Basis, fit_weights, identity_basis, select_basis
 from model_store.corpus import Corpus
 from model_store.format import Model, freeze
@@ -32,6 +32,10 @@ DEFAULT_PARAMS = {
     "solve_rate": 100.0,        # internal synthesis grid (Hz)
     "diff_order": 2,            # k of the Delta^k smoothness term
     "min_count": 2,             # a context level is used when its count >= min_count
+    "shrink": 0.0,              # pseudo-occurrences pulling sparse contexts to their parent
+    "d_power": 1.0,             # D_t = n_i^-d_power (1: equal total weight per phone)
+    "closure_weight": 0.0,      # weight of the bilabial closure keypose target (0: paper)
+    "closure_hold_s": 0.02,     # the keypose target covers +- this around its time
 }
 
 
@@ -90,11 +94,15 @@ def assemble(prep: Prepared, params: dict | None = None, name: str = "model",
     p = _merge(DEFAULT_PARAMS, params or {})
     idx = range(len(prep.W)) if subset is None else list(subset)
     utts = [prep.corpus.utterances[i] for i in idx]
-    occ = collect_occurrences([prep.W[i] for i in idx], [u.fps for u in utts],
-                              [u.phones for u in utts], lead_s=p["av_lead_s"])
-    inventories = {"phones": build_inventory(occ)}
+    Ws = [prep.W[i] for i in idx]
+    aperture = aperture_fn(prep.corpus.kind, prep.corpus.channels, prep.corpus.meta, prep.basis)
+    occ = collect_occurrences(Ws, [u.fps for u in utts], [u.phones for u in utts],
+                              lead_s=p["av_lead_s"],
+                              apertures=None if aperture is None else [aperture(W) for W in Ws])
+    kappa = float(p["shrink"])
+    inventories = {"phones": shrink_inventory(build_inventory(occ), kappa)}
     for inv_name, fn in (label_maps if label_maps is not None else _viseme_maps()).items():
-        inventories[inv_name] = build_inventory(occ, fn)
+        inventories[inv_name] = shrink_inventory(build_inventory(occ, fn), kappa)
     Wsub = np.concatenate([prep.W[i] for i in idx])
     weight_var = np.maximum(Wsub.var(axis=0), 1e-12)
     m = dict(prep.corpus.meta)
@@ -114,6 +122,23 @@ def assemble(prep: Prepared, params: dict | None = None, name: str = "model",
         created=_dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds"),
     )
     return freeze(model)
+
+
+def aperture_fn(kind: str, channels, meta: dict, basis: Basis):
+    """Lip opening per frame as a function of the weights W (T, N), or None.
+
+    Points: the distance between the ``closure_pair`` inner-lip points (mm), computed from
+    the weights through the basis. Weights: the ``jawOpen`` channel, if the model has one.
+    """
+    if kind == "points" and meta.get("closure_pair"):
+        i, j = meta["closure_pair"]
+        d0 = basis.x0[3 * i:3 * i + 3] - basis.x0[3 * j:3 * j + 3]
+        dB = basis.B[:, 3 * i:3 * i + 3] - basis.B[:, 3 * j:3 * j + 3]
+        return lambda W: np.linalg.norm(d0 + W @ dB, axis=1)
+    if kind == "weights" and "jawOpen" in channels:
+        c = list(channels).index("jawOpen")
+        return lambda W: W[:, c]
+    return None
 
 
 def _merge(base: dict, over: dict) -> dict:

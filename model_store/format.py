@@ -13,6 +13,7 @@ Layout (format_version 1)::
     /inventories/NAME/{tri,bi,uni}/{keys,count,coef,var}   (K,), (K,), (K,6,N), (K,G,N)
     /inventories/NAME/flat/{keys,count,mean,var}           (K,), (K,), (K,N), (K,N)
     /inventories/NAME/durations/{keys,mean,std,count}      (K,) each
+    /inventories/NAME/keyposes/{tri,bi,uni}/{keys,count,pose,var,tau}   bilabial closures
 
 ``NAME`` is ``phones`` and, optionally, ``visemes:SCHEME``. ``load_model`` reads everything
 into numpy arrays (no h5py handle escapes), checks shapes against each other and returns a
@@ -34,7 +35,7 @@ import h5py
 import numpy as np
 
 from animeme.errors import ModelFormatError
-from model_store.animemes import GRID, N_COEF, Flat, Inventory, Level
+from model_store.animemes import GRID, N_COEF, Flat, Inventory, KeyLevel, Level
 
 FORMAT = "animeme-model"
 FORMAT_VERSION = 1
@@ -159,6 +160,13 @@ def save_model(model: Model, path: str | os.PathLike) -> Path:
                 fl.create_dataset("count", data=inv.flat.count.astype(np.int32))
                 fl.create_dataset("mean", data=inv.flat.mean.astype(np.float32))
                 fl.create_dataset("var", data=inv.flat.var.astype(np.float32))
+                if inv.keyposes:
+                    for lvl, kl in inv.keyposes.items():
+                        kg = g.create_group(f"keyposes/{lvl}")
+                        kg.create_dataset("keys", data=np.array(kl.keys, dtype=object), dtype=_STR)
+                        kg.create_dataset("count", data=kl.count.astype(np.int32))
+                        for k in ("pose", "var", "tau"):
+                            kg.create_dataset(k, data=getattr(kl, k).astype(np.float32))
                 d = g.create_group("durations")
                 d.create_dataset("keys", data=np.array(inv.dur_keys, dtype=object), dtype=_STR)
                 d.create_dataset("mean", data=inv.dur_mean.astype(np.float64))
@@ -197,8 +205,18 @@ def _read_inventory(g: h5py.Group, N: int, where: str) -> Inventory:
     if flat.mean.shape != (len(fkeys), N) or flat.var.shape != (len(fkeys), N):
         raise ModelFormatError(f"{where}/flat: inconsistent shapes")
     d = g["durations"]
+    keyposes = None
+    if "keyposes" in g:
+        keyposes = {}
+        for lvl in g["keyposes"]:
+            kg = g["keyposes"][lvl]
+            kl = KeyLevel(_strs(kg["keys"]), _ro(kg["count"][()]),
+                          *(_ro(kg[k][()].astype(np.float64)) for k in ("pose", "var", "tau")))
+            if kl.pose.shape != (len(kl.keys), N) or kl.tau.shape != (len(kl.keys),):
+                raise ModelFormatError(f"{where}/keyposes/{lvl}: inconsistent shapes")
+            keyposes[lvl] = kl
     return Inventory(tri, bi, uni, flat, _strs(d["keys"]), _ro(d["mean"][()]), _ro(d["std"][()]),
-                     _ro(d["count"][()]))
+                     _ro(d["count"][()]), keyposes)
 
 
 def load_model(path: str | os.PathLike) -> Model:

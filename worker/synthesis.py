@@ -7,8 +7,8 @@ Decisions the paper leaves open, fixed here:
   phone never loses its target at 25 fps and lambda means the same at every output rate.
   A phone too short to own a grid frame still contributes its target (at tau = 0.5) to the
   nearest frame.
-- **Weights.** ``D_t = 1 / n_i`` for the n_i grid frames of phone i (equal total weight per
-  phone). The smoothness term is scaled to be independent of the grid and of each
+- **Weights.** ``D_t = n_i^-d_power`` for the n_i grid frames of phone i (d_power = 1, the
+  paper's "equal total weight per phone", unless held-out tuning chose otherwise). The smoothness term is scaled to be independent of the grid and of each
   dimension's scale: ``lam * (tau0 * rate)^(2k-1) / weight_var_d`` with tau0 = 0.1 s, i.e. lam
   weighs the integrated squared k-th derivative, in units of a typical phone and of the
   dimension's spread, against the per-phone normalised target error.
@@ -19,6 +19,12 @@ Decisions the paper leaves open, fixed here:
   else the left biphone's, else the phone's (silence pads both edges). citv takes the phone's,
   flat its constant mean/variance (Ezzat's MMM). ``dominance`` is a Cohen-Massaro blend of
   the flat targets (no solve). The level used is returned per phone.
+- **Beyond the paper** (each chosen on held-out data at build time, off when 0): sparse
+  contexts shrunk toward their parent level (``shrink``, applied to the stored tables), and
+  for cstv a **bilabial closure keypose**: the mean pose at the tightest lip closure of the
+  context's P/B/M occurrences, added as a target held over +-closure_hold_s around its mean
+  time, weighted ``closure_weight`` times the phone's frame weight. Averaging trajectories
+  whose closures are not simultaneous fills the closure in; the keypose restores it.
 """
 
 from __future__ import annotations
@@ -129,8 +135,38 @@ def _choose(model: Model, phones, method: str, inventory: str):
     return picks
 
 
-def _targets(model: Model, phones, picks, t: np.ndarray, lead: float):
-    """Per grid frame: a = sum D/V and b = sum D mu/V, (J, N) each."""
+_KEY_ORDER = {"triphone": ("tri", "bi", "uni"), "biphone": ("bi", "uni"), "phone": ("uni",)}
+
+
+def _keyposes(model: Model, phones, picks, inventory: str) -> list[tuple[int, object, int]]:
+    """(phone index, KeyLevel, row) of the closure keypose of every bilabial phone, taken at
+    the animeme's own context level or the next coarser one that has it."""
+    kp = model.inventories[inventory].keyposes
+    if not kp:
+        return []
+    sil = _silence_unit(inventory)
+    names = [p[0] for p in phones]
+    out = []
+    for n, (name, pick) in enumerate(zip(names, picks)):
+        if name not in kp["uni"].index():
+            continue
+        prev = names[n - 1] if n else sil
+        nxt = names[n + 1] if n + 1 < len(names) else sil
+        keys = {"tri": tri_key(prev, name, nxt), "bi": bi_key(prev, name), "uni": name}
+        for lvl in _KEY_ORDER.get(pick[0], ()):
+            row = kp[lvl].index().get(keys[lvl])
+            if row is not None and (lvl == "uni" or kp[lvl].count[row] >= int(model.params.get("min_count", 2))):
+                out.append((n, kp[lvl], row))
+                break
+    return out
+
+
+def _targets(model: Model, phones, picks, t: np.ndarray, lead: float, keys=()):
+    """Per grid frame: a = sum D/V and b = sum D mu/V, (J, N) each.
+
+    ``keys`` (from ``_keyposes``) add each bilabial's closure pose at its own time, weighted
+    ``closure_weight`` times the phone's per-frame weight.
+    """
     s = np.array([p[1] for p in phones]) - lead
     e = np.array([p[2] for p in phones]) - lead
     L, J = len(phones), t.shape[0]
@@ -147,7 +183,7 @@ def _targets(model: Model, phones, picks, t: np.ndarray, lead: float):
     pi = np.concatenate([i, empty])
     ti = np.concatenate([tau, np.full(empty.size, 0.5)])
     n[empty] = 1
-    D = 1.0 / n[pi]
+    D = n[pi].astype(np.float64) ** -float(model.params.get("d_power", 1.0))
     mu, V = _eval_stats(model, picks, pi, ti)
     floor = model.params["var_floor"] * model.weight_var
     V = np.maximum(V, floor)
@@ -156,6 +192,21 @@ def _targets(model: Model, phones, picks, t: np.ndarray, lead: float):
     if empty.size:
         np.add.at(a, fi[J:], w[J:])
         np.add.at(b, fi[J:], (w * mu)[J:])
+    cw = float(model.params.get("closure_weight", 0.0))
+    if keys and cw > 0:
+        ph = np.array([k[0] for k in keys])
+        pose = np.stack([k[1].pose[k[2]] for k in keys])
+        kvar = np.maximum(np.stack([k[1].var[k[2]] for k in keys]), floor)
+        tk = s[ph] + np.array([k[1].tau[k[2]] for k in keys]) * dur[ph]
+        # hold the closure over +-closure_hold_s (a bilabial closure lasts tens of ms, and a
+        # one-frame target could fall between output frames)
+        h = int(round(float(model.params.get("closure_hold_s", 0.02)) * rate))
+        offs = np.arange(-h, h + 1)
+        fk = np.clip(np.rint((tk - t[0]) * rate).astype(int)[:, None] + offs, 0, J - 1)   # (K, H)
+        wk = cw * (n[ph].astype(np.float64) ** -float(model.params.get("d_power", 1.0)))[:, None] / kvar
+        wk = np.repeat(wk / offs.size, offs.size, axis=0)
+        np.add.at(a, fk.ravel(), wk)
+        np.add.at(b, fk.ravel(), wk * np.repeat(pose, offs.size, axis=0))
     return a, b
 
 
@@ -256,7 +307,8 @@ def synthesize(model: Model, segments: Sequence, fps: float = 60.0, method: str 
     if method == "dominance":
         y = _dominance(model, phones, picks, t_out, lead)
     else:
-        a, b = _targets(model, phones, picks, t, lead)
+        keys = _keyposes(model, phones, picks, inventory) if method == "cstv" else []
+        a, b = _targets(model, phones, picks, t, lead, keys)
         k = int(model.params.get("diff_order", 2))
         used_lam = float(model.lam[method] if lam is None else lam)
         lam_d = used_lam * (TAU0_S * rate) ** (2 * k - 1) / model.weight_var

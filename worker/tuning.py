@@ -3,11 +3,14 @@
 METHOD.md step 7: lambda is chosen at build time by held-out error. The training
 utterances are split (seeded) into a fit part and a validation part (``val_share``); tables
 are assembled from the fit part and every candidate is scored on the validation part by
-the basis-weighted squared weight error ``sum_d |b_d|^2 (y_d - w*_d)^2`` (for an orthogonal
-basis this is the point-space error minus the constant basis residual; for a weight model
-the plain squared channel error). The variance floor and the audio-visual lead are chosen
-for cstv, then each method's lambda at that setting, and the dominance baseline's
-(theta, c) likewise, so every baseline is tuned as carefully as our method. The final model
+the squared weight error through the basis, ``(y - w*) G (y - w*)^T`` with ``G`` giving the
+mean squared point error over all points plus that over the lip points (``score_matrix``;
+the lips are what lip-sync is judged by); for a weight model the squared channel error. The audio-visual lead, the variance floor, the context
+shrinkage, the phone-length weight exponent and the minimum context count are chosen for
+cstv by coordinate descent (each with its best lambda), then the bilabial closure keypose
+weight (``_tune_closure``), then each method's lambda at that
+setting, and the dominance baseline's (theta, c) likewise, so every baseline's own free
+constant is tuned on the same data as our method's. The final model
 is assembled from all training utterances with the chosen parameters; the search table is
 kept in ``model.meta["tuning"]``.
 """
@@ -15,6 +18,8 @@ kept in ``model.meta["tuning"]``.
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
+from dataclasses import replace
+from types import MappingProxyType
 
 import numpy as np
 
@@ -24,8 +29,20 @@ from model_store.format import Model
 from worker.synthesis import synthesize
 
 LAMBDAS = tuple(float(x) for x in np.logspace(-4, 1, 11))
-VAR_FLOORS = (0.005, 0.02, 0.08)
 LEADS = (0.0,)
+# Coordinate descent, in this order, each stage at the best values found so far. Parameters
+# marked True change the tables (the model is re-assembled); the others only the synthesis.
+STAGES: tuple[tuple[str, tuple, bool], ...] = (
+    ("var_floor", (0.005, 0.02, 0.08), False),
+    ("shrink", (0.0, 1.0, 3.0, 10.0), True),
+    ("d_power", (1.0, 0.5, 0.0), False),
+    ("min_count", (2, 3, 5), False),
+)
+# Bilabial closure keyposes (cstv): (closure_weight, closure_hold_s) candidates. The error
+# objective barely sees a closure, so this stage maximises the validation closure rate among
+# the candidates whose error is within CLOSURE_ERR_SLACK of the no-keypose error.
+CLOSURE = ((0.0, 0.02),) + tuple((w, h) for w in (10.0, 30.0, 100.0, 300.0) for h in (0.02, 0.04))
+CLOSURE_ERR_SLACK = 1.01
 DOMINANCE = tuple((th, c) for th in (0.25, 0.5, 1.0, 2.0, 4.0) for c in (1.0, 2.0))
 
 
@@ -36,54 +53,120 @@ def _split(n: int, val_share: float, seed: int) -> tuple[list[int], list[int]]:
     return sorted(order[n_val:].tolist()), sorted(order[:n_val].tolist())
 
 
+def score_matrix(model: Model) -> np.ndarray:
+    """(N, N) G with ``err = (y - w*) G (y - w*)^T`` the per-point mean squared error over
+    all points plus that over the lip points (points models); the identity for weights."""
+    if model.kind != "points":
+        return np.eye(model.n_basis)
+    B = model.B.reshape(model.n_basis, -1, 3)
+    G = np.einsum("npc,mpc->nm", B, B) / B.shape[1]
+    lips = model.meta.get("lip_points")
+    if lips:
+        Bl = B[:, lips]
+        G = G + np.einsum("npc,mpc->nm", Bl, Bl) / len(lips)
+    return G
+
+
 def _score(model: Model, prep: Prepared, val: Sequence[int], method: str, lam=None) -> float:
-    w = np.einsum("nc,nc->n", model.B, model.B)
+    G = score_matrix(model)
     total, frames = 0.0, 0
     for i in val:
         u = prep.corpus.utterances[i]
         r = synthesize(model, u.phones, fps=u.fps, method=method, lam=lam, n_frames=u.n_frames)
-        total += float((((r.weights - prep.W[i]) ** 2) * w).sum())
+        diff = r.weights - prep.W[i]
+        total += float(np.einsum("tn,nm,tm->", diff, G, diff))
         frames += u.n_frames
     return total / max(frames, 1)
 
 
-def tune(prep: Prepared, lambdas=LAMBDAS, var_floors=VAR_FLOORS, leads=LEADS,
+def _with(model: Model, **params) -> Model:
+    """The same tables with other synthesis-only parameters."""
+    return replace(model, params=MappingProxyType({**model.params, **params}))
+
+
+def tune(prep: Prepared, lambdas=LAMBDAS, leads=LEADS, stages=STAGES,
          val_share: float = 0.15, seed: int = 0, methods=("cstv", "citv", "flat"),
          progress: Callable[[str, float], None] | None = None) -> tuple[dict, dict]:
-    """Chosen parameters and the search table, from held-out error within ``prep``."""
+    """Chosen parameters and the search table, from held-out error within ``prep``.
+
+    The paper's choices (shrink 0, d_power 1, min_count 2) are candidates like any other:
+    a departure from them is kept only when it lowers the held-out error.
+    """
     note = progress or (lambda stage, frac: None)
     fit, val = _split(len(prep.W), val_share, seed)
     if not val:
         return {}, {"note": "too few utterances to tune; defaults kept"}
-    table: dict = {"val_utterances": len(val), "cstv_setting": [], "lam": {}, "dominance": []}
-    best = None
-    settings = [(lead, vf) for lead in leads for vf in var_floors]
-    for n, (lead, vf) in enumerate(settings):
-        m = assemble(prep, {"av_lead_s": lead, "var_floor": vf}, subset=fit, label_maps={})
-        scores = [_score(m, prep, val, "cstv", lam) for lam in lambdas]
-        k = int(np.argmin(scores))
-        table["cstv_setting"].append({"av_lead_s": lead, "var_floor": vf, "lam": lambdas[k],
-                                      "err": scores[k]})
-        if best is None or scores[k] < best[0]:
-            best = (scores[k], lead, vf, m)
-        note("tune", 0.1 + 0.5 * (n + 1) / len(settings))
-    _, lead, vf, m = best
-    params: dict = {"av_lead_s": lead, "var_floor": vf, "lam": {}}
+    table: dict = {"val_utterances": len(val), "fit_utterances": len(fit), "search": [], "lam": {}}
+    all_stages = (("av_lead_s", tuple(leads), True),) + tuple(stages)
+    current = {name: values[0] for name, values, _ in all_stages}
+    base = assemble(prep, current, subset=fit, label_maps={})
+    best_err, best_lam = None, None
+    n_steps = sum(len(v) for _, v, _ in all_stages)
+    step = 0
+    for name, values, rebuild in all_stages:
+        stage_best = None
+        for v in values:
+            trial = {**current, name: v}
+            m = assemble(prep, trial, subset=fit, label_maps={}) if rebuild else _with(base, **{name: v})
+            scores = [_score(m, prep, val, "cstv", lam) for lam in lambdas]
+            k = int(np.argmin(scores))
+            table["search"].append({"param": name, "value": v, "lam": lambdas[k], "err": scores[k]})
+            if stage_best is None or scores[k] < stage_best[0]:
+                stage_best = (scores[k], v, lambdas[k], m)
+            step += 1
+            note("tune", 0.1 + 0.6 * step / n_steps)
+        best_err, v, best_lam, m = stage_best
+        current[name] = v
+        base = m
+    closure = _tune_closure(base, prep, val, best_lam)
+    if closure:
+        table["closure"] = closure["table"]
+        current.update(closure["chosen"])
+        base = _with(base, **closure["chosen"])
+    params: dict = dict(current)
+    params["lam"] = {}
     for j, method in enumerate(methods):
-        scores = [_score(m, prep, val, method, lam) for lam in lambdas]
+        scores = [_score(base, prep, val, method, lam) for lam in lambdas]
         k = int(np.argmin(scores))
         params["lam"][method] = lambdas[k]
         table["lam"][method] = {"lambdas": list(lambdas), "err": scores, "chosen": lambdas[k]}
-        note("tune", 0.6 + 0.3 * (j + 1) / len(methods))
-    dom = []
-    for th, c in DOMINANCE:
-        md = assemble(prep, {"av_lead_s": lead, "var_floor": vf, "dominance": {"theta": th, "c": c}},
-                      subset=fit, label_maps={})
-        dom.append((_score(md, prep, val, "dominance"), th, c))
+        note("tune", 0.7 + 0.2 * (j + 1) / len(methods))
+    dom = [(_score(_with(base, dominance={"theta": th, "c": c}), prep, val, "dominance"), th, c)
+           for th, c in DOMINANCE]
     err, th, c = min(dom)
     params["dominance"] = {"theta": th, "c": c}
     table["dominance"] = [{"theta": t_, "c": c_, "err": e_} for e_, t_, c_ in dom]
+    table["chosen"] = params
     return params, table
+
+
+def _closure_rate(model: Model, prep: Prepared, val: Sequence[int], lam: float) -> float | None:
+    from worker.evaluate import utterance_figures
+    meta = dict(model.meta)
+    hits: list[bool] = []
+    for i in val:
+        u = prep.corpus.utterances[i]
+        r = synthesize(model, u.phones, fps=u.fps, method="cstv", lam=lam, n_frames=u.n_frames)
+        hits += utterance_figures(model, u, r.values, meta)[1]
+    return float(np.mean(hits)) if hits else None
+
+
+def _tune_closure(model: Model, prep: Prepared, val: Sequence[int], lam: float) -> dict | None:
+    """Choose the closure keypose weight and hold on validation (points models with keyposes)."""
+    inv = model.inventories["phones"]
+    if model.kind != "points" or not model.meta.get("closure_pair") or not inv.keyposes:
+        return None
+    rows = []
+    for w, h in CLOSURE:
+        m = _with(model, closure_weight=w, closure_hold_s=h)
+        rows.append({"closure_weight": w, "closure_hold_s": h, "err": _score(m, prep, val, "cstv", lam),
+                     "closure_rate": _closure_rate(m, prep, val, lam)})
+    if rows[0]["closure_rate"] is None:
+        return None
+    ok = [r for r in rows if r["err"] <= CLOSURE_ERR_SLACK * rows[0]["err"]]
+    pick = max(ok, key=lambda r: (r["closure_rate"], -r["err"]))
+    return {"table": rows, "chosen": {"closure_weight": pick["closure_weight"],
+                                      "closure_hold_s": pick["closure_hold_s"]}}
 
 
 def build_tuned(corpus: Corpus, n_basis: int | None = None, lam: float | None = None,
@@ -96,8 +179,10 @@ def build_tuned(corpus: Corpus, n_basis: int | None = None, lam: float | None = 
     """
     note = progress or (lambda stage, frac: None)
     prep = prepare(corpus, n_basis=n_basis, progress=note)
-    chosen, table = ({}, {"note": f"lambda fixed at {lam}"}) if lam is not None else \
-        tune(prep, leads=leads, progress=note)
+    if lam is None:
+        chosen, table = tune(prep, leads=leads, progress=note)
+    else:
+        chosen, table = {}, {"note": f"lambda fixed at {lam}"}
     if lam is not None:
         chosen = {"lam": {"cstv": lam, "citv": lam, "flat": lam}}
     merged = {**chosen, **(params or {})}

@@ -65,3 +65,40 @@ def test_label_map_groups_visemes():
     occ = collect_occurrences([np.zeros((71, 1))] * 2, [100.0] * 2, phones)
     inv = build_inventory(occ, lambda p: "PP" if p in ("B", "M", "P") else p)
     assert dict(zip(inv.tri.keys, inv.tri.count))["SIL-PP+AA"] == 2
+
+
+def test_shrinkage_pulls_sparse_contexts_to_their_parent():
+    from model_store.animemes import Level, shrink_inventory
+    phones = [[("SIL", 0, .2), ("B", .2, .3), ("AA", .3, .5), ("SIL", .5, .7)]] * 2 + \
+             [[("SIL", 0, .2), ("M", .2, .3), ("AA", .3, .5), ("SIL", .5, .7)]] * 4
+    rng = np.random.default_rng(1)
+    occ = collect_occurrences([rng.normal(size=(71, 2)) for _ in phones], [100.0] * 6, phones)
+    inv = build_inventory(occ)
+    s = shrink_inventory(inv, 2.0)
+    bi, sbi, uni = inv.bi.index(), s.bi.index(), inv.uni.index()
+    n = 2.0                                                        # B-AA occurs twice
+    expect = (n * inv.bi.coef[bi["B-AA"]] + 2.0 * inv.uni.coef[uni["AA"]]) / (n + 2.0)
+    np.testing.assert_allclose(s.bi.coef[sbi["B-AA"]], expect)
+    v = ((n - 1) * inv.bi.var[bi["B-AA"]] + 2.0 * inv.uni.var[uni["AA"]]) / (n - 1 + 2.0)
+    np.testing.assert_allclose(s.bi.var[sbi["B-AA"]], v)
+    tri = s.tri.index()["B-AA+SIL"]                              # toward the shrunk biphone
+    np.testing.assert_allclose(s.tri.coef[tri], (2 * inv.tri.coef[inv.tri.index()["B-AA+SIL"]]
+                                                 + 2 * s.bi.coef[sbi["B-AA"]]) / 4)
+    assert shrink_inventory(inv, 0.0) is inv                      # kappa 0 is the paper
+    assert isinstance(s.tri, Level) and tuple(s.tri.count) == tuple(inv.tri.count)
+
+
+def test_closure_keypose_is_the_tightest_frame_near_the_bilabial():
+    from model_store.animemes import closure_keyposes
+    W = np.arange(20.0)[:, None] * np.array([[1.0, -1.0]])
+    aperture = np.full(20, 5.0)
+    aperture[9] = 0.2                                            # closure at frame 9 = 0.09 s
+    phones = [("SIL", 0.0, 0.08), ("B", 0.08, 0.12), ("AA", 0.12, 0.2)]
+    pose, tau = closure_keyposes(W, 100.0, phones, aperture)
+    np.testing.assert_allclose(pose[1], [9.0, -9.0])
+    assert tau[1] == pytest.approx(0.25)
+    assert np.isnan(tau[0]) and np.isnan(tau[2])
+    occ = collect_occurrences([W], [100.0], [phones], apertures=[aperture])
+    inv = build_inventory(occ)
+    assert inv.keyposes["uni"].keys == ("B",)
+    assert inv.keyposes["tri"].keys == ("SIL-B+AA",)

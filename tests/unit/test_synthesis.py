@@ -139,3 +139,21 @@ def test_heldout_ordering_weights(synthetic_weights_model):
     assert e["cstv"] < e["dominance"]
     r = synthesize(synthetic_weights_model, test.utterances[0].phones, fps=60)
     assert r.values.min() >= 0 and r.values.max() <= 1
+
+
+def test_closure_keyposes_close_the_lips(synthetic_model):
+    """With the keypose target the inner-lip gap over a bilabial gets tighter (cstv only)."""
+    from dataclasses import replace
+    from types import MappingProxyType
+    m0 = replace(synthetic_model, params=MappingProxyType({**synthetic_model.params, "closure_weight": 0.0}))
+    m1 = replace(synthetic_model, params=MappingProxyType({**synthetic_model.params, "closure_weight": 100.0,
+                                                           "closure_hold_s": 0.03}))
+    i, j = m0.meta["closure_pair"]
+    seq = [Segment("AA", 0, .25), Segment("B", .25, .31), Segment("AA", .31, .6)]
+
+    def min_gap(m, method):
+        v = synthesize(m, seq, fps=100, method=method).values.reshape(-1, len(m.channels) // 3, 3)
+        return np.linalg.norm(v[20:40, i] - v[20:40, j], axis=1).min()
+
+    assert min_gap(m1, "cstv") < min_gap(m0, "cstv") - 0.1
+    assert min_gap(m1, "citv") == pytest.approx(min_gap(m0, "citv"))   # baselines unchanged
