@@ -104,16 +104,59 @@ def phone_to_viseme(phone: str, scheme: str) -> str:
     return table[phone]
 
 
-def normalize_viseme(label: str, scheme: str, *, field: str = "viseme") -> str:
-    """Return the scheme's canonical spelling of ``label`` or raise InvalidInput naming ``field``."""
+def normalize_viseme(label: str, scheme: str, *, field: str = "viseme", where: str = "") -> str:
+    """Return the scheme's canonical spelling of ``label`` or raise InvalidInput naming ``field``.
+
+    ``where`` (e.g. ``"polly speech marks line 3"``) prefixes the message.
+    """
+    at = f"{where}: " if where else ""
     allowed = labels(scheme)
     if not isinstance(label, str):
-        raise InvalidInput(f"`{field}` must be a string, got {type(label).__name__}")
+        raise InvalidInput(f"{at}`{field}` must be a string, got {type(label).__name__}")
     if label in allowed:
         return label
     alias = ALIASES[scheme].get(label.strip())
     if alias is not None:
         return alias
     raise InvalidInput(
-        f"`{field}` {label!r} is not a {scheme} viseme; allowed: {' '.join(allowed)}"
+        f"{at}`{field}` {label!r} is not a {scheme} viseme; allowed: {' '.join(allowed)}"
     )
+
+
+# Visually nearest phones, best first: what to say instead of a phone a model has no data for
+# (a corpus with a closed vocabulary - GRID has no ER HH NG OY SH UH ZH - meets free text).
+# Chosen by lip shape first (rounding, closure, teeth on lip), then jaw opening, then place.
+NEAREST: dict[str, tuple[str, ...]] = {
+    "AA": ("AO", "AH", "AE", "AW", "AY"), "AE": ("EH", "AA", "AH", "EY", "AY"),
+    "AH": ("AA", "AE", "EH", "ER"), "AO": ("AA", "OW", "AW", "OY"), "AW": ("AA", "AO", "OW"),
+    "AY": ("AA", "AE", "EY"), "B": ("P", "M"), "CH": ("JH", "SH", "ZH", "T"),
+    "D": ("T", "N", "L"), "DH": ("TH", "D", "Z"), "EH": ("AE", "EY", "IH", "AH"),
+    "ER": ("R", "AH", "UH"), "EY": ("EH", "IY", "IH"), "F": ("V",), "G": ("K", "NG"),
+    "HH": ("AH", "EH", "SP"), "IH": ("IY", "EH", "EY", "AH"), "IY": ("IH", "EY", "Y"),
+    "JH": ("CH", "ZH", "SH", "D"), "K": ("G", "NG"), "L": ("D", "N", "T"), "M": ("B", "P"),
+    "N": ("D", "T", "L", "NG"), "NG": ("N", "K", "G"), "OW": ("AO", "UW", "AW"),
+    "OY": ("AO", "OW", "IY"), "P": ("B", "M"), "R": ("ER", "W"), "S": ("Z", "T"),
+    "SH": ("ZH", "CH", "JH", "S"), "T": ("D", "N"), "TH": ("DH", "F", "T"),
+    "UH": ("UW", "OW", "AH"), "UW": ("UH", "W", "OW"), "V": ("F",), "W": ("UW", "R"),
+    "Y": ("IY", "IH"), "Z": ("S",), "ZH": ("SH", "JH", "CH", "Z"), "SIL": ("SP",), "SP": ("SIL",),
+}
+
+
+def substitute(phone: str, available) -> str | None:
+    """The phone to use for ``phone`` given the units a model has data for (``available``).
+
+    ``phone`` itself if available; else the first available of :data:`NEAREST`; else a phone
+    sharing its viseme in the azure, polly or rhubarb scheme (in that order, finest first);
+    else None.
+    """
+    if phone in available:
+        return phone
+    for cand in NEAREST.get(phone, ()):
+        if cand in available:
+            return cand
+    for scheme in ("azure", "polly", "rhubarb"):
+        table = SCHEMES[scheme]
+        for cand in PHONES:
+            if cand in available and table[cand] == table.get(phone):
+                return cand
+    return None

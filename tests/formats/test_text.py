@@ -197,3 +197,18 @@ def test_warm_names_the_path_auto_takes():
     from worker.formats import warm
 
     assert warm() == ("espeak-ng" if espeak.available() else "cmudict")
+
+
+def test_phones_the_model_lacks_are_substituted(points_model):
+    import dataclasses as dc
+
+    class GridLike:  # a model whose corpus never said ER HH NG OY SH UH ZH
+        phones = tuple(p for p in points_model.phones if p not in {"ER", "HH", "NG", "OY", "SH", "UH", "ZH"})
+        durations = points_model.durations
+
+    r = text_to_segments("She would hear her singing", GridLike(), engine="cmudict")
+    labels = {s.phoneme for s in r.segments}
+    assert labels <= set(GridLike.phones)
+    assert r.substitutions["SH"] == "CH" and r.substitutions["NG"] == "N"
+    assert r.summary()["substitutions"] == r.substitutions
+    assert dc.is_dataclass(r)

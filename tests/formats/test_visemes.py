@@ -6,7 +6,8 @@ import pytest
 
 from animeme.errors import InvalidInput
 from animeme.phones import BILABIALS, PHONES
-from animeme.visemes import SCHEMES, inventory_name, labels, normalize_viseme, phone_to_viseme
+from animeme.visemes import (NEAREST, SCHEMES, inventory_name, labels, normalize_viseme,
+                             phone_to_viseme, substitute)
 
 
 @pytest.mark.parametrize("scheme", sorted(SCHEMES))
@@ -37,3 +38,18 @@ def test_normalize_viseme():
     with pytest.raises(InvalidInput, match="scheme 'disney' is unknown; allowed: polly, azure, rhubarb"):
         inventory_name("disney")
     assert inventory_name("azure") == "visemes:azure"
+
+
+def test_nearest_covers_the_phone_set_with_real_phones():
+    assert set(NEAREST) == set(PHONES)
+    for phone, near in NEAREST.items():
+        assert phone not in near and set(near) <= set(PHONES), phone
+
+
+def test_substitute_for_a_grid_like_inventory():
+    grid = set(PHONES) - {"ER", "HH", "NG", "OY", "SH", "UH", "ZH"}
+    assert substitute("AH", grid) == "AH"
+    assert [substitute(p, grid) for p in ("ER", "HH", "NG", "OY", "SH", "UH", "ZH")] == \
+        ["R", "AH", "N", "AO", "CH", "UW", "JH"]
+    assert substitute("B", {"P", "SIL"}) == "P"
+    assert substitute("AA", {"SIL"}) is None

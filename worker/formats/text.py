@@ -13,10 +13,12 @@ Two paths, both reading the same normalised tokens (:mod:`worker.formats.normali
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 from typing import Any
 
 from animeme.errors import InvalidInput
+from animeme.visemes import substitute
 from worker.formats import espeak
 from worker.formats._segments import make_segments
 from worker.formats.lexicon import pronounce
@@ -52,6 +54,8 @@ class TextResult:
     oov : words the dictionary did not know (read by letter-to-sound rules; cmudict path only)
     words : (word, start_s, end_s) for each spoken word (captions, karaoke)
     sample_rate : Hz of ``wav_bytes`` (None without audio)
+    substitutions : phone -> the phone used instead, for phones the model has no data for
+        (``animeme.visemes.substitute``: visually nearest first)
     """
 
     segments: list
@@ -61,12 +65,13 @@ class TextResult:
     oov: list[str] = field(default_factory=list)
     words: list[tuple[str, float, float]] = field(default_factory=list)
     sample_rate: int | None = None
+    substitutions: dict[str, str] = field(default_factory=dict)
 
     def summary(self) -> dict[str, Any]:
         """JSON-ready description (for a response's ``text`` block); the audio is not included."""
         return {"path": self.path, "duration": self.segments[-1].end if self.segments else 0.0,
                 "audio": self.wav_bytes is not None, "sample_rate": self.sample_rate,
-                "oov": list(self.oov),
+                "oov": list(self.oov), "substitutions": dict(self.substitutions),
                 "words": [{"word": w, "start": round(s, 4), "end": round(e, 4)} for w, s, e in self.words]}
 
 
@@ -99,8 +104,26 @@ def text_to_segments(text: str, model: Any = None, *, engine: str = "auto",
     if engine == "espeak-ng" and not espeak.available():
         raise InvalidInput("`engine` 'espeak-ng' is not installed on this server; use 'auto' or 'cmudict'")
     if engine == "espeak-ng" or (engine == "auto" and espeak.available()):
-        return _espeak_path(tokens, voice, rate)
-    return _dictionary_path(tokens, model)
+        result = _espeak_path(tokens, voice, rate)
+    else:
+        result = _dictionary_path(tokens, model)
+    return _fit_to_model(result, model)
+
+
+def _fit_to_model(result: TextResult, model: Any) -> TextResult:
+    """Replace phones the model has no data for by their visually nearest available phone."""
+    units = set(getattr(model, "phones", None) or ())
+    if not units:
+        return result
+    subs: dict[str, str] = {}
+    segments = []
+    for seg in result.segments:
+        use = substitute(seg.phoneme, units)
+        if use is not None and use != seg.phoneme:
+            subs[seg.phoneme] = use
+            seg = dataclasses.replace(seg, phoneme=use)
+        segments.append(seg)
+    return dataclasses.replace(result, segments=segments, substitutions=subs) if subs else result
 
 
 def _espeak_path(tokens: list[str], voice: str, rate: int) -> TextResult:
