@@ -99,6 +99,10 @@ def cmd_synthesize(args) -> int:
         if args.text is not None:
             res = formats.text_to_segments(args.text, model)
             segments, extra = res.segments, {"text_path": res.path}
+            if args.audio:
+                if res.wav_bytes is None:
+                    raise InvalidInput("`--audio`: no speech audio on the dictionary path (espeak-ng is not installed)")
+                Path(args.audio).write_bytes(res.wav_bytes)
         else:
             segments, inventory = formats.read_timings(Path(args.timings), args.timings_format)
     result = synthesize(model, segments, fps=args.fps, method=args.method, lam=args.lam,
@@ -233,6 +237,7 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--text", default=None, help="text, timed by TTS")
     s.add_argument("--timings", default=None, help="Polly/Azure/TextGrid/Rhubarb timing file")
     s.add_argument("--timings-format", default=None)
+    s.add_argument("--audio", default=None, help="with --text: also write the speech (WAV) here")
     s.add_argument("--method", choices=METHODS, default="cstv")
     s.add_argument("--fps", type=float, default=60.0)
     s.add_argument("--lambda", dest="lam", type=float, default=None)
