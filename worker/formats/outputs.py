@@ -4,8 +4,8 @@ CSV layouts:
 
 * **ARKit models** (weight models whose channels are ARKit blendshape names, any case): the
   Live Link Face layout, ``Timecode,BlendShapeCount,EyeBlinkLeft,...,TongueOut,HeadYaw,...,
-  RightEyeRoll`` - the 52 blendshapes in Unreal's ``EARFaceBlendShape`` order followed by the
-  9 head/eye rotation columns LLF writes (zeros here), ``BlendShapeCount`` = 61. Blendshapes the
+  RightEyeRoll`` - the 52 blendshapes in the app's column order followed by the 9 head/eye
+  rotation columns LLF writes (zeros here), ``BlendShapeCount`` = 61. Blendshapes the
   model lacks are 0. ``Timecode`` is ``HH:MM:SS:FF.fff`` (frames at the synthesis fps, with the
   sub-frame fraction), counted from 00:00:00:00.
 * **other models**: ``time`` in seconds, then one column per channel under its own name.
@@ -22,12 +22,14 @@ import numpy as np
 
 from animeme.errors import InvalidInput
 
-# Unreal EARFaceBlendShape order, which Live Link Face's CSV uses (ARKit names, capitalised).
+# The column order of the CSV the Live Link Face app records (ARKit names, capitalised). It is
+# Unreal's EARFaceBlendShape order except that the app writes JawRight before JawLeft and
+# MouthRight before MouthLeft; importers match columns by name, position-based tools by this.
 LLF_BLENDSHAPES: tuple[str, ...] = tuple(
     "EyeBlinkLeft EyeLookDownLeft EyeLookInLeft EyeLookOutLeft EyeLookUpLeft EyeSquintLeft "
     "EyeWideLeft EyeBlinkRight EyeLookDownRight EyeLookInRight EyeLookOutRight EyeLookUpRight "
-    "EyeSquintRight EyeWideRight JawForward JawLeft JawRight JawOpen MouthClose MouthFunnel "
-    "MouthPucker MouthLeft MouthRight MouthSmileLeft MouthSmileRight MouthFrownLeft "
+    "EyeSquintRight EyeWideRight JawForward JawRight JawLeft JawOpen MouthClose MouthFunnel "
+    "MouthPucker MouthRight MouthLeft MouthSmileLeft MouthSmileRight MouthFrownLeft "
     "MouthFrownRight MouthDimpleLeft MouthDimpleRight MouthStretchLeft MouthStretchRight "
     "MouthRollLower MouthRollUpper MouthShrugLower MouthShrugUpper MouthPressLeft "
     "MouthPressRight MouthLowerDownLeft MouthLowerDownRight MouthUpperUpLeft MouthUpperUpRight "
