@@ -41,6 +41,13 @@ def test_csv_live_link_face_layout_for_arkit_models(weights_model):
     assert media.startswith("text/csv")
     assert rows[0][:2] == ["Timecode", "BlendShapeCount"]
     assert rows[0][2:54] == list(LLF_BLENDSHAPES) and len(rows[0]) == 2 + 61
+    # as the Live Link Face app records them (its CSV differs from Unreal's enum order here)
+    assert rows[0][16:27] == ["JawForward", "JawRight", "JawLeft", "JawOpen", "MouthClose",
+                              "MouthFunnel", "MouthPucker", "MouthRight", "MouthLeft",
+                              "MouthSmileLeft", "MouthSmileRight"]
+    assert rows[0][53:] == ["TongueOut", "HeadYaw", "HeadPitch", "HeadRoll", "LeftEyeYaw",
+                            "LeftEyePitch", "LeftEyeRoll", "RightEyeYaw", "RightEyePitch",
+                            "RightEyeRoll"]
     assert len(rows) - 1 == len(syn.times)
     assert rows[1][0] == "00:00:00:00.000" and rows[2][0] == "00:00:00:01.000"
     assert all(r[1] == "61" for r in rows[1:])
