@@ -59,6 +59,20 @@ def cmd_build(args) -> int:
         model = build_tuned(corpus, n_basis=args.basis, lam=lam, name=name, leads=leads, progress=note)
     finally:
         bar.close()
+    extra = {}
+    if args.attribution:
+        extra["attribution"] = args.attribution
+    if args.heldout:
+        from worker.evaluate import evaluate_model
+        held = load_corpus(args.heldout, kind=model.kind)
+        res = evaluate_model(model, held)
+        extra["evaluation"] = {"corpus": Path(args.heldout).name, "n_utterances": res["n_utterances"],
+                               **{m: {k: v for k, v in f.items() if v is not None}
+                                  for m, f in res["methods"].items()}}
+    if extra:
+        from dataclasses import replace
+        from types import MappingProxyType
+        model = replace(model, meta=MappingProxyType({**model.meta, **extra}))
     save_model(model, args.output)
     info = model.info()
     print(f"wrote {args.output}: {info['kind']} model, {info['channels']} channels, basis {info['basis']}, "
@@ -197,6 +211,23 @@ def cmd_info(args) -> int:
     return 0
 
 
+def cmd_report(args) -> int:
+    from model_store.corpus import load_corpus
+    from worker.report import write_report
+
+    pairs = []
+    for item in args.pair:
+        ref, sep, corpus = item.partition("=")
+        if not sep or not ref or not corpus:
+            raise InvalidInput(f"`--pair` must be MODEL=CORPUS, got {item!r}")
+        model = _load_model(ref)
+        pairs.append((model, load_corpus(corpus, kind=model.kind)))
+    page = write_report(pairs, args.output, command="animeme report " + " ".join(
+        f"--pair {p}" for p in args.pair) + f" -o {args.output}")
+    print(f"wrote {page}", file=sys.stderr)
+    return 0
+
+
 def cmd_synthetic_corpus(args) -> int:
     from model_store.corpus import write_corpus
     from model_store.synthetic import synthetic_corpus
@@ -229,6 +260,8 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--channel-set", default=None)
     b.add_argument("--kind", choices=("points", "weights"), default=None)
     b.add_argument("--leads", default=None, help="audio-visual lead candidates in s, e.g. 0,0.02,0.04")
+    b.add_argument("--heldout", default=None, help="score this held-out corpus and store the figures in the model")
+    b.add_argument("--attribution", default=None, help="data attribution stored in the model")
     b.set_defaults(func=cmd_build)
 
     s = sub.add_parser("synthesize", help="phone timings or text -> curves JSON / CSV / GLB")
@@ -258,6 +291,11 @@ def build_parser() -> argparse.ArgumentParser:
     i.add_argument("model", nargs="?", default="default")
     i.add_argument("--json", action="store_true")
     i.set_defaults(func=cmd_info)
+
+    r = sub.add_parser("report", help="held-out report: Table 1 and Figure 1 analogues (Markdown + PNG)")
+    r.add_argument("--pair", action="append", required=True, help="MODEL=HELDOUT_CORPUS (repeatable)")
+    r.add_argument("-o", "--output", default="docs", help="folder for evaluation.md and figures")
+    r.set_defaults(func=cmd_report)
 
     g = sub.add_parser("synthetic-corpus", help="write a SYNTHETIC virtual-speaker corpus (tests, benchmarks)")
     g.add_argument("-o", "--output", required=True)

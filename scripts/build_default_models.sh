@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Rebuild the two default models and the held-out report from ../shared, with the project's
+# own pipeline: ingest (MediaPipe + pocketsphinx; cached by clip hash), the committed split,
+# build (held-out tuning inside the training split), then the report in docs/.
+#   bash scripts/build_default_models.sh [SHARED_DIR]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+SHARED=${1:-../shared}
+export OPENBLAS_NUM_THREADS=1
+A=.venv/bin/animeme
+C=var/corpora/grid-s1
+SPLIT=model_store/models/grid-s1-split.json
+ATTR="GRID audio-visual corpus, speaker s1: M. Cooke, J. Barker, S. Cunningham and X. Shao, J. Acoust. Soc. Am. 120(5), 2421-2424 (2006); CC BY 4.0. Model built by animeme from the clips."
+LEADS=-0.04,-0.02,0,0.02,0.04
+bash scripts/bootstrap.sh
+$A ingest-video "$SHARED/corpora/grid-s1" -o "$C" --jobs 2 --split "$SPLIT"
+$A build "${C}_train" --kind points -o model_store/models/grid-s1.h5 --name grid-s1 \
+    --leads "$LEADS" --heldout "${C}_heldout" --attribution "$ATTR"
+$A build "${C}_train" --kind weights -o model_store/models/grid-s1-arkit.h5 --name grid-s1-arkit \
+    --leads "$LEADS" --heldout "${C}_heldout" --attribution "$ATTR"
+$A report --pair model_store/models/grid-s1.h5="${C}_heldout" \
+          --pair model_store/models/grid-s1-arkit.h5="${C}_heldout" -o docs
+$A info model_store/models/grid-s1.h5
+$A info model_store/models/grid-s1-arkit.h5
