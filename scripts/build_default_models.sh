@@ -15,9 +15,9 @@ LEADS=-0.04,-0.02,0,0.02,0.04
 bash scripts/bootstrap.sh
 $A ingest-video "$SHARED/corpora/grid-s1" -o "$C" --jobs 2 --split "$SPLIT"
 $A build "${C}_train" --kind points -o model_store/models/grid-s1.h5 --name grid-s1 \
-    --leads "$LEADS" --heldout "${C}_heldout" --attribution "$ATTR"
+    --leads="$LEADS" --heldout "${C}_heldout" --attribution "$ATTR"
 $A build "${C}_train" --kind weights -o model_store/models/grid-s1-arkit.h5 --name grid-s1-arkit \
-    --leads "$LEADS" --heldout "${C}_heldout" --attribution "$ATTR"
+    --leads="$LEADS" --heldout "${C}_heldout" --attribution "$ATTR"
 $A report --pair model_store/models/grid-s1.h5="${C}_heldout" \
           --pair model_store/models/grid-s1-arkit.h5="${C}_heldout" -o docs
 $A info model_store/models/grid-s1.h5

@@ -98,15 +98,31 @@ def _tile(segments: Sequence, inventory: str) -> list[tuple[str, float, float]]:
     return out
 
 
-def _check_units(model: Model, phones: list[tuple[str, float, float]], inventory: str) -> None:
+def _check_units(model: Model, phones: list[tuple[str, float, float]], inventory: str):
+    """Phones with each unit the model has no data for replaced by a visually close one.
+
+    Returns (phones, substitutions) with substitutions {position: (asked, used)}. A unit with
+    no close stand-in (or any unknown viseme label) is an InvalidInput naming it and listing
+    the model's units.
+    """
     if inventory not in model.inventories:
         raise InvalidInput(f"`inventory` {inventory!r} is not in model {model.name!r}; "
                            f"available: {sorted(model.inventories)}")
     units = set(model.inventories[inventory].uni.keys)
-    for i, (p, _, _) in enumerate(phones):
+    out, subs = [], {}
+    for i, (p, s, e) in enumerate(phones):
         if p not in units:
-            raise InvalidInput(f"`phonemes`: {p!r} has no data in model {model.name!r} "
-                               f"(inventory {inventory}); its units are: {' '.join(sorted(units))}")
+            used = None
+            if inventory == "phones":
+                from animeme.visemes import substitute
+                used = substitute(p, units)
+            if used is None:
+                raise InvalidInput(f"`phonemes`: {p!r} has no data in model {model.name!r} "
+                                   f"(inventory {inventory}); its units are: {' '.join(sorted(units))}")
+            subs[i] = (p, used)
+            p = used
+        out.append((p, s, e))
+    return out, subs
 
 
 def _choose(model: Model, phones, method: str, inventory: str):
@@ -292,8 +308,7 @@ def synthesize(model: Model, segments: Sequence, fps: float = 60.0, method: str 
         raise InvalidInput(f"`lambda` must be a finite number >= 0, got {lam!r}")
     if not segments:
         raise InvalidInput("`phonemes` must not be empty")
-    phones = _tile(segments, inventory)
-    _check_units(model, phones, inventory)
+    phones, subs = _check_units(model, _tile(segments, inventory), inventory)
     duration = phones[-1][2]
     if n_frames is None:
         n_frames = max(1, int(np.ceil(duration * fps - 1e-9)))
@@ -318,5 +333,7 @@ def synthesize(model: Model, segments: Sequence, fps: float = 60.0, method: str 
     clipped = float(np.mean(np.abs(W - y) > 0.01 * span))
     segs = [{"phoneme": p, "start": round(s, 6), "end": round(e, 6), "context": pk[0]}
             for (p, s, e), pk in zip(phones, picks)]
+    for i, (asked, used) in subs.items():       # say what was asked and what stood in for it
+        segs[i]["phoneme"], segs[i]["substituted"] = asked, used
     return Synthesis(t_out, W, model.decode(W), segs, method, float(fps), float(duration),
                      inventory, clipped, used_lam)

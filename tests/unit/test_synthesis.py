@@ -7,7 +7,7 @@ from animeme.errors import InvalidInput
 from model_store.animemes import bi_key, tri_key
 from worker.inputs import Segment, parse_phonemes
 from worker.solver import normal_matrix
-from worker.synthesis import METHODS, TAU0_S, _choose, _targets, _tile, synthesize
+from worker.synthesis import METHODS, TAU0_S, _choose, _keyposes, _targets, _tile, synthesize
 
 
 def _seq(phones, dur=0.08):
@@ -51,7 +51,8 @@ def test_solution_satisfies_its_normal_equations(synthetic_model, method):
     picks = _choose(m, phones, method, "phones")
     rate = 100.0
     t = np.arange(int(np.ceil(phones[-1][2] * rate)) + 1) / rate
-    a, b = _targets(m, phones, picks, t, 0.0)
+    keys = _keyposes(m, phones, picks, "phones") if method == "cstv" else []
+    a, b = _targets(m, phones, picks, t, 0.0, keys)
     r = synthesize(m, phones, fps=rate, method=method, n_frames=t.size)
     lam_d = m.lam[method] * (TAU0_S * rate) ** 3 / m.weight_var
     inside = np.all((r.weights > m.lower + 1e-9) & (r.weights < m.upper - 1e-9), axis=0)
@@ -157,3 +158,21 @@ def test_closure_keyposes_close_the_lips(synthetic_model):
 
     assert min_gap(m1, "cstv") < min_gap(m0, "cstv") - 0.1
     assert min_gap(m1, "citv") == pytest.approx(min_gap(m0, "citv"))   # baselines unchanged
+
+
+def test_phones_without_data_are_substituted_and_reported(synthetic_model):
+    from dataclasses import replace
+    from types import MappingProxyType
+    from model_store.animemes import Inventory
+    m = synthetic_model
+    inv = m.inventories["phones"]
+    keep = [i for i, k in enumerate(inv.uni.keys) if k != "SH"]
+    uni = type(inv.uni)(tuple(inv.uni.keys[i] for i in keep), inv.uni.count[keep], inv.uni.coef[keep],
+                        inv.uni.var[keep])
+    no_sh = replace(m, inventories=MappingProxyType({"phones": Inventory(
+        inv.tri, inv.bi, uni, inv.flat, inv.dur_keys, inv.dur_mean, inv.dur_std, inv.dur_count)}))
+    r = synthesize(no_sh, _seq(["SH", "UW"]), method="citv")
+    assert r.segments[0]["phoneme"] == "SH" and r.segments[0]["substituted"] not in (None, "SH")
+    assert "substituted" not in r.segments[1]
+    with pytest.raises(InvalidInput, match="'nope' has no data"):
+        synthesize(m, [Segment("nope", 0, .1)])
