@@ -30,8 +30,12 @@ from animeme.phones import SIL, SP, normalize_phone
 
 SAMPLE_RATE = 16000
 FRAME_S = 0.01  # pocketsphinx frame shift
-FILLERS = {"<s>", "</s>", "<sil>", "[NOISE]", "++NOISE++"}
+FILLERS = {"<s>", "</s>", "<sil>", "(NULL)", "[NOISE]", "++NOISE++"}  # (NULL): FSG null arcs
 _VARIANT = re.compile(r"\(\d+\)$")
+
+
+def _is_filler(word: str) -> bool:
+    return word in FILLERS or word[:1] in "<[+("
 
 
 class AlignmentFailed(CaptureError):
@@ -110,7 +114,7 @@ class PhoneAligner:
             self.decoder.add_jsgf_string("utt", grammar)
             self.decoder.activate_search("utt")
             self._decode(raw)
-            got = [s.word for s in self.decoder.seg() if s.word not in FILLERS]
+            got = [s.word for s in self.decoder.seg() if not _is_filler(s.word)]
         except RuntimeError:
             return words
         if [_VARIANT.sub("", w) for w in got] != words:
@@ -146,7 +150,7 @@ class PhoneAligner:
         for w in alignment:
             name = _VARIANT.sub("", w.name)
             segs = [(p.name, p.start * FRAME_S, (p.start + p.duration) * FRAME_S) for p in w]
-            if name not in FILLERS and segs:
+            if not _is_filler(name) and segs:
                 out_words.append((name, segs[0][1], segs[-1][2]))
             phones.extend(segs)
         if len(out_words) != len(words):

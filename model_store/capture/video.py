@@ -15,6 +15,7 @@ A clip that cannot be used is skipped with its reason; the run never stops for o
 from __future__ import annotations
 
 import csv
+import multiprocessing as mp
 import os
 import time
 from collections import Counter
@@ -49,6 +50,8 @@ class Options:
     max_disagreement_s: float = 0.1  # mean word-boundary disagreement above which a clip is skipped
     filter_window: int = 5           # Savitzky-Golay window (frames); 0 or 1 = no filtering
     filter_order: int = 2
+    max_stable_rms_mm: float = 3.0   # stable points this far off the neutral face: a bad frame
+    max_bad_share: float = 0.1       # more bad frames than this share: skip the clip
     bundle: str | None = None
     cache: str | None = None
 
@@ -142,9 +145,12 @@ def fill_gaps(values: np.ndarray, detected: np.ndarray, max_gap: int) -> tuple[n
     T = len(detected)
     if not detected.any():
         raise CaptureError("no face detected in any frame")
-    longest = _longest_run(~detected)
+    start, longest = _longest_run(~detected)
     if longest > max_gap:
-        raise CaptureError(f"tracking lost for {longest} consecutive frames (max {max_gap})")
+        where = ("at the start" if start == 0 else "at the end" if start + longest == T
+                 else "mid-clip")
+        raise CaptureError(f"tracking lost for {longest} consecutive frames {where} (frames "
+                           f"{start}-{start + longest - 1}; max {max_gap})")
     if detected.all():
         return values, 0
     t = np.arange(T)
@@ -155,12 +161,14 @@ def fill_gaps(values: np.ndarray, detected: np.ndarray, max_gap: int) -> tuple[n
     return flat.reshape(values.shape).astype(values.dtype), int((~detected).sum())
 
 
-def _longest_run(mask: np.ndarray) -> int:
-    best = run = 0
-    for m in mask:
+def _longest_run(mask: np.ndarray) -> tuple[int, int]:
+    """``(start, length)`` of the longest run of True in ``mask``."""
+    best, best_start, run = 0, 0, 0
+    for i, m in enumerate(mask):
         run = run + 1 if m else 0
-        best = max(best, run)
-    return best
+        if run > best:
+            best, best_start = run, i - run + 1
+    return best_start, best
 
 
 def arkit_from_mediapipe(scores: np.ndarray, names: list[str]) -> np.ndarray:
@@ -228,9 +236,27 @@ def make_template(results: list[ClipResult]) -> tuple[np.ndarray, float]:
     return headalign.metric_template(headalign.generalized_procrustes(rest))
 
 
+def check_plausible(X: np.ndarray, template: np.ndarray, opts: Options) -> None:
+    """Raise CaptureError if the aligned stable points of too many frames sit far from the
+    neutral face: the tracker followed a damaged picture (GRID has a few damaged originals).
+    On GRID s1 the per-frame RMS is 1.3 mm at the median clip's worst frame, 2.3 mm at the
+    99th percentile; a damaged clip sits near 5 mm throughout."""
+    idx = list(headalign.STABLE_POINTS)
+    rms = np.sqrt(((X[:, idx] - template[idx]) ** 2).sum(-1).mean(-1))
+    bad = int((rms > opts.max_stable_rms_mm).sum())
+    if bad > opts.max_bad_share * len(X):
+        raise CaptureError(
+            f"implausible tracking: stable points more than {opts.max_stable_rms_mm:g} mm (RMS) "
+            f"off the neutral face in {bad} of {len(X)} frames (damaged video?)")
+
+
 def finish_clip(res: ClipResult, template: np.ndarray, opts: Options) -> tuple[np.ndarray, np.ndarray]:
-    """Head-aligned, filtered points (T, 1434) in mm and clipped ARKit weights (T, 52)."""
+    """Head-aligned, filtered points (T, 1434) in mm and clipped ARKit weights (T, 52).
+
+    Raises CaptureError (``check_plausible``) for a clip tracked on a damaged picture.
+    """
     X = headalign.align_frames(res.P, template)
+    check_plausible(X, template, opts)
     W = res.blend.astype(np.float64)
     if opts.filter_window > 1 and len(X) >= opts.filter_window:
         X = savgol_filter(X, opts.filter_window, opts.filter_order, axis=0, mode="interp")
@@ -239,8 +265,12 @@ def finish_clip(res: ClipResult, template: np.ndarray, opts: Options) -> tuple[n
 
 
 def mesh_faces(template: np.ndarray | None = None) -> list[list[int]] | None:
-    """MediaPipe's face-mesh triangles (852) from the installed package, wound so that their
-    normals face +z (the camera) on ``template``; None if the package does not have them."""
+    """MediaPipe's face-mesh triangles (852; the iris points 468-477 are not meshed) from the
+    installed package; None if the package does not have them.
+
+    The package's winding is consistent (no directed edge repeats); on ``template`` it is
+    flipped as a whole if most normals face away from +z (the camera), never per triangle.
+    On GRID s1 850 of 852 face +z as shipped (the other 2 are edge-on)."""
     try:
         from mediapipe.tasks.python.vision import FaceLandmarksConnections
     except ImportError:
@@ -250,9 +280,8 @@ def mesh_faces(template: np.ndarray | None = None) -> list[list[int]] | None:
                   for k in range(0, len(edges) - 2, 3)], dtype=np.int64)
     if template is not None:
         a, b, c = template[F[:, 0]], template[F[:, 1]], template[F[:, 2]]
-        nz = np.cross(b - a, c - a)[:, 2]
-        flip = nz < 0
-        F[flip] = F[flip][:, ::-1]
+        if (np.cross(b - a, c - a)[:, 2] < 0).mean() > 0.5:
+            F = F[:, ::-1].copy()
     return F.tolist()
 
 
@@ -270,7 +299,9 @@ def run_stage1(clips: list[Clip], opts: Options, jobs: int = 1, progress: bool =
             out[c.id] = process_clip(c, opts)
             bar.update()
     else:
-        with ProcessPoolExecutor(max_workers=jobs) as pool:
+        # spawn, not fork: a parent that already ran MediaPipe or pocketsphinx (a test, a
+        # notebook) holds their threads' locks, and forked children deadlock on them.
+        with ProcessPoolExecutor(max_workers=jobs, mp_context=mp.get_context("spawn")) as pool:
             futs = {pool.submit(process_clip, c, opts): c for c in clips}
             for f in as_completed(futs):
                 out[futs[f].id] = f.result()
@@ -302,8 +333,16 @@ def ingest_video(root: str | os.PathLike, out: str | os.PathLike, *, jobs: int =
     template, mm_per_px = make_template(good)
     L, A = [], []
     jit_raw, jit_out = [], []
+    finished = []
     for r in good:
-        X, W = finish_clip(r, template, opts)
+        try:
+            finished.append((r, *finish_clip(r, template, opts)))
+        except CaptureError as exc:
+            r.ok, r.reason = False, str(exc)
+    good = [r for r in good if r.ok]
+    if not good:
+        raise CaptureError("no clip passed the tracking plausibility check")
+    for r, X, W in finished:
         meta = dict(fps=r.fps, phones=r.phones, transcript=_transcript(clips, r.id),
                     audio=_video(clips, r.id), words=r.words)
         L.append(Utterance(r.id, X=X, **meta))
@@ -380,7 +419,7 @@ def _report(results, good, clips, jit_raw, jit_out, mm_per_px, wall, jobs) -> di
 def _reason_kind(reason: str | None) -> str:
     """Group skip reasons: the text before the first number or colon."""
     r = reason or "unknown"
-    for key in ("tracking lost", "no face", "disagrees", "not in the pronouncing dictionary",
+    for key in ("tracking lost", "no face", "implausible tracking", "disagrees", "not in the pronouncing dictionary",
                 "alignment", "no transcript", "cannot open", "no audio"):
         if key in r:
             return key

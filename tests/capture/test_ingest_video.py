@@ -1,0 +1,118 @@
+"""``animeme ingest-video`` and ``split-corpus`` end to end on a few real GRID clips."""
+
+from __future__ import annotations
+
+import json
+import shutil
+
+import numpy as np
+import pytest
+
+from animeme.cli import main
+
+pytestmark = pytest.mark.capture
+
+METHOD_LIPS = [0, 13, 14, 17, 37, 39, 40, 61, 78, 80, 81, 82, 84, 87, 88, 91, 95, 146, 178, 181,
+               185, 191, 267, 269, 270, 291, 308, 310, 311, 312, 314, 317, 318, 321, 324, 375, 402,
+               405, 409, 415]
+
+
+@pytest.fixture(scope="module")
+def ingested(mini_grid, capture_cache, tmp_path_factory, monkeypatch_module):
+    """mini_grid plus two bad clips (an unknown word, a file that is not a video), ingested."""
+    src = tmp_path_factory.mktemp("grid-plus-bad")
+    shutil.copytree(mini_grid, src, symlinks=True, dirs_exist_ok=True)
+    (src / "video" / "xxbad1.mp4").write_bytes(b"not a video at all" * 100)
+    (src / "video" / "zzoov1.mp4").symlink_to((mini_grid / "video" / "bbaf2n.mp4").resolve())
+    with open(src / "manifest.csv", "a") as f:
+        f.write("xxbad1,bin blue at f two now,75,3.000,\n")
+        f.write("zzoov1,bin blue qxzvrk f two now,75,3.000,\n")
+    out = tmp_path_factory.mktemp("corpora") / "grid"
+    monkeypatch_module.setenv("ANIMEME_CACHE_DIR", str(capture_cache))
+    rc = main(["ingest-video", str(src), "-o", str(out), "--jobs", "2"])
+    assert rc == 0
+    return out
+
+
+@pytest.fixture(scope="module")
+def monkeypatch_module():
+    mp = pytest.MonkeyPatch()
+    yield mp
+    mp.undo()
+
+
+def test_report_counts_and_skip_reasons(ingested, capsys):
+    r = json.loads((ingested / "ingest_report.json").read_text())
+    assert r["clips"] == 5 and r["ingested"] == 3 and r["skipped"] == 2
+    assert "cannot open" in r["skipped_clips"]["xxbad1"]
+    assert "pronouncing dictionary: qxzvrk" in r["skipped_clips"]["zzoov1"]
+    assert r["frames"] == 75 + 75 + 74
+    assert r["word_boundary_disagreement_ms"]["n_utterances"] == 3
+    assert 5 < r["word_boundary_disagreement_ms"]["mean"] < 60
+    assert r["time_per_clip_s"]["alignment"] > 0
+
+
+def test_landmark_set_is_metric_head_aligned_and_described(ingested):
+    from model_store.corpus import load_corpus
+
+    c = load_corpus(ingested, channel_set="landmarks")
+    assert c.kind == "points" and len(c.channels) == 3 * 478 and c.channels[:4] == ["p0.x", "p0.y", "p0.z", "p1.x"]
+    assert sorted(c.ids) == ["bbaf2n", "bgaa6n", "lrae3s"]
+    assert c.meta["lip_points"] == METHOD_LIPS and c.meta["closure_pair"] == [13, 14]
+    assert c.meta["units"] == "mm" and "90 mm" in c.meta["scale_reference"]
+    faces = np.array(c.meta["mesh_faces"])
+    assert faces.shape == (852, 3) and set(faces.ravel()) == set(range(468))  # irises unmeshed
+    edges = [(a, b) for f in faces.tolist() for a, b in zip(f, f[1:] + f[:1])]
+    assert len(set(edges)) == len(edges)                        # one consistent winding
+    allX = np.concatenate([u.X for u in c.utterances]).reshape(-1, 478, 3)
+    eyes = np.linalg.norm(allX[:, 33] - allX[:, 263], axis=1)
+    assert abs(eyes.mean() - 90.0) < 1.0                       # the scale reference
+    iris = np.linalg.norm(allX[:, 468] - allX[:, 473], axis=1)
+    assert 60 < iris.mean() < 68                               # ~64 mm comes out of it
+    assert np.abs(allX.reshape(-1, 3).mean(0)).max() < 3.0     # origin at the face's centroid
+    # y up, z towards the camera: forehead above chin, nose tip in front of the cheeks
+    assert (allX[:, 10, 1] > allX[:, 152, 1]).all() and (allX[:, 1, 2] > allX[:, 234, 2]).all()
+    # rigid motion removed: the nose bridge barely moves while the lips do
+    assert allX[:, 168].std(0).max() < 0.6
+    a, b, c = (allX.mean(0)[faces[:, k]] for k in range(3))
+    assert (np.cross(b - a, c - a)[:, 2] > 0).mean() > 0.99     # front faces towards the camera
+    gap = np.linalg.norm(allX[:, 13] - allX[:, 14], axis=1)
+    assert gap.max() > 8.0 and gap.min() < 1.5
+
+
+def test_arkit_set_and_alignment(ingested):
+    from animeme.phones import SIL
+    from model_store.capture.arkit import ARKIT_NAMES
+    from model_store.corpus import load_corpus
+
+    a = load_corpus(ingested, channel_set="arkit")
+    assert a.kind == "weights" and a.channels == list(ARKIT_NAMES)
+    W = np.concatenate([u.X for u in a.utterances])
+    assert W.min() >= 0.0 and W.max() <= 1.0
+    assert (W[:, a.channels.index("tongueOut")] == 0).all()
+    assert W[:, a.channels.index("jawOpen")].max() > 0.2
+    for u in a.utterances:
+        assert u.phones[0][0] == SIL == u.phones[-1][0]
+        assert u.phones[-1][2] == pytest.approx(u.n_frames / u.fps)
+    bgaa = next(u for u in a.utterances if u.id == "bgaa6n")
+    assert "EY" in [p for p, _, _ in bgaa.phones]     # letter "a" as its name
+
+
+def test_split_corpus_writes_disjoint_parts(ingested, tmp_path):
+    from model_store.corpus import load_corpus
+
+    split = tmp_path / "split.json"
+    split.write_text(json.dumps({"heldout": ["lrae3s", "notingested"], "train": ["bbaf2n", "bgaa6n"]}))
+    assert main(["split-corpus", str(ingested), "--split", str(split), "-o", str(tmp_path / "g")]) == 0
+    tr = load_corpus(tmp_path / "g_train", channel_set="landmarks")
+    he = load_corpus(tmp_path / "g_heldout", channel_set="arkit")
+    assert tr.ids == ["bbaf2n", "bgaa6n"] and he.ids == ["lrae3s"]
+    split.write_text(json.dumps({"heldout": ["lrae3s"], "train": ["lrae3s"]}))
+    assert main(["split-corpus", str(ingested), "--split", str(split), "-o", str(tmp_path / "h")]) == 2
+
+
+def test_committed_grid_split_is_fixed_and_about_ten_percent(repo, manifest):
+    doc = json.loads((repo / "model_store" / "models" / "grid-s1-split.json").read_text())
+    held, train = set(doc["heldout"]), set(doc["train"])
+    assert not held & train and held | train == set(manifest)
+    assert len(held) == 90
