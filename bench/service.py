@@ -40,18 +40,19 @@ REPO = Path(__file__).resolve().parents[1]
 REDIS_BENCH_URL = "redis://127.0.0.1:6379/8"
 
 
-def utterance(seconds: float = 3.0) -> list[dict]:
-    """A ~3 s phone sequence from the synthetic sentences (fixed seed)."""
-    from model_store.synthetic import synthetic_corpus
+# A GRID-style sentence ("bin blue at f two now"): 3 s, phones every GRID model knows.
+GRID_SENTENCE = "B IH N B L UW AE T EH F T UW N AW".split()
 
-    out: list[dict] = []
-    t0 = 0.0
-    for u in synthetic_corpus(8, seed=9).utterances:
-        for p, s, e in u.phones:
-            if t0 + e > seconds:
-                return out
-            out.append({"phoneme": p, "start": round(t0 + s, 4), "end": round(t0 + e, 4)})
-        t0 += u.phones[-1][2]
+
+def utterance(seconds: float = 3.0) -> list[dict]:
+    """SIL, the sentence's 16 phones spread evenly, SIL: ``seconds`` long."""
+    lead, tail = 0.5, 0.3
+    step = (seconds - lead - tail) / len(GRID_SENTENCE)
+    out = [{"phoneme": "SIL", "start": 0.0, "end": lead}]
+    for i, p in enumerate(GRID_SENTENCE):
+        out.append({"phoneme": p, "start": round(lead + i * step, 4),
+                    "end": round(lead + (i + 1) * step, 4)})
+    out.append({"phoneme": "SIL", "start": out[-1]["end"], "end": seconds})
     return out
 
 
@@ -265,6 +266,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--output", default="curves", choices=("curves", "csv", "glb"))
     ap.add_argument("--api-workers", type=int, default=1)
     ap.add_argument("--workers", type=int, default=1, help="queue worker processes")
+    ap.add_argument("--builtin-dir", type=Path, default=None,
+                    help="serve the built-in models from this folder (NAME.h5 files)")
     ap.add_argument("--synthetic", action="store_true",
                     help="use SYNTHETIC stand-in built-in models even if real ones exist")
     ap.add_argument("--api-key", default=None)
@@ -291,10 +294,10 @@ def main(argv: list[str] | None = None) -> int:
 
     with tempfile.TemporaryDirectory(prefix="animeme-bench-") as tmp:
         tmp_path = Path(tmp)
-        builtin = None
+        builtin = args.builtin_dir
         from model_store.registry import BUILTIN_DIR
 
-        if args.synthetic or not (BUILTIN_DIR / "grid-s1.h5").is_file():
+        if builtin is None and (args.synthetic or not (BUILTIN_DIR / "grid-s1.h5").is_file()):
             builtin = synthetic_builtin(tmp_path / "builtin")
             print("# built-in models missing (or --synthetic): using SYNTHETIC stand-ins",
                   flush=True)

@@ -57,6 +57,7 @@ class Runtime:
         """Start the reaper (and in-process job threads when asked)."""
         self._stop.clear()
         self._threads = [tasks.start_reaper(self.ctx, self._stop)]
+        threading.Thread(target=_warm_text, daemon=True, name="animeme-warm").start()
         for i in range(self.inprocess_workers):
             t = threading.Thread(target=self._consume, daemon=True, name=f"animeme-job-{i}")
             t.start()
@@ -116,6 +117,16 @@ class Runtime:
                 return job
             await asyncio.sleep(min(delay, max(0.0, deadline - time.monotonic())))
             delay = min(delay * 1.5, 0.05)
+
+
+def _warm_text() -> None:
+    """Load the text path (eSpeak NG or the dictionary) before the first text request."""
+    try:
+        from worker.formats.text import warm
+
+        logger.info("text input: %s", warm())
+    except Exception:  # text input is optional; a failure shows on the first text request
+        logger.warning("text input could not be warmed up", exc_info=True)
 
 
 def get_runtime(request: Request) -> Runtime:

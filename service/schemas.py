@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from typing import Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 MODEL_REF = r"^[A-Za-z0-9][A-Za-z0-9._-]{0,63}(@[A-Za-z0-9]+)?$"
 Method = Literal["cstv", "citv", "flat", "dominance"]
@@ -27,11 +27,19 @@ class PhonemeItem(BaseModel):
 
 
 class SynthesisRequest(BaseModel):
-    """Phone timings in, curves (or CSV/GLB) out; the body of the CLI's phonemes.json works."""
+    """Phone timings (or text) in, curves (or CSV/GLB) out; the CLI's phonemes.json works."""
 
     model_config = ConfigDict(strict=True, extra="forbid")
 
-    phonemes: list[PhonemeItem] = Field(min_length=1)
+    phonemes: list[PhonemeItem] | None = Field(None, min_length=1,
+                                               description="Timed phones (give this or `text`).")
+    text: str | None = Field(None, min_length=1, max_length=5000,
+                             description="Plain text (give this or `phonemes`): timings from "
+                             "eSpeak NG (the curves reply then carries the speech as WAV in "
+                             "`audio`), else from the dictionary and the model's durations.")
+    engine: Literal["auto", "espeak-ng", "cmudict"] = "auto"
+    voice: str = Field("en-us", pattern=r"^[A-Za-z0-9_+-]{1,32}$",
+                       description="eSpeak NG voice (text input only).")
     model: str = Field("default", pattern=MODEL_REF,
                        description="`default`, `name` (newest version) or `name@version`.")
     method: Method = "cstv"
@@ -43,6 +51,12 @@ class SynthesisRequest(BaseModel):
     wait_s: float | None = Field(None, ge=0, description="How long to wait for the result "
                                  "before answering 202 with the job; 0: always a job. "
                                  "Default: the server's `default_wait_s`.")
+
+    @model_validator(mode="after")
+    def _one_source(self) -> "SynthesisRequest":
+        if (self.phonemes is None) == (self.text is None):
+            raise ValueError("give exactly one of `phonemes` or `text`")
+        return self
 
 
 class ErrorDetail(BaseModel):

@@ -135,22 +135,27 @@ def synthesize_params(params: dict[str, Any], registry: Registry, cache: ModelCa
     syn = synthesize(model, segments, fps=params.get("fps", 60), method=params.get("method", "cstv"),
                      lam=params.get("lam"), inventory=inventory)
     output = params.get("output", "curves")
-    body, media = render(syn, model, version.ref, output)
+    body, media = render(syn, model, version.ref, output, params.get("attach"))
     summary = {"model": version.ref, "method": syn.method, "fps": syn.fps,
                "duration": float(syn.duration), "frames": int(len(syn.times)), "output": output}
     return media, body, summary
 
 
-def render(syn: Any, model: Any, model_ref: str, output: str) -> tuple[bytes, str]:
+def render(syn: Any, model: Any, model_ref: str, output: str,
+           attach: dict[str, Any] | None = None) -> tuple[bytes, str]:
     """Serialise a Synthesis as ``curves`` (OUT.json), ``csv`` or ``glb``: (body, media type).
 
     Curves go through orjson (about 10x faster than json for the frame lists: it matters at
-    hundreds of requests per second); csv/glb through ``worker.formats.render``."""
+    hundreds of requests per second); csv/glb through ``worker.formats.render``.
+    ``attach``: extra top-level fields of the curves document (text input: ``text``,
+    ``text_path``, ``audio``)."""
     import orjson
 
     if output == "curves":
-        body = orjson.dumps(syn.to_json(model_ref, model.channels),
-                            option=orjson.OPT_SERIALIZE_NUMPY)
+        doc = syn.to_json(model_ref, model.channels)
+        if attach:
+            doc.update(attach)
+        body = orjson.dumps(doc, option=orjson.OPT_SERIALIZE_NUMPY)
         return body, MEDIA_TYPES["curves"]
     if output in ("csv", "glb"):
         from worker.formats.outputs import render as render_format

@@ -8,9 +8,11 @@ the result and answers 202 with ``Location: /v1/jobs/{id}`` if it is not ready.
 
 from __future__ import annotations
 
+import base64
 import time
 
 from fastapi import APIRouter, Response
+from fastapi.concurrency import run_in_threadpool
 from fastapi.responses import JSONResponse
 
 from animeme.errors import InvalidInput, ModelNotFound
@@ -31,14 +33,15 @@ RESULT_TYPES = {"application/json": {"schema": {"type": "object", "description":
                 "model/gltf-binary": {"schema": {"type": "string", "format": "binary"}}}
 
 
-def check_limits(req: SynthesisRequest, rt: Runtime) -> tuple[float, float]:
+def check_limits(req: SynthesisRequest, rt: Runtime, segments: list) -> tuple[float, float]:
     """Raise LimitExceeded naming the setting; return (duration, wait)."""
     s = rt.settings
-    n = len(req.phonemes)
+    n = len(segments)
+    what = "`phonemes` has" if req.text is None else "`text` gives"
     if n > s.max_phonemes:
-        raise LimitExceeded("max_phonemes", f"`phonemes` has {n} items; the limit "
+        raise LimitExceeded("max_phonemes", f"{what} {n} phonemes; the limit "
                             f"`max_phonemes` is {s.max_phonemes}")
-    duration = max(p.end for p in req.phonemes)
+    duration = max(seg.end for seg in segments)
     if duration > s.max_duration_s:
         raise LimitExceeded("max_duration_s", f"the utterance lasts {duration:g} s; the limit "
                             f"`max_duration_s` is {s.max_duration_s:g} s")
@@ -54,7 +57,7 @@ def check_limits(req: SynthesisRequest, rt: Runtime) -> tuple[float, float]:
 
 @router.post(
     "",
-    summary="Synthesise curves for timed phonemes",
+    summary="Synthesise curves for timed phonemes or text",
     responses={200: {"description": "The result", "content": RESULT_TYPES},
                202: {"model": JobStatusResponse, "description": "Not ready within `wait_s`: "
                      "poll the job at `Location`"},
@@ -63,14 +66,19 @@ def check_limits(req: SynthesisRequest, rt: Runtime) -> tuple[float, float]:
     response_class=Response,
 )
 async def synthesize(req: SynthesisRequest, rt: RuntimeDep, _: SynthesizeScope) -> Response:
-    duration, wait = check_limits(req, rt)
     try:
         version = rt.registry.get(req.model, field="model")
     except ModelNotFound as e:
         raise InvalidInput(str(e)) from None  # bad content of the request: 422
-    params = req.model_dump(exclude={"wait_s"})
+    params = req.model_dump(exclude={"wait_s", "text", "engine", "voice"})
     params["model"] = version.ref  # pin the version now: a later upload does not change it
-    segments = parse_phonemes(params["phonemes"], normalize=req.inventory == "phones")
+    if req.text is not None:
+        segments, params["attach"] = await _from_text(req, rt, version.path)
+        params["phonemes"] = [{"phoneme": g.phoneme, "start": g.start, "end": g.end}
+                              for g in segments]
+    else:
+        segments = parse_phonemes(params["phonemes"], normalize=req.inventory == "phones")
+    duration, wait = check_limits(req, rt, segments)
     headers = {"X-Animeme-Model": version.ref}
     if wait > 0 and duration <= rt.settings.inline_max_duration_s:
         t0 = time.perf_counter()
@@ -97,3 +105,20 @@ async def synthesize(req: SynthesisRequest, rt: RuntimeDep, _: SynthesizeScope) 
                                        "job": job.id}}, status_code=code, headers=headers)
     headers["Location"] = f"/v1/jobs/{job.id}"
     return JSONResponse(job_response(job).model_dump(), status_code=202, headers=headers)
+
+
+async def _from_text(req: SynthesisRequest, rt: Runtime, model_path) -> tuple[list, dict]:
+    """Timed phones for ``req.text`` and what the curves reply carries about them."""
+    from worker.formats import text_to_segments
+
+    if len(req.text or "") > rt.settings.max_text_chars:
+        raise LimitExceeded("max_text_chars", f"`text` has {len(req.text or '')} characters; "
+                            f"the limit `max_text_chars` is {rt.settings.max_text_chars}")
+    model = rt.ctx.cache.get(model_path)
+    res = await run_in_threadpool(text_to_segments, req.text, model, engine=req.engine,
+                                  voice=req.voice)
+    attach: dict = {"text": res.summary(), "text_path": res.path}
+    if res.wav_bytes:
+        attach["audio"] = {"media_type": "audio/wav",
+                           "base64": base64.b64encode(res.wav_bytes).decode()}
+    return list(res.segments), attach

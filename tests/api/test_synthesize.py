@@ -149,3 +149,53 @@ def test_limits_are_4xx_naming_the_limit(tmp_path, builtin_dir, kw, body, limit)
         assert err["limit"] == limit and limit in err["message"]
         ok = c.post("/v1/synthesize", json={"phonemes": phonemes(0.45)[:3]})
         assert ok.status_code == 200 or limit in ("max_fps", "max_wait_s")
+
+
+def test_text_input_by_dictionary(client: TestClient) -> None:
+    r = client.post("/v1/synthesize", json={"text": "bin blue at four now", "engine": "cmudict"})
+    assert r.status_code == 200, r.text
+    out = r.json()
+    assert out["text_path"] == "cmudict" and out["text"]["audio"] is False
+    assert [w["word"] for w in out["text"]["words"]][:2] == ["bin", "blue"]
+    assert "B" in [p["phoneme"] for p in out["phonemes"]]
+    assert len(out["frames"]) == math.ceil(out["duration"] * 60 - 1e-9)
+
+
+def test_text_input_by_espeak_carries_the_speech(client: TestClient) -> None:
+    from worker.formats import espeak
+    if not espeak.available():
+        pytest.skip("espeak-ng is not installed")
+    r = client.post("/v1/synthesize", json={"text": "Don't be afraid", "wait_s": 5})
+    assert r.status_code == 200, r.text
+    out = r.json()
+    assert out["text_path"] == "espeak-ng" and out["audio"]["media_type"] == "audio/wav"
+    import base64
+    assert base64.b64decode(out["audio"]["base64"])[:4] == b"RIFF"
+
+
+def test_text_as_a_queued_job_keeps_the_speech(client: TestClient) -> None:
+    r = client.post("/v1/synthesize", json={"text": "bin blue", "engine": "cmudict", "wait_s": 0})
+    assert r.status_code == 202
+    job = wait_job(client, r.json()["id"])
+    assert job["status"] == "succeeded"
+    assert client.get(job["result_url"]).json()["text_path"] == "cmudict"
+
+
+@pytest.mark.parametrize("body, pattern", [
+    ({"text": "hello", "phonemes": phonemes()}, "exactly one of `phonemes` or `text`"),
+    ({}, "exactly one of `phonemes` or `text`"),
+    ({"text": ""}, "`text`"),
+    ({"text": "hello", "engine": "sam"}, "`engine`"),
+    ({"text": "hello", "voice": "../x"}, "`voice`"),
+    ({"text": "... !!!"}, "no words"),
+])
+def test_bad_text_requests(client: TestClient, body, pattern) -> None:
+    r = client.post("/v1/synthesize", json=body)
+    assert r.status_code == 422, r.text
+    assert pattern in r.json()["error"]["message"]
+
+
+def test_text_limit_names_the_limit(tmp_path, builtin_dir) -> None:
+    with TestClient(create_app(make_settings(tmp_path, builtin_dir, max_text_chars=10))) as c:
+        r = c.post("/v1/synthesize", json={"text": "a sentence longer than ten"})
+        assert r.status_code == 422 and r.json()["error"]["limit"] == "max_text_chars"
