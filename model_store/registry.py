@@ -194,15 +194,17 @@ class Registry:
                     return ref
         return DEFAULT_BUILTIN
 
-    def get(self, ref: str, *, field: str = "model") -> ModelVersion:
-        """Resolve ``ref`` to a ModelVersion; ModelNotFound lists the available ones."""
+    def get(self, ref: str, *, field: str = "model", allow_paths: bool = True) -> ModelVersion:
+        """Resolve ``ref`` to a ModelVersion; ModelNotFound lists the available ones.
+
+        ``allow_paths=False`` (the service) never reads a file path from ``ref``."""
         if not isinstance(ref, str) or not ref.strip():
             raise InvalidInput(f"`{field}` must be a non-empty model reference")
         ref = ref.strip()
         if ref == DEFAULT:
             v = self._get_named(self.default_ref(), field=field, alias=True)
             return v
-        if "/" in ref or os.sep in ref or ref.endswith(".h5"):
+        if allow_paths and ("/" in ref or os.sep in ref or ref.endswith(".h5")):
             p = Path(ref).expanduser()
             if not p.is_file():
                 raise ModelNotFound(f"`{field}`: no model file at {ref!r}; available: "

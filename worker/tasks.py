@@ -127,7 +127,7 @@ def synthesize_params(params: dict[str, Any], registry: Registry, cache: ModelCa
     from worker.inputs import parse_phonemes
     from worker.synthesis import synthesize
 
-    version = registry.get(params["model"], field="model")
+    version = registry.get(params["model"], field="model", allow_paths=False)
     model = cache.get(version.path)
     inventory = params.get("inventory") or "phones"
     if segments is None:
@@ -215,17 +215,18 @@ def build_params(job_id: str, params: dict[str, Any], ctx: WorkerContext,
 
 
 def _capture(folder: Path, progress: Callable[[float, str], None]) -> Path:
-    """Turn raw videos + transcripts into a corpus with model_store.capture, if present."""
+    """Turn raw videos + transcripts into a corpus with ``model_store.capture`` (face
+    landmarks, ARKit scores, forced alignment); CaptureError when it cannot run here."""
     try:
-        from model_store.capture import ingest  # type: ignore[attr-defined]
+        from model_store.capture.video import ingest_video
     except ImportError:
         raise CorpusError(
             "the upload holds no corpus.json (a prepared corpus) and video capture is not "
-            "available in this installation"
+            "installed here (pip install 'animeme[capture]')"
         ) from None
-    progress(0.03, "capturing video")
+    progress(0.03, "capturing video (face tracking, alignment)")
     out = folder / "_corpus"
-    ingest(folder, out)
+    ingest_video(folder, out, jobs=1, progress=False)
     return out
 
 

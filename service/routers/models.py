@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 import shutil
 import uuid
 from pathlib import Path
@@ -18,6 +19,7 @@ from service.errors import LimitExceeded
 from service.routers.jobs import job_response
 from service.runtime import Runtime, RuntimeDep
 from service.schemas import (
+    MODEL_REF,
     DeletedResponse,
     ErrorResponse,
     JobStatusResponse,
@@ -61,10 +63,11 @@ async def list_models(rt: RuntimeDep, _: SynthesizeScope) -> ModelListResponse:
 @router.get("/{ref}", response_model=ModelResponse, responses={404: {"model": ErrorResponse}})
 async def get_model(ref: str, rt: RuntimeDep, _: SynthesizeScope) -> ModelResponse:
     """``name`` lists its versions; ``name@version`` (or ``default``) shows that one."""
+    if not re.match(MODEL_REF, ref):
+        raise InvalidInput(f"`model` {ref!r} is not a model reference (`name`, "
+                           "`name@version` or `default`)")
     default = _default(rt)
-    v = rt.registry.get(ref, field="model")  # 404 listing what exists
-    if v.version == "file":
-        raise InvalidInput(f"`model` {ref!r}: give a model name, not a path")
+    v = rt.registry.get(ref, field="model", allow_paths=False)  # 404 listing what exists
     versions = rt.registry.versions(v.name)
     if "@" in ref or ref == "default":
         versions = [x for x in versions if x.path == v.path]

@@ -67,7 +67,7 @@ def check_limits(req: SynthesisRequest, rt: Runtime, segments: list) -> tuple[fl
 )
 async def synthesize(req: SynthesisRequest, rt: RuntimeDep, _: SynthesizeScope) -> Response:
     try:
-        version = rt.registry.get(req.model, field="model")
+        version = rt.registry.get(req.model, field="model", allow_paths=False)
     except ModelNotFound as e:
         raise InvalidInput(str(e)) from None  # bad content of the request: 422
     params = req.model_dump(exclude={"wait_s", "text", "engine", "voice"})

@@ -220,3 +220,14 @@ def test_bad_upload_fields(client: TestClient, corpus_dir, form, pattern) -> Non
 def test_upload_without_file_is_422(client: TestClient) -> None:
     r = client.post("/v1/models", data={"name": "x"})
     assert r.status_code == 422 and "`file`" in r.json()["error"]["message"]
+
+
+def test_model_lookup_never_reads_a_path(client: TestClient, settings, monkeypatch) -> None:
+    r = client.get("/v1/models/x@@1")
+    assert r.status_code == 422 and "not a model reference" in r.json()["error"]["message"]
+    # "grid-s1.h5" exists relative to the working directory, but is taken as a name only
+    monkeypatch.chdir(settings.builtin_model_dir)
+    r = client.get("/v1/models/grid-s1.h5")
+    assert r.status_code == 404 and "available" in r.json()["error"]["message"]
+    r = client.post("/v1/synthesize", json={"phonemes": phonemes(), "model": "grid-s1.h5"})
+    assert r.status_code == 422 and "no such model" in r.json()["error"]["message"]
