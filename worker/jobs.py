@@ -90,6 +90,10 @@ class JobStore:
     def result(self, job_id: str) -> tuple[str, bytes]: ...
     def reap(self, stale_s: float, max_attempts: int) -> list[tuple[str, str]]: ...
     def counts(self) -> dict[str, int]: ...
+    def purge(self, ttl_s: float) -> int:
+        """Forget finished jobs older than ``ttl_s`` (Redis expires them by itself)."""
+        return 0
+
     def ping(self) -> None: ...
     def close(self) -> None: ...
 
@@ -209,6 +213,21 @@ class SqliteJobStore(JobStore):
             elif self.fail(job_id, _lost(worker, stale_s, attempts), worker):
                 out.append((job_id, "failed"))
         return out
+
+    def purge(self, ttl_s: float) -> int:
+        db = self._db()
+        cutoff = time.time() - ttl_s
+        db.execute("BEGIN IMMEDIATE")
+        try:
+            db.execute("DELETE FROM results WHERE id IN (SELECT id FROM jobs WHERE "
+                       "status IN ('succeeded','failed') AND finished_at < ?)", (cutoff,))
+            n = db.execute("DELETE FROM jobs WHERE status IN ('succeeded','failed') AND "
+                           "finished_at < ?", (cutoff,)).rowcount
+            db.execute("COMMIT")
+        except BaseException:
+            db.execute("ROLLBACK")
+            raise
+        return n
 
     def counts(self) -> dict[str, int]:
         rows = self._db().execute("SELECT status, COUNT(*) FROM jobs GROUP BY status").fetchall()

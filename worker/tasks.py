@@ -323,13 +323,18 @@ def reap(ctx: WorkerContext) -> list[tuple[str, str]]:
 
 
 def start_reaper(ctx: WorkerContext, stop: threading.Event) -> threading.Thread:
-    """A daemon thread calling ``reap`` every few seconds until ``stop`` is set."""
+    """A daemon thread calling ``reap`` every few seconds (and purging finished jobs older
+    than ``ttl_s`` every few minutes) until ``stop`` is set."""
     interval = max(0.5, min(5.0, ctx.config.stale_s / 3))
 
     def loop() -> None:
+        last_purge = 0.0
         while not stop.wait(interval):
             try:
                 reap(ctx)
+                if time.monotonic() - last_purge > 300:
+                    last_purge = time.monotonic()
+                    ctx.jobs.purge(ctx.config.ttl_s)
             except Exception:
                 logger.exception("reaper pass failed")
 

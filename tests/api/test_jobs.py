@@ -86,3 +86,19 @@ def test_a_finished_job_cannot_be_claimed_again(tmp_path) -> None:
     assert store.finish(job.id, "w1", "text/plain", b"ok")
     assert store.result(job.id) == ("text/plain", b"ok")
     assert store.reap(0.0, 5) == []  # finished jobs are never reaped
+
+
+def test_finished_jobs_are_purged_after_their_ttl(tmp_path) -> None:
+    store = SqliteJobStore(tmp_path / "jobs.db")
+    old, new, running = (store.create("synthesize", {}) for _ in range(3))
+    for job in (old, new):
+        store.claim(job.id, "w")
+        store.finish(job.id, "w", "text/plain", b"x")
+    store.claim(running.id, "w")
+    store._db().execute("UPDATE jobs SET finished_at = finished_at - 100 WHERE id = ?", (old.id,))
+    assert store.purge(50) == 1
+    import pytest
+    from animeme.errors import JobNotFound
+    with pytest.raises(JobNotFound):
+        store.get(old.id)
+    assert store.get(new.id).status == "succeeded" and store.get(running.id).status == "running"
