@@ -116,3 +116,22 @@ def test_committed_grid_split_is_fixed_and_about_ten_percent(repo, manifest):
     held, train = set(doc["heldout"]), set(doc["train"])
     assert not held & train and held | train == set(manifest)
     assert len(held) == 90
+
+
+def test_plain_directory_of_videos_with_txt_transcripts(grid, capture_cache, tmp_path, monkeypatch):
+    """No manifest, no word alignments: ID.mp4 + ID.txt side by side, one job."""
+    from model_store.corpus import load_corpus
+
+    src = tmp_path / "takes"
+    src.mkdir()
+    (src / "take1.mp4").symlink_to(grid / "video" / "bbaf2n.mp4")
+    (src / "take1.txt").write_text("Bin blue at F, two now.\n")
+    (src / "take2.mp4").symlink_to(grid / "video" / "bgaa6n.mp4")   # no transcript
+    monkeypatch.setenv("ANIMEME_CACHE_DIR", str(capture_cache))
+    assert main(["ingest-video", str(src), "-o", str(tmp_path / "c"), "--no-filter"]) == 0
+    c = load_corpus(tmp_path / "c")
+    assert c.ids == ["take1"] and c.utterances[0].transcript == "Bin blue at F, two now."
+    assert c.meta["filter"] == "none"
+    r = json.loads((tmp_path / "c" / "ingest_report.json").read_text())
+    assert r["word_boundary_disagreement_ms"] is None
+    assert "no transcript" in r["skipped_clips"]["take2"]
