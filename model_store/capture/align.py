@@ -181,6 +181,8 @@ def tile_phones(segs: list[tuple[str, float, float]], duration: float,
             _append(out, [p, s, max(e, s)])
     if out and out[0][1] > max_close_s:
         out.insert(0, [SIL, 0.0, out[0][1]])
+    if out and out[-1][2] < duration - max_close_s:
+        _append(out, [SIL, out[-1][2], duration])   # speech ended early: silence, not stretching
     out = [seg for seg in out if seg[1] < duration]
     if not out:
         raise AlignmentFailed("alignment is empty")
@@ -230,3 +232,23 @@ def word_boundary_disagreement(ours: list[tuple[str, float, float]],
         return None
     d = [abs(a[1] - b[1]) for a, b in zip(ours, g)] + [abs(a[2] - b[2]) for a, b in zip(ours, g)]
     return float(np.mean(d))
+
+
+def snap_to_words(phones: list[tuple[str, float, float]], ours: list[tuple[str, float, float]],
+                  given: list[tuple[str, float, float]], duration: float) -> list[tuple[str, float, float]] | None:
+    """Move each word's phones onto the given word boundaries (linear map per word).
+
+    The phone sequence inside a word stays pocketsphinx's; the word's start and end become
+    the given alignment's, and what lies between given words becomes a pause. Returns None
+    when the word sequences differ.
+    """
+    g = [(w.lower(), s, e) for w, s, e in given if w.lower() not in ("sil", "sp", "<sil>")]
+    if [w for w, _, _ in ours] != [w for w, _, _ in g]:
+        return None
+    out: list[tuple[str, float, float]] = []
+    for (_, a, b), (_, s, e) in zip(ours, g):
+        scale = (e - s) / (b - a) if b > a else 0.0
+        inside = [(p, ps, pe) for p, ps, pe in phones if ps >= a - 1e-6 and pe <= b + 1e-6
+                  and p not in (SIL, SP)]
+        out.extend((p, s + (ps - a) * scale, s + (pe - a) * scale) for p, ps, pe in inside)
+    return tile_phones(out, duration, max_close_s=0.0)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
 from animeme.phones import PHONE_SET, SIL
@@ -32,6 +33,24 @@ def test_tile_adds_edge_silence_and_cuts_to_duration():
     assert [p for p, _, _ in out] == ["SIL", "HH", "AY", "SIL"]
     assert out[0][2] > 0.0 and out[-1][1] < 0.5   # never zero-length edges
     _assert_tiles(out, 0.5)
+
+
+def test_tile_ends_early_speech_with_silence_instead_of_stretching_it():
+    out = tile_phones([("M", 0.3, 0.45), ("AA1", 0.45, 0.9)], 2.0)
+    assert out == [("SIL", 0.0, 0.3), ("M", 0.3, 0.45), ("AA", 0.45, 0.9), ("SIL", 0.9, 2.0)]
+
+
+def test_snap_moves_word_phones_onto_given_boundaries():
+    from model_store.capture.align import snap_to_words
+
+    phones = [("SIL", 0.0, 0.5), ("B", 0.5, 0.6), ("IH", 0.6, 0.7), ("N", 0.7, 0.8),
+              ("SIL", 0.8, 1.0), ("UW", 1.0, 1.2), ("SIL", 1.2, 2.0)]
+    ours = [("bin", 0.5, 0.8), ("two", 1.0, 1.2)]
+    given = [("sil", 0.0, 0.4), ("bin", 0.4, 1.0), ("two", 1.0, 1.3), ("sil", 1.3, 2.0)]
+    out = snap_to_words(phones, ours, given, 2.0)
+    assert [p for p, _, _ in out] == ["SIL", "B", "IH", "N", "UW", "SIL"]
+    np.testing.assert_allclose([s for _, s, _ in out], [0.0, 0.4, 0.6, 0.8, 1.0, 1.3])
+    assert snap_to_words(phones, ours[:1], given, 2.0) is None
 
 
 def test_tile_rejects_unknown_phone():
