@@ -105,6 +105,7 @@ def cmd_serve(args: argparse.Namespace) -> int:
         0 if settings.redis_url else settings.embedded_workers)
     print(f"animeme serve: backend {settings.backend}, models in {settings.models_path}, "
           f"{n} worker process(es), http://{args.host}:{args.port}", file=sys.stderr)
+    _multiprocess_metrics(settings.data_dir / "prometheus")
     procs = start_workers(n)
     try:
         uvicorn.run("service.app:app_factory", factory=True, host=args.host, port=args.port,
@@ -113,6 +114,20 @@ def cmd_serve(args: argparse.Namespace) -> int:
     finally:
         stop_workers(procs)
     return 0
+
+
+def _multiprocess_metrics(folder: Any) -> None:
+    """Let /metrics add up this process, its uvicorn workers and its job workers."""
+    import shutil
+
+    if os.environ.get("PROMETHEUS_MULTIPROC_DIR"):
+        return  # the operator chose a folder
+    if "prometheus_client" in sys.modules:  # too late: values of this process would be lost
+        logger.warning("prometheus_client already imported: /metrics shows one process only")
+        return
+    shutil.rmtree(folder, ignore_errors=True)  # figures of a previous run
+    folder.mkdir(parents=True, exist_ok=True)
+    os.environ["PROMETHEUS_MULTIPROC_DIR"] = str(folder)
 
 
 def cmd_worker(args: argparse.Namespace) -> int:
@@ -126,8 +141,7 @@ def cmd_worker(args: argparse.Namespace) -> int:
     settings = get_settings()
     threads = args.threads or settings.worker_threads
     ctx = tasks.configure(queue_config(settings))
-    if args.metrics_port:
-        _worker_metrics(ctx, args.metrics_port)
+    _worker_metrics(ctx, args.metrics_port)
     stop = threading.Event()
     tasks.start_reaper(ctx, stop)
     logger.info("worker: backend %s, %d thread(s), models in %s", settings.backend, threads,
@@ -142,14 +156,15 @@ def cmd_worker(args: argparse.Namespace) -> int:
     return 0
 
 
-def _worker_metrics(ctx: Any, port: int) -> None:
-    from prometheus_client import Counter, Histogram, start_http_server
+def _worker_metrics(ctx: Any, port: int | None) -> None:
+    """Record job durations and model cache lookups (into the shared multiprocess folder
+    when ``serve`` started us; on ``--metrics-port`` when asked)."""
+    from prometheus_client import start_http_server
 
-    from service.metrics import JOB_BUCKETS
+    from service.metrics import Metrics
 
-    jobs = Histogram("animeme_job_duration_seconds", "Job run time", ["kind", "where", "outcome"],
-                     buckets=JOB_BUCKETS)
-    cache = Counter("animeme_model_cache_lookups", "Model cache lookups", ["result"])
-    ctx.job_observers.append(lambda kind, outcome, s: jobs.labels(kind, "queue", outcome).observe(s))
-    ctx.cache.on_lookup = lambda hit: cache.labels("hit" if hit else "miss").inc()
-    start_http_server(port)
+    metrics = Metrics()
+    ctx.job_observers.append(metrics.observe_job("queue"))
+    ctx.cache.on_lookup = metrics.cache_lookup
+    if port:
+        start_http_server(port, registry=metrics.registry)

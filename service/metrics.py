@@ -1,17 +1,24 @@
 """Prometheus metrics of one app (its own CollectorRegistry, so tests can build many apps).
 
 Requests and latency by route template and status; job durations by kind and where they
-ran (``inline`` in the API process, ``queue`` on a worker: workers export theirs with
-``animeme worker --metrics-port``); queue depth and job counts read at scrape time; model
-cache hits of this process.
+ran (``inline`` in the API process, ``queue`` on a worker); queue depth and job counts read
+at scrape time; model cache lookups.
+
+``animeme serve`` sets ``PROMETHEUS_MULTIPROC_DIR`` for itself, its uvicorn workers and the
+embedded job workers it starts (prometheus-client's multiprocess mode), so ``/metrics``
+adds up every process on the host. Remote workers (Redis backend) export their own with
+``animeme worker --metrics-port``.
 """
 
 from __future__ import annotations
 
+import os
 import time
-from typing import Any, Callable
+from typing import Any, Callable, Iterator
 
-from prometheus_client import CollectorRegistry, Counter, Gauge, Histogram
+from prometheus_client import CollectorRegistry, Counter, Histogram, generate_latest
+from prometheus_client.core import GaugeMetricFamily
+from prometheus_client.registry import Collector
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 LATENCY_BUCKETS = (0.001, 0.0025, 0.005, 0.0075, 0.01, 0.015, 0.02, 0.03, 0.05, 0.075, 0.1,
@@ -32,10 +39,8 @@ class Metrics:
                               ["kind", "where", "outcome"], buckets=JOB_BUCKETS, registry=r)
         self.cache = Counter("animeme_model_cache_lookups", "Model cache lookups",
                              ["result"], registry=r)
-        self.queue_depth = Gauge("animeme_queue_depth", "Messages waiting in the queue",
-                                 registry=r)
-        self.job_counts = Gauge("animeme_jobs", "Jobs by status (embedded store: all; "
-                                "Redis store: running)", ["status"], registry=r)
+        self.live = _LiveCollector()
+        r.register(self.live)
 
     def cache_lookup(self, hit: bool) -> None:
         self.cache.labels("hit" if hit else "miss").inc()
@@ -47,18 +52,38 @@ class Metrics:
         return observe
 
     def track_queue(self, depth: Callable[[], int], counts: Callable[[], dict[str, int]]) -> None:
-        self.queue_depth.set_function(lambda: _safe(depth, float("nan")))
+        """Read the queue depth and the job counts at every scrape."""
+        self.live.depth, self.live.counts = depth, counts
 
-        def collect_counts() -> None:
-            for status, n in (_safe(counts, {}) or {}).items():
-                self.job_counts.labels(status).set(n)
+    def render(self) -> bytes:
+        """The Prometheus text: every process's figures in multiprocess mode, else ours."""
+        if not os.environ.get("PROMETHEUS_MULTIPROC_DIR"):
+            return generate_latest(self.registry)
+        from prometheus_client import multiprocess
 
-        self._collect_counts = collect_counts
+        merged = CollectorRegistry()
+        multiprocess.MultiProcessCollector(merged)
+        merged.register(self.live)
+        return generate_latest(merged)
 
-    def refresh(self) -> None:
-        fn = getattr(self, "_collect_counts", None)
-        if fn is not None:
-            fn()
+
+class _LiveCollector(Collector):
+    """Gauges computed when scraped (they are not per-process values)."""
+
+    def __init__(self) -> None:
+        self.depth: Callable[[], int] | None = None
+        self.counts: Callable[[], dict[str, int]] | None = None
+
+    def collect(self) -> Iterator[GaugeMetricFamily]:
+        if self.depth is not None:
+            yield GaugeMetricFamily("animeme_queue_depth", "Messages waiting in the queue",
+                                    value=float(_safe(self.depth, float("nan"))))
+        if self.counts is not None:
+            g = GaugeMetricFamily("animeme_jobs", "Jobs by status (embedded store: all; "
+                                  "Redis store: running)", labels=["status"])
+            for status, n in sorted((_safe(self.counts, {}) or {}).items()):
+                g.add_metric([status], float(n))
+            yield g
 
 
 def _safe(fn: Callable[[], Any], default: Any) -> Any:

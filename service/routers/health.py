@@ -5,7 +5,7 @@ from __future__ import annotations
 from fastapi import APIRouter, Response
 from fastapi.concurrency import run_in_threadpool
 from fastapi.responses import JSONResponse
-from prometheus_client import CONTENT_TYPE_LATEST, generate_latest
+from prometheus_client import CONTENT_TYPE_LATEST
 
 from service.runtime import RuntimeDep
 from service.schemas import HealthResponse, ReadyResponse
@@ -29,5 +29,5 @@ async def readyz(rt: RuntimeDep) -> JSONResponse:
 @router.get("/metrics", response_class=Response,
             responses={200: {"content": {"text/plain": {}}, "description": "Prometheus text"}})
 async def metrics(rt: RuntimeDep) -> Response:
-    await run_in_threadpool(rt.metrics.refresh)
-    return Response(generate_latest(rt.metrics.registry), media_type=CONTENT_TYPE_LATEST)
+    body = await run_in_threadpool(rt.metrics.render)
+    return Response(body, media_type=CONTENT_TYPE_LATEST)

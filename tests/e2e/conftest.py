@@ -64,7 +64,8 @@ class Stack:
         self.env = dict(os.environ, OPENBLAS_NUM_THREADS="1", ANIMEME_DATA_DIR=str(data_dir),
                         ANIMEME_BUILTIN_MODEL_DIR=str(builtin), ANIMEME_JOB_STALE_S="2",
                         ANIMEME_JOB_HEARTBEAT_S="0.3", **env)
-        for k in ("ANIMEME_REDIS_URL", "ANIMEME_API_KEYS", "ANIMEME_MODEL_DIR"):
+        for k in ("ANIMEME_REDIS_URL", "ANIMEME_API_KEYS", "ANIMEME_MODEL_DIR",
+                  "PROMETHEUS_MULTIPROC_DIR"):
             self.env.pop(k, None)
         if redis_url:
             self.env["ANIMEME_REDIS_URL"] = redis_url

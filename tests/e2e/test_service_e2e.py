@@ -159,3 +159,34 @@ def _ppid(pid: int) -> int | None:
             return int(f.read().rsplit(")", 1)[1].split()[1])
     except (OSError, ValueError, IndexError):
         return None
+
+
+def _sample(text: str, name: str, **labels: str) -> float:
+    for line in text.splitlines():
+        if line.startswith(name + "{") and all(f'{k}="{v}"' in line for k, v in labels.items()):
+            return float(line.rsplit(" ", 1)[1])
+    return 0.0
+
+
+def test_metrics_add_up_api_processes_and_workers(tmp_path, e2e_builtin) -> None:
+    stack = Stack(tmp_path / "var", e2e_builtin, None)
+    stack.data_dir.mkdir()
+    try:
+        stack.start_server("--api-workers", "2", "--workers", "1")
+        with stack.client() as c:
+            for _ in range(30):  # a new connection each: either uvicorn process may answer
+                with stack.client() as one:
+                    assert one.post("/v1/synthesize", json={"phonemes": phonemes()}).status_code == 200
+            job = c.post("/v1/synthesize", json={"phonemes": phonemes(), "wait_s": 0}).json()
+            wait_status(c, job["id"], ("succeeded",))
+            text = c.get("/metrics").text
+        ok = _sample(text, "animeme_http_requests_total", route="/v1/synthesize", status="200")
+        assert ok == 30, text[:2000]
+        assert _sample(text, "animeme_job_duration_seconds_count", kind="synthesize",
+                       where="inline", outcome="succeeded") == 30
+        # the embedded worker process's job shows up too
+        assert _sample(text, "animeme_job_duration_seconds_count", kind="synthesize",
+                       where="queue", outcome="succeeded") == 1
+        assert "animeme_queue_depth 0.0" in text
+    finally:
+        stack.stop()
