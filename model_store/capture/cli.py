@@ -38,6 +38,9 @@ def register(sub) -> None:
     v.add_argument("--max-gap-s", type=float, default=0.2, help="longest tracking loss interpolated")
     v.add_argument("--max-disagreement-ms", type=float, default=100.0,
                    help="skip clips whose words disagree with the given alignment by more")
+    v.add_argument("--snap-to-given-words", action="store_true",
+                   help="move each word's phones onto the given word boundaries (default: keep "
+                        "pocketsphinx's; on GRID they score better, see docs/capture.md)")
     v.set_defaults(func=cmd_ingest_video)
 
     a = sub.add_parser("ingest-arkit", help="Live Link Face CSV + TextGrid/phoneme JSON -> weight corpus")
@@ -60,7 +63,8 @@ def cmd_ingest_video(args) -> int:
     if args.jobs < 1:
         raise InvalidInput(f"`--jobs` must be >= 1, got {args.jobs}")
     opts = Options(max_gap_s=args.max_gap_s, max_disagreement_s=args.max_disagreement_ms / 1000.0,
-                   filter_window=1 if args.no_filter else 5, bundle=args.face_landmarker,
+                   filter_window=1 if args.no_filter else 5,
+                   snap_to_given_words=args.snap_to_given_words, bundle=args.face_landmarker,
                    cache=args.cache_dir)
     report = ingest_video(args.dir, args.output, jobs=args.jobs, limit=args.limit, opts=opts)
     _print_summary(report, args.output)

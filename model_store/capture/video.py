@@ -52,6 +52,7 @@ class Options:
     filter_order: int = 2
     max_stable_rms_mm: float = 3.0   # stable points this far off the neutral face: a bad frame
     max_bad_share: float = 0.1       # more bad frames than this share: skip the clip
+    snap_to_given_words: bool = False  # phones moved onto given word boundaries (measured worse on GRID)
     bundle: str | None = None
     cache: str | None = None
 
@@ -192,7 +193,8 @@ def process_clip(clip: Clip, opts: Options) -> ClipResult:
 
 
 def _process_clip(clip: Clip, opts: Options) -> ClipResult:
-    from model_store.capture.align import read_audio, read_grid_align, word_boundary_disagreement
+    from model_store.capture.align import (read_audio, read_grid_align, snap_to_words,
+                                           word_boundary_disagreement)
 
     if not clip.transcript:
         raise CaptureError("no transcript (manifest.csv row or ID.txt beside the video)")
@@ -205,16 +207,19 @@ def _process_clip(clip: Clip, opts: Options) -> ClipResult:
     duration = track.n_frames / track.fps
     alignment = _aligner().align(read_audio(clip.video), clip.transcript, duration)
     t2 = time.perf_counter()
-    dis = None
+    dis, phones = None, alignment.phones
     if clip.words:
-        dis = word_boundary_disagreement(alignment.words, read_grid_align(clip.words))
+        given = read_grid_align(clip.words)
+        dis = word_boundary_disagreement(alignment.words, given)
         if dis is not None and dis > opts.max_disagreement_s:
             raise CaptureError(
                 f"pocketsphinx disagrees with the given word alignment by {dis * 1000:.0f} ms on "
                 f"average (max {opts.max_disagreement_s * 1000:.0f} ms)")
+        if opts.snap_to_given_words:
+            phones = snap_to_words(alignment.phones, alignment.words, given, duration) or phones
     return ClipResult(
         clip.id, True, fps=track.fps, P=headalign.to_face_axes(P.astype(np.float64)),
-        blend=arkit_from_mediapipe(blend, track.blendshape_names), phones=alignment.phones,
+        blend=arkit_from_mediapipe(blend, track.blendshape_names), phones=phones,
         words=alignment.words, disagreement_s=dis, n_interpolated=n_fill,
         track_s=t1 - t0, align_s=t2 - t1, cached=cached)
 

@@ -135,3 +135,17 @@ def test_plain_directory_of_videos_with_txt_transcripts(grid, capture_cache, tmp
     r = json.loads((tmp_path / "c" / "ingest_report.json").read_text())
     assert r["word_boundary_disagreement_ms"] is None
     assert "no transcript" in r["skipped_clips"]["take2"]
+
+
+def test_snap_option_puts_phones_on_the_given_word_boundaries(mini_grid, capture_cache, tmp_path, monkeypatch):
+    from model_store.capture.align import read_grid_align
+    from model_store.corpus import load_corpus
+
+    monkeypatch.setenv("ANIMEME_CACHE_DIR", str(capture_cache))
+    assert main(["ingest-video", str(mini_grid), "-o", str(tmp_path / "c"), "--limit", "1",
+                 "--snap-to-given-words"]) == 0
+    u = load_corpus(tmp_path / "c").utterances[0]
+    words = [w for w in read_grid_align(mini_grid / "align" / f"{u.id}.align") if w[0] != "sil"]
+    starts = {round(s, 4) for _, s, _ in u.phones}
+    assert all(round(s, 4) in starts for _, s, _ in words)
+    assert u.phones[1][1] == pytest.approx(words[0][1]) and u.phones[-1][1] == pytest.approx(words[-1][2])
