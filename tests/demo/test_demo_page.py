@@ -62,6 +62,22 @@ def _wait_ready(url: str, proc: subprocess.Popen, timeout_s: float = 90.0) -> No
     raise AssertionError(f"`animeme serve` was not up at {url} after {timeout_s:.0f} s")
 
 
+def _builtin_models(tmp: Path) -> Path | None:
+    """The built-in model folder to serve: None (the package's own) when it ships both
+    `grid-s1` and `grid-s1-arkit`, else small virtual-speaker models under those names."""
+    shipped = ROOT / "model_store" / "models"
+    if all((shipped / f"{n}.h5").exists() for n in ("grid-s1", "grid-s1-arkit")):
+        return None
+    from model_store.build import build_model
+    from model_store.format import save_model
+    from model_store.synthetic import synthetic_corpus
+
+    save_model(build_model(synthetic_corpus(40, seed=3), name="grid-s1"), tmp / "grid-s1.h5")
+    save_model(build_model(synthetic_corpus(40, seed=4, kind="weights"), name="grid-s1-arkit"),
+               tmp / "grid-s1-arkit.h5")
+    return tmp
+
+
 @pytest.fixture(scope="module")
 def server(tmp_path_factory: pytest.TempPathFactory):
     if os.environ.get("ANIMEME_DEMO_URL"):  # a server already running (e.g. stub_server.py)
@@ -71,10 +87,16 @@ def server(tmp_path_factory: pytest.TempPathFactory):
     _need(exe.exists(), "the `animeme` console script")
     port = _free_port()
     data = tmp_path_factory.mktemp("serve")
-    env = {**os.environ, "OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1",
-           "ANIMEME_DATA_DIR": str(data / "var")}
+    env = {k: v for k, v in os.environ.items()
+           if k not in ("ANIMEME_REDIS_URL", "ANIMEME_API_KEYS", "ANIMEME_MODEL_DIR",
+                        "ANIMEME_BUILTIN_MODEL_DIR", "PROMETHEUS_MULTIPROC_DIR")}
+    env.update(OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1", ANIMEME_DATA_DIR=str(data / "var"))
+    builtin = _builtin_models(tmp_path_factory.mktemp("builtin"))
+    if builtin is not None:
+        env["ANIMEME_BUILTIN_MODEL_DIR"] = str(builtin)
     log = open(data / "serve.log", "wb")
-    proc = subprocess.Popen([str(exe), "serve", "--host", "127.0.0.1", "--port", str(port)],
+    proc = subprocess.Popen([str(exe), "serve", "--host", "127.0.0.1", "--port", str(port),
+                             "--workers", "1"],
                             cwd=data, env=env, stdout=log, stderr=subprocess.STDOUT)
     url = f"http://127.0.0.1:{port}"
     try:

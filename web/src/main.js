@@ -87,7 +87,7 @@ const words = (e) => (e instanceof ApiError ? e.message : `Something went wrong 
 function methodsFor(modelName) {
   const m = models.find((x) => x.name === modelName) ?? models.find((x) => x.isDefault);
   // The API's methods (service/schemas.py `Method`) unless the model lists its own.
-  return (m && m.methods) || ['cstv', 'citv', 'flat'];
+  return (m && m.methods) || ['cstv', 'citv', 'flat', 'dominance'];
 }
 
 function fillMethods() {
@@ -110,7 +110,8 @@ async function loadModels() {
   const opts = names.map((n) => {
     const vs = models.filter((m) => m.name === n);
     const latest = vs[vs.length - 1];
-    const bits = [latest.kind, latest.version ? `v${latest.version}` : null, vs.some((m) => m.isDefault) ? 'default' : null].filter(Boolean);
+    const version = latest.version == null ? null : /^\d+$/.test(String(latest.version)) ? `v${latest.version}` : String(latest.version);
+    const bits = [latest.kind, version, vs.some((m) => m.isDefault) ? 'default' : null].filter(Boolean);
     return new Option(bits.length ? `${n} (${bits.join(', ')})` : n, n);
   });
   if (!names.length) {
