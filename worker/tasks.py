@@ -176,9 +176,18 @@ def find_corpus_root(folder: Path) -> Path | None:
     return hits[0].parent if hits else None
 
 
+class JobLost(AnimemeError):
+    """This worker no longer holds the job (it was re-queued after missed heartbeats)."""
+
+
 def build_params(job_id: str, params: dict[str, Any], ctx: WorkerContext,
-                 progress: Callable[[float, str], None]) -> tuple[str, bytes, dict[str, Any]]:
-    """Build a model from an uploaded corpus folder and register it as a new version."""
+                 progress: Callable[[float, str], None],
+                 still_mine: Callable[[], bool] = lambda: True
+                 ) -> tuple[str, bytes, dict[str, Any]]:
+    """Build a model from an uploaded corpus folder and register it as a new version.
+
+    ``still_mine()`` is asked right before registering: a worker whose job was taken over
+    (it stalled past ``stale_s``) must not register a second version of the same build."""
     import orjson
     from model_store.build import build_model
     from model_store.corpus import load_corpus
@@ -206,6 +215,8 @@ def build_params(job_id: str, params: dict[str, Any], ctx: WorkerContext,
         meta = describe_model(model) | {"source": params.get("filename"), "job": job_id,
                                         "n_utterances": len(corpus.utterances),
                                         "channel_set": corpus.channel_set}
+        if not still_mine():
+            raise JobLost(f"job {job_id} was taken over by another worker; not registering")
         version = ctx.registry.register(params["name"], path, meta=meta,
                                         make_default=bool(params.get("make_default")))
     shutil.rmtree(staging, ignore_errors=True)
@@ -256,6 +267,11 @@ class _Heartbeat:
         except Exception:  # a store hiccup must not kill the job; the next beat retries
             logger.warning("heartbeat for job %s failed", self.job_id, exc_info=True)
 
+    def still_mine(self) -> bool:
+        """Beat now; False once the job was re-queued or taken by another worker."""
+        self.beat()
+        return not self.lost
+
     def __enter__(self) -> "_Heartbeat":
         self._thread.start()
         return self
@@ -283,9 +299,13 @@ def run_job(job_id: str) -> None:
             if job.kind == JobKind.synthesize.value:
                 media, body, summary = synthesize_params(job.params, ctx.registry, ctx.cache)
             elif job.kind == JobKind.build.value:
-                media, body, summary = build_params(job_id, job.params, ctx, progress)
+                media, body, summary = build_params(job_id, job.params, ctx, progress,
+                                                    hb.still_mine)
             else:
                 raise InvalidInput(f"job kind {job.kind!r} is unknown")
+        except JobLost as e:
+            outcome = "lost"
+            logger.warning("job %s: %s", job_id, e)
         except AnimemeError as e:
             logger.warning("job %s (%s) failed: %s", job_id, job.kind, e)
             ctx.jobs.fail(job_id, f"{type(e).__name__}: {e}", me)

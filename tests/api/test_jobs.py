@@ -102,3 +102,28 @@ def test_finished_jobs_are_purged_after_their_ttl(tmp_path) -> None:
     with pytest.raises(JobNotFound):
         store.get(old.id)
     assert store.get(new.id).status == "succeeded" and store.get(running.id).status == "running"
+
+
+def test_a_stalled_worker_does_not_register_a_taken_over_build(tmp_path, builtin_dir,
+                                                               corpus_dir) -> None:
+    """Worker A stalls past stale_s, the job is re-queued and B holds it: A must not
+    register a version (nor finish the job) when it wakes up."""
+    from tests.api.conftest import tar_gz
+    from worker import tasks
+
+    s = make_settings(tmp_path, builtin_dir)
+    with TestClient(create_app(s, inprocess_workers=0)) as c:
+        r = c.post("/v1/models", data={"name": "spk"}, files={"file": ("c.tgz", tar_gz(corpus_dir))})
+        job_id = r.json()["id"]
+        ctx = c.app.state.runtime.ctx
+        store = ctx.jobs
+        assert store.claim(job_id, "A") is not None
+        store._db().execute("UPDATE jobs SET status='queued', worker=NULL WHERE id=?", (job_id,))
+        assert store.claim(job_id, "B") is not None  # re-queued and taken by B meanwhile
+        hb = tasks._Heartbeat(store, job_id, "A", 60)
+        job = store.get(job_id)
+        import pytest
+        with pytest.raises(tasks.JobLost):
+            tasks.build_params(job_id, job.params, ctx, lambda f, st: None, hb.still_mine)
+        assert c.get("/v1/models/spk").status_code == 404
+        assert store.get(job_id).worker == "B"
