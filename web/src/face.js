@@ -67,6 +67,13 @@ export class FaceView {
       host.appendChild(p);
     }
     this.resize();
+    // Panels change width when side-by-side or the avatar comes and goes: keep the aspect right.
+    if (typeof ResizeObserver !== 'undefined') {
+      new ResizeObserver(() => {
+        this.resize();
+        this.render();
+      }).observe(host);
+    }
   }
 
   resize() {
