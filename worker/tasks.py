@@ -308,12 +308,12 @@ def run_job(job_id: str) -> None:
             logger.warning("job %s: %s", job_id, e)
         except AnimemeError as e:
             logger.warning("job %s (%s) failed: %s", job_id, job.kind, e)
-            ctx.jobs.fail(job_id, f"{type(e).__name__}: {e}", me)
-            _cleanup_upload(job.params, ctx)
+            if ctx.jobs.fail(job_id, f"{type(e).__name__}: {e}", me):
+                _cleanup_upload(job.params, ctx)  # not when another worker holds the job
         except Exception as e:
             logger.exception("job %s (%s) crashed", job_id, job.kind)
-            ctx.jobs.fail(job_id, f"internal error: {type(e).__name__}: {e}", me)
-            _cleanup_upload(job.params, ctx)
+            if ctx.jobs.fail(job_id, f"internal error: {type(e).__name__}: {e}", me):
+                _cleanup_upload(job.params, ctx)
         else:
             if ctx.jobs.finish(job_id, me, media, body, summary):
                 outcome = "succeeded"
