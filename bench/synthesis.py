@@ -2,8 +2,10 @@
 
     python bench/synthesis.py [--json] [--model REF] [--fps 60] [--repeat 30]
 
-Prints one JSON object ``{"cstv": {"1": ms, "10": ms, "60": ms}, ...}`` (median ms) with
---json, else a table; the model and the 60 s / 10 s cost ratio go to stderr.
+Prints one JSON object ``{"cstv": {"1": ms, "10": ms, "60": ms}, ...}`` (median ms of the
+synthesis to basis weights, which is what a GLB carries) with --json, else a table; the
+model, the 60 s / 10 s cost ratio and the time to decode the weights to channel values (a
+landmark model has ~1400 channels; `Synthesis.values` decodes on first use) go to stderr.
 """
 
 from __future__ import annotations
@@ -28,20 +30,25 @@ def main() -> int:
 
     model = load_or_build_model(args.model)
     out: dict[str, dict[str, float]] = {}
+    decoded: dict[str, float] = {}
     for method in METHODS:
         out[method] = {}
         for sec in (1, 10, 60):
             phones = random_utterance(model, sec, seed=sec)
             synthesize(model, phones, fps=args.fps, method=method)          # warm up
-            times = []
+            times, decode = [], []
             for _ in range(args.repeat if sec < 60 else max(5, args.repeat // 3)):
                 t0 = time.perf_counter()
-                synthesize(model, phones, fps=args.fps, method=method)
-                times.append((time.perf_counter() - t0) * 1e3)
+                r = synthesize(model, phones, fps=args.fps, method=method)
+                t1 = time.perf_counter()
+                r.values                                                    # decode to channels
+                times.append((t1 - t0) * 1e3)
+                decode.append((time.perf_counter() - t1) * 1e3)
             out[method][str(sec)] = round(statistics.median(times), 3)
+            decoded.setdefault(str(sec), round(statistics.median(decode), 3))
     print(f"model {model.name} ({model.kind}, basis {model.n_basis}, {len(model.channels)} channels), "
-          f"{args.fps:g} fps; cstv 60 s / 10 s = {out['cstv']['60'] / out['cstv']['10']:.2f}x",
-          file=sys.stderr)
+          f"{args.fps:g} fps; cstv 60 s / 10 s = {out['cstv']['60'] / out['cstv']['10']:.2f}x; "
+          f"decoding weights to channel values adds (ms) {decoded}", file=sys.stderr)
     if args.json:
         print(json.dumps(out))
     else:

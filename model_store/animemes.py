@@ -182,7 +182,12 @@ class Level:
     var: np.ndarray         # (K, G, N)
 
     def index(self) -> dict[str, int]:
-        return {k: i for i, k in enumerate(self.keys)}
+        """Key -> row (built once per table; the table is immutable)."""
+        ix = self.__dict__.get("_ix")
+        if ix is None:
+            ix = {k: i for i, k in enumerate(self.keys)}
+            object.__setattr__(self, "_ix", ix)
+        return ix
 
 
 @dataclass(frozen=True)
@@ -204,7 +209,12 @@ class KeyLevel:
     tau: np.ndarray         # (K,)
 
     def index(self) -> dict[str, int]:
-        return {k: i for i, k in enumerate(self.keys)}
+        """Key -> row (built once per table; the table is immutable)."""
+        ix = self.__dict__.get("_ix")
+        if ix is None:
+            ix = {k: i for i, k in enumerate(self.keys)}
+            object.__setattr__(self, "_ix", ix)
+        return ix
 
 
 @dataclass(frozen=True)

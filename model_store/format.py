@@ -88,9 +88,17 @@ class Model:
                     {k: i for i, k in enumerate(inv.flat.keys)})
                 for n, inv in self.inventories.items()}
 
+    @cached_property
+    def _B32(self) -> tuple[np.ndarray, np.ndarray]:
+        return self.x0.astype(np.float32), self.B.astype(np.float32)
+
     def decode(self, W: np.ndarray) -> np.ndarray:
-        """(T, N) basis weights -> (T, C) channel values (weights clipped to [0, 1])."""
-        X = self.x0 + np.asarray(W) @ self.B
+        """(T, N) basis weights -> (T, C) channel values (weights clipped to [0, 1]).
+
+        In float32 (half the memory traffic of float64; outputs carry 5 decimals at most).
+        """
+        x0, B = self._B32
+        X = x0 + np.asarray(W, dtype=np.float32) @ B
         if self.kind == "weights":
             np.clip(X, 0.0, 1.0, out=X)
         return X

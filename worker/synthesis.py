@@ -33,6 +33,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 
@@ -55,7 +56,7 @@ class Synthesis:
 
     times: np.ndarray                 # (T,) seconds
     weights: np.ndarray               # (T, N) basis weights
-    values: np.ndarray                # (T, C) channel values
+    model: Model                      # decodes ``values`` on first use
     segments: list[dict]              # {"phoneme", "start", "end", "context"}
     method: str
     fps: float
@@ -64,6 +65,12 @@ class Synthesis:
     clipped: float = 0.0              # share of weight samples the bounds changed by > 1 %
     lam: float | None = None
     extras: dict = field(default_factory=dict)
+
+    @cached_property
+    def values(self) -> np.ndarray:
+        """(T, C) channel values (decoded from the weights on first use: a landmark model has
+        ~1400 channels, and a GLB carries the weights, not the points)."""
+        return self.model.decode(self.weights)
 
     def to_json(self, model_name: str, channels: Sequence[str]) -> dict:
         """The CLI's OUT.json / the API's curves result."""
@@ -344,5 +351,5 @@ def synthesize(model: Model, segments: Sequence, fps: float = 60.0, method: str 
             for k, (p, s, e) in enumerate(tiled)]
     for i, (asked, used) in subs.items():       # say what was asked and what stood in for it
         segs[i]["phoneme"], segs[i]["substituted"] = asked, used
-    return Synthesis(t_out, W, model.decode(W), segs, method, float(fps), float(duration),
+    return Synthesis(t_out, W, model, segs, method, float(fps), float(duration),
                      inventory, clipped, used_lam)
