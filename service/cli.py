@@ -29,8 +29,8 @@ def register(subparsers: Any) -> None:
     s.add_argument("--workers", type=int, default=None,
                    help="job worker processes to start (default: ANIMEME_EMBEDDED_WORKERS on "
                    "the embedded queue, 0 with Redis)")
-    s.add_argument("--api-workers", type=int, default=1,
-                   help="uvicorn worker processes for the API (default 1)")
+    s.add_argument("--api-workers", type=int, default=None,
+                   help="uvicorn worker processes for the API (default ANIMEME_API_WORKERS, 1)")
     s.add_argument("--access-log", action="store_true", help="log every request")
     s.set_defaults(func=cmd_serve)
 
@@ -109,7 +109,8 @@ def cmd_serve(args: argparse.Namespace) -> int:
     procs = start_workers(n)
     try:
         uvicorn.run("service.app:app_factory", factory=True, host=args.host, port=args.port,
-                    workers=args.api_workers, access_log=args.access_log, log_level="info",
+                    workers=args.api_workers or settings.api_workers,
+                    access_log=args.access_log, log_level="info",
                     loop="auto", http="auto", timeout_graceful_shutdown=10)
     finally:
         stop_workers(procs)

@@ -32,6 +32,8 @@ class Settings(BaseSettings):
     # queue
     redis_url: str | None = Field(None, description="Use Redis (huey RedisHuey) for queue and jobs.")
     queue_name: str = "animeme"
+    api_workers: int = Field(1, ge=1, le=64, description="uvicorn processes `animeme serve` "
+                             "runs (2 on a 2-core box reaches the latency targets).")
     embedded_workers: int = Field(1, ge=0, le=32,
                                   description="`animeme serve` starts this many worker processes "
                                   "on the embedded (SQLite) queue.")
