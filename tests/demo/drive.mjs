@@ -183,6 +183,16 @@ try {
     text: document.querySelector('#error').textContent,
   }));
   await page.screenshot({ path: path.join(artifacts, 'demo-error.png') });
+
+  // 6. Through the job queue: `?wait_s=0` makes every request a job (202, then polling).
+  phase = 'queue';
+  await page.goto(`${url}?wait_s=0`, { waitUntil: 'load' });
+  await page.waitForFunction(() => window.animemeDemo && window.animemeDemo.state === 'ready', null, { timeout: 20000 });
+  await page.fill('#text', 'Hello world.');
+  await page.click('#speak');
+  const queued = await sampleWhilePlaying(page, ['a'], 60000);
+  out.phases.queue = summary(queued, ['a']);
+  out.phases.queue.jobsFollowed = await page.evaluate(() => window.animemeDemo.api.jobsFollowed);
 } catch (e) {
   out.crash = String(e && e.stack ? e.stack : e);
 } finally {

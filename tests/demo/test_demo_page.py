@@ -191,6 +191,13 @@ def test_api_error_is_shown_in_words(seen: dict) -> None:
     assert "no-such-model" in err["text"] and "HTTP 4" in err["text"], err["text"]
 
 
+def test_requests_through_the_job_queue_are_followed(seen: dict) -> None:
+    q = seen["phases"]["queue"]
+    assert q["state"] == "done" and q["error"] is None, q
+    assert q["jobsFollowed"] >= 2, q  # the curves and the GLB were 202s, polled to their result
+    assert q["spread"]["a"] > MOVES, q
+
+
 def test_screenshot_saved(seen: dict) -> None:
     png = ARTIFACTS / "demo.png"
     assert png.exists() and png.stat().st_size > 10_000

@@ -99,16 +99,20 @@ export async function listModels() {
   });
 }
 
+/** What the page has done with the API (read by the tests through window.animemeDemo). */
+export const stats = { jobsFollowed: 0 };
+
 /** Wait for a 202'd job at `location` (GET /v1/jobs/{id}) and return the Response of its result. */
 async function followJob(location, what, onProgress) {
   const started = performance.now();
+  stats.jobsFollowed += 1;
   for (;;) {
     const res = await call(location, { headers: { accept: 'application/json' } }, what);
     if (!res.ok) throw await errorFrom(res, what);
     const job = await res.json();
     if (onProgress) onProgress(job);
     if (job.status === 'succeeded') {
-      const out = await call(`${location.replace(/\/$/, '')}/result`, {}, what);
+      const out = await call(job.result_url || `${location.replace(/\/$/, '')}/result`, {}, what);
       if (!out.ok) throw await errorFrom(out, what);
       return out;
     }

@@ -1,7 +1,7 @@
 // The demo page: wires the form to the API, the views and the audio clock.
 // Built by `npm run build:web` into service/static/app.js (committed; the service needs no node).
 
-import { ApiError, audioOf, curvesOf, glbBytesOf, listModels, phonemesOf, synthesize } from './api.js';
+import { ApiError, audioOf, curvesOf, glbBytesOf, listModels, phonemesOf, stats, synthesize } from './api.js';
 import { CurvesPlot } from './curves.js';
 import { AvatarView, FaceView } from './face.js';
 
@@ -50,6 +50,7 @@ const demo = {
   panels,
   clock: { t: 0, playing: false, source: 'none' },
   avatar: { name: null, targets: [], matched: [], unmatched: [] },
+  api: stats,
   influences(key) {
     const p = panels[key];
     return p && p.view ? p.view.influences() : [];
@@ -188,8 +189,13 @@ function tick() {
 
 // ---- speaking ---------------------------------------------------------------------------------
 
+// `?wait_s=0` in the page's address sends every request through the job queue (202 + polling).
+const WAIT_S = new URLSearchParams(window.location.search).get('wait_s');
+
 function baseRequest() {
-  return { text: ui.text.value.trim(), model: ui.model.value || 'default', fps: FPS };
+  const req = { text: ui.text.value.trim(), model: ui.model.value || 'default', fps: FPS };
+  if (WAIT_S !== null && WAIT_S !== '' && Number.isFinite(Number(WAIT_S))) req.wait_s = Number(WAIT_S);
+  return req;
 }
 
 async function loadFace(panel, bytes, label, segments) {
@@ -288,7 +294,7 @@ async function avatarCurves(text) {
     throw new ApiError(`Your avatar needs the ${AVATAR_MODEL} model, and this service does not have it (it has: ${[...new Set(models.map((m) => m.name))].join(', ')}).`);
   }
   const method = ui.compare.checked ? 'cstv' : ui.method.value || 'cstv';
-  const ans = await synthesize({ text, model: AVATAR_MODEL, method, fps: FPS, output: 'curves' }, { what: `Synthesis for your avatar (${AVATAR_MODEL})` });
+  const ans = await synthesize({ ...baseRequest(), text, model: AVATAR_MODEL, method, output: 'curves' }, { what: `Synthesis for your avatar (${AVATAR_MODEL})` });
   if (ans.kind !== 'json') throw new ApiError('The service answered a curves request with no JSON');
   return { curves: curvesOf(ans.json), segments: phonemesOf(ans.json) };
 }
