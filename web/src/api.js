@@ -51,8 +51,10 @@ async function errorFrom(res, what) {
     /* not JSON: keep the text */
   }
   if (!message) message = res.statusText || 'no details given';
-  const kind = res.status === 401 || res.status === 403
-    ? 'the service refused the request (API key needed?)'
+  const kind = res.status === 401
+    ? 'the service needs an API key (enter one under “API key”)'
+    : res.status === 403
+      ? 'this API key lacks the scope for that'
     : res.status === 404
       ? 'not found'
       : res.status === 413 || res.status === 429
@@ -63,10 +65,18 @@ async function errorFrom(res, what) {
   return new ApiError(`${what}: ${kind} (HTTP ${res.status}): ${message}`, { status: res.status, detail });
 }
 
+let apiKey = '';
+
+/** Send `X-API-Key` with every request (a service with ANIMEME_API_KEYS set needs one). */
+export function setApiKey(key) {
+  apiKey = (key || '').trim();
+}
+
 async function call(url, init, what) {
   let res;
+  const headers = { ...(init && init.headers), ...(apiKey ? { 'x-api-key': apiKey } : {}) };
   try {
-    res = await fetch(url, init);
+    res = await fetch(url, { ...init, headers });
   } catch (e) {
     throw new ApiError(`${what}: could not reach the animeme service (${e.message}). Is \`animeme serve\` running?`);
   }

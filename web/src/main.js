@@ -1,7 +1,7 @@
 // The demo page: wires the form to the API, the views and the audio clock.
 // Built by `npm run build:web` into service/static/app.js (committed; the service needs no node).
 
-import { ApiError, audioOf, curvesOf, glbBytesOf, listModels, phonemesOf, stats, synthesize } from './api.js';
+import { ApiError, audioOf, curvesOf, glbBytesOf, listModels, phonemesOf, setApiKey, stats, synthesize } from './api.js';
 import { CurvesPlot } from './curves.js';
 import { AvatarView, FaceView } from './face.js';
 
@@ -15,6 +15,7 @@ const ui = {
   model: $('#model'),
   method: $('#method'),
   compare: $('#compare'),
+  apiKey: $('#api-key'),
   speak: $('#speak'),
   replay: $('#replay'),
   error: $('#error'),
@@ -203,6 +204,7 @@ async function loadFace(panel, bytes, label, segments) {
   panel.fig.hidden = false;
   panel.view.resize();
   const meshes = await panel.view.load(bytes);
+  for (const hint of panel.gl.querySelectorAll('.hint')) hint.remove();
   if (!meshes.length) throw new ApiError(`The ${label} GLB has no mesh with morph targets`);
   if (!panel.view.clip) throw new ApiError(`The ${label} GLB has no animation`);
   const track = panel.view.weightsTrack();
@@ -419,6 +421,15 @@ ui.form.addEventListener('submit', (e) => {
 });
 ui.replay.addEventListener('click', () => play());
 ui.model.addEventListener('change', fillMethods);
+// The key lives for this tab only (sessionStorage), never in the page's address.
+ui.apiKey.value = sessionStorage.getItem('animeme-api-key') || '';
+setApiKey(ui.apiKey.value);
+ui.apiKey.addEventListener('change', () => {
+  setApiKey(ui.apiKey.value);
+  sessionStorage.setItem('animeme-api-key', ui.apiKey.value.trim());
+  clearError();
+  loadModels();
+});
 ui.compare.addEventListener('change', () => {
   ui.method.disabled = ui.compare.checked;
   if (!ui.compare.checked) {
