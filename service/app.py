@@ -16,7 +16,7 @@ from service.metrics import MetricsMiddleware
 from service.routers import health, jobs, models, synthesize
 from service.runtime import Runtime
 from service.settings import Settings, get_settings
-from service.uploads import UploadLimitMiddleware
+from service.uploads import BodyLimitMiddleware
 
 STATIC_DIR = Path(__file__).resolve().parent / "static"
 
@@ -49,7 +49,9 @@ def create_app(settings: Settings | None = None, *, inprocess_workers: int = 0) 
     errors.install(app)
     for r in (synthesize.router, jobs.router, models.router, health.router):
         app.include_router(r)
-    app.add_middleware(UploadLimitMiddleware, max_bytes=settings.max_upload_bytes)
+    app.add_middleware(BodyLimitMiddleware, limits={
+        "/v1/models": ("max_upload_bytes", settings.max_upload_bytes),
+        "/v1/synthesize": ("max_request_bytes", settings.max_request_bytes)})
     app.add_middleware(MetricsMiddleware, metrics=runtime.metrics)
     if STATIC_DIR.is_dir():  # the demo page, when it is installed
         app.mount("/", StaticFiles(directory=STATIC_DIR, html=True), name="static")

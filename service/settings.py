@@ -60,6 +60,7 @@ class Settings(BaseSettings):
     max_phonemes: int = Field(4000, ge=1, description="Most phonemes in one request.")
     max_fps: float = Field(240.0, gt=0)
     max_text_chars: int = Field(5000, ge=1, description="Longest `text` accepted.")
+    max_request_bytes: int = Field(4 * 2**20, ge=1, description="Largest synthesis request body.")
     max_upload_bytes: int = Field(512 * 2**20, ge=1, description="Largest corpus archive.")
     max_unpacked_bytes: int = Field(4 * 2**30, ge=1,
                                     description="Largest total size an archive may unpack to.")

@@ -5,7 +5,7 @@ an unknown file type (by content, not by name), absolute or ``..`` member paths,
 device files, too many members, more unpacked bytes than ``max_unpacked_bytes`` (counted
 while writing, so a lying header does not help) and a compression ratio above
 ``max_compression_ratio`` (a zip bomb). The size of the upload itself is limited by
-``UploadLimitMiddleware`` while the body is received.
+``BodyLimitMiddleware`` while the body is received.
 """
 
 from __future__ import annotations
@@ -183,21 +183,24 @@ def _extract_tar(archive: Path, dest: Path, budget: _Budget) -> int:
     return n
 
 
-class UploadLimitMiddleware:
-    """Answers 413 naming ``max_upload_bytes`` as soon as a model upload's body is too big
-    (by its Content-Length, or while it streams in), before the app stores anything."""
+class BodyLimitMiddleware:
+    """Answers 413 naming the limit as soon as a request body is too big (by its
+    Content-Length, or while it streams in), before the app parses or stores anything.
 
-    def __init__(self, app: ASGIApp, max_bytes: int, path: str = "/v1/models") -> None:
-        self.app, self.max_bytes, self.path = app, max_bytes, path
+    ``limits``: POST path -> (setting name, bytes), e.g. ``/v1/models`` ->
+    ``("max_upload_bytes", ...)``.
+    """
 
-    def _too_big(self) -> LimitExceeded:
-        return LimitExceeded("max_upload_bytes", f"the upload is larger than {self.max_bytes} "
-                             "bytes (limit `max_upload_bytes`)", 413)
+    def __init__(self, app: ASGIApp, limits: dict[str, tuple[str, int]]) -> None:
+        self.app, self.limits = app, limits
 
-    async def _reject(self, send: Send) -> None:
+    @staticmethod
+    async def _reject(send: Send, name: str, max_bytes: int) -> None:
         import json
 
-        body = json.dumps(error_body(self._too_big(), limit="max_upload_bytes")).encode()
+        what = "the upload" if name == "max_upload_bytes" else "the request body"
+        exc = LimitExceeded(name, f"{what} is larger than {max_bytes} bytes (limit `{name}`)", 413)
+        body = json.dumps(error_body(exc, limit=name)).encode()
         await send({"type": "http.response.start", "status": 413,
                     "headers": [(b"content-type", b"application/json"),
                                 (b"content-length", str(len(body)).encode()),
@@ -205,13 +208,15 @@ class UploadLimitMiddleware:
         await send({"type": "http.response.body", "body": body})
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
-        if scope["type"] != "http" or scope["method"] != "POST" or \
-                scope["path"].rstrip("/") != self.path:
+        limit = self.limits.get(scope["path"].rstrip("/")) if scope["type"] == "http" and \
+            scope["method"] == "POST" else None
+        if limit is None:
             await self.app(scope, receive, send)
             return
+        name, max_bytes = limit
         for k, v in scope.get("headers", []):
-            if k == b"content-length" and v.isdigit() and int(v) > self.max_bytes:
-                await self._reject(send)
+            if k == b"content-length" and v.isdigit() and int(v) > max_bytes:
+                await self._reject(send, name, max_bytes)
                 return
         seen = 0
         exceeded = False
@@ -222,7 +227,7 @@ class UploadLimitMiddleware:
             message = await receive()
             if message["type"] == "http.request":
                 seen += len(message.get("body", b""))
-                if seen > self.max_bytes:
+                if seen > max_bytes:
                     exceeded = True
                     return {"type": "http.disconnect"}
             return message
@@ -240,4 +245,4 @@ class UploadLimitMiddleware:
             if not exceeded:
                 raise
         if exceeded and not started:
-            await self._reject(send)
+            await self._reject(send, name, max_bytes)

@@ -199,3 +199,10 @@ def test_text_limit_names_the_limit(tmp_path, builtin_dir) -> None:
     with TestClient(create_app(make_settings(tmp_path, builtin_dir, max_text_chars=10))) as c:
         r = c.post("/v1/synthesize", json={"text": "a sentence longer than ten"})
         assert r.status_code == 422 and r.json()["error"]["limit"] == "max_text_chars"
+
+
+def test_request_body_limit_names_the_limit(tmp_path, builtin_dir) -> None:
+    with TestClient(create_app(make_settings(tmp_path, builtin_dir, max_request_bytes=2000))) as c:
+        r = c.post("/v1/synthesize", json={"phonemes": phonemes() * 20})
+        assert r.status_code == 413 and r.json()["error"]["limit"] == "max_request_bytes"
+        assert c.post("/v1/synthesize", json={"phonemes": phonemes()}).status_code == 200
