@@ -144,22 +144,23 @@ try {
       if (d.state === 'error') return { state: d.state, error: d.lastError, samples: [] };
       await new Promise((r) => setTimeout(r, 20));
     }
+    // Every morph mesh of the avatar, its targets keyed "node/target".
     const view = d.panels.avatar.view;
-    const mesh = view.meshes[0];
-    const names = Object.keys(mesh.morphTargetDictionary);
+    const keyed = view.meshes.flatMap((m) => Object.entries(m.morphTargetDictionary).map(([n, i]) => [`${m.name}/${n}`, m, i]));
+    const names = keyed.map(([k]) => k);
     const samples = [];
     while (d.state === 'playing' && performance.now() - t0 < 30000) {
       await new Promise((r) => requestAnimationFrame(r));
-      samples.push({ t: d.clock.t, byName: Object.fromEntries(names.map((n) => [n, mesh.morphTargetInfluences[mesh.morphTargetDictionary[n]]])) });
+      samples.push({ t: d.clock.t, byName: Object.fromEntries(keyed.map(([k, m, i]) => [k, m.morphTargetInfluences[i]])) });
     }
-    return { state: d.state, error: d.lastError, names, matched: d.avatar.matched, unmatched: d.avatar.unmatched, samples };
+    return { state: d.state, error: d.lastError, names, matched: d.avatar.matched, channels: d.avatar.channels, unmatched: d.avatar.unmatched, samples };
   });
   const ranges = {};
   for (const n of avatar.names || []) {
     const col = avatar.samples.map((s) => s.byName[n]);
     ranges[n] = col.length ? Math.max(...col) - Math.min(...col) : 0;
   }
-  out.phases.avatar = { state: avatar.state, error: avatar.error, names: avatar.names, matched: avatar.matched, unmatched: avatar.unmatched, n: avatar.samples.length, ranges };
+  out.phases.avatar = { state: avatar.state, error: avatar.error, names: avatar.names, matched: avatar.matched, channels: avatar.channels, unmatched: avatar.unmatched, n: avatar.samples.length, ranges };
 
   // A screenshot of all three faces mid-sentence: replay and grab it near the middle.
   phase = 'screenshot';

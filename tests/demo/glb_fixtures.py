@@ -11,10 +11,21 @@ from __future__ import annotations
 import numpy as np
 import pygltflib as g
 
-# A few of ARKit's 52 names, in the spellings avatars use, and one target nothing should drive.
-ARKIT_TARGETS = ("jawOpen", "mouthClose", "mouthFunnel", "mouthPucker", "mouthSmileLeft",
-                 "mouthSmileRight", "mouthLowerDownLeft", "mouthUpperUpRight")
+# The avatar's morph targets, as avatars spell them, and the ARKit name each should be driven
+# by; plus one target no model drives. A second mesh (teeth) shares jawOpen, as in Ready Player Me.
+AVATAR_TARGETS: dict[str, str] = {
+    "jawOpen": "jawOpen",
+    "mouthClose": "mouthClose",
+    "mouthFunnel": "mouthFunnel",
+    "mouthPucker": "mouthPucker",
+    "mouthSmile_L": "mouthSmileLeft",                        # Blender/VRM-style side suffix
+    "ARKit_mouthSmileRight": "mouthSmileRight",              # exporter prefix
+    "blendShape1.mouthLowerDownLeft": "mouthLowerDownLeft",  # Maya blendShape node prefix
+    "MouthUpperUpRight": "mouthUpperUpRight",                # capitalised (Unreal/Live Link)
+}
+ARKIT_TARGETS = tuple(AVATAR_TARGETS.values())  # the ARKit names (stub server channels)
 DECOY_TARGET = "hairBounce"
+TEETH_TARGETS = ("jawOpen",)
 
 
 def _disc(n_ring: int = 24, n_rad: int = 6) -> tuple[np.ndarray, np.ndarray]:
@@ -49,55 +60,70 @@ def _target_offsets(P: np.ndarray, i: int) -> np.ndarray:
     return d.astype(np.float32)
 
 
-def build_glb(target_names: list[str] | tuple[str, ...], *, node_name: str = "Face",
-              times: np.ndarray | None = None, weights: np.ndarray | None = None,
-              scale: float = 0.1) -> bytes:
-    """A GLB with one disc mesh whose morph targets are named `target_names`.
+class _Buffers:
+    """Accessors over one binary blob, 4-byte aligned."""
 
-    times : (T,) float array and weights : (T, N) float array, optional: one animation with a
-    `weights` channel (linear) on the mesh's node.
-    """
-    P, F = _disc()
-    P = P * scale
-    blobs: list[bytes] = []
-    views: list[g.BufferView] = []
-    accessors: list[g.Accessor] = []
+    def __init__(self) -> None:
+        self.blobs: list[bytes] = []
+        self.views: list[g.BufferView] = []
+        self.accessors: list[g.Accessor] = []
 
-    def add(arr: np.ndarray, kind: str, ctype: int, target: int | None, minmax: bool = False) -> int:
+    def add(self, arr: np.ndarray, kind: str, ctype: int, target: int | None,
+            minmax: bool = False) -> int:
         data = arr.tobytes()
-        offset = sum(len(b) for b in blobs)
-        blobs.append(data + b"\0" * (-len(data) % 4))
-        views.append(g.BufferView(buffer=0, byteOffset=offset, byteLength=len(data), target=target))
-        acc = g.Accessor(bufferView=len(views) - 1, componentType=ctype, count=len(arr), type=kind)
+        offset = sum(len(b) for b in self.blobs)
+        self.blobs.append(data + b"\0" * (-len(data) % 4))
+        self.views.append(g.BufferView(buffer=0, byteOffset=offset, byteLength=len(data),
+                                       target=target))
+        acc = g.Accessor(bufferView=len(self.views) - 1, componentType=ctype, count=len(arr),
+                         type=kind)
         if minmax:
             flat = arr.reshape(len(arr), -1)
             acc.min = flat.min(axis=0).tolist()
             acc.max = flat.max(axis=0).tolist()
-        accessors.append(acc)
-        return len(accessors) - 1
+        self.accessors.append(acc)
+        return len(self.accessors) - 1
 
-    pos = add(P, g.VEC3, g.FLOAT, g.ARRAY_BUFFER, minmax=True)
-    idx = add(F.reshape(-1), g.SCALAR, g.UNSIGNED_SHORT, g.ELEMENT_ARRAY_BUFFER)
-    targets = [{"POSITION": add(_target_offsets(P, i) * scale / 0.1, g.VEC3, g.FLOAT,
-                                g.ARRAY_BUFFER, minmax=True)}
-               for i in range(len(target_names))]
-    prim = g.Primitive(attributes=g.Attributes(POSITION=pos), indices=idx, targets=targets)
-    mesh = g.Mesh(primitives=[prim], weights=[0.0] * len(target_names),
-                  extras={"targetNames": list(target_names)})
+    def mesh(self, target_names, scale: float, offset: tuple[float, float, float]) -> g.Mesh:
+        """A disc of radius `scale` at `offset` with one morph target per name."""
+        P, F = _disc()
+        P = P * scale + np.asarray(offset, np.float32)
+        pos = self.add(P, g.VEC3, g.FLOAT, g.ARRAY_BUFFER, minmax=True)
+        idx = self.add(F.reshape(-1), g.SCALAR, g.UNSIGNED_SHORT, g.ELEMENT_ARRAY_BUFFER)
+        targets = [{"POSITION": self.add(_target_offsets((P - offset) / scale, i) * scale,
+                                         g.VEC3, g.FLOAT, g.ARRAY_BUFFER, minmax=True)}
+                   for i in range(len(target_names))]
+        prim = g.Primitive(attributes=g.Attributes(POSITION=pos), indices=idx, targets=targets)
+        return g.Mesh(primitives=[prim], weights=[0.0] * len(target_names),
+                      extras={"targetNames": list(target_names)})
+
+
+def build_glb(parts: list[tuple[str, list[str], float, tuple[float, float, float]]], *,
+              times: np.ndarray | None = None, weights: np.ndarray | None = None) -> bytes:
+    """A GLB with one node per part ``(node_name, target_names, scale, offset)``, each a disc
+    mesh whose morph targets carry those names.
+
+    times : (T,) float array and weights : (T, N) float array, optional: one animation with a
+    `weights` channel (linear) on the first node.
+    """
+    buf = _Buffers()
+    meshes = [buf.mesh(names, scale, offset) for _, names, scale, offset in parts]
+    nodes = [g.Node(mesh=i, name=name) for i, (name, *_) in enumerate(parts)]
     animations = []
     if times is not None and weights is not None:
-        t_acc = add(np.asarray(times, np.float32), g.SCALAR, g.FLOAT, None, minmax=True)
-        w_acc = add(np.asarray(weights, np.float32).reshape(-1), g.SCALAR, g.FLOAT, None)
+        t_acc = buf.add(np.asarray(times, np.float32), g.SCALAR, g.FLOAT, None, minmax=True)
+        w_acc = buf.add(np.asarray(weights, np.float32).reshape(-1), g.SCALAR, g.FLOAT, None)
         animations.append(g.Animation(
             name="speech",
             samplers=[g.AnimationSampler(input=t_acc, output=w_acc, interpolation="LINEAR")],
-            channels=[g.AnimationChannel(sampler=0, target=g.AnimationChannelTarget(node=0, path="weights"))],
+            channels=[g.AnimationChannel(sampler=0, target=g.AnimationChannelTarget(
+                node=0, path="weights"))],
         ))
-    blob = b"".join(blobs)
+    blob = b"".join(buf.blobs)
     gltf = g.GLTF2(
         asset=g.Asset(version="2.0", generator="animeme tests/demo"),
-        scene=0, scenes=[g.Scene(nodes=[0])], nodes=[g.Node(mesh=0, name=node_name)],
-        meshes=[mesh], accessors=accessors, bufferViews=views,
+        scene=0, scenes=[g.Scene(nodes=list(range(len(nodes))))], nodes=nodes,
+        meshes=meshes, accessors=buf.accessors, bufferViews=buf.views,
         buffers=[g.Buffer(byteLength=len(blob))], animations=animations,
     )
     gltf.set_binary_blob(blob)
@@ -105,10 +131,13 @@ def build_glb(target_names: list[str] | tuple[str, ...], *, node_name: str = "Fa
 
 
 def avatar_glb() -> bytes:
-    """The dropped avatar: ARKit-named targets plus a decoy, no animation."""
-    return build_glb(list(ARKIT_TARGETS) + [DECOY_TARGET], node_name="AvatarHead")
+    """The dropped avatar: a head with ARKit targets in assorted spellings plus a decoy, and
+    teeth with their own jawOpen; no animation."""
+    return build_glb([("AvatarHead", [*AVATAR_TARGETS, DECOY_TARGET], 0.1, (0.0, 0.0, 0.0)),
+                      ("AvatarTeeth", list(TEETH_TARGETS), 0.03, (0.0, -0.04, 0.02))])
 
 
 def face_glb(times: np.ndarray, weights: np.ndarray) -> bytes:
     """A stand-in for the service's GLB: targets b0..b{N-1} animated by `weights` (T, N)."""
-    return build_glb([f"b{i}" for i in range(weights.shape[1])], times=times, weights=weights)
+    return build_glb([("Face", [f"b{i}" for i in range(weights.shape[1])], 0.1, (0.0, 0.0, 0.0))],
+                     times=times, weights=weights)

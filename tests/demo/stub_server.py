@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).parent))
-from glb_fixtures import ARKIT_TARGETS, face_glb  # noqa: E402
+from glb_fixtures import ARKIT_TARGETS, face_glb  # noqa: E402  (the ARKit names)
 
 STATIC = Path(__file__).resolve().parents[2] / "service" / "static"
 MODELS = [
@@ -54,6 +54,9 @@ def _wav(dur: float) -> str:
     return base64.b64encode(buf.getvalue()).decode()
 
 
+JOBS: dict[str, tuple[int, bytes, str]] = {}  # `wait_s: 0` requests: id -> finished answer
+
+
 class Handler(SimpleHTTPRequestHandler):
     def __init__(self, *a, **kw):
         super().__init__(*a, directory=str(STATIC), **kw)
@@ -71,7 +74,30 @@ class Handler(SimpleHTTPRequestHandler):
     def do_GET(self):
         if self.path == "/v1/models":
             return self._send(200, json.dumps({"models": MODELS}).encode(), "application/json")
+        if self.path.startswith("/v1/jobs/"):
+            job_id = self.path.split("/")[3]
+            if job_id not in JOBS:
+                return self._send(404, b'{"error":{"type":"JobNotFound","message":"no such job"}}',
+                                  "application/json")
+            if self.path.endswith("/result"):
+                return self._send(*JOBS[job_id])
+            status = {"id": job_id, "status": "succeeded", "progress": 1.0, "stage": "done",
+                      "result_url": f"/v1/jobs/{job_id}/result"}
+            return self._send(200, json.dumps(status).encode(), "application/json")
         return super().do_GET()
+
+    def _answer(self, req: dict, code: int, body: bytes, ctype: str) -> None:
+        if req.get("wait_s") == 0 and code == 200:
+            job_id = f"job{len(JOBS) + 1}"
+            JOBS[job_id] = (code, body, ctype)
+            self.send_response(202)
+            self.send_header("location", f"/v1/jobs/{job_id}")
+            self.send_header("content-type", "application/json")
+            self.send_header("content-length", "2")
+            self.end_headers()
+            self.wfile.write(b"{}")
+            return None
+        return self._send(code, body, ctype)
 
     def do_POST(self):
         if self.path != "/v1/synthesize":
@@ -86,16 +112,16 @@ class Handler(SimpleHTTPRequestHandler):
         t, W, segs = _curves(req.get("text", ""), req.get("fps", 60), req.get("method", "cstv"), n)
         out = req.get("output", "curves")
         if out == "glb":
-            return self._send(200, face_glb(t, W), "model/gltf-binary")
+            return self._answer(req, 200, face_glb(t, W), "model/gltf-binary")
         channels = list(ARKIT_TARGETS) if arkit else [f"b{i}" for i in range(n)]
         if out == "csv":
             rows = ["time," + ",".join(channels)] + [
                 f"{ti:.4f}," + ",".join(f"{v:.4f}" for v in row) for ti, row in zip(t, W)]
-            return self._send(200, "\n".join(rows).encode(), "text/csv")
+            return self._answer(req, 200, "\n".join(rows).encode(), "text/csv")
         body = {"model": model, "method": req.get("method"), "fps": req.get("fps", 60),
                 "channels": channels, "times": t.tolist(), "values": W.tolist(),
                 "segments": segs, "audio": {"media_type": "audio/wav", "base64": _wav(t[-1])}}
-        return self._send(200, json.dumps(body).encode(), "application/json")
+        return self._answer(req, 200, json.dumps(body).encode(), "application/json")
 
 
 if __name__ == "__main__":

@@ -22,7 +22,7 @@ from pathlib import Path
 import pytest
 
 sys.path.insert(0, str(Path(__file__).parent))
-from glb_fixtures import ARKIT_TARGETS, DECOY_TARGET, avatar_glb  # noqa: E402
+from glb_fixtures import AVATAR_TARGETS, DECOY_TARGET, TEETH_TARGETS, avatar_glb  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
 ARTIFACTS = ROOT / "tests" / "artifacts" / "demo"
@@ -175,14 +175,23 @@ def test_side_by_side_shows_cstv_and_flat(seen: dict) -> None:
 def test_dropped_avatar_is_driven_by_target_name(seen: dict) -> None:
     av = seen["phases"]["avatar"]
     assert av["state"] == "done" and av["error"] is None, av
-    assert av["matched"], f"no ARKit name matched; the model's channels were {av['unmatched']}"
-    assert "jawOpen" in av["matched"], av
-    assert set(av["matched"]) <= set(ARKIT_TARGETS), av["matched"]
-    assert max(av["ranges"][n] for n in av["matched"]) > MOVES, av["ranges"]
-    assert av["ranges"][DECOY_TARGET] == 0, "a target with no ARKit name was driven"
-    for name in ARKIT_TARGETS:
-        if name not in av["matched"]:
-            assert av["ranges"][name] == 0, f"{name} moved but was not matched"
+    model_channels = {c.lower() for c in av["channels"] + av["unmatched"]}
+    assert "jawopen" in model_channels, f"{av['unmatched']}"
+    # Each target whose ARKit name the model drives is matched, whatever its spelling, and moves
+    # with the sentence; the others (and the decoy) stay at rest.
+    for name, arkit in AVATAR_TARGETS.items():
+        driven = arkit.lower() in model_channels
+        assert (name in av["matched"]) == driven, (name, av["matched"])
+        if not driven:
+            assert av["ranges"][f"AvatarHead/{name}"] == 0, name
+    assert av["ranges"]["AvatarHead/jawOpen"] > MOVES, av["ranges"]
+    moving = [n for n in AVATAR_TARGETS if n in av["matched"] and av["ranges"][f"AvatarHead/{n}"] > 1e-4]
+    assert len(moving) >= 3, av["ranges"]
+    assert av["ranges"][f"AvatarHead/{DECOY_TARGET}"] == 0, "a target with no ARKit name was driven"
+    assert DECOY_TARGET not in av["matched"]
+    # A second mesh with the same name (teeth) is driven too, identically.
+    for name in TEETH_TARGETS:
+        assert av["ranges"][f"AvatarTeeth/{name}"] == av["ranges"][f"AvatarHead/{name}"], av["ranges"]
 
 
 def test_api_error_is_shown_in_words(seen: dict) -> None:
