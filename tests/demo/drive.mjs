@@ -91,6 +91,10 @@ try {
   const speak = await sampleWhilePlaying(page, ['a']);
   out.phases.speak = summary(speak, ['a']);
   out.phases.speak.audioNote = await page.textContent('#audio-note');
+  out.phases.speak.durations = await page.evaluate(() => ({
+    audio: document.querySelector('#audio').duration || null,
+    face: window.animemeDemo.panels.a.view.duration,
+  }));
   out.phases.speak.glbHref = await page.getAttribute('#dl-glb', 'href');
   out.phases.speak.targetCount = await page.evaluate(() => window.animemeDemo.influences('a').flat().length);
   out.phases.speak.curvesInk = await page.evaluate(() => {

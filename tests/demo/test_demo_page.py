@@ -162,6 +162,9 @@ def test_speak_animates_the_face_in_sync_with_the_speech(seen: dict) -> None:
     if speak["audioNote"].startswith("Speech:"):
         # The service sent the speech: the face must follow the audio clock.
         assert speak["clockSource"] == "audio", speak
+        # ...and the speech and the animation cover the same utterance.
+        d = speak["durations"]
+        assert abs(d["audio"] - d["face"]) < 0.1, d
 
 
 def test_side_by_side_shows_cstv_and_flat(seen: dict) -> None:
