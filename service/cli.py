@@ -41,6 +41,64 @@ def register(subparsers: Any) -> None:
                    help="serve this worker's Prometheus metrics on this port")
     w.set_defaults(func=cmd_worker)
 
+    m = subparsers.add_parser("models", help="the model registry: list, add a version, set "
+                              "the default, delete a version")
+    msub = m.add_subparsers(dest="models_command", required=True)
+    msub.add_parser("list", help="every version (name@version, kind, default)").set_defaults(
+        func=cmd_models_list)
+    a = msub.add_parser("add", help="register MODEL.h5 as the next version of NAME")
+    a.add_argument("name")
+    a.add_argument("file")
+    a.add_argument("--default", action="store_true", help="then point `default` at it")
+    a.set_defaults(func=cmd_models_add)
+    d = msub.add_parser("default", help="point `default` at REF (name or name@version)")
+    d.add_argument("ref")
+    d.set_defaults(func=cmd_models_default)
+    r = msub.add_parser("rm", help="delete NAME VERSION (not the default, not a built-in)")
+    r.add_argument("name")
+    r.add_argument("version")
+    r.set_defaults(func=cmd_models_rm)
+
+
+def _registry() -> Any:
+    from model_store.registry import Registry
+    from service.settings import get_settings
+
+    s = get_settings()
+    return Registry(s.models_path, s.builtin_model_dir)
+
+
+def cmd_models_list(args: argparse.Namespace) -> int:
+    reg = _registry()
+    default = reg.get("default").path if reg._default_resolves() else None
+    for v in reg.list():
+        mark = "  (default)" if v.path == default else ""
+        print(f"{v.ref}\t{v.meta.get('kind', '?')}\t{len(v.meta.get('channels', []))} channels"
+              f"\t{v.meta.get('created', '')}{mark}")
+    return 0
+
+
+def cmd_models_add(args: argparse.Namespace) -> int:
+    from model_store.format import load_model
+    from model_store.registry import describe_model
+
+    meta = describe_model(load_model(args.file))  # refuses a file that is not a model
+    v = _registry().register(args.name, args.file, meta=meta, make_default=args.default)
+    print(f"registered {v.ref}" + (" (default)" if args.default else ""), file=sys.stderr)
+    return 0
+
+
+def cmd_models_default(args: argparse.Namespace) -> int:
+    v = _registry().set_default(args.ref)
+    print(f"default -> {v.ref}", file=sys.stderr)
+    return 0
+
+
+def cmd_models_rm(args: argparse.Namespace) -> int:
+    v = _registry().delete(args.name, args.version)
+    print(f"deleted {v.ref}", file=sys.stderr)
+    return 0
+
 
 def _is_loopback(host: str) -> bool:
     if host == "localhost":

@@ -121,3 +121,31 @@ def test_corrupt_file_is_listed_with_reason(tmp_path: Path, builtin: Path) -> No
     r = Registry(tmp_path / "models", builtin, describe=boom)
     (v,) = [v for v in r.list() if v.name == "grid-s1"]
     assert "not an animeme model" in v.meta["error"]
+
+
+def test_models_cli(tmp_path: Path, builtin: Path, monkeypatch, capsys) -> None:
+    """`animeme models add/list/default/rm` on a real model file."""
+    from animeme.cli import main
+    from model_store.build import build_model
+    from model_store.format import save_model
+    from model_store.synthetic import synthetic_corpus
+    from service.settings import get_settings
+
+    model = save_model(build_model(synthetic_corpus(10, seed=1, kind="weights"), name="m"),
+                       tmp_path / "m.h5")
+    monkeypatch.setenv("ANIMEME_MODEL_DIR", str(tmp_path / "models"))
+    monkeypatch.setenv("ANIMEME_BUILTIN_MODEL_DIR", str(builtin))
+    get_settings.cache_clear()
+    try:
+        assert main(["models", "add", "spk", str(model), "--default"]) == 0
+        assert main(["models", "add", "spk", str(model)]) == 0
+        assert main(["models", "list"]) == 0
+        out = capsys.readouterr().out
+        assert "spk@v1\tweights\t8 channels" in out and "(default)" in out.split("spk@v1")[1].split("\n")[0]
+        assert main(["models", "rm", "spk", "v1"]) == 2  # the default: refused
+        assert "default" in capsys.readouterr().err
+        assert main(["models", "default", "spk@2"]) == 0
+        assert main(["models", "rm", "spk", "v1"]) == 0
+        assert main(["models", "add", "bad", str(builtin / "grid-s1.h5")]) == 2  # not a model
+    finally:
+        get_settings.cache_clear()
