@@ -126,19 +126,29 @@ try {
     return Math.max(0, ...a.map((x, i) => Math.abs(x - (b[i] ?? 0))));
   }));
 
-  // 4. Drop the ARKit avatar onto the page (a real drop event carrying a File).
-  phase = 'avatar';
-  const b64 = fs.readFileSync(avatarPath).toString('base64');
-  await page.evaluate(async (b64) => {
+  // 4. Drop files onto the page (real drop events carrying a File): two wrong ones, then the avatar.
+  const drop = (b64, name, type) => page.evaluate(async ({ b64, name, type }) => {
     const bytes = Uint8Array.from(atob(b64), (c) => c.charCodeAt(0));
-    const file = new File([bytes], 'my-avatar.glb', { type: 'model/gltf-binary' });
+    const file = new File([bytes], name, { type });
     const dt = new DataTransfer();
     dt.items.add(file);
     const target = document.querySelector('#drop');
-    for (const type of ['dragenter', 'dragover', 'drop']) {
-      target.dispatchEvent(new DragEvent(type, { bubbles: true, cancelable: true, dataTransfer: dt }));
+    for (const t of ['dragenter', 'dragover', 'drop']) {
+      target.dispatchEvent(new DragEvent(t, { bubbles: true, cancelable: true, dataTransfer: dt }));
     }
-  }, b64);
+  }, { b64, name, type });
+  const lastError = () => page.evaluate(() => window.animemeDemo.lastError);
+  phase = 'bad-drop';
+  out.phases.badDrop = {};
+  await drop(Buffer.from('not a model').toString('base64'), 'notes.txt', 'text/plain');
+  await page.waitForFunction(() => window.animemeDemo.lastError, null, { timeout: 10000 });
+  out.phases.badDrop.txt = await lastError();
+  await drop(Buffer.from('glTF but not really').toString('base64'), 'broken.glb', 'model/gltf-binary');
+  await page.waitForFunction(() => (window.animemeDemo.lastError || '').includes('broken.glb'), null, { timeout: 10000 });
+  out.phases.badDrop.glb = await lastError();
+
+  phase = 'avatar';
+  await drop(fs.readFileSync(avatarPath).toString('base64'), 'my-avatar.glb', 'model/gltf-binary');
   await page.waitForFunction(() => window.animemeDemo.avatar.name === 'my-avatar.glb', null, { timeout: 20000 });
   // Sample the avatar by target name, mid-playback take the screenshot.
   const avatar = await page.evaluate(async () => {

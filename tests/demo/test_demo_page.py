@@ -197,6 +197,12 @@ def test_dropped_avatar_is_driven_by_target_name(seen: dict) -> None:
         assert av["ranges"][f"AvatarTeeth/{name}"] == av["ranges"][f"AvatarHead/{name}"], av["ranges"]
 
 
+def test_wrong_drops_are_explained(seen: dict) -> None:
+    bad = seen["phases"]["badDrop"]
+    assert "notes.txt" in bad["txt"] and ".glb" in bad["txt"], bad
+    assert "broken.glb" in bad["glb"] and "glTF" in bad["glb"], bad
+
+
 def test_api_error_is_shown_in_words(seen: dict) -> None:
     err = seen["phases"]["error"]
     assert err["shown"], err

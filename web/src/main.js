@@ -358,6 +358,7 @@ async function loadAvatar(file) {
     }
   } catch (e) {
     demo.state = 'error';
+    if (!avatarBytes) p.fig.hidden = true; // nothing loaded yet: no empty panel
     showError(e instanceof ApiError ? e.message : `Could not load “${file.name}”: ${e.message ?? e}`);
   }
 }
