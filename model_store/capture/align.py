@@ -51,8 +51,13 @@ class Alignment:
     pronunciations: list[str] = field(default_factory=list)
 
 
-def read_audio(path: str | os.PathLike, rate: int = SAMPLE_RATE) -> np.ndarray:
-    """Decode the first audio stream of ``path`` (mp4, wav, ...) to mono int16 at ``rate`` Hz."""
+def read_audio(path: str | os.PathLike, rate: int = SAMPLE_RATE, start_at: float | None = None) -> np.ndarray:
+    """Decode the first audio stream of ``path`` (mp4, wav, ...) to mono int16 at ``rate`` Hz.
+
+    With ``start_at`` (seconds on the container's timeline, e.g. the first video frame's
+    time) the samples are trimmed or zero-padded so that sample 0 is at ``start_at``: then
+    alignment times are video times even when the two streams start apart.
+    """
     import av
 
     try:
@@ -63,13 +68,19 @@ def read_audio(path: str | os.PathLike, rate: int = SAMPLE_RATE) -> np.ndarray:
         if not container.streams.audio:
             raise CaptureError(f"{path} has no audio stream")
         resampler = av.AudioResampler(format="s16", layout="mono", rate=rate)
-        chunks = []
+        chunks, first_time = [], None
         for frame in container.decode(container.streams.audio[0]):
+            if first_time is None and frame.time is not None:
+                first_time = float(frame.time)
             chunks.extend(g.to_ndarray().reshape(-1) for g in resampler.resample(frame))
         chunks.extend(g.to_ndarray().reshape(-1) for g in resampler.resample(None))
     if not chunks:
         raise CaptureError(f"{path}: audio stream decoded to no samples")
-    return np.concatenate(chunks).astype(np.int16)
+    x = np.concatenate(chunks).astype(np.int16)
+    if start_at is not None and first_time is not None:
+        shift = int(round((first_time - start_at) * rate))
+        x = np.concatenate([np.zeros(shift, np.int16), x]) if shift > 0 else x[-shift:]
+    return x
 
 
 def normalize_words(transcript: str) -> list[str]:

@@ -172,6 +172,51 @@ def _longest_run(mask: np.ndarray) -> tuple[int, int]:
     return best_start, best
 
 
+COMMON_RATES = (23.976, 24.0, 25.0, 29.97, 30.0, 48.0, 50.0, 59.94, 60.0)
+
+
+def nominal_fps(times: np.ndarray, stream_fps: float) -> float:
+    """The frame rate to resample to, snapped to a common rate within 2 %.
+
+    A first period is the mean interval over intervals within 0.5-1.5x the median (dropped
+    frames and stalls left out). Each interval then counts ``round(d / period)`` frame slots;
+    the least-squares slope of the times over their slot numbers is the period, free of the
+    jitter and of the drops (a variable-frame-rate stream's average rate is lowered by its
+    drops; this is not). Falls back to ``stream_fps`` for fewer than 3 frames.
+    """
+    t = np.asarray(times, np.float64)
+    d = np.diff(t)
+    if len(t) < 3 or np.median(d) <= 0:
+        return float(stream_fps)
+    med = float(np.median(d))
+    p0 = float(d[(d > 0.5 * med) & (d < 1.5 * med)].mean())
+    slots = np.concatenate([[0.0], np.cumsum(np.maximum(1.0, np.round(d / p0)))])
+    fps = 1.0 / float(np.polyfit(slots, t, 1)[0])
+    best = min(COMMON_RATES, key=lambda r: abs(r - fps))
+    return best if abs(best - fps) <= 0.02 * best else fps
+
+
+def to_uniform_grid(times: np.ndarray, fps: float, *arrays: np.ndarray,
+                    tol_frames: float = 0.25) -> tuple[np.ndarray, ...]:
+    """Resample per-frame ``arrays`` (T, ...) from frame ``times`` onto ``t0 + k / fps``.
+
+    A constant-frame-rate video (every frame within ``tol_frames`` of its grid time, none
+    missing) is returned as is; a variable-frame-rate one (phone cameras) is linearly
+    interpolated, so that frame k of the corpus really is at ``k / fps``.
+    """
+    rel = (np.asarray(times, np.float64) - times[0]) * fps
+    n = int(np.floor(rel[-1] + 0.5)) + 1
+    if len(rel) == n and np.abs(rel - np.arange(n)).max() <= tol_frames:
+        return arrays
+    grid = np.arange(n, dtype=np.float64)
+    out = []
+    for A in arrays:
+        flat = A.reshape(len(A), -1).astype(np.float64)
+        R = np.stack([np.interp(grid, rel, flat[:, j]) for j in range(flat.shape[1])], axis=1)
+        out.append(R.reshape((n,) + A.shape[1:]).astype(A.dtype))
+    return tuple(out)
+
+
 def arkit_from_mediapipe(scores: np.ndarray, names: list[str]) -> np.ndarray:
     """(T, K) MediaPipe blendshape scores -> (T, 52) in ARKIT_NAMES order (tongueOut = 0)."""
     idx = {n: i for i, n in enumerate(names)}
@@ -204,8 +249,11 @@ def _process_clip(clip: Clip, opts: Options) -> ClipResult:
     max_gap = int(round(opts.max_gap_s * track.fps))
     P, n_fill = fill_gaps(track.landmarks, track.detected, max_gap)
     blend, _ = fill_gaps(track.blendshapes, track.detected, max_gap)
-    duration = track.n_frames / track.fps
-    alignment = _aligner().align(read_audio(clip.video), clip.transcript, duration)
+    fps = nominal_fps(track.times, track.fps)
+    P, blend = to_uniform_grid(track.times, fps, P, blend)
+    duration = len(P) / fps
+    audio = read_audio(clip.video, start_at=float(track.times[0]))
+    alignment = _aligner().align(audio, clip.transcript, duration)
     t2 = time.perf_counter()
     dis, phones = None, alignment.phones
     if clip.words:
@@ -218,7 +266,7 @@ def _process_clip(clip: Clip, opts: Options) -> ClipResult:
         if opts.snap_to_given_words:
             phones = snap_to_words(alignment.phones, alignment.words, given, duration) or phones
     return ClipResult(
-        clip.id, True, fps=track.fps, P=headalign.to_face_axes(P.astype(np.float64)),
+        clip.id, True, fps=fps, P=headalign.to_face_axes(P.astype(np.float64)),
         blend=arkit_from_mediapipe(blend, track.blendshape_names), phones=phones,
         words=alignment.words, disagreement_s=dis, n_interpolated=n_fill,
         track_s=t1 - t0, align_s=t2 - t1, cached=cached)

@@ -12,6 +12,8 @@ from animeme.cli import main
 
 pytestmark = pytest.mark.capture
 
+from model_store.capture.arkit import ARKIT_NAMES as ARKIT
+
 METHOD_LIPS = [0, 13, 14, 17, 37, 39, 40, 61, 78, 80, 81, 82, 84, 87, 88, 91, 95, 146, 178, 181,
                185, 191, 267, 269, 270, 291, 308, 310, 311, 312, 314, 317, 318, 321, 324, 375, 402,
                405, 409, 415]
@@ -149,3 +151,67 @@ def test_snap_option_puts_phones_on_the_given_word_boundaries(mini_grid, capture
     starts = {round(s, 4) for _, s, _ in u.phones}
     assert all(round(s, 4) in starts for _, s, _ in words)
     assert u.phones[1][1] == pytest.approx(words[0][1]) and u.phones[-1][1] == pytest.approx(words[-1][2])
+
+
+def _write_vfr_copy(src, dst, audio_delay_s=0.2):
+    """Re-encode ``src`` as a variable-frame-rate mp4 (every 7th frame dropped, frames 2-3 ms
+    off their slot) whose audio stream starts ``audio_delay_s`` after the video (in sync: the audio's
+    first sample is the sound at that moment), as phone cameras produce."""
+    import fractions
+
+    import av
+
+    from model_store.capture.align import read_audio
+    from model_store.capture.extract import decode_frames
+
+    _, frames = decode_frames(src)
+    frames = [f for _, f in frames]
+    audio = read_audio(src)
+    ms = fractions.Fraction(1, 1000)
+    with av.open(str(dst), "w") as out:
+        vs = out.add_stream("libx264", rate=25)
+        vs.width, vs.height, vs.pix_fmt = frames[0].shape[1], frames[0].shape[0], "yuv420p"
+        vs.codec_context.time_base = ms
+        aus = out.add_stream("aac", rate=16000)
+        aus.layout = "mono"
+        for k, f in enumerate(frames):
+            if k % 7 == 3:
+                continue
+            vf = av.VideoFrame.from_ndarray(f, format="rgb24")
+            vf.pts, vf.time_base = k * 40 + (3 if k % 2 else -2 if k else 0), ms
+            for p in vs.encode(vf):
+                out.mux(p)
+        for p in vs.encode(None):
+            out.mux(p)
+        delay = int(audio_delay_s * 16000)
+        audio = audio[delay:]   # the audio recording started later: its first sample is at delay
+        for i in range(0, len(audio), 1024):
+            af = av.AudioFrame.from_ndarray(audio[None, i:i + 1024], format="s16", layout="mono")
+            af.sample_rate, af.pts, af.time_base = 16000, delay + i, fractions.Fraction(1, 16000)
+            for p in aus.encode(af):
+                out.mux(p)
+        for p in aus.encode(None):
+            out.mux(p)
+
+
+def test_variable_frame_rate_video_with_late_audio(ingested, mini_grid, capture_cache, tmp_path, monkeypatch):
+    """Frames land on the uniform k / fps grid and phones on the video's clock."""
+    from model_store.corpus import load_corpus
+
+    src = tmp_path / "vfr"
+    (src / "video").mkdir(parents=True)
+    (src / "align").mkdir()
+    _write_vfr_copy(mini_grid / "video" / "bbaf2n.mp4", src / "video" / "bbaf2n.mp4")
+    (src / "align" / "bbaf2n.align").symlink_to((mini_grid / "align" / "bbaf2n.align").resolve())
+    (src / "manifest.csv").write_text("id,transcript\nbbaf2n,bin blue at f two now\n")
+    monkeypatch.setenv("ANIMEME_CACHE_DIR", str(capture_cache))
+    assert main(["ingest-video", str(src), "-o", str(tmp_path / "c")]) == 0
+    r = json.loads((tmp_path / "c" / "ingest_report.json").read_text())
+    assert r["ingested"] == 1, r["skipped_clips"]
+    assert r["word_boundary_disagreement_ms"]["mean"] < 60        # audio delay undone
+    got = load_corpus(tmp_path / "c", channel_set="arkit").utterances[0]
+    assert got.fps == 25.0
+    ref = next(u for u in load_corpus(ingested, channel_set="arkit").utterances if u.id == "bbaf2n")
+    assert got.n_frames == ref.n_frames == 75                       # 64 frames -> 75 on the 25 fps grid
+    j = ref.X[:, list(ARKIT).index("jawOpen")], got.X[:, list(ARKIT).index("jawOpen")]
+    assert np.corrcoef(*j)[0, 1] > 0.9
