@@ -120,11 +120,13 @@ KEY_WINDOW_S = 0.04    # the closure is looked for this far beyond each side of 
 
 
 def closure_keyposes(W: np.ndarray, fps: float, phones, aperture: np.ndarray,
-                     lead_s: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+                     lead_s: float = 0.0, closed_below: float = np.inf) -> tuple[np.ndarray, np.ndarray]:
     """Pose and normalised time of the tightest lip closure of every bilabial occurrence.
 
     ``aperture`` : (T,) lip opening per frame (e.g. the inner-lip gap). Averaging trajectories
-    whose closures are not simultaneous fills the closure in; the keypose keeps it.
+    whose closures are not simultaneous fills the closure in; the keypose keeps it. An
+    occurrence whose lips never get below ``closed_below`` (a tracking miss or a reduced
+    closure) gives no keypose (NaN): the target is what a closure looks like.
     """
     n, N = len(phones), W.shape[1]
     pose, tau = np.full((n, N), np.nan), np.full(n, np.nan)
@@ -137,6 +139,8 @@ def closure_keyposes(W: np.ndarray, fps: float, phones, aperture: np.ndarray,
         if sel.size == 0:
             sel = np.array([int(np.clip(round(0.5 * (s + e) * fps), 0, W.shape[0] - 1))])
         f = sel[np.argmin(aperture[sel])]
+        if aperture[f] >= closed_below:
+            continue
         pose[k] = W[f]
         tau[k] = (t[f] - s) / (e - s) if e > s else 0.5
     return pose, tau
@@ -145,7 +149,8 @@ def closure_keyposes(W: np.ndarray, fps: float, phones, aperture: np.ndarray,
 def collect_occurrences(weights: Sequence[np.ndarray], fps: Sequence[float],
                         phones: Sequence[Sequence[tuple[str, float, float]]],
                         lead_s: float = 0.0,
-                        apertures: Sequence[np.ndarray] | None = None) -> Occurrences:
+                        apertures: Sequence[np.ndarray] | None = None,
+                        closed_below: float = np.inf) -> Occurrences:
     """Occurrences of every phone of every utterance (SIL pads both edges as context).
 
     With ``apertures`` (per utterance (T,) lip openings), bilabial closure keyposes too.
@@ -157,7 +162,7 @@ def collect_occurrences(weights: Sequence[np.ndarray], fps: Sequence[float],
         coefs.append(fit_quintics(S))
         poses.append(S.mean(axis=1))
         if apertures is not None:
-            kp, kt = closure_keyposes(W, f, ph, apertures[u], lead_s)
+            kp, kt = closure_keyposes(W, f, ph, apertures[u], lead_s, closed_below)
             kposes.append(kp)
             ktaus.append(kt)
         names = [p[0] for p in ph]
@@ -285,14 +290,15 @@ def build_inventory(occ: Occurrences, label_map: Callable[[str], str] | None = N
 
 
 def _key_levels(occ: Occurrences, keys: dict[str, list[str]], units: list[str]) -> dict | None:
-    """Keypose tables for the units all of whose occurrences are bilabial."""
+    """Keypose tables for the units all of whose occurrences are bilabial phones (averaging
+    the occurrences that have a keypose)."""
+    other = {u for u, p in zip(units, occ.phone) if p not in BILABIALS}
     has = ~np.isnan(occ.key_tau)
-    pure = {u for u in set(units)} - {u for u, h in zip(units, has) if not h}
-    if not pure:
+    sel = [i for i, u in enumerate(units) if u not in other and has[i]]
+    if not sel:
         return None
     out = {}
     for level, lk in keys.items():
-        sel = [i for i, u in enumerate(units) if u in pure]
         names, groups = _group([lk[i] for i in sel])
         idx = [np.asarray(sel)[g] for g in groups]
         out[level] = KeyLevel(

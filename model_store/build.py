@@ -24,6 +24,8 @@ from model_store.basis import Basis, fit_weights, identity_basis, select_basis
 from model_store.corpus import Corpus
 from model_store.format import Model, freeze
 
+CLOSED_MM = 1.5                 # lips closer than this are closed (METHOD.md's closure rate)
+
 DEFAULT_PARAMS = {
     "lam": {"cstv": 1.0, "citv": 1.0, "flat": 1.0},
     "var_floor": 0.02,          # V_t >= var_floor * weight_var (per dimension)
@@ -101,7 +103,8 @@ def assemble(prep: Prepared, params: dict | None = None, name: str = "model",
     occ = collect_occurrences(Ws, [u.fps for u in utts],
                               [split_silences(u.phones, anchor)[0] for u in utts],
                               lead_s=p["av_lead_s"],
-                              apertures=None if aperture is None else [aperture(W) for W in Ws])
+                              apertures=None if aperture is None else [aperture(W) for W in Ws],
+                              closed_below=CLOSED_MM if prep.corpus.kind == "points" else np.inf)
     kappa = float(p["shrink"])
     inventories = {"phones": shrink_inventory(build_inventory(occ), kappa)}
     for inv_name, fn in (label_maps if label_maps is not None else _viseme_maps()).items():

@@ -41,9 +41,10 @@ STAGES: tuple[tuple[str, tuple, bool], ...] = (
 )
 # Bilabial closure keyposes (cstv): (closure_weight, closure_hold_s) candidates. The error
 # objective barely sees a closure, so this stage maximises the validation closure rate among
-# the candidates whose error is within CLOSURE_ERR_SLACK of the no-keypose error.
+# the candidates whose squared error is within CLOSURE_ERR_SLACK (2 %, i.e. ~1 % RMS) of the
+# no-keypose error: a missing p/b/m closure is among the most visible lip-sync faults.
 CLOSURE = ((0.0, 0.02),) + tuple((w, h) for w in (10.0, 30.0, 100.0, 300.0) for h in (0.02, 0.04))
-CLOSURE_ERR_SLACK = 1.01
+CLOSURE_ERR_SLACK = 1.02
 DOMINANCE = tuple((th, c) for th in (0.25, 0.5, 1.0, 2.0, 4.0) for c in (1.0, 2.0))
 
 

@@ -98,6 +98,8 @@ def test_closure_keypose_is_the_tightest_frame_near_the_bilabial():
     np.testing.assert_allclose(pose[1], [9.0, -9.0])
     assert tau[1] == pytest.approx(0.25)
     assert np.isnan(tau[0]) and np.isnan(tau[2])
+    # lips that never close below the threshold give no keypose
+    assert np.isnan(closure_keyposes(W, 100.0, phones, aperture, closed_below=0.1)[1][1])
     occ = collect_occurrences([W], [100.0], [phones], apertures=[aperture])
     inv = build_inventory(occ)
     assert inv.keyposes["uni"].keys == ("B",)
