@@ -97,7 +97,8 @@ class RawTrack:
 
 
 def decode_frames(video: str | os.PathLike):
-    """Yield ``(time_s, rgb (H, W, 3) uint8)`` for every video frame; also return fps.
+    """Yield ``(time_s, rgb (H, W, 3) uint8)`` for every video frame, upright (the display
+    rotation applied); also return fps.
 
     Returns ``(fps, iterator)``. Raises CaptureError if the file has no video stream.
     """
@@ -117,9 +118,16 @@ def decode_frames(video: str | os.PathLike):
         with container:
             for i, frame in enumerate(container.decode(stream)):
                 t = float(frame.pts * stream.time_base) if frame.pts is not None else i / fps
-                yield t, frame.to_ndarray(format="rgb24")
+                yield t, upright(frame.to_ndarray(format="rgb24"), getattr(frame, "rotation", 0))
 
     return fps, frames()
+
+
+def upright(rgb: np.ndarray, rotation: float) -> np.ndarray:
+    """Apply the display matrix's rotation (degrees counter-clockwise, PyAV's
+    ``VideoFrame.rotation``): phones store portrait video as rotated landscape frames."""
+    k = int(round((rotation or 0) / 90.0)) % 4
+    return np.ascontiguousarray(np.rot90(rgb, k)) if k else rgb
 
 
 class FaceTracker:

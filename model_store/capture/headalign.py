@@ -45,12 +45,17 @@ def similarity_fit(A: np.ndarray, B: np.ndarray) -> tuple[float, np.ndarray, np.
 
 
 def align_frames(P: np.ndarray, template: np.ndarray, stable=STABLE_POINTS) -> np.ndarray:
-    """Map every frame of ``P`` (T, K, 3) onto ``template`` (K, 3) by its stable points."""
-    out = np.empty_like(P)
+    """Map every frame of ``P`` (T, K, 3) onto ``template`` (K, 3) by its stable points.
+
+    Computed and returned in float64 whatever the input precision.
+    """
+    out = np.empty(P.shape, np.float64)
     idx = list(stable)
+    template = np.asarray(template, np.float64)
     for t in range(P.shape[0]):
-        s, R, tr = similarity_fit(P[t, idx], template[idx])
-        out[t] = s * P[t] @ R.T + tr
+        Pt = P[t].astype(np.float64)
+        s, R, tr = similarity_fit(Pt[idx], template[idx])
+        out[t] = s * Pt @ R.T + tr
     return out
 
 

@@ -266,7 +266,7 @@ def _process_clip(clip: Clip, opts: Options) -> ClipResult:
         if opts.snap_to_given_words:
             phones = snap_to_words(alignment.phones, alignment.words, given, duration) or phones
     return ClipResult(
-        clip.id, True, fps=fps, P=headalign.to_face_axes(P.astype(np.float64)),
+        clip.id, True, fps=fps, P=headalign.to_face_axes(P.astype(np.float32)),  # float32: 900 clips ~ 390 MB
         blend=arkit_from_mediapipe(blend, track.blendshape_names), phones=phones,
         words=alignment.words, disagreement_s=dis, n_interpolated=n_fill,
         track_s=t1 - t0, align_s=t2 - t1, cached=cached)

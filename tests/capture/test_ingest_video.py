@@ -184,14 +184,22 @@ def _write_vfr_copy(src, dst, audio_delay_s=0.2):
         for p in vs.encode(None):
             out.mux(p)
         delay = int(audio_delay_s * 16000)
-        audio = audio[delay:]   # the audio recording started later: its first sample is at delay
-        for i in range(0, len(audio), 1024):
-            af = av.AudioFrame.from_ndarray(audio[None, i:i + 1024], format="s16", layout="mono")
-            af.sample_rate, af.pts, af.time_base = 16000, delay + i, fractions.Fraction(1, 16000)
-            for p in aus.encode(af):
-                out.mux(p)
-        for p in aus.encode(None):
+        # the audio recording started later: its first sample is the sound at `delay`
+        _encode_audio(out, aus, audio[delay:], delay)
+
+
+def _encode_audio(out, stream, audio, start_sample=0):
+    import fractions
+
+    import av
+
+    for i in range(0, len(audio), 1024):
+        af = av.AudioFrame.from_ndarray(audio[None, i:i + 1024], format="s16", layout="mono")
+        af.sample_rate, af.pts, af.time_base = 16000, start_sample + i, fractions.Fraction(1, 16000)
+        for p in stream.encode(af):
             out.mux(p)
+    for p in stream.encode(None):
+        out.mux(p)
 
 
 def test_variable_frame_rate_video_with_late_audio(ingested, mini_grid, capture_cache, tmp_path, monkeypatch):
@@ -215,3 +223,37 @@ def test_variable_frame_rate_video_with_late_audio(ingested, mini_grid, capture_
     assert got.n_frames == ref.n_frames == 75                       # 64 frames -> 75 on the 25 fps grid
     j = ref.X[:, list(ARKIT).index("jawOpen")], got.X[:, list(ARKIT).index("jawOpen")]
     assert np.corrcoef(*j)[0, 1] > 0.9
+
+
+def test_portrait_video_stored_rotated_is_tracked_upright(ingested, mini_grid, capture_cache, tmp_path, monkeypatch):
+    """Phones store portrait video as rotated frames plus a display matrix; we apply it."""
+    import av
+
+    from model_store.capture.align import read_audio
+    from model_store.capture.extract import decode_frames
+    from model_store.corpus import load_corpus
+
+    src = tmp_path / "rot"
+    src.mkdir()
+    _, frames = decode_frames(mini_grid / "video" / "bbaf2n.mp4")
+    with av.open(str(src / "bbaf2n.mp4"), "w") as out:
+        vs = out.add_stream("libx264", rate=25)
+        vs.height, vs.width, vs.pix_fmt = 240, 256, "yuv420p"     # stored turned 90 degrees
+        vs.set_display_rotation(-90)                              # shown turned back
+        aus = out.add_stream("aac", rate=16000)
+        aus.layout = "mono"
+        for _, f in frames:
+            for p in vs.encode(av.VideoFrame.from_ndarray(np.ascontiguousarray(np.rot90(f, 1)), format="rgb24")):
+                out.mux(p)
+        for p in vs.encode(None):
+            out.mux(p)
+        _encode_audio(out, aus, read_audio(mini_grid / "video" / "bbaf2n.mp4"))
+    _, back = decode_frames(src / "bbaf2n.mp4")
+    assert next(back)[1].shape == (256, 240, 3)
+    (src / "bbaf2n.txt").write_text("bin blue at f two now")
+    monkeypatch.setenv("ANIMEME_CACHE_DIR", str(capture_cache))
+    assert main(["ingest-video", str(src), "-o", str(tmp_path / "c")]) == 0
+    got = load_corpus(tmp_path / "c", channel_set="arkit").utterances[0]
+    ref = next(u for u in load_corpus(ingested, channel_set="arkit").utterances if u.id == "bbaf2n")
+    j = list(ARKIT).index("jawOpen")
+    assert np.corrcoef(ref.X[:, j], got.X[:, j])[0, 1] > 0.9
