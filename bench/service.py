@@ -103,6 +103,7 @@ class Server:
 
     def __init__(self, backend: str, path: str, api_workers: int, workers: int,
                  builtin: Path | None, data_dir: Path) -> None:
+        self.backend = backend
         self.port = free_port()
         env = dict(os.environ, OPENBLAS_NUM_THREADS="1", ANIMEME_DATA_DIR=str(data_dir))
         env.pop("ANIMEME_REDIS_URL", None)
@@ -140,6 +141,10 @@ class Server:
         except subprocess.TimeoutExpired:
             self.proc.kill()
         self.log.close()
+        if self.backend == "redis":
+            import redis
+
+            redis.Redis.from_url(REDIS_BENCH_URL).flushdb()
 
 
 class RawConnection:
