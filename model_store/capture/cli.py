@@ -31,9 +31,11 @@ def register(sub) -> None:
                         "../shared/models/face_landmarker.task)")
     v.add_argument("--cache-dir", default=None, help="raw tracking cache (default: $ANIMEME_CACHE_DIR "
                                                      "or ~/.cache/animeme)")
-    v.add_argument("--split", default=None,
-                   help="also write OUTPUT_train / OUTPUT_heldout from this split JSON "
-                        f"(e.g. {DEFAULT_SPLIT.relative_to(DEFAULT_SPLIT.parents[2])})")
+    v.add_argument("--split", default="auto",
+                   help="also write OUTPUT_train / OUTPUT_heldout from this split JSON; 'auto' "
+                        f"(default): {DEFAULT_SPLIT.relative_to(DEFAULT_SPLIT.parents[2])} when "
+                        "every ingested clip is one of its ids (GRID s1) and both parts are "
+                        "non-empty; 'none': no split")
     v.add_argument("--no-filter", action="store_true", help="no temporal filtering of the tracks")
     v.add_argument("--max-gap-s", type=float, default=0.2, help="longest tracking loss interpolated")
     v.add_argument("--max-disagreement-ms", type=float, default=100.0,
@@ -68,10 +70,24 @@ def cmd_ingest_video(args) -> int:
                    cache=args.cache_dir)
     report = ingest_video(args.dir, args.output, jobs=args.jobs, limit=args.limit, opts=opts)
     _print_summary(report, args.output)
-    if args.split:
-        for name, n in split_corpus(args.output, args.split).items():
-            print(f"wrote {name}: {n} utterances", file=sys.stderr)
+    split = _auto_split(args.output) if args.split == "auto" else None if args.split == "none" else args.split
+    if split:
+        for name, n in split_corpus(args.output, split).items():
+            print(f"wrote {name}: {n} utterances (split {split})", file=sys.stderr)
     return 0
+
+
+def _auto_split(corpus: str) -> Path | None:
+    """The committed GRID s1 split if the corpus is made of its clips, else None."""
+    from model_store.corpus import read_manifest
+
+    if not DEFAULT_SPLIT.is_file():
+        return None
+    train, held = read_split(DEFAULT_SPLIT)
+    ids = {u["id"] for u in read_manifest(corpus)["utterances"]}
+    if ids <= set(train) | set(held) and ids & set(train) and ids & set(held):
+        return DEFAULT_SPLIT
+    return None
 
 
 def _print_summary(r: dict, out: str) -> None:

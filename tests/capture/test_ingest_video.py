@@ -52,6 +52,7 @@ def test_report_counts_and_skip_reasons(ingested, capsys):
     assert r["word_boundary_disagreement_ms"]["n_utterances"] == 3
     assert 5 < r["word_boundary_disagreement_ms"]["mean"] < 60
     assert r["time_per_clip_s"]["alignment"] > 0
+    assert not (ingested.parent / "grid_train").exists()   # no held-out id among them: no split
 
 
 def test_landmark_set_is_metric_head_aligned_and_described(ingested):
@@ -257,3 +258,24 @@ def test_portrait_video_stored_rotated_is_tracked_upright(ingested, mini_grid, c
     ref = next(u for u in load_corpus(ingested, channel_set="arkit").utterances if u.id == "bbaf2n")
     j = list(ARKIT).index("jawOpen")
     assert np.corrcoef(ref.X[:, j], got.X[:, j])[0, 1] > 0.9
+
+
+def test_grid_clips_get_the_committed_split_without_asking(grid, manifest, capture_cache, tmp_path, monkeypatch):
+    """`ingest-video DIR -o C` on GRID s1 clips writes C_train / C_heldout by the committed split;
+    `--split none` does not, and non-GRID ids (the other tests' corpora) never get one."""
+    from model_store.corpus import load_corpus
+
+    src = tmp_path / "g"
+    (src / "video").mkdir(parents=True)
+    lines = ["id,transcript,frames,duration_s,sha256"]
+    for cid in ("bbaf2n", "bbaf4p"):                       # a training and a held-out id
+        (src / "video" / f"{cid}.mp4").symlink_to(grid / "video" / f"{cid}.mp4")
+        r = manifest[cid]
+        lines.append(f"{cid},{r['transcript']},{r['frames']},{r['duration_s']},{r['sha256']}")
+    (src / "manifest.csv").write_text("\n".join(lines) + "\n")
+    monkeypatch.setenv("ANIMEME_CACHE_DIR", str(capture_cache))
+    assert main(["ingest-video", str(src), "-o", str(tmp_path / "C")]) == 0
+    assert load_corpus(tmp_path / "C_train").ids == ["bbaf2n"]
+    assert load_corpus(tmp_path / "C_heldout").ids == ["bbaf4p"]
+    assert main(["ingest-video", str(src), "-o", str(tmp_path / "D"), "--split", "none"]) == 0
+    assert not (tmp_path / "D_train").exists() and not (tmp_path / "D_heldout").exists()
