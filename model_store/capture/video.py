@@ -303,18 +303,20 @@ def check_plausible(X: np.ndarray, template: np.ndarray, opts: Options) -> None:
             f"off the neutral face in {bad} of {len(X)} frames (damaged video?)")
 
 
-def finish_clip(res: ClipResult, template: np.ndarray, opts: Options) -> tuple[np.ndarray, np.ndarray]:
-    """Head-aligned, filtered points (T, 1434) in mm and clipped ARKit weights (T, 52).
+def finish_clip(res: ClipResult, template: np.ndarray, opts: Options) -> tuple[np.ndarray, np.ndarray, dict]:
+    """Head-aligned, filtered points (T, 1434) in mm, clipped ARKit weights (T, 52) and the
+    stable-point jitter before filtering.
 
     Raises CaptureError (``check_plausible``) for a clip tracked on a damaged picture.
     """
     X = headalign.align_frames(res.P, template)
     check_plausible(X, template, opts)
+    jitter = headalign.stable_jitter(X)
     W = res.blend.astype(np.float64)
     if opts.filter_window > 1 and len(X) >= opts.filter_window:
         X = savgol_filter(X, opts.filter_window, opts.filter_order, axis=0, mode="interp")
         W = savgol_filter(W, opts.filter_window, opts.filter_order, axis=0, mode="interp")
-    return X.reshape(len(X), -1).astype(np.float32), np.clip(W, 0.0, 1.0).astype(np.float32)
+    return X.reshape(len(X), -1).astype(np.float32), np.clip(W, 0.0, 1.0).astype(np.float32), jitter
 
 
 def mesh_faces(template: np.ndarray | None = None) -> list[list[int]] | None:
@@ -395,12 +397,12 @@ def ingest_video(root: str | os.PathLike, out: str | os.PathLike, *, jobs: int =
     good = [r for r in good if r.ok]
     if not good:
         raise CaptureError("no clip passed the tracking plausibility check")
-    for r, X, W in finished:
+    for r, X, W, jitter in finished:
         meta = dict(fps=r.fps, phones=r.phones, transcript=_transcript(clips, r.id),
                     audio=_video(clips, r.id), words=r.words)
         L.append(Utterance(r.id, X=X, **meta))
         A.append(Utterance(r.id, X=W, **meta))
-        jit_raw.append(headalign.stable_jitter(headalign.align_frames(r.P, template)))
+        jit_raw.append(jitter)
         jit_out.append(headalign.stable_jitter(X.reshape(len(X), N_LANDMARKS, 3)))
     lm_meta = {
         "lip_points": list(LIP_POINTS), "closure_pair": list(CLOSURE_PAIR), "units": "mm",

@@ -77,3 +77,17 @@ def test_fill_gaps_rejects_long_losses_and_says_where():
         fill_gaps(np.zeros((20, 3)), det, max_gap=5)
     with pytest.raises(CaptureError, match="no face detected"):
         fill_gaps(np.zeros((20, 3)), np.zeros(20, bool), max_gap=5)
+
+
+def test_plausibility_check_rejects_clips_tracked_on_damaged_pictures():
+    from model_store.capture.video import Options, check_plausible
+
+    rng = np.random.default_rng(3)
+    template = rng.normal(scale=40.0, size=(478, 3))
+    X = np.repeat(template[None], 20, axis=0) + rng.normal(scale=0.3, size=(20, 478, 3))
+    check_plausible(X, template, Options())                 # ordinary tracking noise passes
+    X[3, list(H.STABLE_POINTS)] += 6.0                      # one bad frame: still passes
+    check_plausible(X, template, Options())
+    X[5:12, list(H.STABLE_POINTS)] += 6.0                   # 8 of 20 frames off: rejected
+    with pytest.raises(CaptureError, match="implausible tracking.*in 8 of 20 frames"):
+        check_plausible(X, template, Options())
