@@ -118,3 +118,25 @@ def test_ingest_arkit_cli_with_json_and_textgrid_and_a_bad_take(tmp_path):
     assert b.phones[-1][2] == pytest.approx(b.n_frames / 60.0)
     r = json.loads((out / "ingest_report.json").read_text())
     assert r["ingested"] == 2 and "no alignment" in r["skipped_takes"]["c"]
+
+
+def test_live_link_takes_build_an_arkit_model(tmp_path):
+    """CSV + alignment -> corpus -> model: the weight model keeps the 52 ARKit channels."""
+    from model_store.build import build_model
+    from model_store.corpus import load_corpus
+
+    rng = np.random.default_rng(0)
+    d = tmp_path / "takes"
+    d.mkdir()
+    for i in range(8):
+        write_csv(d / f"t{i}.csv", n=120)
+        t, phones = 0.2, []
+        while t < 1.8:
+            dur = float(rng.uniform(0.06, 0.2))
+            phones.append({"phoneme": str(rng.choice(["AA", "B", "M", "IY", "S"])), "start": t,
+                           "end": min(t + dur, 1.8)})
+            t += dur
+        (d / f"t{i}.json").write_text(json.dumps({"phonemes": phones}))
+    assert main(["ingest-arkit", str(d), "-o", str(tmp_path / "c")]) == 0
+    model = build_model(load_corpus(tmp_path / "c"), name="takes")
+    assert model.kind == "weights" and tuple(model.channels) == ARKIT_NAMES
