@@ -64,34 +64,6 @@ class Occurrences:
     key_tau: np.ndarray | None = None    # (n,) its normalised time within the phone
 
 
-def split_silences(phones: Sequence[tuple[str, float, float]], anchor_s: float,
-                   sil: str = "SIL") -> tuple[list[tuple[str, float, float]], list[int]]:
-    """Split each silence longer than ``2 * anchor_s`` into a far part and a part of
-    ``anchor_s`` next to the speech it borders, so that the movement before the first and
-    after the last phone (which happens at a fixed time from the speech, not at a fixed
-    fraction of the silence) gets its own animeme. Both parts keep the label: the near part's
-    triphone (``SIL-SIL+B``, ``N-SIL+SIL``) differs from the far part's (``SIL-SIL+SIL``).
-
-    Returns the phones and, per output phone, the index of the input phone it came from.
-    ``anchor_s`` <= 0 returns the phones unchanged.
-    """
-    out: list[tuple[str, float, float]] = []
-    origin: list[int] = []
-    n = len(phones)
-    for k, (p, s, e) in enumerate(phones):
-        if anchor_s <= 0 or p != sil or e - s <= 2 * anchor_s:
-            out.append((p, s, e))
-            origin.append(k)
-            continue
-        speech_before = k > 0 and phones[k - 1][0] != sil
-        speech_after = k + 1 < n and phones[k + 1][0] != sil
-        cuts = [s] + ([s + anchor_s] if speech_before else []) + ([e - anchor_s] if speech_after else []) + [e]
-        for a, b in zip(cuts[:-1], cuts[1:]):
-            out.append((p, a, b))
-            origin.append(k)
-    return out, origin
-
-
 def sample_trajectory(W: np.ndarray, fps: float, phones: Sequence[tuple[str, float, float]],
                       lead_s: float = 0.0) -> np.ndarray:
     """(n_phones, M, N) samples of ``W`` over each phone at the normalised times.

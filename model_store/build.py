@@ -19,7 +19,7 @@ import numpy as np
 
 from animeme.errors import InvalidInput
 from animeme.phones import SIL
-from model_store.animemes import build_inventory, collect_occurrences, shrink_inventory, split_silences
+from model_store.animemes import build_inventory, collect_occurrences, shrink_inventory
 from model_store.basis import Basis, fit_weights, identity_basis, select_basis
 from model_store.corpus import Corpus
 from model_store.format import Model, freeze
@@ -38,7 +38,6 @@ DEFAULT_PARAMS = {
     "d_power": 1.0,             # D_t = n_i^-d_power (1: equal total weight per phone)
     "closure_weight": 0.0,      # weight of the bilabial closure keypose target (0: paper)
     "closure_hold_s": 0.02,     # the keypose target covers +- this around its time
-    "sil_anchor_s": 0.0,        # silences get a part this long anchored to the speech (0: paper)
 }
 
 
@@ -99,9 +98,7 @@ def assemble(prep: Prepared, params: dict | None = None, name: str = "model",
     utts = [prep.corpus.utterances[i] for i in idx]
     Ws = [prep.W[i] for i in idx]
     aperture = aperture_fn(prep.corpus.kind, prep.corpus.channels, prep.corpus.meta, prep.basis)
-    anchor = float(p["sil_anchor_s"])
-    occ = collect_occurrences(Ws, [u.fps for u in utts],
-                              [split_silences(u.phones, anchor)[0] for u in utts],
+    occ = collect_occurrences(Ws, [u.fps for u in utts], [u.phones for u in utts],
                               lead_s=p["av_lead_s"],
                               apertures=None if aperture is None else [aperture(W) for W in Ws],
                               closed_below=CLOSED_MM if prep.corpus.kind == "points" else np.inf)

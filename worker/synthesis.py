@@ -19,9 +19,7 @@ Decisions the paper leaves open, fixed here:
   else the left biphone's, else the phone's (silence pads both edges). citv takes the phone's,
   flat its constant mean/variance (Ezzat's MMM). ``dominance`` is a Cohen-Massaro blend of
   the flat targets (no solve). The level used is returned per phone.
-- **Beyond the paper** (each chosen on held-out data at build time, off when 0): silences
-  longer than twice ``sil_anchor_s`` are split so the part next to the speech has its own
-  animeme (``split_silences``, at build and synthesis alike); sparse
+- **Beyond the paper** (each chosen on held-out data at build time, off when 0): sparse
   contexts shrunk toward their parent level (``shrink``, applied to the stored tables), and
   for cstv a **bilabial closure keypose**: the mean pose at the tightest lip closure of the
   context's P/B/M occurrences, added as a target held over +-closure_hold_s around its mean
@@ -39,13 +37,12 @@ import numpy as np
 
 from animeme.errors import InvalidInput
 from animeme.phones import SIL
-from model_store.animemes import GRID, N_COEF, bi_key, split_silences, tri_key
+from model_store.animemes import GRID, N_COEF, bi_key, tri_key
 from model_store.format import Model
 from worker.inputs import Segment
 from worker.solver import smooth_solve
 
 METHODS = ("cstv", "citv", "flat", "dominance")
-_RANK = {"flat": 0, "phone": 1, "biphone": 2, "triphone": 3}
 TAU0_S = 0.1
 _POW = np.arange(N_COEF)
 
@@ -318,9 +315,7 @@ def synthesize(model: Model, segments: Sequence, fps: float = 60.0, method: str 
         raise InvalidInput(f"`lambda` must be a finite number >= 0, got {lam!r}")
     if not segments:
         raise InvalidInput("`phonemes` must not be empty")
-    tiled, subs = _check_units(model, _tile(segments, inventory), inventory)
-    phones, origin = split_silences(tiled, float(model.params.get("sil_anchor_s", 0.0)),
-                                    _silence_unit(inventory))
+    phones, subs = _check_units(model, _tile(segments, inventory), inventory)
     duration = phones[-1][2]
     if n_frames is None:
         n_frames = max(1, int(np.ceil(duration * fps - 1e-9)))
@@ -343,12 +338,8 @@ def synthesize(model: Model, segments: Sequence, fps: float = 60.0, method: str 
     W = np.clip(y, model.lower, model.upper)
     span = np.maximum(model.upper - model.lower, 1e-12)
     clipped = float(np.mean(np.abs(W - y) > 0.01 * span))
-    level = {}                                  # the most specific level used per input phone
-    for o, pk in zip(origin, picks):
-        if o not in level or _RANK[pk[0]] > _RANK[level[o]]:
-            level[o] = pk[0]
-    segs = [{"phoneme": p, "start": round(s, 6), "end": round(e, 6), "context": level[k]}
-            for k, (p, s, e) in enumerate(tiled)]
+    segs = [{"phoneme": p, "start": round(s, 6), "end": round(e, 6), "context": pk[0]}
+            for (p, s, e), pk in zip(phones, picks)]
     for i, (asked, used) in subs.items():       # say what was asked and what stood in for it
         segs[i]["phoneme"], segs[i]["substituted"] = asked, used
     return Synthesis(t_out, W, model, segs, method, float(fps), float(duration),

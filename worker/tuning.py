@@ -5,7 +5,7 @@ utterances are split (seeded) into a fit part and a validation part (``val_share
 are assembled from the fit part and every candidate is scored on the validation part by
 the squared weight error through the basis, ``(y - w*) G (y - w*)^T`` with ``G`` giving the
 mean squared point error over all points plus that over the lip points (``score_matrix``;
-the lips are what lip-sync is judged by); for a weight model the squared channel error. The audio-visual lead, the silence anchoring, the variance floor, the context
+the lips are what lip-sync is judged by); for a weight model the squared channel error. The audio-visual lead, the variance floor, the context
 shrinkage, the phone-length weight exponent and the minimum context count are chosen for
 cstv by coordinate descent (each with its best lambda), then the bilabial closure keypose
 weight (``_tune_closure``), then each method's lambda at that
@@ -33,7 +33,6 @@ LEADS = (0.0,)
 # Coordinate descent, in this order, each stage at the best values found so far. Parameters
 # marked True change the tables (the model is re-assembled); the others only the synthesis.
 STAGES: tuple[tuple[str, tuple, bool], ...] = (
-    ("sil_anchor_s", (0.0, 0.2, 0.3, 0.45), True),
     ("var_floor", (0.005, 0.02, 0.08), False),
     ("shrink", (0.0, 1.0, 3.0, 10.0), True),
     ("d_power", (1.0, 0.5, 0.0), False),

@@ -104,16 +104,3 @@ def test_closure_keypose_is_the_tightest_frame_near_the_bilabial():
     inv = build_inventory(occ)
     assert inv.keyposes["uni"].keys == ("B",)
     assert inv.keyposes["tri"].keys == ("SIL-B+AA",)
-
-
-def test_split_silences_anchors_a_part_to_the_speech():
-    from model_store.animemes import split_silences
-    phones = [("SIL", 0.0, 1.0), ("B", 1.0, 1.1), ("SIL", 1.1, 1.3), ("AA", 1.3, 1.5), ("SIL", 1.5, 2.5)]
-    out, origin = split_silences(phones, 0.3)
-    assert out == [("SIL", 0.0, 0.7), ("SIL", 0.7, 1.0), ("B", 1.0, 1.1), ("SIL", 1.1, 1.3),
-                   ("AA", 1.3, 1.5), ("SIL", 1.5, 1.8), ("SIL", 1.8, 2.5)]
-    assert origin == [0, 0, 1, 2, 3, 4, 4]
-    # a silence between two speech phones long enough gets both anchors
-    out, _ = split_silences([("B", 0, .1), ("SIL", .1, 1.1), ("B", 1.1, 1.2)], 0.3)
-    assert [x[1:] for x in out] == [(0, .1), (.1, .4), (.4, .8), (.8, 1.1), (1.1, 1.2)]
-    assert split_silences(phones, 0.0)[0] == phones

@@ -176,15 +176,3 @@ def test_phones_without_data_are_substituted_and_reported(synthetic_model):
     assert "substituted" not in r.segments[1]
     with pytest.raises(InvalidInput, match="'nope' has no data"):
         synthesize(m, [Segment("nope", 0, .1)])
-
-
-def test_split_silence_is_one_segment_in_the_response(synthetic_model):
-    from dataclasses import replace
-    from types import MappingProxyType
-    m = replace(synthetic_model, params=MappingProxyType({**synthetic_model.params, "sil_anchor_s": 0.2}))
-    seq = [Segment("SIL", 0, 1.0), Segment("B", 1.0, 1.08), Segment("AA", 1.08, 1.3), Segment("SIL", 1.3, 2.3)]
-    r = synthesize(m, seq)
-    assert [(s["phoneme"], s["start"], s["end"]) for s in r.segments] == \
-        [("SIL", 0.0, 1.0), ("B", 1.0, 1.08), ("AA", 1.08, 1.3), ("SIL", 1.3, 2.3)]
-    plain = synthesize(synthetic_model, seq)
-    assert np.abs(r.values - plain.values).max() > 1e-3          # the split changes the targets
