@@ -149,14 +149,10 @@ def collect_occurrences(weights: Sequence[np.ndarray], fps: Sequence[float],
                        np.concatenate(ktaus) if ktaus else None)
 
 
-@dataclass(frozen=True)
-class Level:
-    """One context level: keys, counts, mean coefficients and V on the grid."""
+class _Keyed:
+    """A table of rows named by ``keys``."""
 
     keys: tuple[str, ...]
-    count: np.ndarray       # (K,)
-    coef: np.ndarray        # (K, 6, N)
-    var: np.ndarray         # (K, G, N)
 
     def index(self) -> dict[str, int]:
         """Key -> row (built once per table; the table is immutable)."""
@@ -165,6 +161,16 @@ class Level:
             ix = {k: i for i, k in enumerate(self.keys)}
             object.__setattr__(self, "_ix", ix)
         return ix
+
+
+@dataclass(frozen=True)
+class Level(_Keyed):
+    """One context level: keys, counts, mean coefficients and V on the grid."""
+
+    keys: tuple[str, ...]
+    count: np.ndarray       # (K,)
+    coef: np.ndarray        # (K, 6, N)
+    var: np.ndarray         # (K, G, N)
 
 
 @dataclass(frozen=True)
@@ -176,7 +182,7 @@ class Flat:
 
 
 @dataclass(frozen=True)
-class KeyLevel:
+class KeyLevel(_Keyed):
     """Closure keyposes of one context level: keys, counts, mean pose, its variance, tau."""
 
     keys: tuple[str, ...]
@@ -184,14 +190,6 @@ class KeyLevel:
     pose: np.ndarray        # (K, N)
     var: np.ndarray         # (K, N)
     tau: np.ndarray         # (K,)
-
-    def index(self) -> dict[str, int]:
-        """Key -> row (built once per table; the table is immutable)."""
-        ix = self.__dict__.get("_ix")
-        if ix is None:
-            ix = {k: i for i, k in enumerate(self.keys)}
-            object.__setattr__(self, "_ix", ix)
-        return ix
 
 
 @dataclass(frozen=True)
