@@ -31,7 +31,7 @@ DEFAULT_PARAMS = {
     "var_floor": 0.02,          # V_t >= var_floor * weight_var (per dimension)
     "av_lead_s": 0.0,           # lips lead the sound by this much (s)
     "dominance": {"theta": 1.0, "c": 1.0},
-    "solve_rate": 100.0,        # internal synthesis grid (Hz)
+    "solve_rate": 60.0,         # internal synthesis grid (Hz); held-out LVE equal to 100 Hz, 40 % fewer unknowns
     "diff_order": 2,            # k of the Delta^k smoothness term
     "min_count": 2,             # a context level is used when its count >= min_count
     "shrink": 0.0,              # pseudo-occurrences pulling sparse contexts to their parent

@@ -64,17 +64,17 @@ def _speaker() -> dict:
     onset[idx[SIL]] = [0.02, 0.1, 0.1, 0.4, 0.0]
     onset[idx[SP]] = [0.05, 0.1, 0.1, 0.5, 0.0]
     offset = np.clip(onset + rng.normal(0, 0.18, size=onset.shape), 0, 1)
-    for p in BILABIALS:
+    for p in sorted(BILABIALS):
         offset[idx[p], 3] = 0.6                           # the release starts inside the phone
     offset[idx[SIL]] = onset[idx[SIL]]
     # pair-specific coarticulation: how much phone j pulls toward its left/right neighbour.
     carry = rng.uniform(0.0, 0.55, size=(n, n))
     antic = rng.uniform(0.0, 0.55, size=(n, n))
-    for p in BILABIALS:                                   # bilabials resist coarticulation
+    for p in sorted(BILABIALS):                           # bilabials resist coarticulation
         carry[:, idx[p]] *= 0.3
         antic[idx[p], :] *= 0.3
     dur = {p: rng.uniform(0.05, 0.09) for p in ARPABET}
-    for p in VOWELS:
+    for p in sorted(VOWELS):
         dur[p] = rng.uniform(0.09, 0.16)
     dur[SIL], dur[SP] = 0.3, 0.06
     # face geometry: 24 points, base shape and per-articulator displacement fields (mm).

@@ -2,8 +2,9 @@
 
 Decisions the paper leaves open, fixed here:
 
-- **Internal grid.** The solve runs on a grid of ``max(solve_rate, fps)`` Hz (100 Hz by
-  default) and is resampled linearly to the output frame times ``k / fps``; so a 40 ms
+- **Internal grid.** The solve runs on a grid of ``max(solve_rate, fps)`` Hz (60 Hz by
+  default: on GRID's held-out training utterances 60, 75 and 100 Hz scored alike, 50 Hz a
+  little worse) and is resampled linearly to the output frame times ``k / fps``; so a 40 ms
   phone never loses its target at 25 fps and lambda means the same at every output rate.
   A phone too short to own a grid frame still contributes its target (at tau = 0.5) to the
   nearest frame.
@@ -320,7 +321,7 @@ def synthesize(model: Model, segments: Sequence, fps: float = 60.0, method: str 
     if n_frames is None:
         n_frames = max(1, int(np.ceil(duration * fps - 1e-9)))
     t_out = np.arange(n_frames) / fps
-    rate = max(float(model.params.get("solve_rate", 100.0)), float(fps))
+    rate = max(float(model.params.get("solve_rate", 60.0)), float(fps))
     J = max(2, int(np.ceil(max(duration, t_out[-1]) * rate - 1e-9)) + 1)
     t = np.arange(J) / rate
     lead = float(model.params.get("av_lead_s", 0.0))

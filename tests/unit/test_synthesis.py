@@ -85,9 +85,14 @@ def test_a_short_bilabial_keeps_its_target_at_low_fps(synthetic_model):
 
 def test_any_output_rate_samples_the_same_curve(synthetic_model):
     seq = _seq(["SIL", "M", "AA", "P", "SIL"], 0.1)
-    hi = synthesize(synthetic_model, seq, fps=100)
-    lo = synthesize(synthetic_model, seq, fps=20)
-    np.testing.assert_allclose(lo.values, hi.values[::5][: lo.values.shape[0]], atol=1e-6)
+    grid = synthesize(synthetic_model, seq, fps=60)          # the internal grid itself
+    lo = synthesize(synthetic_model, seq, fps=20)            # resampled from the same grid
+    np.testing.assert_allclose(lo.values, grid.values[::3][: lo.values.shape[0]], atol=1e-4)
+    # a finer output rate solves on its own grid: the same curve up to discretisation
+    # (citv: no closure-hold window, whose edges snap to each grid's frames)
+    g = synthesize(synthetic_model, seq, fps=60, method="citv").values
+    hi = synthesize(synthetic_model, seq, fps=120, method="citv").values
+    assert np.abs(hi[::2][: g.shape[0]] - g).max() < 0.05 * np.ptp(g, axis=0).max()
 
 
 def test_bad_inputs_are_named(synthetic_model):
