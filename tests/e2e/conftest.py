@@ -61,12 +61,12 @@ class Stack:
 
     def __init__(self, data_dir: Path, builtin: Path, redis_url: str | None, **env: str) -> None:
         self.data_dir = data_dir
-        self.env = dict(os.environ, OPENBLAS_NUM_THREADS="1", ANIMEME_DATA_DIR=str(data_dir),
+        self.env = {k: v for k, v in os.environ.items() if k not in (
+            "ANIMEME_REDIS_URL", "ANIMEME_API_KEYS", "ANIMEME_MODEL_DIR",
+            "PROMETHEUS_MULTIPROC_DIR")}
+        self.env.update(OPENBLAS_NUM_THREADS="1", ANIMEME_DATA_DIR=str(data_dir),
                         ANIMEME_BUILTIN_MODEL_DIR=str(builtin), ANIMEME_JOB_STALE_S="2",
                         ANIMEME_JOB_HEARTBEAT_S="0.3", **env)
-        for k in ("ANIMEME_REDIS_URL", "ANIMEME_API_KEYS", "ANIMEME_MODEL_DIR",
-                  "PROMETHEUS_MULTIPROC_DIR"):
-            self.env.pop(k, None)
         if redis_url:
             self.env["ANIMEME_REDIS_URL"] = redis_url
         self.port = free_port()

@@ -190,3 +190,32 @@ def test_metrics_add_up_api_processes_and_workers(tmp_path, e2e_builtin) -> None
         assert "animeme_queue_depth 0.0" in text
     finally:
         stack.stop()
+
+
+def test_open_server_refuses_a_public_address(tmp_path, e2e_builtin) -> None:
+    import subprocess
+    import sys
+
+    stack = Stack(tmp_path, e2e_builtin, None)
+    run = subprocess.run([sys.executable, "-m", "animeme.cli", "serve", "--host", "0.0.0.0",
+                          "--port", str(stack.port)], env=stack.env, cwd=tmp_path,
+                         capture_output=True, text=True, timeout=60)
+    assert run.returncode == 2
+    assert "no API keys are configured" in run.stderr and "localhost only" in run.stderr
+
+
+def test_keys_are_enforced_by_a_real_server(tmp_path, e2e_builtin) -> None:
+    stack = Stack(tmp_path / "var", e2e_builtin, None, ANIMEME_API_KEYS="s3cret:synthesize")
+    stack.data_dir.mkdir()
+    try:
+        stack.start_server("--workers", "0")
+        assert "running OPEN" not in stack.log("serve")
+        with stack.client() as c:
+            body = {"phonemes": phonemes()}
+            assert c.post("/v1/synthesize", json=body).status_code == 401
+            assert c.post("/v1/synthesize", json=body,
+                          headers={"Authorization": "Bearer s3cret"}).status_code == 200
+            assert c.delete("/v1/models/grid-s1/builtin",
+                            headers={"X-API-Key": "s3cret"}).status_code == 403
+    finally:
+        stack.stop()
