@@ -149,10 +149,17 @@ def render(syn: Any, model: Any, model_ref: str, output: str,
     hundreds of requests per second); csv/glb through ``worker.formats.render``.
     ``attach``: extra top-level fields of the curves document (text input: ``text``,
     ``text_path``, ``audio``)."""
+    import numpy as np
     import orjson
 
     if output == "curves":
         doc = syn.to_json(model_ref, model.channels)
+        values = np.asarray(syn.values)
+        if values.dtype != np.float64:
+            # Rounded float32 values print with float64 noise (0.16553 -> 0.1655299961566925),
+            # 2.6x the bytes; the same 5 decimals from float64, serialised straight from the
+            # array, are the same numbers in short form.
+            doc["frames"] = np.round(values.astype(np.float64), 5)
         if attach:
             doc.update(attach)
         body = orjson.dumps(doc, option=orjson.OPT_SERIALIZE_NUMPY)
