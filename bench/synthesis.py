@@ -36,16 +36,20 @@ def main() -> int:
         for sec in (1, 10, 60):
             phones = random_utterance(model, sec, seed=sec)
             synthesize(model, phones, fps=args.fps, method=method)          # warm up
+            n = args.repeat if sec < 60 else max(5, args.repeat // 3)
             times, decode = [], []
-            for _ in range(args.repeat if sec < 60 else max(5, args.repeat // 3)):
+            for _ in range(n):
                 t0 = time.perf_counter()
+                r = synthesize(model, phones, fps=args.fps, method=method)
+                times.append((time.perf_counter() - t0) * 1e3)
+            for _ in range(n if method == "cstv" else 0):     # decoding is the same for every method
                 r = synthesize(model, phones, fps=args.fps, method=method)
                 t1 = time.perf_counter()
                 r.values                                                    # decode to channels
-                times.append((t1 - t0) * 1e3)
                 decode.append((time.perf_counter() - t1) * 1e3)
             out[method][str(sec)] = round(statistics.median(times), 3)
-            decoded.setdefault(str(sec), round(statistics.median(decode), 3))
+            if decode:
+                decoded[str(sec)] = round(statistics.median(decode), 3)
     print(f"model {model.name} ({model.kind}, basis {model.n_basis}, {len(model.channels)} channels), "
           f"{args.fps:g} fps; cstv 60 s / 10 s = {out['cstv']['60'] / out['cstv']['10']:.2f}x; "
           f"decoding weights to channel values adds (ms) {decoded}", file=sys.stderr)
