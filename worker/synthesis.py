@@ -76,7 +76,7 @@ class Synthesis:
             "model": model_name, "method": self.method, "fps": self.fps, "duration": self.duration,
             "inventory": self.inventory, "lambda": self.lam, "clipped": self.clipped,
             "channels": list(channels),
-            "frames": np.round(self.values, 5).tolist(),
+            "frames": np.round(self.values.astype(np.float64), 5).tolist(),   # float64: short reprs
             "phonemes": self.segments,
         }
 
