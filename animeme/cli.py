@@ -323,6 +323,9 @@ def main(argv: list[str] | None = None) -> int:
     except AnimemeError as exc:
         print(f"animeme: error: {exc}", file=sys.stderr)
         return 2
+    except BrokenPipeError:                      # `animeme ... | head`: the reader left
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 1
 
 
 if __name__ == "__main__":
