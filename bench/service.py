@@ -192,9 +192,9 @@ async def run_load(url: str, body: dict, clients: int, seconds: float, rate: flo
     u = httpx.URL(url)
     conns = [RawConnection(u.host, u.port or 80, headers) for _ in range(clients)]
     async with httpx.AsyncClient(base_url=url, limits=limits, timeout=30, headers=headers) as c:
-        for _ in range(20):  # warm up (model cache, connections)
-            await c.post("/v1/synthesize", json=body)
         payload = json.dumps(body).encode()
+        for _ in range(3):  # warm up every connection (and so every API process)
+            await asyncio.gather(*(conn.post("/v1/synthesize", payload) for conn in conns))
         hdrs = {"content-type": "application/json"}
         cpu0 = time.process_time()
         srv0 = tree_cpu(server_pid) if server_pid else 0.0

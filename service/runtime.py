@@ -44,6 +44,7 @@ class Runtime:
         self.inprocess_workers = inprocess_workers
         self._stop = threading.Event()
         self._threads: list[threading.Thread] = []
+        self.warmed = threading.Event()
 
     @property
     def registry(self):
@@ -57,11 +58,24 @@ class Runtime:
         """Start the reaper (and in-process job threads when asked)."""
         self._stop.clear()
         self._threads = [tasks.start_reaper(self.ctx, self._stop)]
-        threading.Thread(target=_warm_text, daemon=True, name="animeme-warm").start()
+        threading.Thread(target=self._warm, daemon=True, name="animeme-warm").start()
         for i in range(self.inprocess_workers):
             t = threading.Thread(target=self._consume, daemon=True, name=f"animeme-job-{i}")
             t.start()
             self._threads.append(t)
+
+    def _warm(self) -> None:
+        """Load the default and the built-in models, and the text path, before the first
+        request needs them (a landmark model takes a few hundred ms to load)."""
+        refs = ["default"] + [v.ref for n in self.registry.names()
+                              for v in self.registry._all_versions(n) if v.builtin]
+        for ref in dict.fromkeys(refs):
+            try:
+                self.ctx.cache.get(self.registry.get(ref).path)
+            except Exception as e:  # reported by /readyz and by the requests themselves
+                logger.warning("could not preload model %s: %s", ref, e)
+        _warm_text()
+        self.warmed.set()
 
     def stop(self) -> None:
         self._stop.set()

@@ -39,7 +39,25 @@ def test_readyz_not_ready_when_the_queue_is_unreachable(tmp_path, builtin_dir) -
         assert r.status_code == 503 and r.json()["checks"]["queue"].startswith("failed")
 
 
+def _value(text: str, line_start: str) -> float:
+    return next((float(x.rsplit(" ", 1)[1]) for x in text.splitlines()
+                 if x.startswith(line_start)), 0.0)
+
+
+def test_models_are_preloaded_then_cached(client: TestClient) -> None:
+    assert client.app.state.runtime.warmed.wait(30)
+    before = client.get("/metrics").text
+    assert _value(before, 'animeme_model_cache_lookups_total{result="miss"}') == 2  # 2 built-ins
+    client.post("/v1/synthesize", json={"phonemes": phonemes()})
+    client.post("/v1/synthesize", json={"phonemes": phonemes(), "model": "grid-s1-arkit"})
+    after = client.get("/metrics").text
+    assert _value(after, 'animeme_model_cache_lookups_total{result="miss"}') == 2
+    assert _value(after, 'animeme_model_cache_lookups_total{result="hit"}') == \
+        _value(before, 'animeme_model_cache_lookups_total{result="hit"}') + 2
+
+
 def test_metrics(client: TestClient) -> None:
+    assert client.app.state.runtime.warmed.wait(30)
     client.post("/v1/synthesize", json={"phonemes": phonemes()})
     client.post("/v1/synthesize", json={"phonemes": phonemes()})
     client.post("/v1/synthesize", json={"phonemes": []})
@@ -50,8 +68,8 @@ def test_metrics(client: TestClient) -> None:
     assert 'route="/v1/jobs/{job_id}",status="404"' in text
     assert 'animeme_http_request_duration_seconds_bucket{le="0.01",method="POST",route="/v1/synthesize"}' in text
     assert 'animeme_job_duration_seconds_count{kind="synthesize",outcome="succeeded",where="inline"} 2.0' in text
-    assert 'animeme_model_cache_lookups_total{result="miss"} 1.0' in text
-    assert 'animeme_model_cache_lookups_total{result="hit"} 1.0' in text
+    assert 'animeme_model_cache_lookups_total{result="miss"} 2.0' in text
+    assert _value(text, 'animeme_model_cache_lookups_total{result="hit"}') >= 2
     assert "animeme_queue_depth 0.0" in text
     assert 'animeme_jobs{status="succeeded"}' in text
 
