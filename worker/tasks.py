@@ -244,8 +244,19 @@ def _capture(folder: Path, progress: Callable[[float, str], None]) -> Path:
         ) from None
     progress(0.03, "capturing video (face tracking, alignment)")
     out = folder / "_corpus"
-    ingest_video(folder, out, jobs=1, progress=False)
+    ingest_video(_video_root(folder), out, jobs=1, progress=False)
     return out
+
+
+def _video_root(folder: Path) -> Path:
+    """The upload's folder that holds ``video/`` (GRID layout) or the videos themselves."""
+    def holds(d: Path) -> bool:
+        return (d / "video").is_dir() or any(d.glob("*.mp4")) or any(d.glob("*.mov"))
+
+    for d in [folder, *sorted(p for p in folder.rglob("*") if p.is_dir())]:
+        if holds(d):
+            return d
+    return folder
 
 
 # ---- the job function --------------------------------------------------------------------

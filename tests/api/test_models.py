@@ -231,3 +231,44 @@ def test_model_lookup_never_reads_a_path(client: TestClient, settings, monkeypat
     assert r.status_code == 404 and "available" in r.json()["error"]["message"]
     r = client.post("/v1/synthesize", json={"phonemes": phonemes(), "model": "grid-s1.h5"})
     assert r.status_code == 422 and "no such model" in r.json()["error"]["message"]
+
+
+def _grid_archive(shared: Path, n: int) -> bytes:
+    import csv
+
+    root = shared / "corpora" / "grid-s1"
+    with open(root / "manifest.csv", newline="") as f:
+        rows = list(csv.DictReader(f))[:n]
+    buf = io.BytesIO()
+    with tarfile.open(fileobj=buf, mode="w:gz") as tf:
+        man = ("id,transcript,frames,duration_s,sha256\n" + "".join(
+            f"{r['id']},{r['transcript']},{r['frames']},{r['duration_s']},{r['sha256']}\n"
+            for r in rows)).encode()
+        info = tarfile.TarInfo("s1/manifest.csv")
+        info.size = len(man)
+        tf.addfile(info, io.BytesIO(man))
+        for r in rows:
+            tf.add(root / "video" / f"{r['id']}.mp4", f"s1/video/{r['id']}.mp4")
+            tf.add(root / "align" / f"{r['id']}.align", f"s1/align/{r['id']}.align")
+    return buf.getvalue()
+
+
+@pytest.mark.capture
+def test_upload_of_raw_videos_is_captured_and_built(client: TestClient, shared: Path) -> None:
+    """Videos + transcripts (GRID layout, in a sub-folder) -> capture -> a new version."""
+    pytest.importorskip("mediapipe")
+    from animeme.errors import CaptureError
+    from model_store.capture.extract import find_bundle
+    try:
+        find_bundle()
+    except CaptureError as e:
+        pytest.skip(str(e))
+    r = upload(client, _grid_archive(shared, 6), name="vid", channel_set="arkit")
+    assert r.status_code == 202, r.text
+    job = wait_job(client, r.json()["id"], timeout=240)
+    assert job["status"] == "succeeded", job
+    v = client.get("/v1/models/vid@1").json()["versions"][0]
+    assert v["kind"] == "weights" and "jawOpen" in v["channels"]
+    assert v["meta"]["n_utterances"] == 6
+    out = client.post("/v1/synthesize", json={"phonemes": phonemes(), "model": "vid"})
+    assert out.status_code == 200 and out.json()["model"] == "vid@v1"
