@@ -58,7 +58,9 @@ class Runtime:
         """Start the reaper (and in-process job threads when asked)."""
         self._stop.clear()
         self._threads = [tasks.start_reaper(self.ctx, self._stop)]
-        threading.Thread(target=self._warm, daemon=True, name="animeme-warm").start()
+        warm = threading.Thread(target=self._warm, daemon=True, name="animeme-warm")
+        warm.start()
+        self._threads.append(warm)  # joined by stop(): no HDF5 reads left at shutdown
         for i in range(self.inprocess_workers):
             t = threading.Thread(target=self._consume, daemon=True, name=f"animeme-job-{i}")
             t.start()
@@ -70,6 +72,8 @@ class Runtime:
         refs = ["default"] + [v.ref for n in self.registry.names()
                               for v in self.registry._all_versions(n) if v.builtin]
         for ref in dict.fromkeys(refs):
+            if self._stop.is_set():
+                break
             try:
                 self.ctx.cache.get(self.registry.get(ref).path)
             except Exception as e:  # reported by /readyz and by the requests themselves
@@ -80,7 +84,7 @@ class Runtime:
     def stop(self) -> None:
         self._stop.set()
         for t in self._threads:
-            t.join(timeout=10)
+            t.join(timeout=30)
         self._threads = []
 
     def _consume(self) -> None:
