@@ -54,7 +54,7 @@ class Synthesis:
 
     times: np.ndarray                 # (T,) seconds
     weights: np.ndarray               # (T, N) basis weights
-    model: Model                      # decodes ``values`` on first use
+    model: Model = field(repr=False)  # decodes ``values`` on first use
     segments: list[dict]              # {"phoneme", "start", "end", "context"}
     method: str
     fps: float
