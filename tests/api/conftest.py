@@ -22,19 +22,6 @@ from service.settings import Settings
 
 
 @pytest.fixture(scope="session")
-def builtin_dir(tmp_path_factory) -> Path:
-    from model_store.build import build_model
-    from model_store.format import save_model
-    from model_store.synthetic import synthetic_corpus
-
-    d = tmp_path_factory.mktemp("builtin")
-    save_model(build_model(synthetic_corpus(60, seed=3), name="grid-s1"), d / "grid-s1.h5")
-    save_model(build_model(synthetic_corpus(60, seed=4, kind="weights"), name="grid-s1-arkit"),
-               d / "grid-s1-arkit.h5")
-    return d
-
-
-@pytest.fixture(scope="session")
 def corpus_dir(tmp_path_factory) -> Path:
     from model_store.corpus import write_corpus
     from model_store.synthetic import synthetic_corpus

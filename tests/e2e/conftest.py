@@ -29,19 +29,6 @@ def free_port() -> int:
         return s.getsockname()[1]
 
 
-@pytest.fixture(scope="session")
-def e2e_builtin(tmp_path_factory) -> Path:
-    from model_store.build import build_model
-    from model_store.format import save_model
-    from model_store.synthetic import synthetic_corpus
-
-    d = tmp_path_factory.mktemp("e2e-builtin")
-    save_model(build_model(synthetic_corpus(60, seed=3), name="grid-s1"), d / "grid-s1.h5")
-    save_model(build_model(synthetic_corpus(60, seed=4, kind="weights"), name="grid-s1-arkit"),
-               d / "grid-s1-arkit.h5")
-    return d
-
-
 @pytest.fixture
 def redis_db():
     redis = pytest.importorskip("redis")
@@ -128,9 +115,9 @@ class Stack:
 
 
 @pytest.fixture
-def redis_stack(tmp_path, e2e_builtin, redis_db) -> Iterator[Stack]:
+def redis_stack(tmp_path, builtin_dir, redis_db) -> Iterator[Stack]:
     """``animeme serve`` on Redis (no embedded workers) + 2 ``animeme worker`` processes."""
-    stack = Stack(tmp_path / "var", e2e_builtin, REDIS_URL)
+    stack = Stack(tmp_path / "var", builtin_dir, REDIS_URL)
     stack.data_dir.mkdir()
     try:
         stack.start_server("--workers", "0")

@@ -82,9 +82,9 @@ def test_worker_killed_mid_build_is_retried_by_another(redis_stack: Stack, redis
         assert versions == ["big@v1"]  # built once, registered once
 
 
-def test_worker_lost_with_no_attempts_left_fails_with_reason(tmp_path, e2e_builtin,
+def test_worker_lost_with_no_attempts_left_fails_with_reason(tmp_path, builtin_dir,
                                                             redis_db) -> None:
-    stack = Stack(tmp_path / "var", e2e_builtin, REDIS_URL, ANIMEME_JOB_MAX_ATTEMPTS="1")
+    stack = Stack(tmp_path / "var", builtin_dir, REDIS_URL, ANIMEME_JOB_MAX_ATTEMPTS="1")
     stack.data_dir.mkdir()
     try:
         stack.start_server("--workers", "0")
@@ -121,9 +121,9 @@ def test_jobs_survive_an_api_restart_on_redis(redis_stack: Stack) -> None:
         assert c.get(f"/v1/jobs/{job_id}/result").content == before
 
 
-def test_embedded_serve_runs_its_own_workers(tmp_path, e2e_builtin) -> None:
+def test_embedded_serve_runs_its_own_workers(tmp_path, builtin_dir) -> None:
     """The new user's path: `animeme serve` with no Redis, then curl a synthesis."""
-    stack = Stack(tmp_path / "var", e2e_builtin, None)
+    stack = Stack(tmp_path / "var", builtin_dir, None)
     stack.data_dir.mkdir()
     try:
         stack.start_server()  # default: one embedded worker process
@@ -168,8 +168,8 @@ def _sample(text: str, name: str, **labels: str) -> float:
     return 0.0
 
 
-def test_metrics_add_up_api_processes_and_workers(tmp_path, e2e_builtin) -> None:
-    stack = Stack(tmp_path / "var", e2e_builtin, None)
+def test_metrics_add_up_api_processes_and_workers(tmp_path, builtin_dir) -> None:
+    stack = Stack(tmp_path / "var", builtin_dir, None)
     stack.data_dir.mkdir()
     try:
         stack.start_server("--api-workers", "2", "--workers", "1")
@@ -192,11 +192,11 @@ def test_metrics_add_up_api_processes_and_workers(tmp_path, e2e_builtin) -> None
         stack.stop()
 
 
-def test_open_server_refuses_a_public_address(tmp_path, e2e_builtin) -> None:
+def test_open_server_refuses_a_public_address(tmp_path, builtin_dir) -> None:
     import subprocess
     import sys
 
-    stack = Stack(tmp_path, e2e_builtin, None)
+    stack = Stack(tmp_path, builtin_dir, None)
     run = subprocess.run([sys.executable, "-m", "animeme.cli", "serve", "--host", "0.0.0.0",
                           "--port", str(stack.port)], env=stack.env, cwd=tmp_path,
                          capture_output=True, text=True, timeout=60)
@@ -204,8 +204,8 @@ def test_open_server_refuses_a_public_address(tmp_path, e2e_builtin) -> None:
     assert "no API keys are configured" in run.stderr and "localhost only" in run.stderr
 
 
-def test_keys_are_enforced_by_a_real_server(tmp_path, e2e_builtin) -> None:
-    stack = Stack(tmp_path / "var", e2e_builtin, None, ANIMEME_API_KEYS="s3cret:synthesize")
+def test_keys_are_enforced_by_a_real_server(tmp_path, builtin_dir) -> None:
+    stack = Stack(tmp_path / "var", builtin_dir, None, ANIMEME_API_KEYS="s3cret:synthesize")
     stack.data_dir.mkdir()
     try:
         stack.start_server("--workers", "0")
