@@ -219,6 +219,13 @@ def _group(keys: list[str]) -> tuple[list[str], list[np.ndarray]]:
     return names, [np.asarray(order[k]) for k in names]
 
 
+def _mean_var(x: np.ndarray, groups: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+    """Per group the mean of the rows of ``x`` and their variance (ddof 1; 0 for one row)."""
+    mean = np.stack([x[g].mean(axis=0) for g in groups])
+    var = np.stack([x[g].var(axis=0, ddof=1) if len(g) > 1 else np.zeros(x.shape[1:]) for g in groups])
+    return mean, var
+
+
 def _level(keys: list[str], coef: np.ndarray) -> Level:
     names, groups = _group(keys)
     K, N = len(names), coef.shape[2]
@@ -240,23 +247,15 @@ def build_inventory(occ: Occurrences, label_map: Callable[[str], str] | None = N
     ph = [m(p) for p in occ.phone]
     pv = [m(p) for p in occ.prev]
     nx = [m(p) for p in occ.next]
-    tri = _level([tri_key(a, b, c) for a, b, c in zip(pv, ph, nx)], occ.coef)
-    bi = _level([bi_key(a, b) for a, b in zip(pv, ph)], occ.coef)
-    uni = _level(ph, occ.coef)
+    keys = {"tri": [tri_key(a, b, c) for a, b, c in zip(pv, ph, nx)],
+            "bi": [bi_key(a, b) for a, b in zip(pv, ph)], "uni": ph}
+    tri, bi, uni = (_level(keys[lvl], occ.coef) for lvl in ("tri", "bi", "uni"))
     names, groups = _group(ph)
     fcount = np.array([len(g) for g in groups], dtype=np.int64)
-    fmean = np.stack([occ.pose[g].mean(axis=0) for g in groups])
-    fvar = np.stack([occ.pose[g].var(axis=0, ddof=1) if len(g) > 1 else np.zeros(occ.pose.shape[1])
-                     for g in groups])
-    dmean = np.array([occ.duration[g].mean() for g in groups])
-    dstd = np.array([occ.duration[g].std(ddof=1) if len(g) > 1 else 0.0 for g in groups])
-    flat = Flat(tuple(names), fcount, fmean, fvar)
-    keys = None
-    if occ.key_pose is not None:
-        keys = {"tri": [tri_key(a, b, c) for a, b, c in zip(pv, ph, nx)],
-                "bi": [bi_key(a, b) for a, b in zip(pv, ph)], "uni": ph}
-        keys = _key_levels(occ, keys, ph)
-    return Inventory(tri, bi, uni, flat, tuple(names), dmean, dstd, fcount, keys)
+    flat = Flat(tuple(names), fcount, *_mean_var(occ.pose, groups))
+    dmean, dvar = _mean_var(occ.duration[:, None], groups)
+    keyposes = _key_levels(occ, keys, ph) if occ.key_pose is not None else None
+    return Inventory(tri, bi, uni, flat, tuple(names), dmean[:, 0], np.sqrt(dvar[:, 0]), fcount, keyposes)
 
 
 def _key_levels(occ: Occurrences, keys: dict[str, list[str]], units: list[str]) -> dict | None:
@@ -271,12 +270,9 @@ def _key_levels(occ: Occurrences, keys: dict[str, list[str]], units: list[str]) 
     for level, lk in keys.items():
         names, groups = _group([lk[i] for i in sel])
         idx = [np.asarray(sel)[g] for g in groups]
-        out[level] = KeyLevel(
-            tuple(names), np.array([len(g) for g in idx], dtype=np.int64),
-            np.stack([occ.key_pose[g].mean(axis=0) for g in idx]),
-            np.stack([occ.key_pose[g].var(axis=0, ddof=1) if len(g) > 1 else np.zeros(occ.key_pose.shape[1])
-                      for g in idx]),
-            np.array([occ.key_tau[g].mean() for g in idx]))
+        out[level] = KeyLevel(tuple(names), np.array([len(g) for g in idx], dtype=np.int64),
+                              *_mean_var(occ.key_pose, idx),
+                              np.array([occ.key_tau[g].mean() for g in idx]))
     return out
 
 
