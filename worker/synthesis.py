@@ -207,7 +207,8 @@ def _targets(model: Model, phones, picks, t: np.ndarray, lead: float, keys=()):
     pi = np.concatenate([i, empty])
     ti = np.concatenate([tau, np.full(empty.size, 0.5)])
     n[empty] = 1
-    D = n[pi].astype(np.float64) ** -float(model.params.get("d_power", 1.0))
+    Dphone = n.astype(np.float64) ** -float(model.params.get("d_power", 1.0))   # per frame of phone i
+    D = Dphone[pi]
     mu, V = _eval_stats(model, picks, pi, ti)
     floor = model.params["var_floor"] * model.weight_var
     V = np.maximum(V, floor)
@@ -227,7 +228,7 @@ def _targets(model: Model, phones, picks, t: np.ndarray, lead: float, keys=()):
         h = int(round(float(model.params.get("closure_hold_s", 0.02)) * rate))
         offs = np.arange(-h, h + 1)
         fk = np.clip(np.rint((tk - t[0]) * rate).astype(int)[:, None] + offs, 0, J - 1)   # (K, H)
-        wk = cw * (n[ph].astype(np.float64) ** -float(model.params.get("d_power", 1.0)))[:, None] / kvar
+        wk = cw * Dphone[ph][:, None] / kvar
         wk = np.repeat(wk / offs.size, offs.size, axis=0)
         np.add.at(a, fk.ravel(), wk)
         np.add.at(b, fk.ravel(), wk * np.repeat(pose, offs.size, axis=0))
