@@ -25,8 +25,8 @@ def load_or_build_model(ref: str | None):
             if ref:
                 raise
     from model_store.synthetic import synthetic_corpus
-    from worker.tuning import build_tuned
-    return build_tuned(synthetic_corpus(300, seed=1), name="synthetic")
+    from animeme.build import build
+    return build(synthetic_corpus(300, seed=1), name="synthetic")
 
 
 

@@ -28,8 +28,8 @@ def _corpus_of(frames: int):
 
 
 def bench_build(frames: int) -> dict:
-    from model_store.build import assemble, prepare
-    from worker.tuning import tune
+    from animeme.assemble import assemble, prepare
+    from animeme.tuning import tune
     c = _corpus_of(frames)
     F = sum(u.n_frames for u in c.utterances)
     t0 = time.perf_counter()
@@ -49,7 +49,7 @@ def bench_weights() -> dict:
     osqp runs without polishing (its C code prints a line per solve otherwise); the closed
     form is exact for our orthogonal PCA-farthest basis, BVLS exact for any basis.
     """
-    from model_store.basis import fit_weights, select_basis
+    from animeme.basis import fit_weights, select_basis
     rng = np.random.default_rng(0)
     X = rng.normal(size=(3000, 8)) @ rng.normal(size=(8, 200)) + rng.normal(0, 0.1, (3000, 200))
     b = select_basis(X, n_basis=30)
@@ -82,11 +82,11 @@ def bench_load_10k() -> dict:
     """Save and load a model whose phone inventory has 10,000 triphones."""
     from types import MappingProxyType
     from dataclasses import replace
-    from model_store.animemes import GRID, N_COEF, Inventory, Level
+    from animeme.animemes import GRID, N_COEF, Inventory, Level
     from model_store.format import load_model, save_model
     from model_store.synthetic import synthetic_corpus
-    from model_store.build import build_model
-    base = build_model(synthetic_corpus(20, seed=5), name="load-bench")
+    from animeme.assemble import build_untuned
+    base = build_untuned(synthetic_corpus(20, seed=5), name="load-bench")
     inv = base.inventories["phones"]
     N, K, C = 40, 10_000, len(base.channels)            # a realistic basis size
     rng = np.random.default_rng(0)
@@ -99,7 +99,7 @@ def bench_load_10k() -> dict:
     tri = level([f"P{i // 400}-Q{i % 400}+R{i % 7}" for i in range(K)])
     flat = replace(inv.flat, mean=rng.normal(size=(len(inv.flat.keys), N)),
                    var=rng.random((len(inv.flat.keys), N)))
-    big = Inventory(tri, level(inv.bi.keys), level(inv.uni.keys), flat, inv.dur_keys,
+    big = Inventory(tri, level(inv.biphone.keys), level(inv.phone.keys), flat, inv.dur_keys,
                     inv.dur_mean, inv.dur_std, inv.dur_count)
     model = replace(base, B=rng.normal(size=(N, C)), lower=-np.ones(N), upper=np.ones(N),
                     explained=np.ones(N) / N, weight_var=np.ones(N),

@@ -87,13 +87,13 @@ def free_port() -> int:
 
 def synthetic_builtin(folder: Path) -> Path:
     """SYNTHETIC stand-ins for the built-in models, when the real ones are not installed."""
-    from model_store.build import build_model
+    from animeme.assemble import build_untuned
     from model_store.format import save_model
     from model_store.synthetic import synthetic_corpus
 
     folder.mkdir(parents=True, exist_ok=True)
-    save_model(build_model(synthetic_corpus(100, seed=3), name="grid-s1"), folder / "grid-s1.h5")
-    save_model(build_model(synthetic_corpus(100, seed=4, kind="weights"), name="grid-s1-arkit"),
+    save_model(build_untuned(synthetic_corpus(100, seed=3), name="grid-s1"), folder / "grid-s1.h5")
+    save_model(build_untuned(synthetic_corpus(100, seed=4, kind="weights"), name="grid-s1-arkit"),
                folder / "grid-s1-arkit.h5")
     return folder
 
@@ -117,7 +117,7 @@ class Server:
 
             redis.Redis.from_url(REDIS_BENCH_URL).flushdb()
             env["ANIMEME_REDIS_URL"] = REDIS_BENCH_URL
-        cmd = [sys.executable, "-m", "animeme.cli", "serve", "--port", str(self.port),
+        cmd = [sys.executable, "-m", "animeme_cli.main", "serve", "--port", str(self.port),
                "--api-workers", str(api_workers), "--workers", str(workers)]
         self.log = open(data_dir / "serve.log", "wb")
         self.proc = subprocess.Popen(cmd, env=env, stdout=self.log, stderr=subprocess.STDOUT,

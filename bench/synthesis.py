@@ -26,7 +26,7 @@ def main() -> int:
     ap.add_argument("--fps", type=float, default=60.0)
     ap.add_argument("--repeat", type=int, default=30)
     args = ap.parse_args()
-    from worker.synthesis import METHODS, synthesize
+    from animeme.synthesis import METHODS, synthesize
 
     model = load_or_build_model(args.model)
     out: dict[str, dict[str, float]] = {}

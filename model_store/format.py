@@ -1,4 +1,4 @@
-"""The animeme model: an immutable in-memory object and its one-file HDF5 format.
+"""The one-file HDF5 format of an ``animeme.model.Model``: write, read and validate.
 
 Layout (format_version 1)::
 
@@ -15,6 +15,10 @@ Layout (format_version 1)::
     /inventories/NAME/durations/{keys,mean,std,count}      (K,) each
     /inventories/NAME/keyposes/{tri,bi,uni}/{keys,count,pose,var,tau}   bilabial closures
 
+The groups ``tri``, ``bi`` and ``uni`` hold the context levels ``triphone``, ``biphone``
+(left) and ``phone`` (the phone alone) of ``animeme.animemes.LEVELS``; ``params`` is
+``Params.to_dict()`` (a key a file lacks reads as its default).
+
 ``NAME`` is ``phones`` and, optionally, ``visemes:SCHEME``. ``load_model`` reads everything
 into numpy arrays (no h5py handle escapes), checks shapes against each other and returns a
 frozen ``Model`` whose arrays are read-only. Anything else raises ``ModelFormatError``.
@@ -25,110 +29,28 @@ from __future__ import annotations
 import json
 import os
 import tempfile
-from dataclasses import dataclass, field
-from functools import cached_property
 from pathlib import Path
 from types import MappingProxyType
-from typing import Mapping
 
 import h5py
 import numpy as np
 
-from animeme.errors import ModelFormatError
-from model_store.animemes import GRID, N_COEF, Flat, Inventory, KeyLevel, Level
+from animeme.animemes import GRID, LEVELS, N_COEF, Flat, Inventory, KeyLevel, Level
+from animeme.errors import InvalidInput, ModelFormatError
+from animeme.model import Model, freeze
+from animeme.params import Params
 
 FORMAT = "animeme-model"
 FORMAT_VERSION = 1
 _STR = h5py.string_dtype(encoding="utf-8")
-
-
-@dataclass(frozen=True)
-class Model:
-    """A built model. Construct through ``build`` or ``load_model``; never mutated."""
-
-    name: str
-    kind: str                         # "points" | "weights"
-    channels: tuple[str, ...]
-    x0: np.ndarray                    # (C,)
-    B: np.ndarray                     # (N, C)
-    lower: np.ndarray                 # (N,)
-    upper: np.ndarray                 # (N,)
-    explained: np.ndarray             # (N,)
-    neutral: np.ndarray               # (C,)
-    weight_var: np.ndarray            # (N,)
-    inventories: Mapping[str, Inventory]
-    params: Mapping
-    train_ids: tuple[str, ...]
-    meta: Mapping = field(default_factory=dict)
-    created: str = ""
-
-    @property
-    def n_basis(self) -> int:
-        return int(self.B.shape[0])
-
-    @property
-    def lam(self) -> Mapping[str, float]:
-        return self.params["lam"]
-
-    @property
-    def phones(self) -> tuple[str, ...]:
-        return self.inventories["phones"].units
-
-    @cached_property
-    def durations(self) -> dict[str, tuple[float, float, int]]:
-        """Per-phone duration statistics: phone -> (mean_s, std_s, count)."""
-        inv = self.inventories["phones"]
-        return {k: (float(m), float(s), int(c))
-                for k, m, s, c in zip(inv.dur_keys, inv.dur_mean, inv.dur_std, inv.dur_count)}
-
-    @cached_property
-    def indices(self) -> Mapping[str, tuple[dict, dict, dict, dict]]:
-        """Key -> row lookups per inventory: (tri, bi, uni, flat)."""
-        return {n: (inv.tri.index(), inv.bi.index(), inv.uni.index(),
-                    {k: i for i, k in enumerate(inv.flat.keys)})
-                for n, inv in self.inventories.items()}
-
-    @cached_property
-    def _B32(self) -> tuple[np.ndarray, np.ndarray]:
-        return self.x0.astype(np.float32), self.B.astype(np.float32)
-
-    def decode(self, W: np.ndarray) -> np.ndarray:
-        """(T, N) basis weights -> (T, C) channel values (weights clipped to [0, 1]).
-
-        In float32 (half the memory traffic of float64; outputs carry 5 decimals at most).
-        """
-        x0, B = self._B32
-        X = x0 + np.asarray(W, dtype=np.float32) @ B
-        if self.kind == "weights":
-            np.clip(X, 0.0, 1.0, out=X)
-        return X
-
-    def info(self) -> dict:
-        """A summary: kind, channels, basis size, lambda, coverage, training size."""
-        inv = self.inventories["phones"]
-        return {
-            "name": self.name, "kind": self.kind, "channels": len(self.channels),
-            "basis": self.n_basis, "lam": dict(self.lam), "var_floor": self.params.get("var_floor"),
-            "av_lead_s": self.params.get("av_lead_s"),
-            "triphones": int(inv.tri.count.size), "triphones_ge2": int((inv.tri.count >= 2).sum()),
-            "biphones": int(inv.bi.count.size), "biphones_ge2": int((inv.bi.count >= 2).sum()),
-            "phones": len(inv.uni.keys), "train_utterances": len(self.train_ids),
-            "inventories": sorted(self.inventories), "synthetic": bool(self.meta.get("synthetic")),
-            "created": self.created,
-        }
+# On-disk group of each context level (format_version 1 spelled them short).
+_GROUP = {"triphone": "tri", "biphone": "bi", "phone": "uni"}
 
 
 def _ro(a) -> np.ndarray:
     a = np.array(a)
     a.setflags(write=False)
     return a
-
-
-def freeze(model: Model) -> Model:
-    """Make a model's arrays read-only (used by build and load)."""
-    for f in ("x0", "B", "lower", "upper", "explained", "neutral", "weight_var"):
-        getattr(model, f).setflags(write=False)
-    return model
 
 
 # ------------------------------------------------------------------------------- writing
@@ -151,7 +73,7 @@ def save_model(model: Model, path: str | os.PathLike) -> Path:
         with h5py.File(tmp, "w") as f:
             f.attrs.update(format=FORMAT, format_version=FORMAT_VERSION, name=model.name,
                            kind=model.kind, created=model.created,
-                           params=json.dumps(dict(model.params)), meta=json.dumps(dict(model.meta)))
+                           params=json.dumps(model.params.to_dict()), meta=json.dumps(dict(model.meta)))
             f.create_dataset("channels", data=np.array(model.channels, dtype=object), dtype=_STR)
             b = f.create_group("basis")
             for k in ("x0", "B", "lower", "upper", "explained"):
@@ -161,8 +83,8 @@ def save_model(model: Model, path: str | os.PathLike) -> Path:
             f.create_dataset("train_ids", data=np.array(model.train_ids, dtype=object), dtype=_STR)
             for name, inv in model.inventories.items():
                 g = f.create_group(f"inventories/{name}")
-                for lvl in ("tri", "bi", "uni"):
-                    _write_level(g.create_group(lvl), getattr(inv, lvl))
+                for lvl in LEVELS:
+                    _write_level(g.create_group(_GROUP[lvl]), getattr(inv, lvl))
                 fl = g.create_group("flat")
                 fl.create_dataset("keys", data=np.array(inv.flat.keys, dtype=object), dtype=_STR)
                 fl.create_dataset("count", data=inv.flat.count.astype(np.int32))
@@ -170,7 +92,7 @@ def save_model(model: Model, path: str | os.PathLike) -> Path:
                 fl.create_dataset("var", data=inv.flat.var.astype(np.float32))
                 if inv.keyposes:
                     for lvl, kl in inv.keyposes.items():
-                        kg = g.create_group(f"keyposes/{lvl}")
+                        kg = g.create_group(f"keyposes/{_GROUP[lvl]}")
                         kg.create_dataset("keys", data=np.array(kl.keys, dtype=object), dtype=_STR)
                         kg.create_dataset("count", data=kl.count.astype(np.int32))
                         for k in ("pose", "var", "tau"):
@@ -205,7 +127,7 @@ def _read_level(g: h5py.Group, N: int, where: str) -> Level:
 
 
 def _read_inventory(g: h5py.Group, N: int, where: str) -> Inventory:
-    tri, bi, uni = (_read_level(g[lv], N, f"{where}/{lv}") for lv in ("tri", "bi", "uni"))
+    tri, bi, uni = (_read_level(g[_GROUP[lv]], N, f"{where}/{_GROUP[lv]}") for lv in LEVELS)
     fl = g["flat"]
     fkeys = _strs(fl["keys"])
     flat = Flat(fkeys, _ro(fl["count"][()]), _ro(fl["mean"][()].astype(np.float64)),
@@ -216,12 +138,14 @@ def _read_inventory(g: h5py.Group, N: int, where: str) -> Inventory:
     keyposes = None
     if "keyposes" in g:
         keyposes = {}
-        for lvl in g["keyposes"]:
-            kg = g["keyposes"][lvl]
+        level_of = {grp: lvl for lvl, grp in _GROUP.items()}
+        for grp in g["keyposes"]:
+            kg = g["keyposes"][grp]
+            lvl = level_of[grp]
             kl = KeyLevel(_strs(kg["keys"]), _ro(kg["count"][()]),
                           *(_ro(kg[k][()].astype(np.float64)) for k in ("pose", "var", "tau")))
             if kl.pose.shape != (len(kl.keys), N) or kl.tau.shape != (len(kl.keys),):
-                raise ModelFormatError(f"{where}/keyposes/{lvl}: inconsistent shapes")
+                raise ModelFormatError(f"{where}/keyposes/{grp}: inconsistent shapes")
             keyposes[lvl] = kl
     return Inventory(tri, bi, uni, flat, _strs(d["keys"]), _ro(d["mean"][()]), _ro(d["std"][()]),
                      _ro(d["count"][()]), keyposes)
@@ -266,12 +190,15 @@ def _read(f: h5py.File, path: Path) -> Model:
     kind = str(f.attrs["kind"])
     if kind not in ("points", "weights"):
         raise ModelFormatError(f"{path}: unknown model kind {kind!r}")
-    params = json.loads(f.attrs["params"])
+    try:
+        params = Params.from_dict(json.loads(f.attrs["params"]))
+    except (InvalidInput, TypeError) as exc:
+        raise ModelFormatError(f"{path}: invalid `params` attribute ({exc})") from None
     model = Model(
         name=str(f.attrs["name"]), kind=kind, channels=channels, x0=x0, B=B,
         lower=b["lower"][()], upper=b["upper"][()], explained=b["explained"][()],
         neutral=f["neutral"][()], weight_var=f["weight_var"][()],
-        inventories=MappingProxyType(invs), params=MappingProxyType(params),
+        inventories=MappingProxyType(invs), params=params,
         train_ids=_strs(f["train_ids"]), meta=MappingProxyType(json.loads(f.attrs["meta"])),
         created=str(f.attrs.get("created", "")),
     )

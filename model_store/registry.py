@@ -27,12 +27,15 @@ import os
 import re
 import shutil
 import tempfile
+import threading
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Iterator
 
 from animeme.errors import AnimemeError, InvalidInput, ModelNotFound
+from animeme.model import Model
 
 BUILTIN_DIR = Path(__file__).resolve().parent / "models"
 BUILTIN = "builtin"
@@ -44,6 +47,43 @@ _VERSION_FILE = re.compile(r"^v([0-9]+)\.h5$")
 
 class ModelInUse(AnimemeError):
     """A model version cannot be deleted: ``default`` points to it, or it is built in."""
+
+    status_code = 409
+
+
+class ModelCache:
+    """Loaded models by file (path, size, mtime), per process; counts hits and misses.
+
+    ``on_lookup(hit)`` is called on every lookup (the service counts them as metrics)."""
+
+    def __init__(self, on_lookup: Callable[[bool], None] | None = None) -> None:
+        self._models: dict[tuple[str, int, float], Model] = {}
+        self._lock = threading.Lock()
+        self.hits = 0
+        self.misses = 0
+        self.on_lookup = on_lookup
+
+    def get(self, path: Path) -> Model:
+        from model_store.format import load_model  # lazy: listing names needs no HDF5
+
+        st = path.stat()
+        key = (str(path), st.st_size, st.st_mtime)
+        model = self._models.get(key)
+        hit = model is not None
+        if not hit:
+            with self._lock:
+                model = self._models.get(key)
+                if model is None:
+                    model = load_model(path)
+                    self._models[key] = model
+        self.hits += hit
+        self.misses += not hit
+        if self.on_lookup is not None:
+            self.on_lookup(hit)
+        return model
+
+    def __len__(self) -> int:
+        return len(self._models)
 
 
 def default_model_dir() -> Path:
@@ -134,6 +174,15 @@ class Registry:
         self.builtin_dir = Path(builtin_dir) if builtin_dir is not None else BUILTIN_DIR
         self._describe = describe or describe_model_file
         self._builtin_meta: dict[tuple[Path, float], dict[str, Any]] = {}
+        self.cache = ModelCache()
+
+    def load(self, ref: str, *, field: str = "model", allow_paths: bool = False) -> tuple[str, Model]:
+        """Resolve ``ref`` and load it (cached per file): ``(name@version, Model)``.
+
+        The one lookup the API and the workers share; the returned ref pins the version, so
+        a job queued now runs on the model resolved now. ModelNotFound lists what exists."""
+        v = self.get(ref, field=field, allow_paths=allow_paths)
+        return v.ref, self.cache.get(v.path)
 
     # ---- reading -------------------------------------------------------------------------
     def _registered(self, name: str) -> list[ModelVersion]:
@@ -364,7 +413,7 @@ def describe_model_file(path: Path) -> dict[str, Any]:
     return describe_model(model)
 
 
-def describe_model(model: Any) -> dict[str, Any]:
+def describe_model(model: Model) -> dict[str, Any]:
     """Listing metadata of a loaded ``Model``: kind, channels, basis size, lambda,
     coverage (context-table sizes), training size and evaluation figures (if stored)."""
     info = dict(model.info())

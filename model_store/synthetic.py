@@ -20,7 +20,7 @@ from __future__ import annotations
 import numpy as np
 
 from animeme.phones import ARPABET, BILABIALS, SIL, SP, VOWELS
-from model_store.corpus import Corpus, Utterance, point_channels
+from animeme.corpus import Corpus, Utterance, point_channels
 
 SPEAKER_SEED = 20070101
 FPS = 50.0

@@ -1,8 +1,9 @@
-"""HTTP mapping of the animeme error hierarchy (the only place that knows status codes).
+"""HTTP answers for the animeme error hierarchy: one handler, the status read from the class.
 
-Handlers are registered per class and Starlette looks them up along the class hierarchy,
-so a subclass without its own entry gets its parent's status. Every error body is
-``{"error": {"type": ..., "message": ...}}`` plus ``limit`` for a limit violation.
+Every ``AnimemeError`` carries its ``status_code`` (a subclass inherits its parent's; a
+``LimitExceeded`` or ``AuthError`` instance may set its own). Every error body is
+``{"error": {"type": ..., "message": ...}}`` plus the error's ``details()`` (``limit`` for a
+limit violation, ``job`` for a job without a result).
 """
 
 from __future__ import annotations
@@ -14,21 +15,11 @@ from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
-from animeme.errors import (
-    AnimemeError,
-    InvalidInput,
-    JobNotFound,
-    ModelFormatError,
-    ModelNotFound,
-    SolverError,
-)
-from model_store.registry import ModelInUse
+from animeme.errors import AnimemeError, InvalidInput
 
 
 class LimitExceeded(InvalidInput):
     """A request goes past a configured limit; ``limit`` names the setting."""
-
-    status_code = 422
 
     def __init__(self, limit: str, message: str, status_code: int | None = None) -> None:
         super().__init__(message)
@@ -36,13 +27,27 @@ class LimitExceeded(InvalidInput):
         if status_code is not None:
             self.status_code = status_code
 
+    def details(self) -> dict:
+        return {"limit": self.limit}
+
 
 class UnsupportedMedia(InvalidInput):
     """An upload is not one of the accepted archive types."""
 
+    status_code = 415
+
 
 class JobNotReady(AnimemeError):
-    """The job has no result (yet, or ever: it failed)."""
+    """The job has no result (yet, or ever: it failed); ``job`` is its status document."""
+
+    status_code = 409
+
+    def __init__(self, message: str, job: dict[str, Any] | None = None) -> None:
+        super().__init__(message)
+        self.job = job
+
+    def details(self) -> dict:
+        return {} if self.job is None else {"job": self.job}
 
 
 class AuthError(AnimemeError):
@@ -53,38 +58,15 @@ class AuthError(AnimemeError):
         self.status_code = status_code
 
 
-STATUS: dict[type[Exception], int] = {
-    AnimemeError: 500,
-    InvalidInput: 422,
-    UnsupportedMedia: 415,
-    ModelNotFound: 404,
-    JobNotFound: 404,
-    JobNotReady: 409,
-    ModelInUse: 409,
-    ModelFormatError: 500,
-    SolverError: 500,
-}
-
-
 def error_body(exc: Exception, **extra: Any) -> dict[str, Any]:
     return {"error": {"type": type(exc).__name__, "message": str(exc), **extra}}
 
 
-def _handler(status: int):
-    async def handle(request: Request, exc: Exception) -> JSONResponse:
-        extra: dict[str, Any] = {}
-        code = status
-        if isinstance(exc, LimitExceeded):
-            extra["limit"] = exc.limit
-            code = exc.status_code
-        if isinstance(exc, AuthError):
-            code = exc.status_code
-        if isinstance(exc, JobNotReady) and getattr(exc, "job", None) is not None:
-            extra["job"] = exc.job  # type: ignore[attr-defined]
-        headers = {"WWW-Authenticate": "Bearer"} if code == 401 else None
-        return JSONResponse(error_body(exc, **extra), status_code=code, headers=headers)
-
-    return handle
+async def _animeme(request: Request, exc: AnimemeError) -> JSONResponse:
+    """Every AnimemeError: the status its class (or instance) carries, one body shape."""
+    code = exc.status_code
+    headers = {"WWW-Authenticate": "Bearer"} if code == 401 else None
+    return JSONResponse(error_body(exc, **exc.details()), status_code=code, headers=headers)
 
 
 def _loc(loc: tuple) -> str:
@@ -122,9 +104,6 @@ async def _http(request: Request, exc: StarletteHTTPException) -> JSONResponse:
 
 def install(app: FastAPI) -> None:
     """Register the handlers on ``app``."""
-    for cls, status in STATUS.items():
-        app.add_exception_handler(cls, _handler(status))
-    app.add_exception_handler(AuthError, _handler(401))
-    app.add_exception_handler(LimitExceeded, _handler(422))
+    app.add_exception_handler(AnimemeError, _animeme)  # type: ignore[arg-type]
     app.add_exception_handler(RequestValidationError, _validation)  # type: ignore[arg-type]
     app.add_exception_handler(StarletteHTTPException, _http)  # type: ignore[arg-type]

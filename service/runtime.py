@@ -1,4 +1,5 @@
-"""The per-app runtime: settings, job store, queue, registry, model cache, metrics.
+"""The per-app runtime: settings, metrics and the app's own ``WorkerContext`` (job store,
+queue, registry with its model cache).
 
 ``create_app`` builds one and keeps it in ``app.state.runtime``; routes reach it through
 ``RuntimeDep``. The API process never runs queued jobs unless ``inprocess_workers`` is set
@@ -37,8 +38,8 @@ class Runtime:
 
         self.settings = settings
         self.metrics = Metrics()
-        cache = tasks.ModelCache(on_lookup=self.metrics.cache_lookup)
-        self.ctx = tasks.configure(queue_config(settings), cache)
+        self.ctx = tasks.WorkerContext(queue_config(settings))
+        self.ctx.registry.cache.on_lookup = self.metrics.cache_lookup
         self.ctx.job_observers.append(self.metrics.observe_job("queue"))
         self.metrics.track_queue(lambda: queue_depth(self.ctx.huey), self.ctx.jobs.counts)
         self.inprocess_workers = inprocess_workers
@@ -75,7 +76,7 @@ class Runtime:
             if self._stop.is_set():
                 break
             try:
-                self.ctx.cache.get(self.registry.get(ref).path)
+                self.registry.load(ref)
             except Exception as e:  # reported by /readyz and by the requests themselves
                 logger.warning("could not preload model %s: %s", ref, e)
         _warm_text()
@@ -111,9 +112,8 @@ class Runtime:
         """Readiness checks: default model loaded, job store and queue reachable."""
         checks: dict[str, str] = {}
         try:
-            v = self.registry.get("default")
-            self.ctx.cache.get(v.path)
-            checks["default_model"] = f"ok ({v.ref})"
+            ref, _model = self.registry.load("default")
+            checks["default_model"] = f"ok ({ref})"
         except Exception as e:
             checks["default_model"] = f"failed: {type(e).__name__}: {e}"
         try:
@@ -140,7 +140,7 @@ class Runtime:
 def _warm_text() -> None:
     """Load the text path (eSpeak NG or the dictionary) before the first text request."""
     try:
-        from worker.formats.text import warm
+        from animeme_formats.text import warm
 
         logger.info("text input: %s", warm())
     except Exception:  # text input is optional; a failure shows on the first text request

@@ -10,9 +10,12 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
+from animeme.synthesis import FPS_MAX, METHODS
+from animeme_formats.outputs import OUTPUT_FORMATS
+
 MODEL_REF = r"^[A-Za-z0-9][A-Za-z0-9._-]{0,63}(@[A-Za-z0-9]+)?$"
-Method = Literal["cstv", "citv", "flat", "dominance"]
-Output = Literal["curves", "csv", "glb"]
+Method = Literal[METHODS]  # type: ignore[valid-type]
+Output = Literal[OUTPUT_FORMATS]  # type: ignore[valid-type]
 Status = Literal["queued", "running", "succeeded", "failed"]
 
 
@@ -43,7 +46,8 @@ class SynthesisRequest(BaseModel):
     model: str = Field("default", pattern=MODEL_REF,
                        description="`default`, `name` (newest version) or `name@version`.")
     method: Method = "cstv"
-    fps: float = Field(60.0, gt=0)
+    fps: float = Field(60.0, gt=0, le=FPS_MAX, description="Output frame rate; the server's "
+                       "`max_fps` may be lower.")
     output: Output = "curves"
     lam: float | None = Field(None, ge=0, description="Override the model's smoothness weight.")
     inventory: str = Field("phones", pattern=r"^(phones|visemes:[A-Za-z0-9_-]{1,32})$",
@@ -76,6 +80,7 @@ class JobStatusResponse(BaseModel):
     progress: float = Field(ge=0, le=1)
     stage: str
     error: str | None = None
+    error_type: str | None = Field(None, description="Class of the error that failed the job.")
     attempts: int
     created_at: float
     started_at: float | None = None

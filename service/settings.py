@@ -14,6 +14,8 @@ from typing import Annotated, Literal
 from pydantic import Field, field_validator
 from pydantic_settings import BaseSettings, NoDecode, SettingsConfigDict
 
+from animeme.synthesis import FPS_MAX
+
 Scope = Literal["synthesize", "admin"]
 SCOPES: tuple[str, ...] = ("synthesize", "admin")
 
@@ -58,7 +60,8 @@ class Settings(BaseSettings):
     # limits
     max_duration_s: float = Field(120.0, gt=0, description="Longest utterance accepted.")
     max_phonemes: int = Field(4000, ge=1, description="Most phonemes in one request.")
-    max_fps: float = Field(240.0, gt=0)
+    max_fps: float = Field(240.0, gt=0, le=FPS_MAX,
+                           description="Highest `fps` accepted (at most the method's own bound).")
     max_text_chars: int = Field(5000, ge=1, description="Longest `text` accepted.")
     max_request_bytes: int = Field(4 * 2**20, ge=1, description="Largest synthesis request body.")
     max_upload_bytes: int = Field(512 * 2**20, ge=1, description="Largest corpus archive.")

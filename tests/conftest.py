@@ -40,8 +40,8 @@ def synthetic_test():
 @pytest.fixture(scope="session")
 def synthetic_model(synthetic_train):
     """A tuned point model of the SYNTHETIC virtual speaker (300 utterances)."""
-    from worker.tuning import build_tuned
-    return build_tuned(synthetic_train, name="synthetic")
+    from animeme.build import build
+    return build(synthetic_train, name="synthetic")
 
 
 @pytest.fixture(scope="session")
@@ -54,20 +54,20 @@ def synthetic_model_path(synthetic_model, tmp_path_factory) -> Path:
 def synthetic_weights_model():
     """A tuned weight (ARKit-named) model of the SYNTHETIC virtual speaker."""
     from model_store.synthetic import synthetic_corpus
-    from worker.tuning import build_tuned
-    return build_tuned(synthetic_corpus(200, seed=11, kind="weights"), name="synthetic-arkit")
+    from animeme.build import build
+    return build(synthetic_corpus(200, seed=11, kind="weights"), name="synthetic-arkit")
 
 
 @pytest.fixture(scope="session")
 def builtin_dir(tmp_path_factory) -> Path:
     """Built-in model files named like the shipped ones, from the SYNTHETIC virtual speaker
     (small and fast: the API and e2e tests check the service, not the shipped models)."""
-    from model_store.build import build_model
+    from animeme.assemble import build_untuned
     from model_store.format import save_model
     from model_store.synthetic import synthetic_corpus
 
     d = tmp_path_factory.mktemp("builtin")
-    save_model(build_model(synthetic_corpus(60, seed=3), name="grid-s1"), d / "grid-s1.h5")
-    save_model(build_model(synthetic_corpus(60, seed=4, kind="weights"), name="grid-s1-arkit"),
+    save_model(build_untuned(synthetic_corpus(60, seed=3), name="grid-s1"), d / "grid-s1.h5")
+    save_model(build_untuned(synthetic_corpus(60, seed=4, kind="weights"), name="grid-s1-arkit"),
                d / "grid-s1-arkit.h5")
     return d

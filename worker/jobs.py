@@ -49,6 +49,7 @@ class Job:
     progress: float = 0.0
     stage: str = "queued"
     error: str | None = None
+    error_type: str | None = None       # class name of the exception that failed the job
     params: dict[str, Any] = field(default_factory=dict)
     summary: dict[str, Any] = field(default_factory=dict)
     media_type: str | None = None
@@ -86,7 +87,8 @@ class JobStore:
                   stage: str | None = None) -> bool: ...
     def finish(self, job_id: str, worker: str, media_type: str, body: bytes,
                summary: dict[str, Any] | None = None) -> bool: ...
-    def fail(self, job_id: str, error: str, worker: str | None = None) -> bool: ...
+    def fail(self, job_id: str, error: str, worker: str | None = None,
+             error_type: str | None = None) -> bool: ...
     def result(self, job_id: str) -> tuple[str, bytes]: ...
     def reap(self, stale_s: float, max_attempts: int) -> list[tuple[str, str]]: ...
     def counts(self) -> dict[str, int]: ...
@@ -109,10 +111,13 @@ class SqliteJobStore(JobStore):
         with self._db() as db:
             db.execute(
                 "CREATE TABLE IF NOT EXISTS jobs (id TEXT PRIMARY KEY, kind TEXT, status TEXT, "
-                "progress REAL, stage TEXT, error TEXT, params TEXT, summary TEXT, "
-                "media_type TEXT, attempts INTEGER, worker TEXT, created_at REAL, "
+                "progress REAL, stage TEXT, error TEXT, error_type TEXT, params TEXT, "
+                "summary TEXT, media_type TEXT, attempts INTEGER, worker TEXT, created_at REAL, "
                 "started_at REAL, finished_at REAL, heartbeat_at REAL)"
             )
+            cols = {row[1] for row in db.execute("PRAGMA table_info(jobs)")}
+            if "error_type" not in cols:  # a job database of an earlier version
+                db.execute("ALTER TABLE jobs ADD COLUMN error_type TEXT")
             db.execute("CREATE INDEX IF NOT EXISTS jobs_status ON jobs (status)")
             db.execute("CREATE TABLE IF NOT EXISTS results (id TEXT PRIMARY KEY, body BLOB)")
 
@@ -183,10 +188,10 @@ class SqliteJobStore(JobStore):
             raise
         return n == 1
 
-    def fail(self, job_id, error, worker=None) -> bool:
-        sql = ("UPDATE jobs SET status='failed', stage='failed', error=?, finished_at=? "
-               "WHERE id=? AND status IN ('queued','running')")
-        args: tuple = (error, time.time(), job_id)
+    def fail(self, job_id, error, worker=None, error_type=None) -> bool:
+        sql = ("UPDATE jobs SET status='failed', stage='failed', error=?, error_type=?, "
+               "finished_at=? WHERE id=? AND status IN ('queued','running')")
+        args: tuple = (error, error_type, time.time(), job_id)
         if worker is not None:
             sql += " AND worker=?"
             args += (worker,)
@@ -210,7 +215,7 @@ class SqliteJobStore(JobStore):
                 if self._update("UPDATE jobs SET status='queued', stage='retrying', worker=NULL "
                                 "WHERE id=? AND status='running' AND worker=?", (job_id, worker)):
                     out.append((job_id, "requeued"))
-            elif self.fail(job_id, _lost(worker, stale_s, attempts), worker):
+            elif self.fail(job_id, _lost(worker, stale_s, attempts), worker, "WorkerLost"):
                 out.append((job_id, "failed"))
         return out
 
@@ -280,7 +285,7 @@ local s = redis.call('HGET', KEYS[1], 'status')
 if s ~= 'queued' and s ~= 'running' then return 0 end
 if ARGV[1] ~= '' and redis.call('HGET', KEYS[1], 'worker') ~= ARGV[1] then return 0 end
 redis.call('HSET', KEYS[1], 'status', 'failed', 'stage', 'failed', 'error', ARGV[2],
-           'finished_at', ARGV[3])
+           'finished_at', ARGV[3], 'error_type', ARGV[6])
 redis.call('EXPIRE', KEYS[1], ARGV[4])
 redis.call('SREM', KEYS[2], ARGV[5])
 return 1
@@ -346,9 +351,10 @@ class RedisJobStore(JobStore):
             args=[worker, body, media_type, json.dumps(summary or {}), time.time(), self.ttl,
                   job_id]))
 
-    def fail(self, job_id, error, worker=None) -> bool:
+    def fail(self, job_id, error, worker=None, error_type=None) -> bool:
         return bool(self._fail(keys=[self._k(job_id), self._running],
-                               args=[worker or "", error, time.time(), self.ttl, job_id]))
+                               args=[worker or "", error, time.time(), self.ttl, job_id,
+                                     error_type or ""]))
 
     def result(self, job_id: str) -> tuple[str, bytes]:
         job = self.get(job_id)
@@ -376,7 +382,8 @@ class RedisJobStore(JobStore):
                 if self._requeue(keys=[self._k(job_id), self._running],
                                  args=[job.worker or "", job_id]):
                     out.append((job_id, "requeued"))
-            elif self.fail(job_id, _lost(job.worker, stale_s, job.attempts), job.worker):
+            elif self.fail(job_id, _lost(job.worker, stale_s, job.attempts), job.worker,
+                               "WorkerLost"):
                 out.append((job_id, "failed"))
         return out
 
@@ -404,6 +411,7 @@ def _dec(d: dict[str, str]) -> Job:
     return Job(
         id=d["id"], kind=d["kind"], status=d["status"], progress=float(d.get("progress") or 0),
         stage=d.get("stage") or "", error=d.get("error") or None,
+        error_type=d.get("error_type") or None,
         params=json.loads(d.get("params") or "{}"), summary=json.loads(d.get("summary") or "{}"),
         media_type=d.get("media_type") or None, attempts=int(d.get("attempts") or 0),
         worker=d.get("worker") or None, created_at=float(d.get("created_at") or 0),

@@ -1,12 +1,14 @@
 """Queue jobs: synthesis and model builds, the same code on the embedded and Redis backends.
 
-A job function takes only a job id; its parameters (JSON) are in the job store. A worker
-claims the job atomically, sends heartbeats from a side thread while it runs, and stores
-the result or the failure. A worker that dies leaves a ``running`` job without heartbeats:
-``reap`` (run periodically by the API and by every worker) re-queues it while attempts are
-left, else marks it ``failed`` with the reason, so no job stays ``running`` forever.
+A job function takes its context and a job id; its parameters (JSON) are in the job store.
+A worker claims the job atomically, sends heartbeats from a side thread while it runs, and
+stores the result or the failure (with the exception's class name as data). A worker that
+dies leaves a ``running`` job without heartbeats: ``reap`` (run periodically by the API and
+by every worker) re-queues it while attempts are left, else marks it ``failed`` with the
+reason, so no job stays ``running`` forever.
 
-Workers keep each loaded model version in a per-process cache (``ModelCache``).
+Each ``WorkerContext`` registers the job function on its own huey instance, bound to itself:
+two apps (or an app and a worker) in one process never share or overwrite a context.
 """
 
 from __future__ import annotations
@@ -20,16 +22,20 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable
 
+from animeme.build import build
 from animeme.errors import AnimemeError, CorpusError, InvalidInput
+from animeme.model import Model
+from animeme.segments import Segment, parse_phonemes
+from animeme.synthesis import synthesize
+from animeme_formats.outputs import render
+from model_store.corpus import load_corpus
+from model_store.format import save_model
 from model_store.registry import Registry, describe_model
 
 from worker import queue as q
 from worker.jobs import JobKind, JobStore, open_job_store, worker_id
 
 logger = logging.getLogger("animeme.worker")
-
-MEDIA_TYPES = {"curves": "application/json", "csv": "text/csv",
-               "glb": "model/gltf-binary"}
 
 
 @dataclass(frozen=True)
@@ -47,51 +53,20 @@ class QueueConfig:
     ttl_s: float = 7 * 86400.0
 
 
-class ModelCache:
-    """Loaded models by file (path, size, mtime), per process; counts hits and misses."""
-
-    def __init__(self, on_lookup: Callable[[bool], None] | None = None) -> None:
-        self._models: dict[tuple[str, int, float], Any] = {}
-        self._lock = threading.Lock()
-        self.hits = 0
-        self.misses = 0
-        self.on_lookup = on_lookup
-
-    def get(self, path: Path) -> Any:
-        from model_store.format import load_model
-
-        st = path.stat()
-        key = (str(path), st.st_size, st.st_mtime)
-        model = self._models.get(key)
-        hit = model is not None
-        if not hit:
-            with self._lock:
-                model = self._models.get(key)
-                if model is None:
-                    model = load_model(path)
-                    self._models[key] = model
-        self.hits += hit
-        self.misses += not hit
-        if self.on_lookup is not None:
-            self.on_lookup(hit)
-        return model
-
-    def __len__(self) -> int:
-        return len(self._models)
-
-
 class WorkerContext:
-    """What job code needs in one process: job store, queue, registry, model cache."""
+    """What job code needs in one process: job store, queue, registry (with its model cache)."""
 
-    def __init__(self, config: QueueConfig, cache: ModelCache | None = None) -> None:
+    def __init__(self, config: QueueConfig) -> None:
         self.config = config
         self.jobs: JobStore = open_job_store(config.redis_url, config.data_dir,
                                              prefix=config.queue_name, ttl_s=config.ttl_s)
         self.huey = q.make_huey(config.redis_url, config.data_dir, name=config.queue_name)
-        self.task = q.register_task(self.huey, run_job)
+        self.task = q.register_task(self.huey, self._run)
         self.registry = Registry(config.model_dir, config.builtin_dir)
-        self.cache = cache if cache is not None else ModelCache()
         self.job_observers: list[Callable[[str, str, float], None]] = []
+
+    def _run(self, job_id: str) -> None:
+        run_job(self, job_id)
 
     def enqueue(self, job_id: str) -> None:
         self.task(job_id)
@@ -100,80 +75,29 @@ class WorkerContext:
         return self.config.model_dir / ".uploads"
 
 
-_context: WorkerContext | None = None
-
-
-def configure(config: QueueConfig, cache: ModelCache | None = None) -> WorkerContext:
-    """Set (and return) this process's context; ``run_job`` uses it."""
-    global _context
-    _context = WorkerContext(config, cache)
-    return _context
-
-
-def context() -> WorkerContext:
-    if _context is None:
-        raise RuntimeError("worker.tasks.configure(config) was not called in this process")
-    return _context
-
-
 # ---- synthesis ---------------------------------------------------------------------------
-def synthesize_params(params: dict[str, Any], registry: Registry, cache: ModelCache,
-                      segments: list | None = None) -> tuple[str, bytes, dict[str, Any]]:
-    """Run one synthesis request; returns (media type, body, summary).
+def synthesize_job(ctx: WorkerContext, params: dict[str, Any]) -> tuple[str, bytes, dict[str, Any]]:
+    """Run one queued synthesis request; returns (media type, body, summary).
 
-    ``params``: ``phonemes`` (list of dicts), ``model`` (a reference), ``method``, ``fps``,
-    ``output``, ``lam`` (or None). Raises InvalidInput/ModelNotFound for bad content.
+    ``params``: ``phonemes`` (list of dicts), ``model`` (a pinned ``name@version``),
+    ``method``, ``fps``, ``output``, ``lam`` (or None), ``inventory``, ``attach``.
     """
-    from worker.inputs import parse_phonemes
-    from worker.synthesis import synthesize
+    ref, model = ctx.registry.load(params["model"])
+    segments = parse_phonemes(params["phonemes"], normalize=params["inventory"] == "phones")
+    return synthesize_request(model, ref, segments, params)
 
-    version = registry.get(params["model"], field="model", allow_paths=False)
-    model = cache.get(version.path)
-    inventory = params.get("inventory") or "phones"
-    if segments is None:
-        segments = parse_phonemes(params["phonemes"], normalize=inventory == "phones")
-    syn = synthesize(model, segments, fps=params.get("fps", 60), method=params.get("method", "cstv"),
-                     lam=params.get("lam"), inventory=inventory)
-    output = params.get("output", "curves")
-    body, media = render(syn, model, version.ref, output, params.get("attach"))
-    summary = {"model": version.ref, "method": syn.method, "fps": syn.fps,
+
+def synthesize_request(model: Model, ref: str, segments: list[Segment],
+                       params: dict[str, Any]) -> tuple[str, bytes, dict[str, Any]]:
+    """Synthesise validated ``segments`` with ``model`` and render them once: (media type,
+    body, summary). The API's inline path and the queued job both end here."""
+    syn = synthesize(model, segments, fps=params["fps"], method=params["method"],
+                     lam=params.get("lam"), inventory=params["inventory"])
+    output = params["output"]
+    body, media = render(syn, ref, output, params.get("attach"))
+    summary = {"model": ref, "method": syn.method, "fps": syn.fps,
                "duration": float(syn.duration), "frames": int(len(syn.times)), "output": output}
     return media, body, summary
-
-
-def render(syn: Any, model: Any, model_ref: str, output: str,
-           attach: dict[str, Any] | None = None) -> tuple[bytes, str]:
-    """Serialise a Synthesis as ``curves`` (OUT.json), ``csv`` or ``glb``: (body, media type).
-
-    Curves go through orjson (about 10x faster than json for the frame lists: it matters at
-    hundreds of requests per second); csv/glb through ``worker.formats.render``.
-    ``attach``: extra top-level fields of the curves document (text input: ``text``,
-    ``text_path``, ``audio``)."""
-    import numpy as np
-    import orjson
-
-    if output == "curves":
-        doc = syn.to_json(model_ref, model.channels)
-        values = np.asarray(syn.values)
-        if values.dtype != np.float64:
-            # Rounded float32 values print with float64 noise (0.16553 -> 0.1655299961566925),
-            # 2.6x the bytes; the same 5 decimals from float64, serialised straight from the
-            # array, are the same numbers in short form.
-            doc["frames"] = np.round(values.astype(np.float64), 5)
-        if attach:
-            doc.update(attach)
-        body = orjson.dumps(doc, option=orjson.OPT_SERIALIZE_NUMPY)
-        return body, MEDIA_TYPES["curves"]
-    if output in ("csv", "glb"):
-        from worker.formats.outputs import render as render_format
-
-        data, media = render_format(syn, model, output)
-        return _as_bytes(data), media
-    raise InvalidInput(f"`output` {output!r} is not one of: {', '.join(MEDIA_TYPES)}")
-
-
-def _as_bytes(x: Any) -> bytes:
-    return x.encode() if isinstance(x, str) else bytes(x)
 
 
 # ---- builds ------------------------------------------------------------------------------
@@ -187,18 +111,16 @@ class JobLost(AnimemeError):
     """This worker no longer holds the job (it was re-queued after missed heartbeats)."""
 
 
-def build_params(job_id: str, params: dict[str, Any], ctx: WorkerContext,
-                 progress: Callable[[float, str], None],
-                 still_mine: Callable[[], bool] = lambda: True
-                 ) -> tuple[str, bytes, dict[str, Any]]:
-    """Build a model from an uploaded corpus folder and register it as a new version.
+def build_job(ctx: WorkerContext, job_id: str, params: dict[str, Any],
+              progress: Callable[[float, str], None],
+              still_mine: Callable[[], bool] = lambda: True
+              ) -> tuple[str, bytes, dict[str, Any]]:
+    """Build a model from an uploaded corpus folder (``animeme.build.build``: the same tuned
+    build as ``animeme build``) and register it as a new version.
 
     ``still_mine()`` is asked right before registering: a worker whose job was taken over
     (it stalled past ``stale_s``) must not register a second version of the same build."""
     import orjson
-    from model_store.build import build_model
-    from model_store.corpus import load_corpus
-    from model_store.format import save_model
 
     staging = ctx.uploads_dir() / params["upload"]
     if not staging.is_dir():
@@ -210,11 +132,10 @@ def build_params(job_id: str, params: dict[str, Any], ctx: WorkerContext,
     corpus = load_corpus(root, channel_set=params.get("channel_set"))
     progress(0.1, f"building from {len(corpus.utterances)} utterances")
 
-    def on_build(stage: str, frac: float) -> None:  # build_model's progress(stage, frac)
+    def on_build(stage: str, frac: float) -> None:  # build's progress(stage, frac)
         progress(0.1 + 0.8 * float(frac), str(stage))
 
-    model = build_model(corpus, n_basis=params.get("n_basis"), name=params["name"],
-                        progress=on_build)
+    model = build(corpus, n_basis=params.get("n_basis"), name=params["name"], progress=on_build)
     progress(0.92, "saving")
     with tempfile.TemporaryDirectory(dir=ctx.uploads_dir()) as tmp:
         path = Path(tmp) / "model.h5"
@@ -299,9 +220,8 @@ class _Heartbeat:
         self._thread.join()
 
 
-def run_job(job_id: str) -> None:
-    """Claim, run and record one job (the huey task)."""
-    ctx = context()
+def run_job(ctx: WorkerContext, job_id: str) -> None:
+    """Claim, run and record one job (the huey task, bound to ``ctx``)."""
     me = worker_id()
     job = ctx.jobs.claim(job_id, me)
     if job is None:  # finished, or another worker holds it: a duplicate delivery
@@ -315,10 +235,9 @@ def run_job(job_id: str) -> None:
 
         try:
             if job.kind == JobKind.synthesize.value:
-                media, body, summary = synthesize_params(job.params, ctx.registry, ctx.cache)
+                media, body, summary = synthesize_job(ctx, job.params)
             elif job.kind == JobKind.build.value:
-                media, body, summary = build_params(job_id, job.params, ctx, progress,
-                                                    hb.still_mine)
+                media, body, summary = build_job(ctx, job_id, job.params, progress, hb.still_mine)
             else:
                 raise InvalidInput(f"job kind {job.kind!r} is unknown")
         except JobLost as e:
@@ -326,11 +245,12 @@ def run_job(job_id: str) -> None:
             logger.warning("job %s: %s", job_id, e)
         except AnimemeError as e:
             logger.warning("job %s (%s) failed: %s", job_id, job.kind, e)
-            if ctx.jobs.fail(job_id, f"{type(e).__name__}: {e}", me):
+            if ctx.jobs.fail(job_id, f"{type(e).__name__}: {e}", me, type(e).__name__):
                 _cleanup_upload(job.params, ctx)  # not when another worker holds the job
         except Exception as e:
             logger.exception("job %s (%s) crashed", job_id, job.kind)
-            if ctx.jobs.fail(job_id, f"internal error: {type(e).__name__}: {e}", me):
+            if ctx.jobs.fail(job_id, f"internal error: {type(e).__name__}: {e}", me,
+                             type(e).__name__):
                 _cleanup_upload(job.params, ctx)
         else:
             if ctx.jobs.finish(job_id, me, media, body, summary):
@@ -379,3 +299,17 @@ def start_reaper(ctx: WorkerContext, stop: threading.Event) -> threading.Thread:
     t = threading.Thread(target=loop, daemon=True, name="animeme-reaper")
     t.start()
     return t
+
+
+def run_consumer(ctx: WorkerContext, threads: int) -> None:
+    """The ``animeme worker`` loop: a huey consumer with ``threads`` job threads, and the
+    reaper, until the process is told to stop (SIGINT: finish the running jobs; SIGTERM)."""
+    stop = threading.Event()
+    start_reaper(ctx, stop)
+    consumer = ctx.huey.create_consumer(workers=threads, worker_type="thread", periodic=False,
+                                        initial_delay=0.005, backoff=1.5, max_delay=0.1,
+                                        check_worker_health=True)
+    try:
+        consumer.run()
+    finally:
+        stop.set()

@@ -21,7 +21,7 @@ import numpy as np
 
 from animeme.errors import AnimemeError, CaptureError
 from model_store.capture.align import tile_phones
-from model_store.capture.arkit import ARKIT_NAMES, arkit_name
+from animeme.arkit import ARKIT_NAMES, arkit_name
 
 COMMON_RATES = (24.0, 25.0, 30.0, 48.0, 50.0, 60.0)
 ALIGN_SUFFIXES = (".TextGrid", ".textgrid", ".phonemes.json", ".json")
@@ -134,7 +134,7 @@ def find_alignment(csv_path: Path) -> Path | None:
 def load_take(csv_path: str | os.PathLike, align_path: str | os.PathLike | None = None,
               fps: float | None = None):
     """One take -> ``model_store.corpus.Utterance`` (weights in ARKIT_NAMES order)."""
-    from model_store.corpus import Utterance
+    from animeme.corpus import Utterance
 
     csv_path = Path(csv_path)
     align_path = Path(align_path) if align_path else find_alignment(csv_path)
@@ -158,7 +158,8 @@ def ingest_arkit(inputs: list[str | os.PathLike], out: str | os.PathLike, fps: f
     Takes that fail are skipped with their reason. Returns the report (also written to
     ``out/ingest_report.json``); raises CaptureError if no take could be read.
     """
-    from model_store.corpus import Corpus, write_corpus
+    from animeme.corpus import Corpus
+    from model_store.corpus import write_corpus
 
     csvs = []
     for p in map(Path, inputs):

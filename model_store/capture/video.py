@@ -29,7 +29,7 @@ from scipy.signal import savgol_filter
 from animeme.errors import AnimemeError, CaptureError
 from animeme.phones import SIL
 from model_store.capture import headalign
-from model_store.capture.arkit import ARKIT_NAMES
+from animeme.arkit import ARKIT_NAMES
 from model_store.capture.extract import N_LANDMARKS, extract_clip, find_bundle
 
 # MediaPipe lip points (METHOD.md, = the points of FaceLandmarksConnections.FACE_LANDMARKS_LIPS)
@@ -370,7 +370,8 @@ def ingest_video(root: str | os.PathLike, out: str | os.PathLike, *, jobs: int =
                  opts: Options = Options(), progress: bool = True) -> dict:
     """Ingest the clips of ``root`` into the corpus directory ``out``; returns the report
     (also written to ``out/ingest_report.json``). Raises CaptureError if no clip survives."""
-    from model_store.corpus import Corpus, Utterance, point_channels, write_corpus
+    from animeme.corpus import Corpus, Utterance, point_channels
+    from model_store.corpus import write_corpus
 
     find_bundle(opts.bundle)  # fail before any work if the bundle is missing
     t0 = time.perf_counter()

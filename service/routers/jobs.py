@@ -16,7 +16,7 @@ router = APIRouter(prefix="/v1/jobs", tags=["jobs"])
 def job_response(job: Job) -> JobStatusResponse:
     return JobStatusResponse(
         id=job.id, kind=job.kind, status=job.status, progress=job.progress, stage=job.stage,
-        error=job.error, attempts=job.attempts, created_at=job.created_at,
+        error=job.error, error_type=job.error_type, attempts=job.attempts, created_at=job.created_at,
         started_at=job.started_at, finished_at=job.finished_at,
         result_url=f"/v1/jobs/{job.id}/result" if job.status == "succeeded" else None,
         summary=job.summary)
@@ -37,8 +37,6 @@ async def get_result(job_id: str, rt: RuntimeDep, _: SynthesizeScope) -> Respons
     job = rt.jobs.get(job_id)
     if job.status != "succeeded":
         why = f": {job.error}" if job.error else ""
-        exc = JobNotReady(f"job {job_id} is {job.status}{why}")
-        exc.job = job_response(job).model_dump()  # type: ignore[attr-defined]
-        raise exc
+        raise JobNotReady(f"job {job_id} is {job.status}{why}", job_response(job).model_dump())
     media, body = rt.jobs.result(job_id)
     return Response(body, media_type=media)

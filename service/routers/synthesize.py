@@ -15,14 +15,16 @@ from fastapi import APIRouter, Response
 from fastapi.concurrency import run_in_threadpool
 from fastapi.responses import JSONResponse
 
-from animeme.errors import InvalidInput, ModelNotFound
+from animeme.errors import InvalidInput, ModelNotFound, error_class
+from animeme.model import Model
+from animeme.segments import parse_phonemes
+from animeme_formats import text_to_segments
 from service.auth import SynthesizeScope
 from service.errors import LimitExceeded
 from service.routers.jobs import job_response
 from service.runtime import Runtime, RuntimeDep
 from service.schemas import ErrorResponse, JobStatusResponse, SynthesisRequest
 from worker import tasks
-from worker.inputs import parse_phonemes
 from worker.jobs import JobKind
 
 router = APIRouter(prefix="/v1/synthesize", tags=["synthesize"])
@@ -67,25 +69,24 @@ def check_limits(req: SynthesisRequest, rt: Runtime, segments: list) -> tuple[fl
 )
 async def synthesize(req: SynthesisRequest, rt: RuntimeDep, _: SynthesizeScope) -> Response:
     try:
-        version = rt.registry.get(req.model, field="model", allow_paths=False)
+        ref, model = rt.registry.load(req.model)  # resolved once; the ref pins the version
     except ModelNotFound as e:
         raise InvalidInput(str(e)) from None  # bad content of the request: 422
     params = req.model_dump(exclude={"wait_s", "text", "engine", "voice"})
-    params["model"] = version.ref  # pin the version now: a later upload does not change it
+    params["model"] = ref
     if req.text is not None:
-        segments, params["attach"] = await _from_text(req, rt, version.path)
+        segments, params["attach"] = await _from_text(req, rt, model)
         params["phonemes"] = [{"phoneme": g.phoneme, "start": g.start, "end": g.end}
                               for g in segments]
     else:
         segments = parse_phonemes(params["phonemes"], normalize=req.inventory == "phones")
     duration, wait = check_limits(req, rt, segments)
-    headers = {"X-Animeme-Model": version.ref}
+    headers = {"X-Animeme-Model": ref}
     if wait > 0 and duration <= rt.settings.inline_max_duration_s:
         t0 = time.perf_counter()
         outcome = "failed"
         try:
-            media, body, _summary = tasks.synthesize_params(params, rt.registry, rt.ctx.cache,
-                                                            segments)
+            media, body, _summary = tasks.synthesize_request(model, ref, segments, params)
             outcome = "succeeded"
         finally:
             rt.metrics.jobs.labels(JobKind.synthesize.value, "inline", outcome).observe(
@@ -100,21 +101,19 @@ async def synthesize(req: SynthesisRequest, rt: RuntimeDep, _: SynthesizeScope) 
         media, body = rt.jobs.result(job.id)
         return Response(body, media_type=media, headers=headers)
     if job.status == "failed":
-        code = 422 if (job.error or "").startswith(("InvalidInput", "ModelNotFound")) else 500
+        cls = error_class(job.error_type)     # stored as data by the worker
+        code = cls.status_code if cls is not None else 500
         return JSONResponse({"error": {"type": "JobFailed", "message": job.error,
                                        "job": job.id}}, status_code=code, headers=headers)
     headers["Location"] = f"/v1/jobs/{job.id}"
     return JSONResponse(job_response(job).model_dump(), status_code=202, headers=headers)
 
 
-async def _from_text(req: SynthesisRequest, rt: Runtime, model_path) -> tuple[list, dict]:
+async def _from_text(req: SynthesisRequest, rt: Runtime, model: Model) -> tuple[list, dict]:
     """Timed phones for ``req.text`` and what the curves reply carries about them."""
-    from worker.formats import text_to_segments
-
     if len(req.text or "") > rt.settings.max_text_chars:
         raise LimitExceeded("max_text_chars", f"`text` has {len(req.text or '')} characters; "
                             f"the limit `max_text_chars` is {rt.settings.max_text_chars}")
-    model = rt.ctx.cache.get(model_path)
     res = await run_in_threadpool(text_to_segments, req.text, model, engine=req.engine,
                                   voice=req.voice)
     attach: dict = {"text": res.summary(), "text_path": res.path}

@@ -18,7 +18,7 @@ from service.settings import Settings  # noqa: E402
 
 
 def _app():
-    from model_store.build import build_model
+    from animeme.assemble import build_untuned
     from model_store.format import save_model
     from model_store.synthetic import synthetic_corpus
 
@@ -26,7 +26,7 @@ def _app():
     atexit.register(shutil.rmtree, root, True)
     builtin = root / "builtin"
     builtin.mkdir()
-    save_model(build_model(synthetic_corpus(20, seed=3), name="grid-s1"), builtin / "grid-s1.h5")
+    save_model(build_untuned(synthetic_corpus(20, seed=3), name="grid-s1"), builtin / "grid-s1.h5")
     return create_app(Settings(data_dir=root / "var", builtin_model_dir=builtin))
 
 

@@ -50,7 +50,7 @@ def test_lost_worker_job_is_retried(tmp_path, builtin_dir) -> None:
         job_id = c.post("/v1/synthesize", json={"phonemes": phonemes(), "wait_s": 0}).json()["id"]
     # the queued message is consumed by a worker that dies mid-job:
     from worker import tasks
-    ctx = tasks.configure(tasks.QueueConfig(None, s.data_dir, s.models_path, builtin_dir))
+    ctx = tasks.WorkerContext(tasks.QueueConfig(None, s.data_dir, s.models_path, builtin_dir))
     assert ctx.huey.dequeue() is not None
     _claim_as_dead_worker(s, job_id)
     with TestClient(create_app(s, inprocess_workers=1)) as c:
@@ -124,6 +124,6 @@ def test_a_stalled_worker_does_not_register_a_taken_over_build(tmp_path, builtin
         job = store.get(job_id)
         import pytest
         with pytest.raises(tasks.JobLost):
-            tasks.build_params(job_id, job.params, ctx, lambda f, st: None, hb.still_mine)
+            tasks.build_job(ctx, job_id, job.params, lambda f, st: None, hb.still_mine)
         assert c.get("/v1/models/spk").status_code == 404
         assert store.get(job_id).worker == "B"

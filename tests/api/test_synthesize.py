@@ -162,7 +162,7 @@ def test_text_input_by_dictionary(client: TestClient) -> None:
 
 
 def test_text_input_by_espeak_carries_the_speech(client: TestClient) -> None:
-    from worker.formats import espeak
+    from animeme_formats import espeak
     if not espeak.available():
         pytest.skip("espeak-ng is not installed")
     r = client.post("/v1/synthesize", json={"text": "Don't be afraid", "wait_s": 5})

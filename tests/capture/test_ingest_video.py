@@ -8,11 +8,11 @@ import shutil
 import numpy as np
 import pytest
 
-from animeme.cli import main
+from animeme_cli.main import main
 
 pytestmark = pytest.mark.capture
 
-from model_store.capture.arkit import ARKIT_NAMES as ARKIT
+from animeme.arkit import ARKIT_NAMES as ARKIT
 
 METHOD_LIPS = [0, 13, 14, 17, 37, 39, 40, 61, 78, 80, 81, 82, 84, 87, 88, 91, 95, 146, 178, 181,
                185, 191, 267, 269, 270, 291, 308, 310, 311, 312, 314, 317, 318, 321, 324, 375, 402,
@@ -85,7 +85,7 @@ def test_landmark_set_is_metric_head_aligned_and_described(ingested):
 
 def test_arkit_set_and_alignment(ingested):
     from animeme.phones import SIL
-    from model_store.capture.arkit import ARKIT_NAMES
+    from animeme.arkit import ARKIT_NAMES
     from model_store.corpus import load_corpus
 
     a = load_corpus(ingested, channel_set="arkit")

@@ -7,9 +7,9 @@ import json
 import numpy as np
 import pytest
 
-from animeme.cli import main
+from animeme_cli.main import main
 from animeme.errors import CaptureError
-from model_store.capture.arkit import ARKIT_NAMES
+from animeme.arkit import ARKIT_NAMES
 from model_store.capture.livelink import infer_fps, load_take, parse_timecode, read_livelink_csv
 
 pytest.importorskip("praatio")
@@ -122,7 +122,7 @@ def test_ingest_arkit_cli_with_json_and_textgrid_and_a_bad_take(tmp_path):
 
 def test_live_link_takes_build_an_arkit_model(tmp_path):
     """CSV + alignment -> corpus -> model: the weight model keeps the 52 ARKit channels."""
-    from model_store.build import build_model
+    from animeme.assemble import build_untuned
     from model_store.corpus import load_corpus
 
     rng = np.random.default_rng(0)
@@ -138,5 +138,5 @@ def test_live_link_takes_build_an_arkit_model(tmp_path):
             t += dur
         (d / f"t{i}.json").write_text(json.dumps({"phonemes": phones}))
     assert main(["ingest-arkit", str(d), "-o", str(tmp_path / "c")]) == 0
-    model = build_model(load_corpus(tmp_path / "c"), name="takes")
+    model = build_untuned(load_corpus(tmp_path / "c"), name="takes")
     assert model.kind == "weights" and tuple(model.channels) == ARKIT_NAMES

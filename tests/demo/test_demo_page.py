@@ -68,12 +68,12 @@ def _builtin_models(tmp: Path) -> Path | None:
     shipped = ROOT / "model_store" / "models"
     if all((shipped / f"{n}.h5").exists() for n in ("grid-s1", "grid-s1-arkit")):
         return None
-    from model_store.build import build_model
+    from animeme.assemble import build_untuned
     from model_store.format import save_model
     from model_store.synthetic import synthetic_corpus
 
-    save_model(build_model(synthetic_corpus(40, seed=3), name="grid-s1"), tmp / "grid-s1.h5")
-    save_model(build_model(synthetic_corpus(40, seed=4, kind="weights"), name="grid-s1-arkit"),
+    save_model(build_untuned(synthetic_corpus(40, seed=3), name="grid-s1"), tmp / "grid-s1.h5")
+    save_model(build_untuned(synthetic_corpus(40, seed=4, kind="weights"), name="grid-s1-arkit"),
                tmp / "grid-s1-arkit.h5")
     return tmp
 

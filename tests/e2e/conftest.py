@@ -65,7 +65,7 @@ class Stack:
     def _spawn(self, args: list[str], name: str) -> subprocess.Popen:
         log = open(self.data_dir / f"{name}.log", "ab")
         self._logs.append(log)
-        return subprocess.Popen([sys.executable, "-m", "animeme.cli", *args], env=self.env,
+        return subprocess.Popen([sys.executable, "-m", "animeme_cli.main", *args], env=self.env,
                                 cwd=self.data_dir, stdout=log, stderr=subprocess.STDOUT)
 
     def start_server(self, *extra: str) -> None:

@@ -197,7 +197,7 @@ def test_open_server_refuses_a_public_address(tmp_path, builtin_dir) -> None:
     import sys
 
     stack = Stack(tmp_path, builtin_dir, None)
-    run = subprocess.run([sys.executable, "-m", "animeme.cli", "serve", "--host", "0.0.0.0",
+    run = subprocess.run([sys.executable, "-m", "animeme_cli.main", "serve", "--host", "0.0.0.0",
                           "--port", str(stack.port)], env=stack.env, cwd=tmp_path,
                          capture_output=True, text=True, timeout=60)
     assert run.returncode == 2

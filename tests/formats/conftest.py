@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-from model_store.build import build_model
+from animeme.assemble import build_untuned
 from model_store.synthetic import synthetic_corpus
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -19,12 +19,12 @@ SCRIPT = Path(__file__).with_name("validate_gltf.mjs")
 
 @pytest.fixture(scope="session")
 def points_model():
-    return build_model(synthetic_corpus(40, seed=1, kind="points"), name="syn-points")
+    return build_untuned(synthetic_corpus(40, seed=1, kind="points"), name="syn-points")
 
 
 @pytest.fixture(scope="session")
 def weights_model():
-    return build_model(synthetic_corpus(40, seed=1, kind="weights"), name="syn-arkit")
+    return build_untuned(synthetic_corpus(40, seed=1, kind="weights"), name="syn-arkit")
 
 
 def validate_glbs(paths: list[Path]) -> list[dict]:

@@ -6,8 +6,8 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from animeme.errors import InvalidInput
-from worker.formats import read_timings, text_to_segments
-from worker.formats.timings import FORMATS
+from animeme_formats import read_timings, text_to_segments
+from animeme_formats.timings import FORMATS
 
 from .test_timings import AZURE, POLLY, RHUBARB_JSON, RHUBARB_TSV, RHUBARB_XML, TEXTGRID
 

@@ -12,12 +12,18 @@ import pygltflib
 import pytest
 
 from animeme.errors import InvalidInput
-from worker.formats import format_for_path, read_timings, render, text_to_segments
-from worker.formats.outputs import ARKIT_NAMES, LLF_BLENDSHAPES, is_arkit, timecode
-from worker.synthesis import synthesize
+from animeme_formats import format_for_path, read_timings, render, text_to_segments
+from animeme_formats.outputs import ARKIT_NAMES, LLF_BLENDSHAPES, is_arkit, timecode
+from animeme.synthesis import synthesize
 
 from .conftest import validate_glbs
 from .test_timings import AZURE, POLLY, RHUBARB_JSON, RHUBARB_TSV, RHUBARB_XML, TEXTGRID
+
+
+def _render(syn, model, fmt):
+    """``render`` of ``syn`` as synthesised by ``model`` (a rig renamed from the model that
+    made it decodes the same weights under its own channel names)."""
+    return render(dataclasses.replace(syn, model=model), model.name, fmt)
 
 
 def _synth(model, text="Don't be afraid", fps=30, engine="cmudict"):
@@ -26,7 +32,7 @@ def _synth(model, text="Don't be afraid", fps=30, engine="cmudict"):
 
 def test_json_is_the_core_document(points_model):
     syn = _synth(points_model)
-    body, media = render(syn, points_model, "json")
+    body, media = _render(syn, points_model, "curves")
     doc = json.loads(body)
     assert media == "application/json"
     assert doc["model"] == "syn-points" and len(doc["frames"]) == len(syn.times)
@@ -36,7 +42,7 @@ def test_json_is_the_core_document(points_model):
 def test_csv_live_link_face_layout_for_arkit_models(weights_model):
     assert is_arkit(weights_model)
     syn = _synth(weights_model)
-    body, media = render(syn, weights_model, "csv")
+    body, media = _render(syn, weights_model, "csv")
     rows = list(csv.reader(io.StringIO(body.decode())))
     assert media.startswith("text/csv")
     assert rows[0][:2] == ["Timecode", "BlendShapeCount"]
@@ -59,7 +65,7 @@ def test_csv_live_link_face_layout_for_arkit_models(weights_model):
 
 def test_csv_one_column_per_channel_otherwise(points_model):
     syn = _synth(points_model)
-    rows = list(csv.reader(io.StringIO(render(syn, points_model, "csv")[0].decode())))
+    rows = list(csv.reader(io.StringIO(_render(syn, points_model, "csv")[0].decode())))
     assert rows[0] == ["time", *points_model.channels]
     assert len(rows) - 1 == len(syn.times)
     assert float(rows[-1][0]) == pytest.approx(syn.times[-1], abs=1e-6)
@@ -68,7 +74,7 @@ def test_csv_one_column_per_channel_otherwise(points_model):
 def test_csv_for_a_rig_that_is_not_arkit(weights_model):
     custom = dataclasses.replace(weights_model, channels=("a", "b", "c", "d", "e", "f", "g", "h"))
     assert not is_arkit(custom)
-    rows = list(csv.reader(io.StringIO(render(_synth(weights_model), custom, "csv")[0].decode())))
+    rows = list(csv.reader(io.StringIO(_render(_synth(weights_model), custom, "csv")[0].decode())))
     assert rows[0] == ["time", "a", "b", "c", "d", "e", "f", "g", "h"]
 
 
@@ -77,10 +83,10 @@ def test_mediapipe_neutral_channel_keeps_a_model_arkit(weights_model):
     mp = dataclasses.replace(weights_model, channels=chans)
     assert is_arkit(mp)
     syn = _synth(weights_model)
-    g = pygltflib.GLTF2.load_from_bytes(render(syn, mp, "glb")[0])
+    g = pygltflib.GLTF2.load_from_bytes(_render(syn, mp, "glb")[0])
     neutral = _floats(g, g.meshes[0].primitives[0].targets[0]["POSITION"], (-1, 3))
     assert not neutral.any()  # "_neutral" moves nothing
-    header = render(syn, mp, "csv")[0].decode().splitlines()[0]
+    header = _render(syn, mp, "csv")[0].decode().splitlines()[0]
     assert "_neutral" not in header
 
 
@@ -92,9 +98,10 @@ def test_timecode():
 
 def test_format_for_path():
     assert format_for_path("out/x.GLB") == "glb" and format_for_path("a.csv") == "csv"
+    assert format_for_path("out.json") == "curves"
     with pytest.raises(InvalidInput, match=r"extension must be one of \.json, \.csv, \.glb"):
         format_for_path("x.fbx")
-    with pytest.raises(InvalidInput, match="`output` 'fbx' is unknown"):
+    with pytest.raises(InvalidInput, match="`output` 'fbx' is not one of: curves, csv, glb"):
         render(None, None, "fbx")
 
 
@@ -138,7 +145,7 @@ def test_glbs_pass_the_khronos_validator(tmp_path, points_model, weights_model):
     cases["custom_rig"] = (custom, cases["arkit"][1], len(custom.channels))
     paths = []
     for name, (model, s, n_targets) in cases.items():
-        body, media = render(s, model, "glb")
+        body, media = _render(s, model, "glb")
         assert media == "model/gltf-binary"
         g = _glb_checks(body, s, n_targets)
         if name == "mesh_faces":
@@ -152,7 +159,7 @@ def test_glbs_pass_the_khronos_validator(tmp_path, points_model, weights_model):
 
 def test_arkit_glb_targets_are_arkit_names(weights_model):
     syn = _synth(weights_model)
-    g = _glb_checks(render(syn, weights_model, "glb")[0], syn, len(weights_model.channels),
+    g = _glb_checks(_render(syn, weights_model, "glb")[0], syn, len(weights_model.channels),
                     names=list(weights_model.channels))
     assert set(g.meshes[0].extras["targetNames"]) <= set(ARKIT_NAMES)
     out = _floats(g, g.animations[0].samplers[0].output, (len(syn.times), -1))
@@ -162,7 +169,7 @@ def test_arkit_glb_targets_are_arkit_names(weights_model):
 def test_point_glb_reproduces_the_decoded_frames(points_model):
     """base + sum_i w_i target_i (the glTF morph equation) == the synthesis' points, in metres."""
     syn = _synth(points_model)
-    g = pygltflib.GLTF2.load_from_bytes(render(syn, points_model, "glb")[0])
+    g = pygltflib.GLTF2.load_from_bytes(_render(syn, points_model, "glb")[0])
     prim = g.meshes[0].primitives[0]
     K = len(points_model.channels) // 3
     base = _floats(g, prim.attributes.POSITION, (K, 3))
@@ -179,6 +186,6 @@ def test_timing_files_produce_curves(sample, weights_model):
     syn = synthesize(weights_model, segs, fps=30, inventory=inventory)
     assert syn.inventory == inventory
     assert len(syn.times) >= int(segs[-1].end * 30) and np.isfinite(syn.values).all()
-    doc = json.loads(render(syn, weights_model, "json")[0])
+    doc = json.loads(_render(syn, weights_model, "curves")[0])
     assert doc["inventory"] == inventory and len(doc["frames"]) == len(syn.times)
     assert syn.values.std(axis=0).max() > 1e-3  # the mouth moves

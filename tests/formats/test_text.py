@@ -9,10 +9,10 @@ import pytest
 
 from animeme.errors import InvalidInput
 from animeme.phones import PHONES
-from worker.formats import espeak, text_to_segments
-from worker.formats.lexicon import letter_to_sound, pronounce
-from worker.formats.normalize import PAUSE_LONG, PAUSE_SHORT, normalize_text, number_words
-from worker.formats.text import DEFAULT_DURATIONS, EDGE_SIL_S
+from animeme_formats import espeak, text_to_segments
+from animeme_formats.lexicon import letter_to_sound, pronounce
+from animeme_formats.normalize import PAUSE_LONG, PAUSE_SHORT, normalize_text, number_words
+from animeme_formats.text import DEFAULT_DURATIONS, EDGE_SIL_S
 
 needs_espeak = pytest.mark.skipif(not espeak.available(), reason="libespeak-ng1 not installed")
 AFRAID = "D OW N T B IY AH F R EY D".split()
@@ -194,7 +194,7 @@ def test_dictionary_word_timings():
 
 
 def test_warm_names_the_path_auto_takes():
-    from worker.formats import warm
+    from animeme_formats import warm
 
     assert warm() == ("espeak-ng" if espeak.available() else "cmudict")
 

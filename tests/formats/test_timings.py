@@ -8,8 +8,8 @@ import pytest
 
 from animeme.errors import InvalidInput
 from animeme.visemes import labels
-from worker.formats import read_timings
-from worker.formats.timings import LAST_UNIT_S, detect_format
+from animeme_formats import read_timings
+from animeme_formats.timings import LAST_UNIT_S, detect_format
 
 # Amazon Polly speech marks for "Mary had" (SpeechMarkTypes=["viseme", "word"]): JSON lines,
 # time in ms, start/end are byte offsets into the input text.
@@ -218,7 +218,7 @@ def test_textgrid_short_format_ipa_and_utf16(tmp_path):
     ("spn", "SP"), ("<eps>", "SIL"),
 ])
 def test_textgrid_phone_labels(label, phone):
-    from worker.formats.timings import phone_label
+    from animeme_formats.timings import phone_label
 
     assert phone_label(label, "line 1") == phone
 

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from model_store.animemes import (N_SAMPLES, build_inventory, collect_occurrences, fit_quintics,
+from animeme.animemes import (N_SAMPLES, build_inventory, collect_occurrences, fit_quintics,
                                   powers, sample_trajectory)
 
 
@@ -42,18 +42,18 @@ def test_context_tables_counts_means_and_variance():
     Ws = [rng.normal(size=(71, 2)) for _ in phones]
     occ = collect_occurrences(Ws, [100.0] * 4, phones)
     inv = build_inventory(occ)
-    tri = dict(zip(inv.tri.keys, inv.tri.count))
+    tri = dict(zip(inv.triphone.keys, inv.triphone.count))
     assert tri["B-AA+SIL"] == 3 and tri["M-AA+SIL"] == 1 and tri["SIL-B+AA"] == 3
-    bi = dict(zip(inv.bi.keys, inv.bi.count))
+    bi = dict(zip(inv.biphone.keys, inv.biphone.count))
     assert bi["B-AA"] == 3 and bi["AA-SIL"] == 4 and bi["SIL-B"] == 3
-    uni = inv.uni.index()
-    assert inv.uni.count[uni["AA"]] == 4
+    uni = inv.phone.index()
+    assert inv.phone.count[uni["AA"]] == 4
     # the AA mean coefficient is the mean over its 4 occurrences
     aa = [i for i, p in enumerate(occ.phone) if p == "AA"]
-    np.testing.assert_allclose(inv.uni.coef[uni["AA"]], occ.coef[aa].mean(axis=0))
+    np.testing.assert_allclose(inv.phone.coef[uni["AA"]], occ.coef[aa].mean(axis=0))
     # single occurrences have zero variance (the synthesis floors it), groups do not
-    assert np.all(inv.tri.var[inv.tri.index()["M-AA+SIL"]] == 0)
-    assert np.all(inv.uni.var[uni["AA"]] > 0)
+    assert np.all(inv.triphone.var[inv.triphone.index()["M-AA+SIL"]] == 0)
+    assert np.all(inv.phone.var[uni["AA"]] > 0)
     # durations
     d = dict(zip(inv.dur_keys, inv.dur_mean))
     assert d["AA"] == pytest.approx(0.2)
@@ -64,32 +64,32 @@ def test_label_map_groups_visemes():
               [("SIL", 0, .2), ("M", .2, .3), ("AA", .3, .5), ("SIL", .5, .7)]]
     occ = collect_occurrences([np.zeros((71, 1))] * 2, [100.0] * 2, phones)
     inv = build_inventory(occ, lambda p: "PP" if p in ("B", "M", "P") else p)
-    assert dict(zip(inv.tri.keys, inv.tri.count))["SIL-PP+AA"] == 2
+    assert dict(zip(inv.triphone.keys, inv.triphone.count))["SIL-PP+AA"] == 2
 
 
 def test_shrinkage_pulls_sparse_contexts_to_their_parent():
-    from model_store.animemes import Level, shrink_inventory
+    from animeme.animemes import Level, shrink_inventory
     phones = [[("SIL", 0, .2), ("B", .2, .3), ("AA", .3, .5), ("SIL", .5, .7)]] * 2 + \
              [[("SIL", 0, .2), ("M", .2, .3), ("AA", .3, .5), ("SIL", .5, .7)]] * 4
     rng = np.random.default_rng(1)
     occ = collect_occurrences([rng.normal(size=(71, 2)) for _ in phones], [100.0] * 6, phones)
     inv = build_inventory(occ)
     s = shrink_inventory(inv, 2.0)
-    bi, sbi, uni = inv.bi.index(), s.bi.index(), inv.uni.index()
+    bi, sbi, uni = inv.biphone.index(), s.biphone.index(), inv.phone.index()
     n = 2.0                                                        # B-AA occurs twice
-    expect = (n * inv.bi.coef[bi["B-AA"]] + 2.0 * inv.uni.coef[uni["AA"]]) / (n + 2.0)
-    np.testing.assert_allclose(s.bi.coef[sbi["B-AA"]], expect)
-    v = ((n - 1) * inv.bi.var[bi["B-AA"]] + 2.0 * inv.uni.var[uni["AA"]]) / (n - 1 + 2.0)
-    np.testing.assert_allclose(s.bi.var[sbi["B-AA"]], v)
-    tri = s.tri.index()["B-AA+SIL"]                              # toward the shrunk biphone
-    np.testing.assert_allclose(s.tri.coef[tri], (2 * inv.tri.coef[inv.tri.index()["B-AA+SIL"]]
-                                                 + 2 * s.bi.coef[sbi["B-AA"]]) / 4)
+    expect = (n * inv.biphone.coef[bi["B-AA"]] + 2.0 * inv.phone.coef[uni["AA"]]) / (n + 2.0)
+    np.testing.assert_allclose(s.biphone.coef[sbi["B-AA"]], expect)
+    v = ((n - 1) * inv.biphone.var[bi["B-AA"]] + 2.0 * inv.phone.var[uni["AA"]]) / (n - 1 + 2.0)
+    np.testing.assert_allclose(s.biphone.var[sbi["B-AA"]], v)
+    tri = s.triphone.index()["B-AA+SIL"]                              # toward the shrunk biphone
+    np.testing.assert_allclose(s.triphone.coef[tri], (2 * inv.triphone.coef[inv.triphone.index()["B-AA+SIL"]]
+                                                 + 2 * s.biphone.coef[sbi["B-AA"]]) / 4)
     assert shrink_inventory(inv, 0.0) is inv                      # kappa 0 is the paper
-    assert isinstance(s.tri, Level) and tuple(s.tri.count) == tuple(inv.tri.count)
+    assert isinstance(s.triphone, Level) and tuple(s.triphone.count) == tuple(inv.triphone.count)
 
 
 def test_closure_keypose_is_the_tightest_frame_near_the_bilabial():
-    from model_store.animemes import closure_keyposes
+    from animeme.animemes import closure_keyposes
     W = np.arange(20.0)[:, None] * np.array([[1.0, -1.0]])
     aperture = np.full(20, 5.0)
     aperture[9] = 0.2                                            # closure at frame 9 = 0.09 s
@@ -102,5 +102,5 @@ def test_closure_keypose_is_the_tightest_frame_near_the_bilabial():
     assert np.isnan(closure_keyposes(W, 100.0, phones, aperture, closed_below=0.1)[1][1])
     occ = collect_occurrences([W], [100.0], [phones], apertures=[aperture])
     inv = build_inventory(occ)
-    assert inv.keyposes["uni"].keys == ("B",)
-    assert inv.keyposes["tri"].keys == ("SIL-B+AA",)
+    assert inv.keyposes["phone"].keys == ("B",)
+    assert inv.keyposes["triphone"].keys == ("SIL-B+AA",)

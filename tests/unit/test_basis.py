@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from model_store.basis import fit_weights, identity_basis, select_basis
+from animeme.basis import fit_weights, identity_basis, select_basis
 
 
 def _frames(seed=0):

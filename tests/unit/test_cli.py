@@ -7,7 +7,7 @@ import sys
 import numpy as np
 import pytest
 
-from animeme.cli import main
+from animeme_cli.main import main
 
 
 def test_build_evaluate_synthesize_info(tmp_path, capsys):
@@ -45,8 +45,8 @@ def test_errors_are_one_line_exit_2(tmp_path, capsys):
 
 
 def test_core_imports_no_web_or_queue_code():
-    code = ("import sys, model_store.build, model_store.format, worker.synthesis, worker.evaluate, "
-            "worker.tuning; bad = [m for m in ('fastapi', 'redis', 'huey', 'starlette', 'uvicorn') "
+    code = ("import sys, animeme.assemble, model_store.format, animeme.synthesis, animeme.evaluate, "
+            "animeme.tuning; bad = [m for m in ('fastapi', 'redis', 'huey', 'starlette', 'uvicorn') "
             "if m in sys.modules]; print(bad); sys.exit(1 if bad else 0)")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert r.returncode == 0, r.stdout + r.stderr

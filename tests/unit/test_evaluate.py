@@ -5,7 +5,7 @@ import pytest
 
 from animeme.errors import InvalidInput
 from model_store.corpus import Corpus, Utterance
-from worker.evaluate import evaluate_model, utterance_figures
+from animeme.evaluate import evaluate_model, utterance_figures
 
 
 def test_figures_on_known_displacements(synthetic_model):

@@ -17,11 +17,11 @@ def test_round_trip(synthetic_model, synthetic_model_path):
     assert dict(m.lam) == dict(synthetic_model.lam)
     for name, inv in synthetic_model.inventories.items():
         got = m.inventories[name]
-        assert got.tri.keys == inv.tri.keys
-        np.testing.assert_allclose(got.tri.coef, inv.tri.coef, rtol=1e-5, atol=1e-6)   # float32
-        np.testing.assert_array_equal(got.bi.count, inv.bi.count)
+        assert got.triphone.keys == inv.triphone.keys
+        np.testing.assert_allclose(got.triphone.coef, inv.triphone.coef, rtol=1e-5, atol=1e-6)   # float32
+        np.testing.assert_array_equal(got.biphone.count, inv.biphone.count)
     assert m.train_ids == synthetic_model.train_ids
-    assert any(k.count("-") == 1 and "+" in k for k in m.inventories["phones"].tri.keys)   # AH-B+IY
+    assert any(k.count("-") == 1 and "+" in k for k in m.inventories["phones"].triphone.keys)   # AH-B+IY
 
 
 def test_loaded_model_is_immutable(synthetic_model_path):
@@ -29,7 +29,7 @@ def test_loaded_model_is_immutable(synthetic_model_path):
     with pytest.raises(ValueError):
         m.B[0, 0] = 1.0
     with pytest.raises(ValueError):
-        m.inventories["phones"].tri.coef[0, 0, 0] = 1.0
+        m.inventories["phones"].triphone.coef[0, 0, 0] = 1.0
     with pytest.raises(TypeError):
         m.inventories["x"] = None
     with pytest.raises(AttributeError):

@@ -125,13 +125,13 @@ def test_corrupt_file_is_listed_with_reason(tmp_path: Path, builtin: Path) -> No
 
 def test_models_cli(tmp_path: Path, builtin: Path, monkeypatch, capsys) -> None:
     """`animeme models add/list/default/rm` on a real model file."""
-    from animeme.cli import main
-    from model_store.build import build_model
+    from animeme_cli.main import main
+    from animeme.assemble import build_untuned
     from model_store.format import save_model
     from model_store.synthetic import synthetic_corpus
     from service.settings import get_settings
 
-    model = save_model(build_model(synthetic_corpus(10, seed=1, kind="weights"), name="m"),
+    model = save_model(build_untuned(synthetic_corpus(10, seed=1, kind="weights"), name="m"),
                        tmp_path / "m.h5")
     monkeypatch.setenv("ANIMEME_MODEL_DIR", str(tmp_path / "models"))
     monkeypatch.setenv("ANIMEME_BUILTIN_MODEL_DIR", str(builtin))

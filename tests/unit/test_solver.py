@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from worker.solver import _k_bands, difference_stencil, normal_matrix, smooth_solve
+from animeme.solver import _k_bands, difference_stencil, normal_matrix, smooth_solve
 
 
 def test_difference_stencils():

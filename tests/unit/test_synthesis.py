@@ -4,10 +4,10 @@ import numpy as np
 import pytest
 
 from animeme.errors import InvalidInput
-from model_store.animemes import bi_key, tri_key
-from worker.inputs import Segment, parse_phonemes
-from worker.solver import normal_matrix
-from worker.synthesis import METHODS, TAU0_S, _choose, _keyposes, _targets, _tile, synthesize
+from animeme.animemes import bi_key, tri_key
+from animeme.segments import Segment, parse_phonemes
+from animeme.solver import normal_matrix
+from animeme.synthesis import METHODS, TAU0_S, _choose, _keyposes, _targets, _tile, synthesize
 
 
 def _seq(phones, dur=0.08):
@@ -17,8 +17,8 @@ def _seq(phones, dur=0.08):
 def test_context_levels_follow_the_hierarchy(synthetic_model):
     m = synthetic_model
     inv = m.inventories["phones"]
-    tri = {k for k, c in zip(inv.tri.keys, inv.tri.count) if c >= 2}
-    bi = {k for k, c in zip(inv.bi.keys, inv.bi.count) if c >= 2}
+    tri = {k for k, c in zip(inv.triphone.keys, inv.triphone.count) if c >= 2}
+    bi = {k for k, c in zip(inv.biphone.keys, inv.biphone.count) if c >= 2}
     # a triphone that exists, one whose triphone is missing but biphone exists, one with neither
     k = next(iter(sorted(tri)))
     a, rest = k.split("-")
@@ -149,11 +149,9 @@ def test_heldout_ordering_weights(synthetic_weights_model):
 
 def test_closure_keyposes_close_the_lips(synthetic_model):
     """With the keypose target the inner-lip gap over a bilabial gets tighter (cstv only)."""
-    from dataclasses import replace
-    from types import MappingProxyType
-    m0 = replace(synthetic_model, params=MappingProxyType({**synthetic_model.params, "closure_weight": 0.0}))
-    m1 = replace(synthetic_model, params=MappingProxyType({**synthetic_model.params, "closure_weight": 100.0,
-                                                           "closure_hold_s": 0.03}))
+    p = synthetic_model.params
+    m0 = synthetic_model.with_params(p.replace(closure_weight=0.0))
+    m1 = synthetic_model.with_params(p.replace(closure_weight=100.0, closure_hold_s=0.03))
     i, j = m0.meta["closure_pair"]
     seq = [Segment("AA", 0, .25), Segment("B", .25, .31), Segment("AA", .31, .6)]
 
@@ -168,14 +166,14 @@ def test_closure_keyposes_close_the_lips(synthetic_model):
 def test_phones_without_data_are_substituted_and_reported(synthetic_model):
     from dataclasses import replace
     from types import MappingProxyType
-    from model_store.animemes import Inventory
+    from animeme.animemes import Inventory
     m = synthetic_model
     inv = m.inventories["phones"]
-    keep = [i for i, k in enumerate(inv.uni.keys) if k != "SH"]
-    uni = type(inv.uni)(tuple(inv.uni.keys[i] for i in keep), inv.uni.count[keep], inv.uni.coef[keep],
-                        inv.uni.var[keep])
+    keep = [i for i, k in enumerate(inv.phone.keys) if k != "SH"]
+    uni = type(inv.phone)(tuple(inv.phone.keys[i] for i in keep), inv.phone.count[keep], inv.phone.coef[keep],
+                        inv.phone.var[keep])
     no_sh = replace(m, inventories=MappingProxyType({"phones": Inventory(
-        inv.tri, inv.bi, uni, inv.flat, inv.dur_keys, inv.dur_mean, inv.dur_std, inv.dur_count)}))
+        inv.triphone, inv.biphone, uni, inv.flat, inv.dur_keys, inv.dur_mean, inv.dur_std, inv.dur_count)}))
     r = synthesize(no_sh, _seq(["SH", "UW"]), method="citv")
     assert r.segments[0]["phoneme"] == "SH" and r.segments[0]["substituted"] not in (None, "SH")
     assert "substituted" not in r.segments[1]

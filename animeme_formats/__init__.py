@@ -1,8 +1,10 @@
 """Formats users already have: text (TTS timings), vendor timing files, and engine outputs.
 
+Imports point down to the method (``animeme``) only; storage, queue and HTTP use these.
+
     text_to_segments(text, model=None, *, engine="auto", voice="en-us") -> TextResult
     read_timings(path_or_bytes, fmt=None) -> (segments, inventory)
-    render(synthesis, model, fmt) -> (bytes, media_type)        fmt: "json" | "csv" | "glb"
+    render(synthesis, model_ref, fmt, attach=None) -> (bytes, media_type)   fmt: "curves" | "csv" | "glb"
     format_for_path("out.glb") -> "glb"
     warm() -> "espeak-ng" | "cmudict"      # load the text engine before the first request
 
@@ -10,7 +12,7 @@ Typical use::
 
     result = text_to_segments("Don't be afraid", model)
     syn = synthesize(model, result.segments, fps=60)
-    body, media_type = render(syn, model, "glb")
+    body, media_type = render(syn, "default", "glb")
 
     segments, inventory = read_timings("speech.marks")      # Polly -> "visemes:polly"
     syn = synthesize(model, segments, fps=60, inventory=inventory)
@@ -18,10 +20,10 @@ Typical use::
 See docs/formats.md.
 """
 
-from worker.formats.outputs import OUTPUT_FORMATS, format_for_path, render
-from worker.formats.text import TextResult, text_to_segments, warm
-from worker.formats.timings import FORMATS as TIMING_FORMATS
-from worker.formats.timings import read_timings
+from animeme_formats.outputs import OUTPUT_FORMATS, curves_document, format_for_path, render
+from animeme_formats.text import TextResult, text_to_segments, warm
+from animeme_formats.timings import FORMATS as TIMING_FORMATS
+from animeme_formats.timings import read_timings
 
-__all__ = ["OUTPUT_FORMATS", "TIMING_FORMATS", "TextResult", "format_for_path", "read_timings",
+__all__ = ["OUTPUT_FORMATS", "TIMING_FORMATS", "TextResult", "curves_document", "format_for_path", "read_timings",
            "render", "text_to_segments", "warm"]

@@ -1,4 +1,8 @@
-"""Curves as JSON or CSV, and the one entry point :func:`render` for every output format.
+"""The one render: a synthesis as the curves document (JSON), CSV or GLB (:func:`render`).
+
+The curves document (the CLI's OUT.json and the API's reply) is built once, from the array:
+``frames`` is the (T, C) channel values rounded to 5 decimals in float64 (float32 values
+print with float64 noise, 2.6x the bytes) and serialised by orjson straight from numpy.
 
 CSV layouts:
 
@@ -15,42 +19,26 @@ from __future__ import annotations
 
 import csv
 import io
-import json
 from typing import Any
 
 import numpy as np
+import orjson
 
+from animeme.arkit import ARKIT_NAMES, arkit_name
 from animeme.errors import InvalidInput
 
-# The column order of the CSV the Live Link Face app records (ARKit names, capitalised). It is
-# Unreal's EARFaceBlendShape order except that the app writes JawRight before JawLeft and
-# MouthRight before MouthLeft; importers match columns by name, position-based tools by this.
-LLF_BLENDSHAPES: tuple[str, ...] = tuple(
-    "EyeBlinkLeft EyeLookDownLeft EyeLookInLeft EyeLookOutLeft EyeLookUpLeft EyeSquintLeft "
-    "EyeWideLeft EyeBlinkRight EyeLookDownRight EyeLookInRight EyeLookOutRight EyeLookUpRight "
-    "EyeSquintRight EyeWideRight JawForward JawRight JawLeft JawOpen MouthClose MouthFunnel "
-    "MouthPucker MouthRight MouthLeft MouthSmileLeft MouthSmileRight MouthFrownLeft "
-    "MouthFrownRight MouthDimpleLeft MouthDimpleRight MouthStretchLeft MouthStretchRight "
-    "MouthRollLower MouthRollUpper MouthShrugLower MouthShrugUpper MouthPressLeft "
-    "MouthPressRight MouthLowerDownLeft MouthLowerDownRight MouthUpperUpLeft MouthUpperUpRight "
-    "BrowDownLeft BrowDownRight BrowInnerUp BrowOuterUpLeft BrowOuterUpRight CheekPuff "
-    "CheekSquintLeft CheekSquintRight NoseSneerLeft NoseSneerRight TongueOut".split()
-)
+# The column order of the CSV the Live Link Face app records: the 52 ARKit names of
+# ``animeme.arkit`` (the app's own order) capitalised, then the 9 head/eye rotations.
+LLF_BLENDSHAPES: tuple[str, ...] = tuple(n[0].upper() + n[1:] for n in ARKIT_NAMES)
 LLF_ROTATIONS: tuple[str, ...] = tuple(
     "HeadYaw HeadPitch HeadRoll LeftEyeYaw LeftEyePitch LeftEyeRoll RightEyeYaw RightEyePitch "
     "RightEyeRoll".split()
 )
-# ARKit's own spelling (ARFaceAnchor.BlendShapeLocation raw values): lower camel case.
-ARKIT_NAMES: tuple[str, ...] = tuple(n[0].lower() + n[1:] for n in LLF_BLENDSHAPES)
-_BY_LOWER = {n.lower(): n for n in ARKIT_NAMES}
 
-MEDIA_TYPES = {"json": "application/json", "csv": "text/csv", "glb": "model/gltf-binary"}
+MEDIA_TYPES = {"curves": "application/json", "csv": "text/csv; charset=utf-8",
+               "glb": "model/gltf-binary"}
 OUTPUT_FORMATS = tuple(MEDIA_TYPES)
-
-
-def arkit_name(channel: str) -> str | None:
-    """The ARKit spelling of ``channel`` (``"JawOpen"`` -> ``"jawOpen"``), or None."""
-    return _BY_LOWER.get(channel.lower())
+_EXTENSIONS = {"json": "curves", "csv": "csv", "glb": "glb"}
 
 
 def is_arkit(model: Any) -> bool:
@@ -60,31 +48,48 @@ def is_arkit(model: Any) -> bool:
 
 
 def format_for_path(path: str) -> str:
-    """Output format from a file name's extension (``x.glb`` -> ``"glb"``)."""
+    """Output format from a file name's extension (``x.glb`` -> ``"glb"``, ``x.json`` ->
+    ``"curves"``)."""
     ext = str(path).rsplit(".", 1)[-1].lower() if "." in str(path) else ""
-    if ext not in MEDIA_TYPES:
+    if ext not in _EXTENSIONS:
         raise InvalidInput(f"output {str(path)!r}: extension must be one of "
-                           f".{', .'.join(OUTPUT_FORMATS)}")
-    return ext
+                           f".{', .'.join(_EXTENSIONS)}")
+    return _EXTENSIONS[ext]
 
 
-def render(synthesis: Any, model: Any, fmt: str = "json") -> tuple[bytes, str]:
+def curves_document(synthesis: Any, model_ref: str, attach: dict[str, Any] | None = None) -> dict:
+    """The curves document: model, method, fps, duration, inventory, lam, clipped, channels,
+    frames ((T, C) float64 array), phonemes, plus the ``attach`` fields (text input: ``text``,
+    ``text_path``, ``audio``)."""
+    doc = {
+        "model": model_ref, "method": synthesis.method, "fps": synthesis.fps,
+        "duration": synthesis.duration, "inventory": synthesis.inventory,
+        "lam": synthesis.lam, "clipped": synthesis.clipped,
+        "channels": list(synthesis.model.channels),
+        "frames": np.round(np.asarray(synthesis.values, dtype=np.float64), 5),
+        "phonemes": synthesis.segments,
+    }
+    return doc | (attach or {})
+
+
+def render(synthesis: Any, model_ref: str, fmt: str = "curves",
+           attach: dict[str, Any] | None = None) -> tuple[bytes, str]:
     """Serialise a synthesis for a user: ``(body, media_type)``.
 
-    fmt : "json" (the core's curves document), "csv" (Live Link Face layout for ARKit models,
-        else time + one column per channel) or "glb" (glTF 2.0 binary, see
-        :mod:`worker.formats.gltf`).
+    fmt : "curves" (:func:`curves_document` as JSON, with ``attach``), "csv" (Live Link Face
+        layout for ARKit models, else time + one column per channel) or "glb" (glTF 2.0
+        binary, see :mod:`animeme_formats.gltf`).
     """
-    if fmt == "json":
-        doc = synthesis.to_json(model.name, model.channels)
-        return json.dumps(doc, separators=(",", ":")).encode(), MEDIA_TYPES["json"]
+    if fmt == "curves":
+        doc = curves_document(synthesis, model_ref, attach)
+        return orjson.dumps(doc, option=orjson.OPT_SERIALIZE_NUMPY), MEDIA_TYPES["curves"]
     if fmt == "csv":
-        return to_csv(synthesis, model).encode(), MEDIA_TYPES["csv"] + "; charset=utf-8"
+        return to_csv(synthesis, synthesis.model).encode(), MEDIA_TYPES["csv"]
     if fmt == "glb":
-        from worker.formats.gltf import to_glb  # pygltflib only when asked for
+        from animeme_formats.gltf import to_glb  # pygltflib only when asked for
 
-        return to_glb(synthesis, model), MEDIA_TYPES["glb"]
-    raise InvalidInput(f"`output` {fmt!r} is unknown; allowed: {', '.join(OUTPUT_FORMATS)}")
+        return to_glb(synthesis, synthesis.model), MEDIA_TYPES["glb"]
+    raise InvalidInput(f"`output` {fmt!r} is not one of: {', '.join(OUTPUT_FORMATS)}")
 
 
 def timecode(t: float, fps: float) -> str:

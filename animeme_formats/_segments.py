@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 
 from animeme.errors import InvalidInput
-from worker.inputs import Segment
+from animeme.segments import Segment
 
 
 def make_segments(triples: list[tuple[str, float, float]], *, source: str) -> list[Segment]:

@@ -38,7 +38,7 @@ from pathlib import Path
 from animeme.errors import InvalidInput
 from animeme.phones import normalize_phone
 from animeme.visemes import inventory_name, normalize_viseme
-from worker.formats._segments import make_segments
+from animeme_formats._segments import make_segments
 
 FORMATS = ("polly", "azure", "textgrid", "rhubarb-json", "rhubarb-tsv", "rhubarb-xml")
 LAST_UNIT_S = 0.12
@@ -224,9 +224,9 @@ def parse_polly_words(text: str) -> Triples:
     Its phones take their generic durations, scaled to fill the slot but never stretched
     beyond 1.5x; the rest of the slot is a pause (SP).
     """
-    from worker.formats.lexicon import pronounce
-    from worker.formats.normalize import PAUSE_LONG, PAUSE_SHORT, normalize_text
-    from worker.formats.text import DEFAULT_DURATIONS
+    from animeme_formats.lexicon import pronounce
+    from animeme_formats.normalize import PAUSE_LONG, PAUSE_SHORT, normalize_text
+    from animeme_formats.text import DEFAULT_DURATIONS
 
     _, _, words, lines = _polly_marks(text)
     if not words:

@@ -1,4 +1,4 @@
-"""The held-out evaluation report: the Table 1 analogue, the Figure 1 analogue, the choices.
+"""The held-out evaluation report (the Table 1 and Figure 1 analogues, the choices) and plots.
 
 ``write_report`` scores each (model, held-out corpus) pair with ``evaluate_model`` and
 writes one Markdown page plus its figures; ``animeme report`` is the command.
@@ -13,10 +13,11 @@ from pathlib import Path
 
 import numpy as np
 
-from model_store.corpus import Corpus
-from model_store.format import Model
-from worker.evaluate import evaluate_model, plot_figure1
-from worker.synthesis import METHODS
+from animeme.corpus import Corpus
+from animeme.model import Model
+from animeme.basis import fit_weights
+from animeme.evaluate import evaluate_model, model_basis
+from animeme.synthesis import METHODS, synthesize
 
 PAPER = {"cstv": "1.15-1.53", "citv": "2.53-2.91", "flat": "6.24-6.96"}
 PROTOTYPE = {  # METHOD.md's calibration table (a throwaway prototype on these clips)
@@ -85,20 +86,47 @@ def _targets(res: dict) -> list[str]:
 
 
 def _choices(model: Model) -> list[str]:
-    p = dict(model.params)
-    lam = ", ".join(f"{m} {v:.3g}" for m, v in p["lam"].items())
+    p = model.params
+    lam = ", ".join(f"{m} {v:.3g}" for m, v in p.lam.items())
     return [
         f"- basis: {model.n_basis} expressions"
         + (f" ({100 * float(np.sum(model.explained)):.1f} % of the variance)" if model.kind == "points" else ""),
         f"- lambda (per method): {lam}",
-        f"- variance floor {p['var_floor']} x each weight's variance; audio-visual lead {p['av_lead_s']} s; "
-        f"context shrinkage {p.get('shrink')}; phone-length weight exponent {p.get('d_power')}; "
-        f"min context count {p.get('min_count')}",
-        f"- closure keypose weight {p.get('closure_weight')} held +-{p.get('closure_hold_s')} s (cstv only)",
-        f"- dominance baseline: theta {p['dominance']['theta']}, c {p['dominance']['c']}",
+        f"- variance floor {p.var_floor} x each weight's variance; audio-visual lead {p.av_lead_s} s; "
+        f"context shrinkage {p.shrink}; phone-length weight exponent {p.d_power}; "
+        f"min context count {p.min_count}",
+        f"- closure keypose weight {p.closure_weight} held +-{p.closure_hold_s} s (cstv only)",
+        f"- dominance baseline: theta {p.dominance_theta}, c {p.dominance_c}",
         f"- training utterances {len(model.train_ids)}, frames {model.meta.get('train_frames')}, "
         f"basis fit residual RMS {model.meta.get('fit_residual_rms', float('nan')):.3f}",
     ]
+
+
+def plot_figure1(model: Model, u: Utterance, methods: Sequence[str], path, dim: int = 0) -> None:
+    """The paper's Figure 1 analogue: one basis weight over time, captured vs each method."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    W_true = fit_weights(u.X, model_basis(model))[0]
+    t = np.arange(u.n_frames) / u.fps
+    fig, ax = plt.subplots(figsize=(10, 4.2), dpi=110)
+    ax.plot(t, W_true[:, dim], color="black", lw=2.2, label="captured")
+    for m in methods:
+        r = synthesize(model, u.phones, fps=u.fps, method=m, n_frames=u.n_frames)
+        ax.plot(t, r.weights[:, dim], lw=1.4, label=m)
+    for ph, s, e in u.phones:
+        ax.axvline(s, color="0.85", lw=0.6, zorder=0)
+        ax.text(0.5 * (s + e), 1.01, ph, transform=ax.get_xaxis_transform(), ha="center",
+                fontsize=7, color="0.35")
+    label = model.channels[dim] if model.kind == "weights" else f"basis weight {dim}"
+    ax.set(xlabel="time (s)", ylabel=label,
+           title=f"{model.name}: {label} over utterance {u.id} ({u.transcript or ''})")
+    ax.title.set_position((0.5, 1.06))
+    ax.legend(loc="upper right", fontsize=8, ncol=len(methods) + 1)
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
 
 
 def write_report(pairs: Sequence[tuple[Model, Corpus]], out_dir: str | Path,

@@ -23,10 +23,10 @@ import numpy as np
 
 from animeme.errors import InvalidInput
 from animeme.phones import BILABIALS
-from model_store.basis import Basis, fit_weights
-from model_store.corpus import Corpus, Utterance
-from model_store.format import Model
-from worker.synthesis import METHODS, synthesize
+from animeme.basis import Basis, fit_weights
+from animeme.corpus import Corpus, Utterance
+from animeme.model import Model
+from animeme.synthesis import METHODS, synthesize
 
 CLOSED_MM = 1.5
 FIGURES = ("gamma", "disp_error", "lip_disp_error", "lve_mm", "closure_rate", "rmse")
@@ -48,11 +48,12 @@ def _phone_frames(u: Utterance, s: float, e: float) -> np.ndarray:
     return sel
 
 
-def utterance_figures(model: Model, u: Utterance, V: np.ndarray, meta: dict) -> tuple[dict, list]:
-    """Figures of one utterance (captured ``u.X`` vs synthesised ``V``) and closure records."""
+def utterance_figures(model: Model, u: Utterance, Y: np.ndarray, meta: dict) -> tuple[dict, list]:
+    """Figures of one utterance (captured ``u.X`` vs synthesised channel values ``Y``, (T, C))
+    and its closure records."""
     if model.kind == "weights":
-        return {"rmse": float(np.sqrt(np.mean((u.X - V) ** 2)))}, []
-    P, Q = _pts(u.X), _pts(V)
+        return {"rmse": float(np.sqrt(np.mean((u.X - Y) ** 2)))}, []
+    P, Q = _pts(u.X), _pts(Y)
     neutral = model.neutral.reshape(-1, 3)
     origin = neutral.mean(axis=0)
     err = np.linalg.norm(P - Q, axis=2)                          # (T, K) per point error
@@ -119,12 +120,12 @@ def evaluate_model(model: Model, corpus: Corpus, methods: Sequence[str] = METHOD
     for n, u in enumerate(corpus.utterances):
         for m in names:
             if m == "basis":
-                V = model.decode(fit_weights(u.X, basis)[0])
+                Y = model.decode(fit_weights(u.X, basis)[0])
             elif m == "neutral":
-                V = np.broadcast_to(model.neutral, u.X.shape)
+                Y = np.broadcast_to(model.neutral, u.X.shape)
             else:
-                V = synthesize(model, u.phones, fps=u.fps, method=m, n_frames=u.n_frames).values
-            f, c = utterance_figures(model, u, V, meta)
+                Y = synthesize(model, u.phones, fps=u.fps, method=m, n_frames=u.n_frames).values
+            f, c = utterance_figures(model, u, Y, meta)
             per[m].append(f)
             clos[m] += c
         if progress:
@@ -134,30 +135,3 @@ def evaluate_model(model: Model, corpus: Corpus, methods: Sequence[str] = METHOD
     if references:
         result["references"] = {m: _summarise(per[m], clos[m], model.kind) for m in ("basis", "neutral")}
     return result
-
-
-def plot_figure1(model: Model, u: Utterance, methods: Sequence[str], path, dim: int = 0) -> None:
-    """The paper's Figure 1 analogue: one basis weight over time, captured vs each method."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    W_true = fit_weights(u.X, model_basis(model))[0]
-    t = np.arange(u.n_frames) / u.fps
-    fig, ax = plt.subplots(figsize=(10, 4.2), dpi=110)
-    ax.plot(t, W_true[:, dim], color="black", lw=2.2, label="captured")
-    for m in methods:
-        r = synthesize(model, u.phones, fps=u.fps, method=m, n_frames=u.n_frames)
-        ax.plot(t, r.weights[:, dim], lw=1.4, label=m)
-    for ph, s, e in u.phones:
-        ax.axvline(s, color="0.85", lw=0.6, zorder=0)
-        ax.text(0.5 * (s + e), 1.01, ph, transform=ax.get_xaxis_transform(), ha="center",
-                fontsize=7, color="0.35")
-    label = model.channels[dim] if model.kind == "weights" else f"basis weight {dim}"
-    ax.set(xlabel="time (s)", ylabel=label,
-           title=f"{model.name}: {label} over utterance {u.id} ({u.transcript or ''})")
-    ax.title.set_position((0.5, 1.06))
-    ax.legend(loc="upper right", fontsize=8, ncol=len(methods) + 1)
-    fig.tight_layout()
-    fig.savefig(path)
-    plt.close(fig)

@@ -1,6 +1,6 @@
 """Text -> timed phone segments (and speech), by eSpeak NG or, without it, the dictionary.
 
-Two paths, both reading the same normalised tokens (:mod:`worker.formats.normalize`):
+Two paths, both reading the same normalised tokens (:mod:`animeme_formats.normalize`):
 
 ``"espeak-ng"``
     libespeak-ng speaks the text; its phoneme events give the timings and the audio is returned
@@ -19,10 +19,10 @@ from typing import Any
 
 from animeme.errors import InvalidInput
 from animeme.visemes import substitute
-from worker.formats import espeak
-from worker.formats._segments import make_segments
-from worker.formats.lexicon import pronounce
-from worker.formats.normalize import PAUSE_LONG, PAUSE_SHORT, normalize_text, spoken_text
+from animeme_formats import espeak
+from animeme_formats._segments import make_segments
+from animeme_formats.lexicon import pronounce
+from animeme_formats.normalize import PAUSE_LONG, PAUSE_SHORT, normalize_text, spoken_text
 
 MAX_TEXT_CHARS = 5000
 ENGINES = ("auto", "espeak-ng", "cmudict")

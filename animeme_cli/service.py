@@ -1,4 +1,4 @@
-"""``animeme serve`` and ``animeme worker`` (registered into ``animeme.cli``).
+"""``animeme serve``, ``animeme worker`` and ``animeme models`` (registered by ``animeme_cli.main``).
 
 ``serve`` runs the API under uvicorn. On the embedded backend (no ``ANIMEME_REDIS_URL``) it
 also starts ``--workers`` worker processes on the SQLite queue and stops them when it
@@ -127,7 +127,7 @@ def _die_with_parent() -> None:  # runs in the child before exec (Linux): no orp
 
 def start_workers(n: int) -> list[subprocess.Popen]:
     """Start ``n`` ``animeme worker`` processes with this process's environment."""
-    cmd = [sys.executable, "-m", "animeme.cli", "worker"]
+    cmd = [sys.executable, "-m", "animeme_cli.main", "worker"]
     return [subprocess.Popen(cmd, env=_child_env(), preexec_fn=_die_with_parent)
             for _ in range(n)]
 
@@ -190,8 +190,6 @@ def _multiprocess_metrics(folder: Any) -> None:
 
 
 def cmd_worker(args: argparse.Namespace) -> int:
-    import threading
-
     from service.runtime import queue_config
     from service.settings import get_settings
     from worker import tasks
@@ -199,19 +197,11 @@ def cmd_worker(args: argparse.Namespace) -> int:
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(levelname)s %(message)s")
     settings = get_settings()
     threads = args.threads or settings.worker_threads
-    ctx = tasks.configure(queue_config(settings))
+    ctx = tasks.WorkerContext(queue_config(settings))
     _worker_metrics(ctx, args.metrics_port)
-    stop = threading.Event()
-    tasks.start_reaper(ctx, stop)
     logger.info("worker: backend %s, %d thread(s), models in %s", settings.backend, threads,
                 settings.models_path)
-    consumer = ctx.huey.create_consumer(workers=threads, worker_type="thread", periodic=False,
-                                        initial_delay=0.005, backoff=1.5, max_delay=0.1,
-                                        check_worker_health=True)
-    try:
-        consumer.run()
-    finally:
-        stop.set()
+    tasks.run_consumer(ctx, threads)
     return 0
 
 
@@ -224,6 +214,6 @@ def _worker_metrics(ctx: Any, port: int | None) -> None:
 
     metrics = Metrics()
     ctx.job_observers.append(metrics.observe_job("queue"))
-    ctx.cache.on_lookup = metrics.cache_lookup
+    ctx.registry.cache.on_lookup = metrics.cache_lookup
     if port:
         start_http_server(port, registry=metrics.registry)

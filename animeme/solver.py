@@ -29,16 +29,16 @@ def difference_stencil(k: int) -> np.ndarray:
 
 @lru_cache(maxsize=64)
 def _k_bands(J: int, k: int) -> np.ndarray:
-    """(k+1, J) bands of K = D^T D: row m holds K[i, i+m] at column i (upper diagonals)."""
+    """(k+1, J) bands of K = Delta^T Delta: row m holds K[i, i+m] at column i (upper diagonals)."""
     c = difference_stencil(k)
     bands = np.zeros((k + 1, J))
-    rows = J - k                       # rows of the difference operator D
+    rows = J - k                       # rows of the difference operator Delta
     if rows <= 0:
         bands.setflags(write=False)
         return bands
     for m in range(k + 1):
         for a in range(k + 1 - m):
-            # row r of D touches columns r..r+k: contributes c[a] c[a+m] to K[r+a, r+a+m]
+            # row r of Delta touches columns r..r+k: contributes c[a] c[a+m] to K[r+a, r+a+m]
             bands[m, a:a + rows] += c[a] * c[a + m]
     bands.setflags(write=False)
     return bands
@@ -79,8 +79,8 @@ def smooth_solve(a: np.ndarray, b: np.ndarray, lam: np.ndarray, k: int = 2) -> n
 def normal_matrix(a: np.ndarray, lam: float, k: int = 2) -> np.ndarray:
     """Dense ``diag(a) + lam K`` for one dimension (tests only; never used to solve)."""
     J = a.shape[0]
-    D = np.zeros((max(J - k, 0), J))
+    Delta = np.zeros((max(J - k, 0), J))
     c = difference_stencil(k)
     for r in range(J - k):
-        D[r, r:r + k + 1] = c
-    return np.diag(a) + lam * D.T @ D
+        Delta[r, r:r + k + 1] = c
+    return np.diag(a) + lam * Delta.T @ Delta

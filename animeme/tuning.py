@@ -1,4 +1,4 @@
-"""Build with held-out tuning: lambda per method, variance floor, audio-visual lead.
+"""Held-out tuning: lambda per method, variance floor, audio-visual lead and the rest.
 
 METHOD.md step 7: lambda is chosen at build time by held-out error. The training
 utterances are split (seeded) into a fit part and a validation part (``val_share``); tables
@@ -11,22 +11,21 @@ cstv by coordinate descent (each with its best lambda), then the bilabial closur
 weight (``_tune_closure``), then each method's lambda at that
 setting, and the dominance baseline's (theta, c) likewise, so every baseline's own free
 constant is tuned on the same data as our method's. The final model
-is assembled from all training utterances with the chosen parameters; the search table is
-kept in ``model.meta["tuning"]``.
+is assembled from all training utterances with the chosen parameters (``animeme.build``);
+the search table is kept in ``model.meta["tuning"]``.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
-from dataclasses import replace
-from types import MappingProxyType
+from collections.abc import Sequence
 
 import numpy as np
 
-from model_store.build import Prepared, assemble, prepare
-from model_store.corpus import Corpus
-from model_store.format import Model
-from worker.synthesis import synthesize
+from animeme.assemble import Prepared, Progress, assemble
+from animeme.evaluate import utterance_figures
+from animeme.model import Model
+from animeme.params import SOLVED_METHODS, Params
+from animeme.synthesis import synthesize
 
 LAMBDAS = tuple(float(x) for x in np.logspace(-4, 1, 11))
 LEADS = (0.0,)
@@ -82,24 +81,25 @@ def _score(model: Model, prep: Prepared, val: Sequence[int], method: str, lam=No
 
 def _with(model: Model, **params) -> Model:
     """The same tables with other synthesis-only parameters."""
-    return replace(model, params=MappingProxyType({**model.params, **params}))
+    return model.with_params(model.params.replace(**params))
 
 
 def tune(prep: Prepared, lambdas=LAMBDAS, leads=LEADS, stages=STAGES,
-         val_share: float = 0.15, seed: int = 0, methods=("cstv", "citv", "flat"),
-         progress: Callable[[str, float], None] | None = None) -> tuple[dict, dict]:
+         val_share: float = 0.15, seed: int = 0, methods=SOLVED_METHODS,
+         progress: Progress | None = None) -> tuple[Params | None, dict]:
     """Chosen parameters and the search table, from held-out error within ``prep``.
 
     The paper's choices (shrink 0, d_power 1, min_count 2) are candidates like any other:
-    a departure from them is kept only when it lowers the held-out error.
+    a departure from them is kept only when it lowers the held-out error. Returns None (and
+    a note) when the corpus is too small to hold any utterance out.
     """
     note = progress or (lambda stage, frac: None)
     fit, val = _split(len(prep.W), val_share, seed)
     if not val:
-        return {}, {"note": "too few utterances to tune; defaults kept"}
+        return None, {"note": "too few utterances to tune; defaults kept"}
     table: dict = {"val_utterances": len(val), "fit_utterances": len(fit), "search": [], "lam": {}}
     all_stages = (("av_lead_s", tuple(leads), True),) + tuple(stages)
-    current = {name: values[0] for name, values, _ in all_stages}
+    current = Params().replace(**{name: values[0] for name, values, _ in all_stages})
     base = assemble(prep, current, subset=fit, label_maps={})
     best_err, best_lam = None, None
     n_steps = sum(len(v) for _, v, _ in all_stages)
@@ -107,7 +107,7 @@ def tune(prep: Prepared, lambdas=LAMBDAS, leads=LEADS, stages=STAGES,
     for name, values, rebuild in all_stages:
         stage_best = None
         for v in values:
-            trial = {**current, name: v}
+            trial = current.replace(**{name: v})
             m = assemble(prep, trial, subset=fit, label_maps={}) if rebuild else _with(base, **{name: v})
             scores = [_score(m, prep, val, "cstv", lam) for lam in lambdas]
             k = int(np.argmin(scores))
@@ -117,32 +117,30 @@ def tune(prep: Prepared, lambdas=LAMBDAS, leads=LEADS, stages=STAGES,
             step += 1
             note("tune", 0.1 + 0.6 * step / n_steps)
         best_err, v, best_lam, m = stage_best
-        current[name] = v
+        current = current.replace(**{name: v})
         base = m
     closure = _tune_closure(base, prep, val, best_lam)
     if closure:
         table["closure"] = closure["table"]
-        current.update(closure["chosen"])
+        current = current.replace(**closure["chosen"])
         base = _with(base, **closure["chosen"])
-    params: dict = dict(current)
-    params["lam"] = {}
+    lam = {}
     for j, method in enumerate(methods):
-        scores = [_score(base, prep, val, method, lam) for lam in lambdas]
+        scores = [_score(base, prep, val, method, x) for x in lambdas]
         k = int(np.argmin(scores))
-        params["lam"][method] = lambdas[k]
+        lam[method] = lambdas[k]
         table["lam"][method] = {"lambdas": list(lambdas), "err": scores, "chosen": lambdas[k]}
         note("tune", 0.7 + 0.2 * (j + 1) / len(methods))
-    dom = [(_score(_with(base, dominance={"theta": th, "c": c}), prep, val, "dominance"), th, c)
+    dom = [(_score(_with(base, dominance_theta=th, dominance_c=c), prep, val, "dominance"), th, c)
            for th, c in DOMINANCE]
     err, th, c = min(dom)
-    params["dominance"] = {"theta": th, "c": c}
+    params = current.replace(lam=lam, dominance_theta=th, dominance_c=c)
     table["dominance"] = [{"theta": t_, "c": c_, "err": e_} for e_, t_, c_ in dom]
-    table["chosen"] = params
+    table["chosen"] = params.to_dict()
     return params, table
 
 
 def _closure_rate(model: Model, prep: Prepared, val: Sequence[int], lam: float) -> float | None:
-    from worker.evaluate import utterance_figures
     meta = dict(model.meta)
     hits: list[bool] = []
     for i in val:
@@ -168,26 +166,3 @@ def _tune_closure(model: Model, prep: Prepared, val: Sequence[int], lam: float) 
     pick = max(ok, key=lambda r: (r["closure_rate"], -r["err"]))
     return {"table": rows, "chosen": {"closure_weight": pick["closure_weight"],
                                       "closure_hold_s": pick["closure_hold_s"]}}
-
-
-def build_tuned(corpus: Corpus, n_basis: int | None = None, lam: float | None = None,
-                name: str = "model", leads: Sequence[float] = LEADS,
-                params: dict | None = None,
-                progress: Callable[[str, float], None] | None = None) -> Model:
-    """Prepare, tune on held-out training utterances (unless ``lam`` is fixed), assemble.
-
-    ``lam`` given: every method uses it and only the variance floor / lead defaults apply.
-    """
-    note = progress or (lambda stage, frac: None)
-    prep = prepare(corpus, n_basis=n_basis, progress=note)
-    if lam is None:
-        chosen, table = tune(prep, leads=leads, progress=note)
-    else:
-        chosen, table = {}, {"note": f"lambda fixed at {lam}"}
-    if lam is not None:
-        chosen = {"lam": {"cstv": lam, "citv": lam, "flat": lam}}
-    merged = {**chosen, **(params or {})}
-    note("assemble", 0.95)
-    model = assemble(prep, merged, name=name, meta={"tuning": table})
-    note("done", 1.0)
-    return model

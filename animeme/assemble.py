@@ -4,7 +4,7 @@
 per-frame bounded weights); ``assemble`` turns a prepared corpus (or a subset of its
 utterances, for held-out tuning) into a ``Model`` with given synthesis parameters. The
 parameters that need held-out error (lambda per method, the variance floor, the
-audio-visual lead, the dominance baseline's constants) are chosen in ``worker.tuning``,
+audio-visual lead, the dominance baseline's constants) are chosen in ``animeme.tuning``,
 which calls these two; ``model_store`` itself never runs a synthesis.
 """
 
@@ -17,28 +17,17 @@ from types import MappingProxyType
 
 import numpy as np
 
+from animeme.animemes import build_inventory, collect_occurrences, shrink_inventory
+from animeme.basis import Basis, fit_weights, identity_basis, select_basis
+from animeme.corpus import Corpus
 from animeme.errors import InvalidInput
+from animeme.evaluate import CLOSED_MM
+from animeme.model import Model, freeze
+from animeme.params import Params
 from animeme.phones import SIL
-from model_store.animemes import build_inventory, collect_occurrences, shrink_inventory
-from model_store.basis import Basis, fit_weights, identity_basis, select_basis
-from model_store.corpus import Corpus
-from model_store.format import Model, freeze
+from animeme.visemes import SCHEMES
 
-CLOSED_MM = 1.5                 # lips closer than this are closed (METHOD.md's closure rate)
-
-DEFAULT_PARAMS = {
-    "lam": {"cstv": 1.0, "citv": 1.0, "flat": 1.0},
-    "var_floor": 0.02,          # V_t >= var_floor * weight_var (per dimension)
-    "av_lead_s": 0.0,           # lips lead the sound by this much (s)
-    "dominance": {"theta": 1.0, "c": 1.0},
-    "solve_rate": 60.0,         # internal synthesis grid (Hz); held-out LVE equal to 100 Hz, 40 % fewer unknowns
-    "diff_order": 2,            # k of the Delta^k smoothness term
-    "min_count": 2,             # a context level is used when its count >= min_count
-    "shrink": 0.0,              # pseudo-occurrences pulling sparse contexts to their parent
-    "d_power": 1.0,             # D_t = n_i^-d_power (1: equal total weight per phone)
-    "closure_weight": 0.0,      # weight of the bilabial closure keypose target (0: paper)
-    "closure_hold_s": 0.02,     # the keypose target covers +- this around its time
-}
+Progress = Callable[[str, float], None]
 
 
 @dataclass
@@ -53,7 +42,7 @@ class Prepared:
 
 
 def prepare(corpus: Corpus, n_basis: int | None = None, var_share: float = 0.99,
-            progress: Callable[[str, float], None] | None = None) -> Prepared:
+            progress: Progress | None = None) -> Prepared:
     """Select the basis (points) or take the channels (weights) and fit per-frame weights."""
     if not corpus.utterances:
         raise InvalidInput("`corpus` has no utterances")
@@ -89,20 +78,24 @@ def _neutral(corpus: Corpus, X: np.ndarray) -> np.ndarray:
     return np.concatenate(rows).mean(axis=0) if rows else X.mean(axis=0)
 
 
-def assemble(prep: Prepared, params: dict | None = None, name: str = "model",
+def assemble(prep: Prepared, params: Params | None = None, name: str = "model",
              subset: Sequence[int] | None = None, label_maps: dict[str, Callable[[str], str]] | None = None,
              meta: dict | None = None) -> Model:
-    """A model from the prepared corpus (all utterances, or the indices in ``subset``)."""
-    p = _merge(DEFAULT_PARAMS, params or {})
+    """A model from the prepared corpus (all utterances, or the indices in ``subset``).
+
+    ``label_maps``: extra inventories (name -> phone label map); default one
+    ``visemes:SCHEME`` inventory per scheme of ``animeme.visemes``.
+    """
+    p = params or Params()
     idx = range(len(prep.W)) if subset is None else list(subset)
     utts = [prep.corpus.utterances[i] for i in idx]
     Ws = [prep.W[i] for i in idx]
     aperture = aperture_fn(prep.corpus.kind, prep.corpus.channels, prep.corpus.meta, prep.basis)
     occ = collect_occurrences(Ws, [u.fps for u in utts], [u.phones for u in utts],
-                              lead_s=p["av_lead_s"],
+                              lead_s=p.av_lead_s,
                               apertures=None if aperture is None else [aperture(W) for W in Ws],
                               closed_below=CLOSED_MM if prep.corpus.kind == "points" else np.inf)
-    kappa = float(p["shrink"])
+    kappa = float(p.shrink)
     inventories = {"phones": shrink_inventory(build_inventory(occ), kappa)}
     for inv_name, fn in (label_maps if label_maps is not None else _viseme_maps()).items():
         inventories[inv_name] = shrink_inventory(build_inventory(occ, fn), kappa)
@@ -120,7 +113,7 @@ def assemble(prep: Prepared, params: dict | None = None, name: str = "model",
         x0=b.x0.copy(), B=b.B.copy(), lower=b.lower.copy(), upper=b.upper.copy(),
         explained=np.asarray(b.explained, dtype=np.float64).copy(), neutral=prep.neutral.copy(),
         weight_var=weight_var, inventories=MappingProxyType(inventories),
-        params=MappingProxyType(p), train_ids=tuple(u.id for u in utts),
+        params=p, train_ids=tuple(u.id for u in utts),
         meta=MappingProxyType(m),
         created=_dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds"),
     )
@@ -144,27 +137,17 @@ def aperture_fn(kind: str, channels, meta: dict, basis: Basis):
     return None
 
 
-def _merge(base: dict, over: dict) -> dict:
-    out = {k: (dict(v) if isinstance(v, dict) else v) for k, v in base.items()}
-    for k, v in over.items():
-        if isinstance(v, dict) and isinstance(out.get(k), dict):
-            out[k].update(v)
-        else:
-            out[k] = v
-    return out
-
-
 def _viseme_maps() -> dict[str, Callable[[str], str]]:
-    """Phone -> viseme label maps of every scheme in ``animeme.visemes`` (if present)."""
-    try:
-        from animeme.visemes import SCHEMES
-    except ImportError:
-        return {}
+    """Phone -> viseme label maps of every scheme in ``animeme.visemes``."""
     return {f"visemes:{name}": (lambda p, m=mapping: m.get(p, p)) for name, mapping in SCHEMES.items()}
 
 
-def build_model(corpus: Corpus, n_basis: int | None = None, params: dict | None = None,
-                name: str = "model", progress: Callable[[str, float], None] | None = None) -> Model:
-    """Build with fixed parameters (no held-out tuning): ``prepare`` then ``assemble``."""
+def build_untuned(corpus: Corpus, n_basis: int | None = None, params: Params | None = None,
+                  name: str = "model", progress: Progress | None = None) -> Model:
+    """``prepare`` then ``assemble`` with fixed ``params`` (default ``Params()``), no tuning.
+
+    For tests and benchmarks that need some model fast; every model a user gets (the CLI's
+    ``build``, an upload through the API) comes from ``animeme.build.build``, which tunes.
+    """
     prep = prepare(corpus, n_basis=n_basis, progress=progress)
     return assemble(prep, params, name=name)

@@ -31,7 +31,7 @@ import numpy as np
 import pygltflib as gl
 
 from animeme.errors import InvalidInput
-from worker.formats.outputs import arkit_name
+from animeme.arkit import arkit_name
 
 _ARRAY_BUFFER = 34962
 _ELEMENT_ARRAY_BUFFER = 34963

@@ -1,14 +1,15 @@
-"""The ``animeme`` command line.
+"""The ``animeme`` command line: the top floor, which may import every package.
 
-Core commands live here (build, synthesize, evaluate, info, synthetic-corpus); capture and
-service commands register themselves from their packages (``register(subparsers)``).
-Every AnimemeError becomes one line on stderr and exit status 2.
+The method's commands live here (build, synthesize, evaluate, info, report,
+synthetic-corpus); ``animeme_cli.capture`` adds the capture commands and
+``animeme_cli.service`` the service, worker and registry commands. Heavy imports happen
+inside the commands, so ``animeme --help`` is quick. Every AnimemeError becomes one line on
+stderr and exit status 2.
 """
 
 from __future__ import annotations
 
 import argparse
-import importlib
 import json
 import os
 import sys
@@ -17,8 +18,7 @@ from pathlib import Path
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 from animeme.errors import AnimemeError, InvalidInput  # noqa: E402
-
-PLUGINS = ("model_store.capture.cli", "service.cli")
+from animeme_cli import capture, service  # noqa: E402
 
 
 def _progress_bar(desc: str):
@@ -36,19 +36,19 @@ def _progress_bar(desc: str):
 
 
 def _load_model(ref: str):
-    from model_store.format import load_model
-    from model_store.registry import resolve_model
+    """The model behind a path or a registered reference (``default``, ``name@version``)."""
+    from model_store.registry import Registry
 
-    return load_model(resolve_model(ref))
+    return Registry().load(ref, field="--model", allow_paths=True)[1]
 
 
 # ------------------------------------------------------------------------------ commands
 
 
 def cmd_build(args) -> int:
+    from animeme.build import build
     from model_store.corpus import load_corpus
     from model_store.format import save_model
-    from worker.tuning import build_tuned
 
     corpus = load_corpus(args.corpus, channel_set=args.channel_set, kind=args.kind)
     lam = None if args.lam == "auto" else _float(args.lam, "--lambda")
@@ -56,14 +56,14 @@ def cmd_build(args) -> int:
     name = args.name or Path(args.output).stem
     bar, note = _progress_bar(f"build {name}")
     try:
-        model = build_tuned(corpus, n_basis=args.basis, lam=lam, name=name, leads=leads, progress=note)
+        model = build(corpus, n_basis=args.basis, lam=lam, name=name, leads=leads, progress=note)
     finally:
         bar.close()
     extra = {}
     if args.attribution:
         extra["attribution"] = args.attribution
     if args.heldout:
-        from worker.evaluate import evaluate_model
+        from animeme.evaluate import evaluate_model
         held = load_corpus(args.heldout, kind=model.kind)
         res = evaluate_model(model, held)
         extra["evaluation"] = {"corpus": Path(args.heldout).name, "n_utterances": res["n_utterances"],
@@ -98,8 +98,9 @@ def _read_json(path: str, flag: str):
 
 
 def cmd_synthesize(args) -> int:
-    from worker.inputs import parse_phonemes
-    from worker.synthesis import synthesize
+    import animeme_formats as formats
+    from animeme.segments import parse_phonemes
+    from animeme.synthesis import synthesize
 
     model = _load_model(args.model)
     sources = [x for x in (args.phonemes, args.text, args.timings) if x is not None]
@@ -109,7 +110,6 @@ def cmd_synthesize(args) -> int:
     if args.phonemes is not None:
         segments = parse_phonemes(_read_json(args.phonemes, "--phonemes"))
     else:
-        formats = importlib.import_module("worker.formats")
         if args.text is not None:
             res = formats.text_to_segments(args.text, model)
             segments, extra = res.segments, {"text_path": res.path}
@@ -122,18 +122,12 @@ def cmd_synthesize(args) -> int:
     result = synthesize(model, segments, fps=args.fps, method=args.method, lam=args.lam,
                         inventory=inventory)
     out = Path(args.output) if args.output else None
-    if out is not None and out.suffix.lower() in (".glb", ".csv"):
-        formats = importlib.import_module("worker.formats")
-        data, _ = formats.render(result, model, out.suffix.lower().lstrip("."))
-        out.write_bytes(data)
+    fmt = formats.format_for_path(out) if out is not None else "curves"
+    data, _ = formats.render(result, args.model, fmt, extra)
+    if out is None:
+        sys.stdout.write(data.decode() + "\n")
     else:
-        doc = result.to_json(args.model, model.channels)
-        doc.update(extra)
-        text = json.dumps(doc)
-        if out is None:
-            print(text)
-        else:
-            out.write_text(text)
+        out.write_bytes(data)
     if out is not None:
         levels = {}
         for s in result.segments:
@@ -147,8 +141,9 @@ def cmd_evaluate(args) -> int:
     from tqdm import tqdm
 
     from model_store.corpus import load_corpus
-    from worker.evaluate import evaluate_model, plot_figure1
-    from worker.synthesis import METHODS
+    from animeme.evaluate import evaluate_model
+    from animeme.synthesis import METHODS
+    from animeme_formats.report import plot_figure1
 
     model = _load_model(args.model)
     corpus = load_corpus(args.corpus, kind=model.kind)
@@ -203,9 +198,9 @@ def cmd_info(args) -> int:
     for k, v in info.items():
         print(f"{k:>18}: {v}")
     inv = model.inventories["phones"]
-    print(f"{'coverage':>18}: {len(inv.tri.keys)} triphones ({int((inv.tri.count >= 2).sum())} with >= 2), "
-          f"{len(inv.bi.keys)} left biphones ({int((inv.bi.count >= 2).sum())} with >= 2), "
-          f"{len(inv.uni.keys)} phones")
+    print(f"{'coverage':>18}: {len(inv.triphone.keys)} triphones "
+          f"({int((inv.triphone.count >= 2).sum())} with >= 2), {len(inv.biphone.keys)} left "
+          f"biphones ({int((inv.biphone.count >= 2).sum())} with >= 2), {len(inv.phone.keys)} phones")
     if model.meta.get("attribution"):
         print(f"{'attribution':>18}: {model.meta['attribution']}")
     return 0
@@ -213,7 +208,7 @@ def cmd_info(args) -> int:
 
 def cmd_report(args) -> int:
     from model_store.corpus import load_corpus
-    from worker.report import write_report
+    from animeme_formats.report import write_report
 
     pairs = []
     for item in args.pair:
@@ -246,7 +241,7 @@ def cmd_synthetic_corpus(args) -> int:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    from worker.synthesis import METHODS
+    from animeme.synthesis import METHODS
 
     p = argparse.ArgumentParser(prog="animeme", description="Data-faithful 3D lip-sync.")
     sub = p.add_subparsers(dest="command", required=True)
@@ -304,14 +299,8 @@ def build_parser() -> argparse.ArgumentParser:
     g.add_argument("--kind", choices=("points", "weights"), default="points")
     g.set_defaults(func=cmd_synthetic_corpus)
 
-    for mod in PLUGINS:
-        try:
-            plugin = importlib.import_module(mod)
-        except ModuleNotFoundError as exc:
-            if exc.name != mod:
-                raise
-            continue
-        plugin.register(sub)
+    capture.register(sub)
+    service.register(sub)
     return p
 
 

@@ -36,14 +36,16 @@ from functools import cached_property
 
 import numpy as np
 
+from animeme.animemes import GRID, LEVELS, N_COEF, context_keys, fallback, neighbours
 from animeme.errors import InvalidInput
+from animeme.model import Model
 from animeme.phones import SIL
-from model_store.animemes import GRID, N_COEF, bi_key, tri_key
-from model_store.format import Model
-from worker.inputs import Segment
-from worker.solver import smooth_solve
+from animeme.segments import Segment
+from animeme.solver import smooth_solve
+from animeme.visemes import SCHEMES, substitute
 
 METHODS = ("cstv", "citv", "flat", "dominance")
+FPS_MAX = 1000.0               # the output frame rates synthesis accepts: (0, FPS_MAX]
 TAU0_S = 0.1
 _POW = np.arange(N_COEF)
 
@@ -70,30 +72,18 @@ class Synthesis:
         ~1400 channels, and a GLB carries the weights, not the points)."""
         return self.model.decode(self.weights)
 
-    def to_json(self, model_name: str, channels: Sequence[str]) -> dict:
-        """The CLI's OUT.json / the API's curves result."""
-        return {
-            "model": model_name, "method": self.method, "fps": self.fps, "duration": self.duration,
-            "inventory": self.inventory, "lambda": self.lam, "clipped": self.clipped,
-            "channels": list(channels),
-            "frames": np.round(self.values.astype(np.float64), 5).tolist(),   # float64: short reprs
-            "phonemes": self.segments,
-        }
 
-
-def _silence_unit(inventory: str) -> str:
+def silence_unit(inventory: str) -> str:
+    """The unit that stands for silence in ``inventory`` (``SIL``, or a scheme's label)."""
     if inventory == "phones":
         return SIL
-    try:
-        from animeme.visemes import SCHEMES
-        return SCHEMES[inventory.split(":", 1)[1]][SIL]
-    except (ImportError, KeyError, IndexError):
-        return SIL
+    scheme = SCHEMES.get(inventory.split(":", 1)[-1])
+    return scheme[SIL] if scheme else SIL
 
 
 def _tile(segments: Sequence, inventory: str) -> list[tuple[str, float, float]]:
     """Segments as (unit, start, end) tiling [0, end]; gaps become silence."""
-    sil = _silence_unit(inventory)
+    sil = silence_unit(inventory)
     out: list[tuple[str, float, float]] = []
     t = 0.0
     for sg in segments:
@@ -116,14 +106,11 @@ def _check_units(model: Model, phones: list[tuple[str, float, float]], inventory
     if inventory not in model.inventories:
         raise InvalidInput(f"`inventory` {inventory!r} is not in model {model.name!r}; "
                            f"available: {sorted(model.inventories)}")
-    units = set(model.inventories[inventory].uni.keys)
+    units = set(model.inventories[inventory].units)
     out, subs = [], {}
     for i, (p, s, e) in enumerate(phones):
         if p not in units:
-            used = None
-            if inventory == "phones":
-                from animeme.visemes import substitute
-                used = substitute(p, units)
+            used = substitute(p, units) if inventory == "phones" else None
             if used is None:
                 raise InvalidInput(f"`phonemes`: {p!r} has no data in model {model.name!r} "
                                    f"(inventory {inventory}); its units are: {' '.join(sorted(units))}")
@@ -134,54 +121,34 @@ def _check_units(model: Model, phones: list[tuple[str, float, float]], inventory
 
 
 def _choose(model: Model, phones, method: str, inventory: str):
-    """Per phone: (level name, table, row) following the context hierarchy."""
+    """Per phone: (level name, table, row) by the context rule ``animemes.fallback``."""
     inv = model.inventories[inventory]
-    tri_ix, bi_ix, uni_ix, flat_ix = model.indices[inventory]
-    min_count = int(model.params.get("min_count", 2))
     names = [p[0] for p in phones]
-    prev = [SIL if inventory == "phones" else _silence_unit(inventory)] + names[:-1]
-    nxt = names[1:] + [prev[0]]
+    if method in ("flat", "dominance"):
+        ix = inv.flat.index()
+        return [("flat", inv.flat, ix[p]) for p in names]
+    levels = LEVELS if method == "cstv" else ("phone",)
+    tables = inv.levels
     picks = []
-    for p, a, c in zip(names, prev, nxt):
-        if method in ("flat", "dominance"):
-            picks.append(("flat", inv.flat, flat_ix[p]))
-            continue
-        if method == "cstv":
-            r = tri_ix.get(tri_key(a, p, c))
-            if r is not None and inv.tri.count[r] >= min_count:
-                picks.append(("triphone", inv.tri, r))
-                continue
-            r = bi_ix.get(bi_key(a, p))
-            if r is not None and inv.bi.count[r] >= min_count:
-                picks.append(("biphone", inv.bi, r))
-                continue
-        picks.append(("phone", inv.uni, uni_ix[p]))
+    for ctx in neighbours(names, silence_unit(inventory)):
+        level, row = fallback(tables, context_keys(*ctx), model.params.min_count, levels)
+        picks.append((level, tables[level], row))
     return picks
 
 
-_KEY_ORDER = {"triphone": ("tri", "bi", "uni"), "biphone": ("bi", "uni"), "phone": ("uni",)}
-
-
 def _keyposes(model: Model, phones, picks, inventory: str) -> list[tuple[int, object, int]]:
-    """(phone index, KeyLevel, row) of the closure keypose of every bilabial phone, taken at
-    the animeme's own context level or the next coarser one that has it."""
+    """(phone index, KeyLevel, row) of the closure keypose of every bilabial phone, by the
+    same context rule, starting at the level its animeme came from."""
     kp = model.inventories[inventory].keyposes
     if not kp:
         return []
-    sil = _silence_unit(inventory)
     names = [p[0] for p in phones]
     out = []
-    for n, (name, pick) in enumerate(zip(names, picks)):
-        if name not in kp["uni"].index():
-            continue
-        prev = names[n - 1] if n else sil
-        nxt = names[n + 1] if n + 1 < len(names) else sil
-        keys = {"tri": tri_key(prev, name, nxt), "bi": bi_key(prev, name), "uni": name}
-        for lvl in _KEY_ORDER.get(pick[0], ()):
-            row = kp[lvl].index().get(keys[lvl])
-            if row is not None and (lvl == "uni" or kp[lvl].count[row] >= int(model.params.get("min_count", 2))):
-                out.append((n, kp[lvl], row))
-                break
+    for n, (ctx, pick) in enumerate(zip(neighbours(names, silence_unit(inventory)), picks)):
+        found = fallback(kp, context_keys(*ctx), model.params.min_count,
+                         LEVELS[LEVELS.index(pick[0]):])
+        if found is not None:
+            out.append((n, kp[found[0]], found[1]))
     return out
 
 
@@ -207,17 +174,17 @@ def _targets(model: Model, phones, picks, t: np.ndarray, lead: float, keys=()):
     pi = np.concatenate([i, empty])
     ti = np.concatenate([tau, np.full(empty.size, 0.5)])
     n[empty] = 1
-    Dphone = n.astype(np.float64) ** -float(model.params.get("d_power", 1.0))   # per frame of phone i
+    Dphone = n.astype(np.float64) ** -float(model.params.d_power)   # per frame of phone i
     D = Dphone[pi]
     mu, V = _eval_stats(model, picks, pi, ti)
-    floor = model.params["var_floor"] * model.weight_var
+    floor = model.params.var_floor * model.weight_var
     V = np.maximum(V, floor)
     w = D[:, None] / V
     a, b = w[:J].copy(), (w * mu)[:J]                    # the first J pairs are frames 0..J-1
     if empty.size:
         np.add.at(a, fi[J:], w[J:])
         np.add.at(b, fi[J:], (w * mu)[J:])
-    cw = float(model.params.get("closure_weight", 0.0))
+    cw = float(model.params.closure_weight)
     if keys and cw > 0:
         ph = np.array([k[0] for k in keys])
         pose = np.stack([k[1].pose[k[2]] for k in keys])
@@ -225,7 +192,7 @@ def _targets(model: Model, phones, picks, t: np.ndarray, lead: float, keys=()):
         tk = s[ph] + np.array([k[1].tau[k[2]] for k in keys]) * dur[ph]
         # hold the closure over +-closure_hold_s (a bilabial closure lasts tens of ms, and a
         # one-frame target could fall between output frames)
-        h = int(round(float(model.params.get("closure_hold_s", 0.02)) * rate))
+        h = int(round(float(model.params.closure_hold_s) * rate))
         offs = np.arange(-h, h + 1)
         fk = np.clip(np.rint((tk - t[0]) * rate).astype(int)[:, None] + offs, 0, J - 1)   # (K, H)
         wk = cw * Dphone[ph][:, None] / kvar
@@ -264,9 +231,10 @@ def _eval_stats(model: Model, picks, pi: np.ndarray, ti: np.ndarray):
 
 
 def _dominance(model: Model, phones, picks, t: np.ndarray, lead: float) -> np.ndarray:
-    """Cohen-Massaro: y(t) = sum_i D_i(t) T_i / sum_i D_i(t), D_i = exp(-theta (|t-c_i|/w_i)^c)."""
-    theta = float(model.params["dominance"]["theta"])
-    c = float(model.params["dominance"]["c"])
+    """Cohen-Massaro: y(t) = sum_i g_i(t) T_i / sum_i g_i(t), g_i = exp(-theta (|t-c_i|/w_i)^c)
+    (the dominance functions; ``g``, as ``D`` is the phone-length weight)."""
+    theta = float(model.params.dominance_theta)
+    c = float(model.params.dominance_c)
     T = _gather(picks, "mean")                                      # (L, N) flat targets
     s = np.array([p[1] for p in phones]) - lead
     e = np.array([p[2] for p in phones]) - lead
@@ -275,10 +243,10 @@ def _dominance(model: Model, phones, picks, t: np.ndarray, lead: float) -> np.nd
     for a in range(0, t.size, 2048):                                # bounded memory
         tt = t[a:a + 2048]
         dist = np.abs(tt[None, :] - centre[:, None]) / half[:, None]
-        logd = -theta * dist ** c
-        logd -= logd.max(axis=0, keepdims=True)
-        Dm = np.exp(logd)
-        out[a:a + 2048] = (Dm.T @ T) / Dm.sum(axis=0)[:, None]
+        log_g = -theta * dist ** c
+        log_g -= log_g.max(axis=0, keepdims=True)
+        g = np.exp(log_g)
+        out[a:a + 2048] = (g.T @ T) / g.sum(axis=0)[:, None]
     return out
 
 
@@ -301,7 +269,7 @@ def synthesize(model: Model, segments: Sequence, fps: float = 60.0, method: str 
     Parameters
     ----------
     model : the built model.
-    segments : ``Segment`` list (from ``worker.inputs.parse_phonemes``) or (unit, start_s,
+    segments : ``Segment`` list (from ``animeme.segments.parse_phonemes``) or (unit, start_s,
         end_s) tuples, sorted and non-overlapping; gaps are filled with silence.
     fps : output frame rate (> 0); frame k is at ``k / fps``.
     method : one of METHODS.
@@ -311,8 +279,8 @@ def synthesize(model: Model, segments: Sequence, fps: float = 60.0, method: str 
     """
     if method not in METHODS:
         raise InvalidInput(f"`method` must be one of {', '.join(METHODS)}; got {method!r}")
-    if isinstance(fps, bool) or not isinstance(fps, (int, float)) or not (0 < fps <= 1000):
-        raise InvalidInput(f"`fps` must be a number in (0, 1000], got {fps!r}")
+    if isinstance(fps, bool) or not isinstance(fps, (int, float)) or not (0 < fps <= FPS_MAX):
+        raise InvalidInput(f"`fps` must be a number in (0, {FPS_MAX:g}], got {fps!r}")
     if lam is not None and (isinstance(lam, bool) or not np.isfinite(lam) or lam < 0):
         raise InvalidInput(f"`lambda` must be a finite number >= 0, got {lam!r}")
     if not segments:
@@ -322,10 +290,10 @@ def synthesize(model: Model, segments: Sequence, fps: float = 60.0, method: str 
     if n_frames is None:
         n_frames = max(1, int(np.ceil(duration * fps - 1e-9)))
     t_out = np.arange(n_frames) / fps
-    rate = max(float(model.params.get("solve_rate", 60.0)), float(fps))
+    rate = max(float(model.params.solve_rate), float(fps))
     J = max(2, int(np.ceil(max(duration, t_out[-1]) * rate - 1e-9)) + 1)
     t = np.arange(J) / rate
-    lead = float(model.params.get("av_lead_s", 0.0))
+    lead = float(model.params.av_lead_s)
     picks = _choose(model, phones, method, inventory)
     used_lam = None
     if method == "dominance":
@@ -333,7 +301,7 @@ def synthesize(model: Model, segments: Sequence, fps: float = 60.0, method: str 
     else:
         keys = _keyposes(model, phones, picks, inventory) if method == "cstv" else []
         a, b = _targets(model, phones, picks, t, lead, keys)
-        k = int(model.params.get("diff_order", 2))
+        k = int(model.params.diff_order)
         used_lam = float(model.lam[method] if lam is None else lam)
         lam_d = used_lam * (TAU0_S * rate) ** (2 * k - 1) / model.weight_var
         y = _resample(smooth_solve(a, b, lam_d, k), t, t_out)

@@ -6,18 +6,23 @@ phone of one or two frames still yields M samples), then fitted per basis dimens
 degree-5 polynomial in the normalised time ``tau`` (monomials ``tau^0..tau^5``; with M >= 11
 samples on [0, 1] the least-squares problem is well conditioned, cond ~ 1e4).
 
-Context tables group the occurrences three ways: triphone ``prev-ph+next``, left biphone
-``prev-ph`` and the phone alone ``ph``. Each group stores its count, the mean coefficients
+Context tables group the occurrences three ways (``LEVELS``): ``triphone`` ``prev-ph+next``
+(the paper's bi-sensitive context), left ``biphone`` ``prev-ph`` (uni-sensitive) and ``phone``
+alone (context-insensitive). Each group stores its count, the mean coefficients
 (so the instantaneous mean ``mu(tau)`` is the mean polynomial) and the instantaneous
 variance ``V(tau)`` sampled on a grid of ``G`` normalised times (the across-occurrence
 variance of the fitted trajectories, ddof=1 where count >= 2; linear interpolation between
 grid points at synthesis). Flat (Ezzat) statistics are the mean and variance of each
 occurrence's mean pose. Unit labels can be mapped (e.g. phones -> visemes) before grouping.
+
+``fallback`` is the one rule (4.3) that picks a level for a phone in its context, used for
+the animeme targets and for the closure keyposes alike: the most specific level whose row
+has ``count >= min_count``; the phone level needs only to exist.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -28,6 +33,7 @@ DEGREE = 5
 N_COEF = DEGREE + 1
 N_SAMPLES = 21
 GRID = 11
+LEVELS = ("triphone", "biphone", "phone")      # most specific first
 
 
 def tri_key(prev: str, ph: str, nxt: str) -> str:
@@ -36,6 +42,29 @@ def tri_key(prev: str, ph: str, nxt: str) -> str:
 
 def bi_key(prev: str, ph: str) -> str:
     return f"{prev}-{ph}"
+
+
+def context_keys(prev: str, ph: str, nxt: str) -> dict[str, str]:
+    """The key of ``ph`` between ``prev`` and ``nxt`` at every level of ``LEVELS``."""
+    return {"triphone": tri_key(prev, ph, nxt), "biphone": bi_key(prev, ph), "phone": ph}
+
+
+def neighbours(units: Sequence[str], edge: str) -> list[tuple[str, str, str]]:
+    """``(prev, unit, next)`` of every unit of a sequence; ``edge`` (silence) pads both ends."""
+    units = list(units)
+    return list(zip([edge] + units[:-1], units, units[1:] + [edge]))
+
+
+def fallback(tables: Mapping[str, "_Keyed"], keys: Mapping[str, str], min_count: int,
+             levels: Sequence[str] = LEVELS) -> tuple[str, int] | None:
+    """``(level, row)`` of the first of ``levels`` whose table has ``keys[level]`` with
+    ``count >= min_count`` (the ``phone`` level: any count); None if none has it."""
+    for level in levels:
+        table = tables.get(level)
+        row = None if table is None else table.index().get(keys[level])
+        if row is not None and (level == "phone" or table.count[row] >= min_count):
+            return level, row
+    return None
 
 
 def powers(tau: np.ndarray) -> np.ndarray:
@@ -174,7 +203,7 @@ class Level(_Keyed):
 
 
 @dataclass(frozen=True)
-class Flat:
+class Flat(_Keyed):
     keys: tuple[str, ...]
     count: np.ndarray       # (K,)
     mean: np.ndarray        # (K, N)
@@ -196,19 +225,24 @@ class KeyLevel(_Keyed):
 class Inventory:
     """The statistics of one unit inventory (phones, or the visemes of one scheme)."""
 
-    tri: Level
-    bi: Level
-    uni: Level
+    triphone: Level
+    biphone: Level
+    phone: Level
     flat: Flat
     dur_keys: tuple[str, ...]
     dur_mean: np.ndarray    # (K,) seconds
     dur_std: np.ndarray     # (K,)
     dur_count: np.ndarray   # (K,)
-    keyposes: dict | None = None   # {"tri"|"bi"|"uni": KeyLevel} for bilabial units
+    keyposes: Mapping[str, KeyLevel] | None = None   # LEVELS -> KeyLevel, bilabial units
 
     @property
     def units(self) -> tuple[str, ...]:
-        return self.uni.keys
+        return self.phone.keys
+
+    @property
+    def levels(self) -> dict[str, Level]:
+        """The context tables by level name (``LEVELS``)."""
+        return {"triphone": self.triphone, "biphone": self.biphone, "phone": self.phone}
 
 
 def _group(keys: list[str]) -> tuple[list[str], list[np.ndarray]]:
@@ -247,9 +281,9 @@ def build_inventory(occ: Occurrences, label_map: Callable[[str], str] | None = N
     ph = [m(p) for p in occ.phone]
     pv = [m(p) for p in occ.prev]
     nx = [m(p) for p in occ.next]
-    keys = {"tri": [tri_key(a, b, c) for a, b, c in zip(pv, ph, nx)],
-            "bi": [bi_key(a, b) for a, b in zip(pv, ph)], "uni": ph}
-    tri, bi, uni = (_level(keys[lvl], occ.coef) for lvl in ("tri", "bi", "uni"))
+    keys = {"triphone": [tri_key(a, b, c) for a, b, c in zip(pv, ph, nx)],
+            "biphone": [bi_key(a, b) for a, b in zip(pv, ph)], "phone": ph}
+    tri, bi, uni = (_level(keys[lvl], occ.coef) for lvl in LEVELS)
     names, groups = _group(ph)
     fcount = np.array([len(g) for g in groups], dtype=np.int64)
     flat = Flat(tuple(names), fcount, *_mean_var(occ.pose, groups))
@@ -302,7 +336,7 @@ def shrink_inventory(inv: Inventory, kappa: float) -> Inventory:
     """
     if kappa <= 0:
         return inv
-    bi = _shrink_level(inv.bi, inv.uni, lambda k: k.split("-", 1)[1], kappa)
-    tri = _shrink_level(inv.tri, bi, lambda k: k.split("+", 1)[0], kappa)
-    return Inventory(tri, bi, inv.uni, inv.flat, inv.dur_keys, inv.dur_mean, inv.dur_std,
+    bi = _shrink_level(inv.biphone, inv.phone, lambda k: k.split("-", 1)[1], kappa)
+    tri = _shrink_level(inv.triphone, bi, lambda k: k.split("+", 1)[0], kappa)
+    return Inventory(tri, bi, inv.phone, inv.flat, inv.dur_keys, inv.dur_mean, inv.dur_std,
                      inv.dur_count, inv.keyposes)

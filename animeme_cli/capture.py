@@ -1,6 +1,6 @@
 """Capture commands of the ``animeme`` CLI: ``ingest-video``, ``ingest-arkit``, ``split-corpus``.
 
-``animeme/cli.py`` calls ``register(subparsers)``. Heavy imports (mediapipe, pocketsphinx,
+``animeme_cli.main`` calls ``register(subparsers)``. Heavy imports (mediapipe, pocketsphinx,
 PyAV) happen inside the commands, so ``animeme --help`` works without the capture extra.
 """
 
@@ -12,8 +12,9 @@ import sys
 from pathlib import Path
 
 from animeme.errors import InvalidInput
+from model_store.registry import BUILTIN_DIR
 
-DEFAULT_SPLIT = Path(__file__).resolve().parents[1] / "models" / "grid-s1-split.json"
+DEFAULT_SPLIT = BUILTIN_DIR / "grid-s1-split.json"
 
 
 def register(sub) -> None:

@@ -1,0 +1,46 @@
+"""The one build: corpus -> tuned model (METHOD.md Build, steps 1-7).
+
+``build`` prepares the corpus (basis, per-frame weights), chooses every synthesis parameter
+on held-out *training* utterances (``animeme.tuning.tune``) and assembles the final model
+from all training utterances with them. The ``animeme build`` command and a corpus uploaded
+through ``POST /v1/models`` both call it, so a model is the same whichever way it was made.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+from animeme.assemble import Progress, assemble, prepare
+from animeme.corpus import Corpus
+from animeme.errors import InvalidInput
+from animeme.model import Model
+from animeme.params import SOLVED_METHODS, Params
+from animeme.tuning import LEADS, tune
+
+
+def build(corpus: Corpus, n_basis: int | None = None, lam: float | None = None,
+          name: str = "model", leads: Sequence[float] = LEADS,
+          progress: Progress | None = None) -> Model:
+    """Prepare, tune on held-out training utterances, assemble.
+
+    Parameters
+    ----------
+    corpus : the training corpus (points or weights).
+    n_basis : basis size for a point corpus (default: 99 % of the variance).
+    lam : a fixed lambda for every solved method instead of tuning (every other parameter
+        then keeps its ``Params`` default).
+    leads : audio-visual lead candidates (s) for tuning.
+    progress : ``progress(stage, fraction)`` callback.
+    """
+    if lam is not None and (isinstance(lam, bool) or not lam >= 0):
+        raise InvalidInput(f"`lambda` must be a number >= 0 or 'auto', got {lam!r}")
+    note = progress or (lambda stage, frac: None)
+    prep = prepare(corpus, n_basis=n_basis, progress=note)
+    if lam is None:
+        params, table = tune(prep, leads=leads, progress=note)
+    else:
+        params, table = Params(lam={m: lam for m in SOLVED_METHODS}), {"note": f"lambda fixed at {lam}"}
+    note("assemble", 0.95)
+    model = assemble(prep, params, name=name, meta={"tuning": table})
+    note("done", 1.0)
+    return model

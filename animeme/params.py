@@ -1,0 +1,85 @@
+"""The model's synthesis parameters: one typed, frozen object with its defaults written once.
+
+Every parameter that held-out tuning chooses (METHOD.md step 7 and the extensions of
+docs/method.md) is a field here; a built model stores the chosen ones (``Model.params``) and
+the HDF5 file keeps them as JSON (``to_dict`` / ``from_dict``; a file written before a field
+existed reads that field's default, which is the value that file's synthesis used).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from types import MappingProxyType
+from typing import Any
+
+from animeme.errors import InvalidInput
+
+SOLVED_METHODS = ("cstv", "citv", "flat")     # the methods that use lambda (dominance does not)
+
+
+def _lams(value: float = 1.0) -> Mapping[str, float]:
+    return MappingProxyType({m: float(value) for m in SOLVED_METHODS})
+
+
+@dataclass(frozen=True)
+class Params:
+    """Synthesis parameters of one model.
+
+    lam : smoothness weight per solved method (Eq. 2's lambda, scaled as in ``synthesis``).
+    var_floor : ``V_t >= var_floor * weight_var_d``.
+    av_lead_s : lips lead the sound by this much (s); the build cut the occurrences with it.
+    dominance_theta, dominance_c : the Cohen-Massaro baseline's constants.
+    solve_rate : internal synthesis grid (Hz).
+    diff_order : k of the ``Delta^k`` smoothness term.
+    min_count : a context level is used when its count >= min_count (paper: 2).
+    shrink : pseudo-occurrences pulling sparse contexts toward their parent level (paper: 0).
+    d_power : ``D_t = n_i^-d_power`` for the n_i frames of phone i (paper: 1).
+    closure_weight : weight of the bilabial closure keypose target (paper: 0, none).
+    closure_hold_s : the keypose target covers +- this around its time.
+    """
+
+    lam: Mapping[str, float] = field(default_factory=_lams)
+    var_floor: float = 0.02
+    av_lead_s: float = 0.0
+    dominance_theta: float = 1.0
+    dominance_c: float = 1.0
+    solve_rate: float = 60.0
+    diff_order: int = 2
+    min_count: int = 2
+    shrink: float = 0.0
+    d_power: float = 1.0
+    closure_weight: float = 0.0
+    closure_hold_s: float = 0.02
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "lam", MappingProxyType({**_lams(), **{k: float(v) for k, v in dict(self.lam).items()}}))
+
+    def replace(self, **changes: Any) -> "Params":
+        """A copy with ``changes`` (``lam`` may be a partial mapping, merged into this one)."""
+        if "lam" in changes:
+            changes["lam"] = {**self.lam, **dict(changes["lam"])}
+        return dataclasses.replace(self, **changes)
+
+    def to_dict(self) -> dict[str, Any]:
+        """The JSON form stored in a model file (``lam`` and ``dominance`` nested)."""
+        d = {f.name: getattr(self, f.name) for f in dataclasses.fields(self)}
+        d["lam"] = dict(self.lam)
+        d["dominance"] = {"theta": d.pop("dominance_theta"), "c": d.pop("dominance_c")}
+        return d
+
+    @classmethod
+    def from_dict(cls, d: Mapping[str, Any]) -> "Params":
+        """Read ``to_dict``'s form; unknown keys are an InvalidInput naming them."""
+        d = dict(d)
+        dom = d.pop("dominance", None) or {}
+        if "theta" in dom:
+            d["dominance_theta"] = dom["theta"]
+        if "c" in dom:
+            d["dominance_c"] = dom["c"]
+        names = {f.name for f in dataclasses.fields(cls)}
+        unknown = sorted(set(d) - names)
+        if unknown:
+            raise InvalidInput(f"unknown model parameters {unknown}; known: {sorted(names)}")
+        return cls(**d)
