@@ -20,11 +20,13 @@ WORKDIR /app
 COPY pyproject.toml ./
 COPY animeme ./animeme
 COPY model_store ./model_store
+COPY animeme_formats ./animeme_formats
 COPY worker ./worker
 COPY service ./service
+COPY animeme_cli ./animeme_cli
 # The built-in models (model_store/models/*.h5) and the demo page (service/static) are
 # package data and come with the install.
-RUN pip install . && python -c "import service.app, worker.tasks, model_store.registry"
+RUN pip install . && python -c "import service.app, worker.tasks, model_store.registry, animeme_cli.main"
 
 RUN useradd --create-home --uid 10001 animeme \
     && mkdir -p /data/models \

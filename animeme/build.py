@@ -33,7 +33,7 @@ def build(corpus: Corpus, n_basis: int | None = None, lam: float | None = None,
     progress : ``progress(stage, fraction)`` callback.
     """
     if lam is not None and (isinstance(lam, bool) or not lam >= 0):
-        raise InvalidInput(f"`lambda` must be a number >= 0 or 'auto', got {lam!r}")
+        raise InvalidInput(f"`lam` (lambda) must be a number >= 0 or 'auto', got {lam!r}")
     note = progress or (lambda stage, frac: None)
     prep = prepare(corpus, n_basis=n_basis, progress=note)
     if lam is None:

@@ -250,7 +250,7 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("corpus")
     b.add_argument("-o", "--output", required=True)
     b.add_argument("--basis", type=int, default=None, help="basis size (points; default: 99%% variance)")
-    b.add_argument("--lambda", dest="lam", default="auto", help="auto (held-out) or a number")
+    b.add_argument("--lam", "--lambda", dest="lam", default="auto", help="auto (held-out) or a number")
     b.add_argument("--name", default=None)
     b.add_argument("--channel-set", default=None)
     b.add_argument("--kind", choices=("points", "weights"), default=None)
@@ -268,7 +268,7 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--audio", default=None, help="with --text: also write the speech (WAV) here")
     s.add_argument("--method", choices=METHODS, default="cstv")
     s.add_argument("--fps", type=float, default=60.0)
-    s.add_argument("--lambda", dest="lam", type=float, default=None)
+    s.add_argument("--lam", "--lambda", dest="lam", type=float, default=None)
     s.add_argument("-o", "--output", default=None, help="OUT.json|.csv|.glb (default: JSON to stdout)")
     s.set_defaults(func=cmd_synthesize)
 

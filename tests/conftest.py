@@ -26,6 +26,17 @@ def shared() -> Path:
 
 
 @pytest.fixture(scope="session")
+def corpus_dir(tmp_path_factory) -> Path:
+    """A SYNTHETIC 30-utterance point corpus on disk (what an operator uploads)."""
+    from model_store.corpus import write_corpus
+    from model_store.synthetic import synthetic_corpus
+
+    d = tmp_path_factory.mktemp("corpus") / "speaker"
+    write_corpus(d, synthetic_corpus(30, seed=5))
+    return d
+
+
+@pytest.fixture(scope="session")
 def synthetic_train():
     from model_store.synthetic import synthetic_corpus
     return synthetic_corpus(300, seed=1)
@@ -39,7 +50,16 @@ def synthetic_test():
 
 @pytest.fixture(scope="session")
 def synthetic_model(synthetic_train):
-    """A tuned point model of the SYNTHETIC virtual speaker (300 utterances)."""
+    """A point model of the SYNTHETIC virtual speaker (300 utterances), untuned (default
+    ``Params``): what tests of the mechanics need, fast."""
+    from animeme.assemble import build_untuned
+    return build_untuned(synthetic_train, name="synthetic")
+
+
+@pytest.fixture(scope="session")
+def synthetic_tuned_model(synthetic_train):
+    """The same corpus through the one (tuned) build: for the tests that assert how the
+    methods order on held-out data."""
     from animeme.build import build
     return build(synthetic_train, name="synthetic")
 
@@ -52,7 +72,7 @@ def synthetic_model_path(synthetic_model, tmp_path_factory) -> Path:
 
 @pytest.fixture(scope="session")
 def synthetic_weights_model():
-    """A tuned weight (ARKit-named) model of the SYNTHETIC virtual speaker."""
+    """A tuned weight (ARKit-named) model of the SYNTHETIC virtual speaker (ordering tests)."""
     from model_store.synthetic import synthetic_corpus
     from animeme.build import build
     return build(synthetic_corpus(200, seed=11, kind="weights"), name="synthetic-arkit")

@@ -21,16 +21,6 @@ from service.app import create_app
 from service.settings import Settings
 
 
-@pytest.fixture(scope="session")
-def corpus_dir(tmp_path_factory) -> Path:
-    from model_store.corpus import write_corpus
-    from model_store.synthetic import synthetic_corpus
-
-    d = tmp_path_factory.mktemp("corpus") / "speaker"
-    write_corpus(d, synthetic_corpus(30, seed=5))
-    return d
-
-
 def make_settings(tmp_path: Path, builtin_dir: Path, **kw: Any) -> Settings:
     base = dict(data_dir=tmp_path / "var", builtin_model_dir=builtin_dir, job_stale_s=1.0,
                 job_heartbeat_s=0.2)

@@ -15,6 +15,9 @@ def test_dockerfile_copies_what_exists_and_runs_the_cli() -> None:
     for src in re.findall(r"^COPY (\S+) ", text, flags=re.M):
         assert (REPO / src).exists(), f"Dockerfile copies {src}, which is not in the repo"
     assert 'CMD ["animeme", "serve", "--host", "0.0.0.0", "--port", "8000"]' in text
+    include = re.search(r"^include = \[(.*)\]", (REPO / "pyproject.toml").read_text(), re.M)
+    for package in re.findall(r'"(\w+)\*"', include.group(1)):   # every installed package
+        assert f"COPY {package} ./{package}" in text, f"Dockerfile does not copy {package}"
     assert "OPENBLAS_NUM_THREADS=1" in text
 
 

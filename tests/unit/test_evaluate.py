@@ -51,8 +51,8 @@ def test_refuses_other_kind(synthetic_model):
         evaluate_model(synthetic_model, c)
 
 
-def test_heldout_report_ordering(synthetic_model, synthetic_test):
-    r = evaluate_model(synthetic_model, synthetic_test)
+def test_heldout_report_ordering(synthetic_tuned_model, synthetic_test):
+    r = evaluate_model(synthetic_tuned_model, synthetic_test)
     f = r["methods"]
     for k in ("gamma", "disp_error", "lip_disp_error", "lve_mm"):
         assert f["cstv"][k] < f["citv"][k] < f["flat"][k], k

@@ -131,8 +131,8 @@ def _heldout_error(model, corpus, method):
     return float(np.mean(errs))
 
 
-def test_heldout_ordering_points(synthetic_model, synthetic_test):
-    e = {m: _heldout_error(synthetic_model, synthetic_test, m) for m in METHODS}
+def test_heldout_ordering_points(synthetic_tuned_model, synthetic_test):
+    e = {m: _heldout_error(synthetic_tuned_model, synthetic_test, m) for m in METHODS}
     assert e["cstv"] < e["citv"] < e["flat"]
     assert e["cstv"] < e["dominance"]
 
