@@ -283,13 +283,14 @@ def build_inventory(occ: Occurrences, label_map: Callable[[str], str] | None = N
     nx = [m(p) for p in occ.next]
     keys = {"triphone": [tri_key(a, b, c) for a, b, c in zip(pv, ph, nx)],
             "biphone": [bi_key(a, b) for a, b in zip(pv, ph)], "phone": ph}
-    tri, bi, uni = (_level(keys[lvl], occ.coef) for lvl in LEVELS)
+    levels = {lvl: _level(keys[lvl], occ.coef) for lvl in LEVELS}
     names, groups = _group(ph)
     fcount = np.array([len(g) for g in groups], dtype=np.int64)
     flat = Flat(tuple(names), fcount, *_mean_var(occ.pose, groups))
     dmean, dvar = _mean_var(occ.duration[:, None], groups)
     keyposes = _key_levels(occ, keys, ph) if occ.key_pose is not None else None
-    return Inventory(tri, bi, uni, flat, tuple(names), dmean[:, 0], np.sqrt(dvar[:, 0]), fcount, keyposes)
+    return Inventory(**levels, flat=flat, dur_keys=tuple(names), dur_mean=dmean[:, 0],
+                     dur_std=np.sqrt(dvar[:, 0]), dur_count=fcount, keyposes=keyposes)
 
 
 def _key_levels(occ: Occurrences, keys: dict[str, list[str]], units: list[str]) -> dict | None:

@@ -127,7 +127,7 @@ def _read_level(g: h5py.Group, N: int, where: str) -> Level:
 
 
 def _read_inventory(g: h5py.Group, N: int, where: str) -> Inventory:
-    tri, bi, uni = (_read_level(g[_GROUP[lv]], N, f"{where}/{_GROUP[lv]}") for lv in LEVELS)
+    levels = {lv: _read_level(g[_GROUP[lv]], N, f"{where}/{_GROUP[lv]}") for lv in LEVELS}
     fl = g["flat"]
     fkeys = _strs(fl["keys"])
     flat = Flat(fkeys, _ro(fl["count"][()]), _ro(fl["mean"][()].astype(np.float64)),
@@ -147,8 +147,8 @@ def _read_inventory(g: h5py.Group, N: int, where: str) -> Inventory:
             if kl.pose.shape != (len(kl.keys), N) or kl.tau.shape != (len(kl.keys),):
                 raise ModelFormatError(f"{where}/keyposes/{grp}: inconsistent shapes")
             keyposes[lvl] = kl
-    return Inventory(tri, bi, uni, flat, _strs(d["keys"]), _ro(d["mean"][()]), _ro(d["std"][()]),
-                     _ro(d["count"][()]), keyposes)
+    return Inventory(**levels, flat=flat, dur_keys=_strs(d["keys"]), dur_mean=_ro(d["mean"][()]),
+                     dur_std=_ro(d["std"][()]), dur_count=_ro(d["count"][()]), keyposes=keyposes)
 
 
 def load_model(path: str | os.PathLike) -> Model:

@@ -15,8 +15,10 @@ from typing import Annotated, Any
 
 from fastapi import Depends, Request
 
+from model_store.registry import Registry
 from service.settings import Settings
 from worker import tasks
+from worker.jobs import JobStore
 from worker.queue import queue_depth
 
 logger = logging.getLogger("animeme.service")
@@ -48,11 +50,11 @@ class Runtime:
         self.warmed = threading.Event()
 
     @property
-    def registry(self):
+    def registry(self) -> Registry:
         return self.ctx.registry
 
     @property
-    def jobs(self):
+    def jobs(self) -> JobStore:
         return self.ctx.jobs
 
     def start(self) -> None:
@@ -151,4 +153,14 @@ def get_runtime(request: Request) -> Runtime:
     return request.app.state.runtime
 
 
+def get_registry(request: Request) -> Registry:
+    return request.app.state.runtime.registry
+
+
+def get_job_store(request: Request) -> JobStore:
+    return request.app.state.runtime.jobs
+
+
 RuntimeDep = Annotated[Runtime, Depends(get_runtime)]
+RegistryDep = Annotated[Registry, Depends(get_registry)]
+JobStoreDep = Annotated[JobStore, Depends(get_job_store)]

@@ -6,7 +6,7 @@ the extractor version and model bundle), so a repeated ingest does not re-track:
 =================  =================  ==================================================
 key                shape / dtype      meaning
 =================  =================  ==================================================
-``landmarks``      (T, 478, 3) f32    image coordinates in pixels: x*W, y*H, z*W (MediaPipe's
+``landmarks``      (T, 478, 3) f32    image coordinates in pixels: x*width, y*height, z*width (MediaPipe's
                                       z is on the scale of x); NaN where not detected
 ``blendshapes``    (T, 52) f32        MediaPipe blendshape scores, names in ``blendshape_names``
 ``matrices``       (T, 4, 4) f32      facial transformation matrix (canonical face -> camera, cm)
@@ -97,7 +97,7 @@ class RawTrack:
 
 
 def decode_frames(video: str | os.PathLike):
-    """Yield ``(time_s, rgb (H, W, 3) uint8)`` for every video frame, upright (the display
+    """Yield ``(time_s, rgb (height, width, 3) uint8)`` for every video frame, upright (the display
     rotation applied); also return fps.
 
     Returns ``(fps, iterator)``. Raises CaptureError if the file has no video stream.

@@ -6,7 +6,7 @@ from fastapi import APIRouter, Response
 
 from service.auth import SynthesizeScope
 from service.errors import JobNotReady
-from service.runtime import RuntimeDep
+from service.runtime import JobStoreDep
 from service.schemas import ErrorResponse, JobStatusResponse
 from worker.jobs import Job
 
@@ -24,8 +24,8 @@ def job_response(job: Job) -> JobStatusResponse:
 
 @router.get("/{job_id}", response_model=JobStatusResponse,
             responses={404: {"model": ErrorResponse}})
-async def get_job(job_id: str, rt: RuntimeDep, _: SynthesizeScope) -> JobStatusResponse:
-    return job_response(rt.jobs.get(job_id))
+async def get_job(job_id: str, jobs: JobStoreDep, _: SynthesizeScope) -> JobStatusResponse:
+    return job_response(jobs.get(job_id))
 
 
 @router.get("/{job_id}/result", response_class=Response,
@@ -33,10 +33,10 @@ async def get_job(job_id: str, rt: RuntimeDep, _: SynthesizeScope) -> JobStatusR
                              "new model version of a build)"},
                        404: {"model": ErrorResponse},
                        409: {"model": ErrorResponse, "description": "Not finished, or failed"}})
-async def get_result(job_id: str, rt: RuntimeDep, _: SynthesizeScope) -> Response:
-    job = rt.jobs.get(job_id)
+async def get_result(job_id: str, jobs: JobStoreDep, _: SynthesizeScope) -> Response:
+    job = jobs.get(job_id)
     if job.status != "succeeded":
         why = f": {job.error}" if job.error else ""
         raise JobNotReady(f"job {job_id} is {job.status}{why}", job_response(job).model_dump())
-    media, body = rt.jobs.result(job_id)
+    media, body = jobs.result(job_id)
     return Response(body, media_type=media)

@@ -13,11 +13,11 @@ from fastapi.concurrency import run_in_threadpool
 from fastapi.responses import JSONResponse
 
 from animeme.errors import InvalidInput
-from model_store.registry import ModelVersion, check_name
+from model_store.registry import ModelVersion, Registry, check_name
 from service.auth import AdminScope, SynthesizeScope
 from service.errors import LimitExceeded
 from service.routers.jobs import job_response
-from service.runtime import Runtime, RuntimeDep
+from service.runtime import RegistryDep, Runtime, RuntimeDep
 from service.schemas import (
     MODEL_REF,
     DeletedResponse,
@@ -45,30 +45,30 @@ def version_response(v: ModelVersion, default: ModelVersion | None) -> ModelVers
         meta={k: x for k, x in meta.items() if k not in _META_FIELDS})
 
 
-def _default(rt: Runtime) -> ModelVersion | None:
+def _default(registry: Registry) -> ModelVersion | None:
     try:
-        return rt.registry.get("default")
+        return registry.get("default")
     except Exception:
         return None
 
 
 @router.get("", response_model=ModelListResponse)
-async def list_models(rt: RuntimeDep, _: SynthesizeScope) -> ModelListResponse:
-    default = _default(rt)
-    versions = await run_in_threadpool(rt.registry.list)
-    return ModelListResponse(default=default.ref if default else rt.registry.default_ref(),
+async def list_models(registry: RegistryDep, _: SynthesizeScope) -> ModelListResponse:
+    default = _default(registry)
+    versions = await run_in_threadpool(registry.list)
+    return ModelListResponse(default=default.ref if default else registry.default_ref(),
                              models=[version_response(v, default) for v in versions])
 
 
 @router.get("/{ref}", response_model=ModelResponse, responses={404: {"model": ErrorResponse}})
-async def get_model(ref: str, rt: RuntimeDep, _: SynthesizeScope) -> ModelResponse:
+async def get_model(ref: str, registry: RegistryDep, _: SynthesizeScope) -> ModelResponse:
     """``name`` lists its versions; ``name@version`` (or ``default``) shows that one."""
     if not re.match(MODEL_REF, ref):
         raise InvalidInput(f"`model` {ref!r} is not a model reference (`name`, "
                            "`name@version` or `default`)")
-    default = _default(rt)
-    v = rt.registry.get(ref, field="model", allow_paths=False)  # 404 listing what exists
-    versions = rt.registry.versions(v.name)
+    default = _default(registry)
+    v = registry.get(ref, field="model", allow_paths=False)  # 404 listing what exists
+    versions = registry.versions(v.name)
     if "@" in ref or ref == "default":
         versions = [x for x in versions if x.path == v.path]
     return ModelResponse(name=v.name, default=default.ref if default else "",
@@ -77,9 +77,10 @@ async def get_model(ref: str, rt: RuntimeDep, _: SynthesizeScope) -> ModelRespon
 
 @router.delete("/{name}/{version}", response_model=DeletedResponse,
                responses={404: {"model": ErrorResponse}, 409: {"model": ErrorResponse}})
-async def delete_model(name: str, version: str, rt: RuntimeDep, _: AdminScope) -> DeletedResponse:
+async def delete_model(name: str, version: str, registry: RegistryDep,
+                       _: AdminScope) -> DeletedResponse:
     """Delete one version; refused (409) for a built-in model and for the default."""
-    v = await run_in_threadpool(rt.registry.delete, name, version)
+    v = await run_in_threadpool(registry.delete, name, version)
     return DeletedResponse(deleted=v.ref)
 
 
