@@ -26,6 +26,11 @@ Decisions the paper leaves open, fixed here:
   context's P/B/M occurrences, added as a target held over +-closure_hold_s around its mean
   time, weighted ``closure_weight`` times the phone's frame weight. Averaging trajectories
   whose closures are not simultaneous fills the closure in; the keypose restores it.
+
+Cost. A 10 s utterance is ~120 phones and ~600 grid frames of N ~ 20-50 dimensions: the
+per-phone work is one pass over the phones (each distinct context looked up once), the
+per-frame targets a few numpy calls on (J, N) arrays (no (J, 6, N) temporaries), and the
+banded solve (``bench/synthesis.py`` prints its share).
 """
 
 from __future__ import annotations
@@ -47,7 +52,6 @@ from animeme.visemes import SCHEMES, substitute
 METHODS = ("cstv", "citv", "flat", "dominance")
 FPS_MAX = 1000.0               # the output frame rates synthesis accepts: (0, FPS_MAX]
 TAU0_S = 0.1
-_POW = np.arange(N_COEF)
 
 
 @dataclass
@@ -82,17 +86,32 @@ def silence_unit(inventory: str) -> str:
 
 
 def _tile(segments: Sequence, inventory: str) -> list[tuple[str, float, float]]:
-    """Segments as (unit, start, end) tiling [0, end]; gaps become silence."""
+    """Segments as (unit, start, end) tiling [0, end]; gaps become silence.
+
+    Parameters
+    ----------
+    segments : ``Segment`` objects or (unit, start_s, end_s) tuples, sorted.
+    inventory : the unit inventory (names the silence unit that fills gaps).
+
+    Returns
+    -------
+    phones : (unit, start, end) per phone; a start before the previous end is moved to it,
+        an end before its start to the start (so the phones never overlap).
+    """
     sil = silence_unit(inventory)
     out: list[tuple[str, float, float]] = []
-    t = 0.0
+    append = out.append
+    t = 0.0                                   # end of the tiling so far
     for sg in segments:
         ph, s, e = (sg.phoneme, sg.start, sg.end) if isinstance(sg, Segment) else sg
         if s > t + 1e-6:
-            out.append((sil, t, s))
-        s = max(s, t)
-        out.append((ph, s, max(e, s)))
-        t = max(e, s)
+            append((sil, t, s))
+        if t > s:                             # s = max(s, t), keeping s's own type on ties
+            s = t
+        if s > e:                             # e = max(e, s)
+            e = s
+        append((ph, s, e))
+        t = e
     return out
 
 
@@ -106,11 +125,13 @@ def _check_units(model: Model, phones: list[tuple[str, float, float]], inventory
     if inventory not in model.inventories:
         raise InvalidInput(f"`inventory` {inventory!r} is not in model {model.name!r}; "
                            f"available: {sorted(model.inventories)}")
-    units = set(model.inventories[inventory].units)
+    units = model.inventories[inventory].phone.index()          # unit -> row, built once
+    if units.keys() >= {p[0] for p in phones}:                   # the usual case: all known
+        return phones, {}
     out, subs = [], {}
     for i, (p, s, e) in enumerate(phones):
         if p not in units:
-            used = substitute(p, units) if inventory == "phones" else None
+            used = substitute(p, set(units)) if inventory == "phones" else None
             if used is None:
                 raise InvalidInput(f"`phonemes`: {p!r} has no data in model {model.name!r} "
                                    f"(inventory {inventory}); its units are: {' '.join(sorted(units))}")
@@ -121,7 +142,10 @@ def _check_units(model: Model, phones: list[tuple[str, float, float]], inventory
 
 
 def _choose(model: Model, phones, method: str, inventory: str):
-    """Per phone: (level name, table, row) by the context rule ``animemes.fallback``."""
+    """Per phone: (level name, table, row) by the context rule ``animemes.fallback``.
+
+    Each distinct context (the phone alone for citv) is looked up once.
+    """
     inv = model.inventories[inventory]
     names = [p[0] for p in phones]
     if method in ("flat", "dominance"):
@@ -129,24 +153,40 @@ def _choose(model: Model, phones, method: str, inventory: str):
         return [("flat", inv.flat, ix[p]) for p in names]
     levels = LEVELS if method == "cstv" else ("phone",)
     tables = inv.levels
+    min_count = model.params.min_count
+    by_context = method == "cstv"                               # citv reads the phone alone
+    seen: dict = {}
     picks = []
     for ctx in neighbours(names, silence_unit(inventory)):
-        level, row = fallback(tables, context_keys(*ctx), model.params.min_count, levels)
-        picks.append((level, tables[level], row))
+        key = ctx if by_context else ctx[1]
+        pick = seen.get(key)
+        if pick is None:
+            level, row = fallback(tables, context_keys(*ctx), min_count, levels)
+            pick = seen[key] = (level, tables[level], row)
+        picks.append(pick)
     return picks
 
 
 def _keyposes(model: Model, phones, picks, inventory: str) -> list[tuple[int, object, int]]:
     """(phone index, KeyLevel, row) of the closure keypose of every bilabial phone, by the
-    same context rule, starting at the level its animeme came from."""
+    same context rule, starting at the level its animeme came from.
+
+    Only units with a phone-level keypose are looked up: every keypose level groups the same
+    bilabial occurrences (``animemes._key_levels``), so no other unit has one at any level.
+    """
     kp = model.inventories[inventory].keyposes
     if not kp:
         return []
     names = [p[0] for p in phones]
+    has = kp["phone"].index() if "phone" in kp else None      # None: look every phone up
+    edge = silence_unit(inventory)
+    min_count = model.params.min_count
     out = []
-    for n, (ctx, pick) in enumerate(zip(neighbours(names, silence_unit(inventory)), picks)):
-        found = fallback(kp, context_keys(*ctx), model.params.min_count,
-                         LEVELS[LEVELS.index(pick[0]):])
+    for n, ph in enumerate(names):
+        if has is not None and ph not in has:
+            continue
+        ctx = (names[n - 1] if n else edge, ph, names[n + 1] if n + 1 < len(names) else edge)
+        found = fallback(kp, context_keys(*ctx), min_count, LEVELS[LEVELS.index(picks[n][0]):])
         if found is not None:
             out.append((n, kp[found[0]], found[1]))
     return out
@@ -155,78 +195,117 @@ def _keyposes(model: Model, phones, picks, inventory: str) -> list[tuple[int, ob
 def _targets(model: Model, phones, picks, t: np.ndarray, lead: float, keys=()):
     """Per grid frame: a = sum D/V and b = sum D mu/V, (J, N) each.
 
+    These are the data terms of Eq. 2's normal equations, ``(diag(a) + lam K) y = b``: D is
+    the phone-length weight ``n_i^-d_power`` of a frame of phone i (n_i frames), mu and V the
+    animeme's mean and (floored) variance at the frame's normalised time tau in its phone.
     ``keys`` (from ``_keyposes``) add each bilabial's closure pose at its own time, weighted
     ``closure_weight`` times the phone's per-frame weight.
+
+    Parameters
+    ----------
+    model : the model (its parameters and weight variance).
+    phones : (unit, start, end) per phone, tiling the utterance (``_tile``).
+    picks : per phone (level, table, row), from ``_choose``.
+    t : (J,) grid frame times, evenly spaced from 0.
+    lead : audio-visual lead (s): phone windows move this much earlier.
+    keys : (phone index, KeyLevel, row) closure keyposes, from ``_keyposes``.
+
+    Returns
+    -------
+    a, b : (J, N) arrays.
     """
     s = np.array([p[1] for p in phones]) - lead
     e = np.array([p[2] for p in phones]) - lead
     L, J = len(phones), t.shape[0]
-    i = np.clip(np.searchsorted(e, t, side="right"), 0, L - 1)       # owning phone per frame
+    i = np.searchsorted(e, t, side="right")                         # owning phone per frame
+    np.minimum(i, L - 1, out=i)
     dur = e - s
+    di = dur[i]
     with np.errstate(divide="ignore", invalid="ignore"):             # zero-length phones: tau 0.5
-        tau = np.where(dur[i] > 0, np.clip((t - s[i]) / dur[i], 0.0, 1.0), 0.5)
+        tau = np.where(di > 0, np.clip((t - s[i]) / di, 0.0, 1.0), 0.5)
     n = np.bincount(i, minlength=L)
     empty = np.flatnonzero(n == 0)
-    # phones that own no grid frame add their tau=0.5 target to the nearest frame
-    rate = 1.0 / (t[1] - t[0]) if J > 1 else 1.0
-    near = np.clip(np.rint((0.5 * (s[empty] + e[empty]) - t[0]) * rate).astype(int), 0, J - 1)
-    fi = np.concatenate([np.arange(J), near])
-    pi = np.concatenate([i, empty])
-    ti = np.concatenate([tau, np.full(empty.size, 0.5)])
-    n[empty] = 1
-    Dphone = n.astype(np.float64) ** -float(model.params.d_power)   # per frame of phone i
-    D = Dphone[pi]
-    mu, V = _eval_stats(model, picks, pi, ti)
-    floor = model.params.var_floor * model.weight_var
-    V = np.maximum(V, floor)
-    w = D[:, None] / V
-    a, b = w[:J].copy(), (w * mu)[:J]                    # the first J pairs are frames 0..J-1
+    # (phone, tau) pairs: frames 0..J-1, then each phone that owns no grid frame at tau 0.5
+    pi, ti = i, tau
     if empty.size:
-        np.add.at(a, fi[J:], w[J:])
-        np.add.at(b, fi[J:], (w * mu)[J:])
+        pi, ti = np.concatenate([i, empty]), np.concatenate([tau, np.full(empty.size, 0.5)])
+    n[empty] = 1
+    Dphone = n.astype(np.float64) ** -float(model.params.d_power)   # D per frame of phone i
+    mu, V = _eval_stats(model, picks, pi, ti)                        # (J + E, N) each
+    floor = model.params.var_floor * model.weight_var
+    np.maximum(V, floor, out=V)
+    # per (phone, tau) pair: ab[:, 0] = D / V (its part of a), ab[:, 1] = D mu / V (of b)
+    ab = np.empty((pi.size, 2, mu.shape[1]))
+    np.divide(Dphone[pi][:, None], V, out=ab[:, 0])
+    np.multiply(ab[:, 0], mu, out=ab[:, 1])
+    frames = ab.reshape(pi.size, -1)                  # (J + E, 2N): row j holds a_j and b_j
+    rate = 1.0 / (t[1] - t[0]) if J > 1 else 1.0
+    if empty.size:
+        # phones that own no grid frame add their tau=0.5 target to the nearest frame
+        near = np.clip(np.rint((0.5 * (s[empty] + e[empty]) - t[0]) * rate).astype(int), 0, J - 1)
+        np.add.at(frames, near, frames[J:].copy())
     cw = float(model.params.closure_weight)
     if keys and cw > 0:
         ph = np.array([k[0] for k in keys])
-        pose = np.stack([k[1].pose[k[2]] for k in keys])
-        kvar = np.maximum(np.stack([k[1].var[k[2]] for k in keys]), floor)
+        pose = np.array([k[1].pose[k[2]] for k in keys])           # (K, N) closure poses
+        kvar = np.maximum(np.array([k[1].var[k[2]] for k in keys]), floor)
         tk = s[ph] + np.array([k[1].tau[k[2]] for k in keys]) * dur[ph]
         # hold the closure over +-closure_hold_s (a bilabial closure lasts tens of ms, and a
-        # one-frame target could fall between output frames)
+        # one-frame target could fall between output frames): H frames of D / (V H) each
         h = int(round(float(model.params.closure_hold_s) * rate))
         offs = np.arange(-h, h + 1)
         fk = np.clip(np.rint((tk - t[0]) * rate).astype(int)[:, None] + offs, 0, J - 1)   # (K, H)
-        wk = cw * Dphone[ph][:, None] / kvar
-        wk = np.repeat(wk / offs.size, offs.size, axis=0)
-        np.add.at(a, fk.ravel(), wk)
-        np.add.at(b, fk.ravel(), wk * np.repeat(pose, offs.size, axis=0))
-    return a, b
+        wk = cw * Dphone[ph][:, None] / kvar / offs.size
+        np.add.at(frames, fk.ravel(), np.repeat(np.hstack([wk, wk * pose]), offs.size, axis=0))
+    return ab[:J, 0], ab[:J, 1]
 
 
-def _gather(picks, attr: str) -> np.ndarray:
-    """Stack ``attr`` of every pick's row, one fancy index per table (not one per phone)."""
-    first = getattr(picks[0][1], attr)
-    out = np.empty((len(picks),) + first.shape[1:])
-    by_table: dict[int, tuple[object, list[int], list[int]]] = {}
+def _gather(picks, *attrs: str) -> list[np.ndarray]:
+    """Stack each of ``attrs`` over the picks' rows, one fancy index per table (not per pick).
+
+    ``picks`` are (level, table, row) tuples; returns float64 arrays (len(picks), ...).
+    """
+    groups: dict[int, tuple[object, list[int], list[int]]] = {}
     for n, (_, table, row) in enumerate(picks):
-        entry = by_table.setdefault(id(table), (table, [], []))
-        entry[1].append(n)
-        entry[2].append(row)
-    for table, where, rows in by_table.values():
-        out[where] = getattr(table, attr)[rows]
+        g = groups.get(id(table))
+        if g is None:
+            g = groups[id(table)] = (table, [], [])
+        g[1].append(n)
+        g[2].append(row)
+    if len(groups) == 1:
+        ((table, _, rows),) = groups.values()
+        return [np.asarray(getattr(table, a)[rows], dtype=np.float64) for a in attrs]
+    out = [np.empty((len(picks),) + getattr(picks[0][1], a).shape[1:]) for a in attrs]
+    for table, where, rows in groups.values():
+        where, rows = np.array(where), np.array(rows)
+        for o, a in zip(out, attrs):
+            o[where] = getattr(table, a)[rows]
     return out
 
 
 def _eval_stats(model: Model, picks, pi: np.ndarray, ti: np.ndarray):
-    """mu and V (len(pi), N) for the (phone index, tau) pairs."""
+    """mu and V, (len(pi), N) each, of phone ``pi[j]``'s statistics at tau ``ti[j]``.
+
+    mu(tau) is the animeme's mean quintic (4.2), ``sum_k coef_k tau^k`` by Horner's rule;
+    V(tau) is linear between its G grid points. Flat statistics are constant in tau.
+    """
     if all(p[0] == "flat" for p in picks):
-        return _gather(picks, "mean")[pi], _gather(picks, "var")[pi]
-    coef = _gather(picks, "coef")                                   # (L, 6, N)
-    grid = _gather(picks, "var")                                    # (L, G, N)
-    mu = np.einsum("jk,jkd->jd", ti[:, None] ** _POW, coef[pi])
+        mean, var = _gather(picks, "mean", "var")                   # (L, N) each
+        return np.take(mean, pi, axis=0), np.take(var, pi, axis=0)
+    coef, grid = _gather(picks, "coef", "var")                      # (L, 6, N), (L, G, N)
+    tau = ti[:, None]
+    mu = np.take(coef[:, N_COEF - 1], pi, axis=0)
+    for k in range(N_COEF - 2, -1, -1):
+        mu *= tau
+        mu += np.take(coef[:, k], pi, axis=0)
     g = ti * (GRID - 1)
-    g0 = np.minimum(np.floor(g).astype(int), GRID - 2)
+    g0 = np.minimum(np.floor(g).astype(int), GRID - 2)              # grid interval of tau
     f = (g - g0)[:, None]
-    V = grid[pi, g0] * (1 - f) + grid[pi, g0 + 1] * f
+    grid = grid.reshape(-1, grid.shape[2])                          # row l G + g: V(tau_g) of l
+    r = pi * GRID + g0
+    V = np.take(grid, r, axis=0)
+    V *= 1 - f
+    V += np.take(grid, r + 1, axis=0) * f
     return mu, V
 
 
@@ -235,7 +314,7 @@ def _dominance(model: Model, phones, picks, t: np.ndarray, lead: float) -> np.nd
     (the dominance functions; ``g``, as ``D`` is the phone-length weight)."""
     theta = float(model.params.dominance_theta)
     c = float(model.params.dominance_c)
-    T = _gather(picks, "mean")                                      # (L, N) flat targets
+    (T,) = _gather(picks, "mean")                                   # (L, N) flat targets
     s = np.array([p[1] for p in phones]) - lead
     e = np.array([p[2] for p in phones]) - lead
     centre, half = 0.5 * (s + e), np.maximum(0.5 * (e - s), 0.01)
@@ -250,15 +329,97 @@ def _dominance(model: Model, phones, picks, t: np.ndarray, lead: float) -> np.nd
     return out
 
 
-def _resample(y: np.ndarray, t_in: np.ndarray, t_out: np.ndarray) -> np.ndarray:
+def _resampler(t_in: np.ndarray, t_out: np.ndarray):
+    """``resample(y)``: (T_out, N) linear interpolation of ``y`` (on the even grid ``t_in``)
+    at ``t_out``, its indices computed once (tuning resamples the same grid per lambda).
+
+    When every output time is a grid time (the grid rate a whole multiple of fps, both grids
+    from 0) the frames are read directly.
+    """
     if t_in.size == t_out.size and np.allclose(t_in, t_out):
-        return y
+        return lambda y: y
     rate = 1.0 / (t_in[1] - t_in[0]) if t_in.size > 1 else 1.0
+    step = max(1, round((t_out[1] - t_out[0]) * rate)) if t_out.size > 1 else 1
+    last = (t_out.size - 1) * step
+    if last < t_in.size and np.array_equal(t_out, t_in[:last + 1:step]):
+        return lambda y: y[:last + 1:step]
     pos = np.clip((t_out - t_in[0]) * rate, 0, t_in.size - 1)
     i0 = np.minimum(np.floor(pos).astype(int), max(t_in.size - 2, 0))
     i1 = np.minimum(i0 + 1, t_in.size - 1)
     f = (pos - i0)[:, None]
-    return y[i0] * (1 - f) + y[i1] * f
+    g = 1 - f
+    return lambda y: y[i0] * g + y[i1] * f
+
+
+@dataclass
+class _Plan:
+    """Everything of a synthesis that does not depend on lambda: the tiled phones, the
+    context picks, the grids and Eq. 2's data terms (a, b), or the dominance curves."""
+
+    phones: list[tuple[str, float, float]]
+    subs: dict
+    picks: list
+    t: np.ndarray                     # (J,) solve grid
+    t_out: np.ndarray                 # (T,) output frame times
+    resample: object                  # solve grid -> output frames (``_resampler``)
+    rate: float
+    duration: float
+    a: np.ndarray | None = None       # (J, N) sum D/V
+    b: np.ndarray | None = None       # (J, N) sum D mu/V
+    y: np.ndarray | None = None       # (T, N) dominance curves (no solve)
+
+
+def _plan(model: Model, segments: Sequence, fps: float, method: str, inventory: str,
+          n_frames: int | None) -> _Plan:
+    """Validate the request once and build what every lambda shares."""
+    if method not in METHODS:
+        raise InvalidInput(f"`method` must be one of {', '.join(METHODS)}; got {method!r}")
+    if isinstance(fps, bool) or not isinstance(fps, (int, float)) or not (0 < fps <= FPS_MAX):
+        raise InvalidInput(f"`fps` must be a number in (0, {FPS_MAX:g}], got {fps!r}")
+    if not segments:
+        raise InvalidInput("`phonemes` must not be empty")
+    phones, subs = _check_units(model, _tile(segments, inventory), inventory)
+    duration = phones[-1][2]
+    if n_frames is None:
+        n_frames = max(1, int(np.ceil(duration * fps - 1e-9)))
+    t_out = np.arange(n_frames) / fps
+    rate = max(float(model.params.solve_rate), float(fps))
+    J = max(2, int(np.ceil(max(duration, t_out[-1]) * rate - 1e-9)) + 1)
+    t = np.arange(J) / rate
+    lead = float(model.params.av_lead_s)
+    picks = _choose(model, phones, method, inventory)
+    plan = _Plan(phones, subs, picks, t, t_out, _resampler(t, t_out), rate, float(duration))
+    if method == "dominance":
+        plan.y = _dominance(model, phones, picks, t_out, lead)
+    else:
+        # the keyposes only matter when they carry weight
+        keys = (_keyposes(model, phones, picks, inventory)
+                if method == "cstv" and model.params.closure_weight > 0 else [])
+        plan.a, plan.b = _targets(model, phones, picks, t, lead, keys)
+    return plan
+
+
+def _check_lam(lam) -> None:
+    if lam is not None and (isinstance(lam, bool) or not np.isfinite(lam) or lam < 0):
+        raise InvalidInput(f"`lam` (lambda) must be a finite number >= 0, got {lam!r}")
+
+
+def _solve(model: Model, plan: _Plan, method: str, lam: float | None) -> tuple[np.ndarray, float | None]:
+    """(T, N) weights before clipping, and the lambda used (None for dominance)."""
+    if plan.y is not None:
+        return plan.y, None
+    k = int(model.params.diff_order)
+    used_lam = float(model.lam[method] if lam is None else lam)
+    lam_d = used_lam * (TAU0_S * plan.rate) ** (2 * k - 1) / model.weight_var
+    return plan.resample(smooth_solve(plan.a, plan.b, lam_d, k)), used_lam
+
+
+def _clip(model: Model, y: np.ndarray) -> tuple[np.ndarray, float]:
+    """Weights clipped to the bounds, and the share of samples the bounds moved by > 1 %."""
+    W = np.clip(y, model.lower, model.upper, out=np.empty(y.shape))    # C order, whatever y's
+    span = np.maximum(model.upper - model.lower, 1e-12)
+    moved = W - y
+    return W, float(np.count_nonzero(np.abs(moved, out=moved) > 0.01 * span) / W.size)
 
 
 def synthesize(model: Model, segments: Sequence, fps: float = 60.0, method: str = "cstv",
@@ -277,40 +438,26 @@ def synthesize(model: Model, segments: Sequence, fps: float = 60.0, method: str 
     inventory : "phones" or a model's "visemes:SCHEME" inventory (viseme-labelled input).
     n_frames : output frame count (default ``ceil(duration * fps)``, at least 1).
     """
-    if method not in METHODS:
-        raise InvalidInput(f"`method` must be one of {', '.join(METHODS)}; got {method!r}")
-    if isinstance(fps, bool) or not isinstance(fps, (int, float)) or not (0 < fps <= FPS_MAX):
-        raise InvalidInput(f"`fps` must be a number in (0, {FPS_MAX:g}], got {fps!r}")
-    if lam is not None and (isinstance(lam, bool) or not np.isfinite(lam) or lam < 0):
-        raise InvalidInput(f"`lambda` must be a finite number >= 0, got {lam!r}")
-    if not segments:
-        raise InvalidInput("`phonemes` must not be empty")
-    phones, subs = _check_units(model, _tile(segments, inventory), inventory)
-    duration = phones[-1][2]
-    if n_frames is None:
-        n_frames = max(1, int(np.ceil(duration * fps - 1e-9)))
-    t_out = np.arange(n_frames) / fps
-    rate = max(float(model.params.solve_rate), float(fps))
-    J = max(2, int(np.ceil(max(duration, t_out[-1]) * rate - 1e-9)) + 1)
-    t = np.arange(J) / rate
-    lead = float(model.params.av_lead_s)
-    picks = _choose(model, phones, method, inventory)
-    used_lam = None
-    if method == "dominance":
-        y = _dominance(model, phones, picks, t_out, lead)
-    else:
-        keys = _keyposes(model, phones, picks, inventory) if method == "cstv" else []
-        a, b = _targets(model, phones, picks, t, lead, keys)
-        k = int(model.params.diff_order)
-        used_lam = float(model.lam[method] if lam is None else lam)
-        lam_d = used_lam * (TAU0_S * rate) ** (2 * k - 1) / model.weight_var
-        y = _resample(smooth_solve(a, b, lam_d, k), t, t_out)
-    W = np.clip(y, model.lower, model.upper)
-    span = np.maximum(model.upper - model.lower, 1e-12)
-    clipped = float(np.mean(np.abs(W - y) > 0.01 * span))
+    _check_lam(lam)
+    plan = _plan(model, segments, fps, method, inventory, n_frames)
+    y, used_lam = _solve(model, plan, method, lam)
+    W, clipped = _clip(model, y)
     segs = [{"phoneme": p, "start": round(s, 6), "end": round(e, 6), "context": pk[0]}
-            for (p, s, e), pk in zip(phones, picks)]
-    for i, (asked, used) in subs.items():       # say what was asked and what stood in for it
+            for (p, s, e), pk in zip(plan.phones, plan.picks)]
+    for i, (asked, used) in plan.subs.items():   # say what was asked and what stood in for it
         segs[i]["phoneme"], segs[i]["substituted"] = asked, used
-    return Synthesis(t_out, W, model, segs, method, float(fps), float(duration),
+    return Synthesis(plan.t_out, W, model, segs, method, float(fps), plan.duration,
                      inventory, clipped, used_lam)
+
+
+def weights_for_lambdas(model: Model, segments: Sequence, fps: float, method: str,
+                        lams: Sequence[float], n_frames: int | None = None) -> list[np.ndarray]:
+    """``synthesize(...).weights`` for each lambda of ``lams``, with the targets built once.
+
+    For held-out tuning (``animeme.tuning``): the same numbers as one ``synthesize`` per
+    lambda, at the cost of one target assembly and ``len(lams)`` solves.
+    """
+    for lam in lams:
+        _check_lam(lam)
+    plan = _plan(model, segments, fps, method, "phones", n_frames)
+    return [_clip(model, _solve(model, plan, method, lam)[0])[0] for lam in lams]

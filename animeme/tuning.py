@@ -25,7 +25,7 @@ from animeme.assemble import Prepared, Progress, assemble
 from animeme.evaluate import utterance_figures
 from animeme.model import Model
 from animeme.params import SOLVED_METHODS, Params
-from animeme.synthesis import synthesize
+from animeme.synthesis import synthesize, weights_for_lambdas
 
 LAMBDAS = tuple(float(x) for x in np.logspace(-4, 1, 11))
 LEADS = (0.0,)
@@ -67,16 +67,22 @@ def score_matrix(model: Model) -> np.ndarray:
     return G
 
 
-def _score(model: Model, prep: Prepared, val: Sequence[int], method: str, lam=None) -> float:
+def _scores(model: Model, prep: Prepared, val: Sequence[int], method: str,
+            lams: Sequence[float | None]) -> list[float]:
+    """Held-out error of ``method`` for each lambda of ``lams`` (None: the model's own)."""
     G = score_matrix(model)
-    total, frames = 0.0, 0
+    totals, frames = np.zeros(len(lams)), 0
     for i in val:
         u = prep.corpus.utterances[i]
-        r = synthesize(model, u.phones, fps=u.fps, method=method, lam=lam, n_frames=u.n_frames)
-        diff = r.weights - prep.W[i]
-        total += float(np.einsum("tn,nm,tm->", diff, G, diff))
+        for j, W in enumerate(weights_for_lambdas(model, u.phones, u.fps, method, lams, u.n_frames)):
+            diff = W - prep.W[i]
+            totals[j] += float(np.einsum("tn,nm,tm->", diff, G, diff))
         frames += u.n_frames
-    return total / max(frames, 1)
+    return [float(x) / max(frames, 1) for x in totals]
+
+
+def _score(model: Model, prep: Prepared, val: Sequence[int], method: str, lam=None) -> float:
+    return _scores(model, prep, val, method, [lam])[0]
 
 
 def _with(model: Model, **params) -> Model:
@@ -109,7 +115,7 @@ def tune(prep: Prepared, lambdas=LAMBDAS, leads=LEADS, stages=STAGES,
         for v in values:
             trial = current.replace(**{name: v})
             m = assemble(prep, trial, subset=fit, label_maps={}) if rebuild else _with(base, **{name: v})
-            scores = [_score(m, prep, val, "cstv", lam) for lam in lambdas]
+            scores = _scores(m, prep, val, "cstv", lambdas)
             k = int(np.argmin(scores))
             table["search"].append({"param": name, "value": v, "lam": lambdas[k], "err": scores[k]})
             if stage_best is None or scores[k] < stage_best[0]:
@@ -126,7 +132,7 @@ def tune(prep: Prepared, lambdas=LAMBDAS, leads=LEADS, stages=STAGES,
         base = _with(base, **closure["chosen"])
     lam = {}
     for j, method in enumerate(methods):
-        scores = [_score(base, prep, val, method, x) for x in lambdas]
+        scores = _scores(base, prep, val, method, lambdas)
         k = int(np.argmin(scores))
         lam[method] = lambdas[k]
         table["lam"][method] = {"lambdas": list(lambdas), "err": scores, "chosen": lambdas[k]}

@@ -6,6 +6,12 @@ Prints one JSON object ``{"cstv": {"1": ms, "10": ms, "60": ms}, ...}`` (median 
 synthesis to basis weights, which is what a GLB carries) with --json, else a table; the
 model, the 60 s / 10 s cost ratio and the time to decode the weights to channel values (a
 landmark model has ~1400 channels; `Synthesis.values` decodes on first use) go to stderr.
+
+Also to stderr, for cstv at 10 s: the median time of ``synthesize`` against the median time
+of the bare ``scipy.linalg.solveh_banded`` call it makes (the same banded system, captured
+from ``animeme.solver.smooth_solve``, timed alone in the same run) and of the
+whole ``smooth_solve`` (which also builds the bands), with their ratios: what synthesis
+costs beyond the one banded Cholesky it needs.
 """
 
 from __future__ import annotations
@@ -17,6 +23,52 @@ import sys
 import time
 
 from _common import load_or_build_model, random_utterance
+
+
+def solve_share(model, phones, fps: float, repeat: int) -> dict[str, float]:
+    """Median ms of ``synthesize(cstv)``, of its ``smooth_solve`` and of the bare
+    ``solveh_banded`` call inside that, on the same system, timed in alternating blocks.
+
+    The system is captured from one synthesis: ``smooth_solve``'s arguments and the exact
+    ``(ab, b, **kw)`` it hands ``solveh_banded``.
+    """
+    import animeme.solver as solver
+    import animeme.synthesis as synthesis
+
+    seen: dict = {}
+    real_banded, real_smooth = solver.solveh_banded, solver.smooth_solve
+
+    def record_banded(ab, b, **kw):
+        seen["banded"] = (ab.copy(), b.copy(), kw)
+        return real_banded(ab, b, **kw)
+
+    def record_smooth(a, b, lam, k=2):
+        seen["smooth"] = (a.copy(), b.copy(), lam.copy(), k)
+        return real_smooth(a, b, lam, k)
+
+    solver.solveh_banded, synthesis.smooth_solve = record_banded, record_smooth
+    try:
+        synthesis.synthesize(model, phones, fps=fps, method="cstv")
+    finally:
+        solver.solveh_banded, synthesis.smooth_solve = real_banded, real_smooth
+    (ab, rhs, kw), (a, b, lam, k) = seen["banded"], seen["smooth"]
+    times: dict[str, list[float]] = {"synthesize": [], "smooth_solve": [], "solveh_banded": []}
+    for _ in range(5):                  # alternating blocks: warm caches, drift shared by all
+        for _ in range(max(1, repeat // 5)):
+            t0 = time.perf_counter()
+            synthesis.synthesize(model, phones, fps=fps, method="cstv")
+            times["synthesize"].append(time.perf_counter() - t0)
+        for _ in range(max(1, repeat // 5)):
+            b_in = b.copy()                              # smooth_solve may solve in place
+            t0 = time.perf_counter()
+            real_smooth(a, b_in, lam, k)
+            times["smooth_solve"].append(time.perf_counter() - t0)
+        for _ in range(max(1, repeat // 5)):
+            ab_in, rhs_in = ab.copy(), rhs.copy()        # solveh_banded overwrites its inputs
+            t0 = time.perf_counter()
+            real_banded(ab_in, rhs_in, **kw)
+            times["solveh_banded"].append(time.perf_counter() - t0)
+    return {name: statistics.median(v) * 1e3 for name, v in times.items()}
 
 
 def main() -> int:
@@ -53,6 +105,13 @@ def main() -> int:
     print(f"model {model.name} ({model.kind}, basis {model.n_basis}, {len(model.channels)} channels), "
           f"{args.fps:g} fps; cstv 60 s / 10 s = {out['cstv']['60'] / out['cstv']['10']:.2f}x; "
           f"decoding weights to channel values adds (ms) {decoded}", file=sys.stderr)
+    ten = random_utterance(model, 10, seed=10)                  # the 10 s utterance above
+    share = solve_share(model, ten, args.fps, max(args.repeat, 100))
+    bare = share["solveh_banded"]
+    print(f"cstv 10 s, {args.fps:g} fps (median ms): synthesize {share['synthesize']:.3f}, "
+          f"its smooth_solve {share['smooth_solve']:.3f}, bare solveh_banded {bare:.3f}; "
+          f"synthesize / solveh_banded = {share['synthesize'] / bare:.2f}x, "
+          f"smooth_solve / solveh_banded = {share['smooth_solve'] / bare:.2f}x", file=sys.stderr)
     if args.json:
         print(json.dumps(out))
     else:
