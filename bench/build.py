@@ -108,7 +108,7 @@ def bench_load_10k() -> dict:
         p = save_model(model, Path(d) / "big.h5")
         t0 = time.perf_counter()
         m = load_model(p)
-        _ = m.indices
+        _ = [lv.index() for i in m.inventories.values() for lv in i.levels.values()]
         dt = time.perf_counter() - t0
         size = p.stat().st_size
     return {"triphones": K, "basis": N, "load_s": round(dt, 3), "file_mb": round(size / 1e6, 2)}
