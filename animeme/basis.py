@@ -20,7 +20,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import lsq_linear
 
 from animeme.errors import InvalidInput
 
@@ -109,6 +108,8 @@ def fit_weights(X: np.ndarray, basis: Basis, method: str = "auto") -> tuple[np.n
         norms = np.einsum("nc,nc->n", B, B)
         W = np.clip(Xc @ B.T / norms, basis.lower, basis.upper)
     elif method == "bvls":
+        from scipy.optimize import lsq_linear  # 0.3 s to import; only non-orthogonal bases
+
         W = np.empty((X.shape[0], basis.n))
         for t in range(X.shape[0]):
             W[t] = lsq_linear(B.T, Xc[t], bounds=(basis.lower, basis.upper), method="bvls").x

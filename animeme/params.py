@@ -17,6 +17,8 @@ from typing import Any
 from animeme.errors import InvalidInput
 
 SOLVED_METHODS = ("cstv", "citv", "flat")     # the methods that use lambda (dominance does not)
+METHODS = SOLVED_METHODS + ("dominance",)     # every synthesis method (``animeme.synthesis``)
+FPS_MAX = 1000.0                              # output frame rates synthesis accepts: (0, FPS_MAX]
 
 
 def _lams(value: float = 1.0) -> Mapping[str, float]:

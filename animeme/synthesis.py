@@ -44,13 +44,12 @@ import numpy as np
 from animeme.animemes import GRID, LEVELS, N_COEF, context_keys, fallback, neighbours
 from animeme.errors import InvalidInput
 from animeme.model import Model
+from animeme.params import FPS_MAX, METHODS
 from animeme.phones import SIL
 from animeme.segments import Segment
 from animeme.solver import smooth_solve
 from animeme.visemes import SCHEMES, substitute
 
-METHODS = ("cstv", "citv", "flat", "dominance")
-FPS_MAX = 1000.0               # the output frame rates synthesis accepts: (0, FPS_MAX]
 TAU0_S = 0.1
 
 

@@ -70,8 +70,11 @@ class Runtime:
             self._threads.append(t)
 
     def _warm(self) -> None:
-        """Load the default and the built-in models, and the text path, before the first
-        request needs them (a landmark model takes a few hundred ms to load)."""
+        """Load the method, the default and the built-in models, and the text path, before
+        the first request needs them (scipy and a landmark model take a few hundred ms)."""
+        import animeme.synthesis  # noqa: F401  (the solve: scipy.linalg)
+        import animeme_formats.outputs  # noqa: F401
+
         refs = ["default"] + [v.ref for n in self.registry.names()
                               for v in self.registry._all_versions(n) if v.builtin]
         for ref in dict.fromkeys(refs):

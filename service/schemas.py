@@ -10,7 +10,7 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
-from animeme.synthesis import FPS_MAX, METHODS
+from animeme.params import FPS_MAX, METHODS
 from animeme_formats.outputs import OUTPUT_FORMATS
 
 MODEL_REF = r"^[A-Za-z0-9][A-Za-z0-9._-]{0,63}(@[A-Za-z0-9]+)?$"

@@ -14,7 +14,7 @@ from typing import Annotated, Literal
 from pydantic import Field, field_validator
 from pydantic_settings import BaseSettings, NoDecode, SettingsConfigDict
 
-from animeme.synthesis import FPS_MAX
+from animeme.params import FPS_MAX
 
 Scope = Literal["synthesize", "admin"]
 SCOPES: tuple[str, ...] = ("synthesize", "admin")

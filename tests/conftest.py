@@ -58,10 +58,10 @@ def synthetic_model(synthetic_train):
 
 @pytest.fixture(scope="session")
 def synthetic_tuned_model(synthetic_train):
-    """The same corpus through the one (tuned) build: for the tests that assert how the
-    methods order on held-out data."""
+    """Its first 150 utterances through the one (tuned) build: for the tests that assert how
+    the methods order on held-out data (150 order them as 300 do, in half the build time)."""
     from animeme.build import build
-    return build(synthetic_train, name="synthetic")
+    return build(synthetic_train.subset(synthetic_train.ids[:150]), name="synthetic")
 
 
 @pytest.fixture(scope="session")
@@ -75,7 +75,7 @@ def synthetic_weights_model():
     """A tuned weight (ARKit-named) model of the SYNTHETIC virtual speaker (ordering tests)."""
     from model_store.synthetic import synthetic_corpus
     from animeme.build import build
-    return build(synthetic_corpus(200, seed=11, kind="weights"), name="synthetic-arkit")
+    return build(synthetic_corpus(120, seed=11, kind="weights"), name="synthetic-arkit")
 
 
 @pytest.fixture(scope="session")

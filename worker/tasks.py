@@ -22,15 +22,17 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable
 
-from animeme.build import build
+from typing import TYPE_CHECKING
+
 from animeme.errors import AnimemeError, CorpusError, InvalidInput
-from animeme.model import Model
 from animeme.segments import Segment, parse_phonemes
-from animeme.synthesis import synthesize
-from animeme_formats.outputs import render
-from model_store.corpus import load_corpus
-from model_store.format import save_model
 from model_store.registry import Registry, describe_model
+
+if TYPE_CHECKING:
+    from animeme.model import Model
+
+# The method (scipy), the render and the HDF5 writer are imported by the job functions that
+# use them: an API process or a worker starts in half the time, and ``Runtime`` warms them.
 
 from worker import queue as q
 from worker.jobs import JobKind, JobStore, open_job_store, worker_id
@@ -87,10 +89,13 @@ def synthesize_job(ctx: WorkerContext, params: dict[str, Any]) -> tuple[str, byt
     return synthesize_request(model, ref, segments, params)
 
 
-def synthesize_request(model: Model, ref: str, segments: list[Segment],
+def synthesize_request(model: "Model", ref: str, segments: list[Segment],
                        params: dict[str, Any]) -> tuple[str, bytes, dict[str, Any]]:
     """Synthesise validated ``segments`` with ``model`` and render them once: (media type,
     body, summary). The API's inline path and the queued job both end here."""
+    from animeme.synthesis import synthesize
+    from animeme_formats.outputs import render
+
     syn = synthesize(model, segments, fps=params["fps"], method=params["method"],
                      lam=params.get("lam"), inventory=params["inventory"])
     output = params["output"]
@@ -121,6 +126,10 @@ def build_job(ctx: WorkerContext, job_id: str, params: dict[str, Any],
     ``still_mine()`` is asked right before registering: a worker whose job was taken over
     (it stalled past ``stale_s``) must not register a second version of the same build."""
     import orjson
+
+    from animeme.build import build
+    from model_store.corpus import load_corpus
+    from model_store.format import save_model
 
     staging = ctx.uploads_dir() / params["upload"]
     if not staging.is_dir():

@@ -18,7 +18,6 @@ from fastapi.responses import JSONResponse
 from animeme.errors import InvalidInput, ModelNotFound, error_class
 from animeme.model import Model
 from animeme.segments import parse_phonemes
-from animeme_formats import text_to_segments
 from service.auth import SynthesizeScope
 from service.errors import LimitExceeded
 from service.routers.jobs import job_response
@@ -111,6 +110,8 @@ async def synthesize(req: SynthesisRequest, rt: RuntimeDep, _: SynthesizeScope) 
 
 async def _from_text(req: SynthesisRequest, rt: Runtime, model: Model) -> tuple[list, dict]:
     """Timed phones for ``req.text`` and what the curves reply carries about them."""
+    from animeme_formats import text_to_segments  # eSpeak NG is loaded by Runtime's warm-up
+
     if len(req.text or "") > rt.settings.max_text_chars:
         raise LimitExceeded("max_text_chars", f"`text` has {len(req.text or '')} characters; "
                             f"the limit `max_text_chars` is {rt.settings.max_text_chars}")

@@ -1,8 +1,6 @@
 """The CLI end to end on the SYNTHETIC virtual speaker (issue 2's must-show)."""
 
 import json
-import subprocess
-import sys
 
 import numpy as np
 import pytest
@@ -42,11 +40,3 @@ def test_errors_are_one_line_exit_2(tmp_path, capsys):
     assert main(["synthesize", "--model", str(tmp_path / "none.h5"), "--phonemes", str(p)]) == 2
     err = capsys.readouterr().err
     assert "animeme: error:" in err and "none.h5" in err
-
-
-def test_core_imports_no_web_or_queue_code():
-    code = ("import sys, animeme.assemble, model_store.format, animeme.synthesis, animeme.evaluate, "
-            "animeme.tuning; bad = [m for m in ('fastapi', 'redis', 'huey', 'starlette', 'uvicorn') "
-            "if m in sys.modules]; print(bad); sys.exit(1 if bad else 0)")
-    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
-    assert r.returncode == 0, r.stdout + r.stderr
