@@ -127,3 +127,22 @@ def test_a_stalled_worker_does_not_register_a_taken_over_build(tmp_path, builtin
             tasks.build_job(ctx, job_id, job.params, lambda f, st: None, hb.still_mine)
         assert c.get("/v1/models/spk").status_code == 404
         assert store.get(job_id).worker == "B"
+
+
+def test_a_failed_queued_synthesis_answers_with_its_error_class_status(tmp_path, builtin_dir) -> None:
+    """The worker stores the exception class; the reply's status is that class's, and a bad
+    request that only the method can see is a 422 whether it ran inline or on the queue."""
+    s = make_settings(tmp_path, builtin_dir, inline_max_duration_s=0.0)   # every request queued
+    bad = {"phonemes": [{"phoneme": "x", "start": 0.0, "end": 0.2}], "inventory": "visemes:nope",
+           "wait_s": 20}
+    with TestClient(create_app(s, inprocess_workers=1)) as c:
+        r = c.post("/v1/synthesize", json=bad)
+        assert r.status_code == 422, r.text
+        body = r.json()["error"]
+        assert body["type"] == "JobFailed" and "visemes:nope" in body["message"]
+        job = c.get(f"/v1/jobs/{body['job']}").json()
+        assert job["status"] == "failed" and job["error_type"] == "InvalidInput"
+    with TestClient(create_app(make_settings(tmp_path / "inline", builtin_dir),
+                               inprocess_workers=0)) as c:
+        r = c.post("/v1/synthesize", json=bad)                            # solved inline
+        assert r.status_code == 422 and r.json()["error"]["type"] == "InvalidInput", r.text
