@@ -154,3 +154,40 @@ def _load_utterance(path: Path, entry: dict, set_name: str, n_channels: int) -> 
     words = [tuple(w) for w in align.get("words") or []]
     u = Utterance(uid, entry.get("fps"), X, align["phones"], entry.get("transcript"), entry.get("audio"), words)
     return validate_utterance(u, n_channels)
+
+
+def read_split(path: str | Path) -> tuple[list[str], list[str]]:
+    """``(train, heldout)`` ids of a split JSON; raises InvalidInput naming the problem."""
+    try:
+        doc = json.loads(Path(path).read_text())
+    except (OSError, json.JSONDecodeError) as exc:
+        raise CorpusError(f"`split`: cannot read {path} ({exc})") from None
+    if not isinstance(doc, dict) or not all(isinstance(doc.get(k), list) for k in ("train", "heldout")):
+        raise CorpusError(f"`split`: {path} must be {{\"heldout\": [...], \"train\": [...]}}")
+    overlap = set(doc["train"]) & set(doc["heldout"])
+    if overlap:
+        raise CorpusError(f"`split`: ids in both train and heldout: {sorted(overlap)[:10]}")
+    return list(doc["train"]), list(doc["heldout"])
+
+
+def split_corpus(corpus: str | Path, split: str | Path, prefix: str | Path | None = None) -> dict[str, int]:
+    """Write ``PREFIX_train`` and ``PREFIX_heldout`` (every channel set) from ``corpus``.
+
+    Split ids the corpus lacks (skipped at ingest) are left out; corpus ids the split does not
+    list go to neither part. Returns ``{path: n_utterances}``.
+    """
+    train, held = read_split(split)
+    m = read_manifest(corpus)
+    sets = {name: load_corpus(corpus, channel_set=name) for name in m["channel_sets"]}
+    have = set(next(iter(sets.values())).ids)
+    prefix = str(prefix or str(corpus).rstrip("/"))
+    out = {}
+    for part, ids in (("train", train), ("heldout", held)):
+        keep = [i for i in ids if i in have]
+        if not keep:
+            raise CorpusError(f"`split`: none of the {part} ids are in {corpus}")
+        path = f"{prefix}_{part}"
+        write_corpus(path, {n: c.subset(keep) for n, c in sets.items()},
+                     default=m.get("default_channel_set"))
+        out[path] = len(keep)
+    return out

@@ -20,22 +20,18 @@ import threading
 import time
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Callable
-
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any, Callable
 
 from animeme.errors import AnimemeError, CorpusError, InvalidInput
 from animeme.segments import Segment, parse_phonemes
 from model_store.registry import Registry, describe_model
-
-if TYPE_CHECKING:
-    from animeme.model import Model
+from worker import queue as q
+from worker.jobs import JobKind, JobStore, open_job_store, worker_id
 
 # The method (scipy), the render and the HDF5 writer are imported by the job functions that
 # use them: an API process or a worker starts in half the time, and ``Runtime`` warms them.
-
-from worker import queue as q
-from worker.jobs import JobKind, JobStore, open_job_store, worker_id
+if TYPE_CHECKING:
+    from animeme.model import Model
 
 logger = logging.getLogger("animeme.worker")
 
