@@ -32,10 +32,12 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Iterator
+from typing import TYPE_CHECKING, Any, Iterator
 
 from animeme.errors import AnimemeError, InvalidInput, ModelNotFound
-from animeme.model import Model
+
+if TYPE_CHECKING:  # the model (numpy) loads with the first model, not at import
+    from animeme.model import Model
 
 BUILTIN_DIR = Path(__file__).resolve().parent / "models"
 BUILTIN = "builtin"

@@ -11,11 +11,12 @@ from typing import Any, Literal
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from animeme.params import FPS_MAX, METHODS
-from animeme_formats.outputs import OUTPUT_FORMATS
 
 MODEL_REF = r"^[A-Za-z0-9][A-Za-z0-9._-]{0,63}(@[A-Za-z0-9]+)?$"
 Method = Literal[METHODS]  # type: ignore[valid-type]
-Output = Literal[OUTPUT_FORMATS]  # type: ignore[valid-type]
+# animeme_formats.outputs.OUTPUT_FORMATS, spelled here so that the app starts without numpy
+# (tests/api/test_openapi.py holds the two equal)
+Output = Literal["curves", "csv", "glb"]
 Status = Literal["queued", "running", "succeeded", "failed"]
 
 

@@ -8,6 +8,8 @@ the result and answers 202 with ``Location: /v1/jobs/{id}`` if it is not ready.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import base64
 import time
 
@@ -16,7 +18,6 @@ from fastapi.concurrency import run_in_threadpool
 from fastapi.responses import JSONResponse
 
 from animeme.errors import InvalidInput, ModelNotFound, error_class
-from animeme.model import Model
 from animeme.segments import parse_phonemes
 from service.auth import SynthesizeScope
 from service.errors import LimitExceeded
@@ -25,6 +26,9 @@ from service.runtime import Runtime, RuntimeDep
 from service.schemas import ErrorResponse, JobStatusResponse, SynthesisRequest
 from worker import tasks
 from worker.jobs import JobKind
+
+if TYPE_CHECKING:  # the model (numpy) loads with the first model, not at import
+    from animeme.model import Model
 
 router = APIRouter(prefix="/v1/synthesize", tags=["synthesize"])
 

@@ -25,3 +25,12 @@ def test_schema_names_every_route() -> None:
             "/v1/models/{ref}", "/v1/models/{name}/{version}", "/healthz", "/readyz",
             "/metrics"} <= set(paths)
     assert set(paths["/v1/models"]) == {"get", "post"}
+
+
+def test_output_formats_are_the_renderers() -> None:
+    from typing import get_args
+
+    from animeme_formats.outputs import OUTPUT_FORMATS
+    from service.schemas import Output
+
+    assert get_args(Output) == OUTPUT_FORMATS
