@@ -2,10 +2,9 @@
 
 ``prepare`` does the expensive, parameter-free part once (basis selection and the
 per-frame bounded weights); ``assemble`` turns a prepared corpus (or a subset of its
-utterances, for held-out tuning) into a ``Model`` with given synthesis parameters. The
-parameters that need held-out error (lambda per method, the variance floor, the
-audio-visual lead, the dominance baseline's constants) are chosen in ``animeme.tuning``,
-which calls these two; ``model_store`` itself never runs a synthesis.
+utterances, for held-out tuning) into a ``Model`` with given ``Params``. Choosing those
+parameters on held-out error is ``animeme.tuning``; the one build every user's model comes
+from (prepare, tune, assemble) is ``animeme.build.build``.
 """
 
 from __future__ import annotations

@@ -9,7 +9,7 @@ Its arrays are read-only once ``freeze``d (``assemble`` and ``load_model`` both 
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import cached_property
 
 import numpy as np
@@ -74,8 +74,6 @@ class Model:
 
     def with_params(self, params: Params) -> "Model":
         """The same tables with other parameters (synthesis-only changes: tuning, overrides)."""
-        from dataclasses import replace
-
         return replace(self, params=params)
 
     def info(self) -> dict:

@@ -56,7 +56,8 @@ class Params:
     closure_hold_s: float = 0.02
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "lam", MappingProxyType({**_lams(), **{k: float(v) for k, v in dict(self.lam).items()}}))
+        lam = {**_lams(), **{m: float(v) for m, v in dict(self.lam).items()}}  # missing: default
+        object.__setattr__(self, "lam", MappingProxyType(lam))
 
     def replace(self, **changes: Any) -> "Params":
         """A copy with ``changes`` (``lam`` may be a partial mapping, merged into this one)."""
