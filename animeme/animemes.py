@@ -6,9 +6,15 @@ phone of one or two frames still yields M samples), then fitted per basis dimens
 degree-5 polynomial in the normalised time ``tau`` (monomials ``tau^0..tau^5``; with M >= 11
 samples on [0, 1] the least-squares problem is well conditioned, cond ~ 1e4).
 
-Context tables group the occurrences three ways (``LEVELS``): ``triphone`` ``prev-ph+next``
-(the paper's bi-sensitive context), left ``biphone`` ``prev-ph`` (uni-sensitive) and ``phone``
-alone (context-insensitive). Each group stores its count, the mean coefficients
+Context tables group the occurrences three ways in the paper (``PAPER_LEVELS``): ``triphone``
+``prev-ph+next`` (the paper's bi-sensitive context), left ``biphone`` ``prev-ph``
+(uni-sensitive) and ``phone`` alone (context-insensitive). For text beyond the corpus's
+words, three more (``LEVELS`` holds all six, most specific first): ``class-triphone``
+``c(prev)-ph+c(next)`` and ``class-biphone`` ``c(prev)-ph`` name the neighbours by their
+articulatory class (``animeme.phones.PHONE_CLASSES``), ``right-biphone`` ``ph+next`` keeps the
+right neighbour (anticipatory rounding). Which of them synthesis consults, in ``LEVELS``'s
+order, is the model's ``Params.contexts`` (a name of ``CONTEXTS``), chosen on validation at
+build time. Each group stores its count, the mean coefficients
 (so the instantaneous mean ``mu(tau)`` is the mean polynomial) and the instantaneous
 variance ``V(tau)`` sampled on a grid of ``G`` normalised times (the across-occurrence
 variance of the fitted trajectories, ddof=1 where count >= 2; linear interpolation between
@@ -27,13 +33,22 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from animeme.phones import BILABIALS
+from animeme.phones import BILABIALS, phone_class
 
 DEGREE = 5
 N_COEF = DEGREE + 1
 N_SAMPLES = 21
 GRID = 11
-LEVELS = ("triphone", "biphone", "phone")      # most specific first
+PAPER_LEVELS = ("triphone", "biphone", "phone")       # the paper's (4.3); every inventory has them
+CLASS_LEVELS = ("class-triphone", "right-biphone", "class-biphone")   # the phones inventory's extras
+LEVELS = ("triphone", "class-triphone", "biphone", "right-biphone", "class-biphone", "phone")
+# The level sequences synthesis may consult (``Params.contexts``), each in LEVELS's order.
+CONTEXTS: dict[str, tuple[str, ...]] = {
+    "paper": PAPER_LEVELS,
+    "classes": ("triphone", "class-triphone", "biphone", "class-biphone", "phone"),
+    "right": ("triphone", "biphone", "right-biphone", "phone"),
+    "classes+right": LEVELS,
+}
 
 
 def tri_key(prev: str, ph: str, nxt: str) -> str:
@@ -44,9 +59,16 @@ def bi_key(prev: str, ph: str) -> str:
     return f"{prev}-{ph}"
 
 
+def right_key(ph: str, nxt: str) -> str:
+    return f"{ph}+{nxt}"
+
+
 def context_keys(prev: str, ph: str, nxt: str) -> dict[str, str]:
     """The key of ``ph`` between ``prev`` and ``nxt`` at every level of ``LEVELS``."""
-    return {"triphone": tri_key(prev, ph, nxt), "biphone": bi_key(prev, ph), "phone": ph}
+    cp, cn = phone_class(prev), phone_class(nxt)
+    return {"triphone": tri_key(prev, ph, nxt), "class-triphone": tri_key(cp, ph, cn),
+            "biphone": bi_key(prev, ph), "right-biphone": right_key(ph, nxt),
+            "class-biphone": bi_key(cp, ph), "phone": ph}
 
 
 def neighbours(units: Sequence[str], edge: str) -> list[tuple[str, str, str]]:
@@ -233,7 +255,8 @@ class Inventory:
     dur_mean: np.ndarray    # (K,) seconds
     dur_std: np.ndarray     # (K,)
     dur_count: np.ndarray   # (K,)
-    keyposes: Mapping[str, KeyLevel] | None = None   # LEVELS -> KeyLevel, bilabial units
+    keyposes: Mapping[str, KeyLevel] | None = None   # PAPER_LEVELS -> KeyLevel, bilabial units
+    classes: Mapping[str, Level] | None = None       # CLASS_LEVELS -> Level (phones inventory)
 
     @property
     def units(self) -> tuple[str, ...]:
@@ -241,8 +264,10 @@ class Inventory:
 
     @property
     def levels(self) -> dict[str, Level]:
-        """The context tables by level name (``LEVELS``)."""
-        return {"triphone": self.triphone, "biphone": self.biphone, "phone": self.phone}
+        """The context tables by level name (``LEVELS``; the class levels when built)."""
+        out = {"triphone": self.triphone, "biphone": self.biphone, "phone": self.phone}
+        out.update(self.classes or {})
+        return out
 
 
 def _group(keys: list[str]) -> tuple[list[str], list[np.ndarray]]:
@@ -276,21 +301,30 @@ def _level(keys: list[str], coef: np.ndarray) -> Level:
 
 
 def build_inventory(occ: Occurrences, label_map: Callable[[str], str] | None = None) -> Inventory:
-    """Context tables, flat and duration statistics, with labels mapped by ``label_map``."""
+    """Context tables, flat and duration statistics, with labels mapped by ``label_map``.
+
+    The class levels (``CLASS_LEVELS``) are built for the phones themselves (no
+    ``label_map``): a viseme label has no articulatory class of its own.
+    """
     m = label_map or (lambda p: p)
     ph = [m(p) for p in occ.phone]
     pv = [m(p) for p in occ.prev]
     nx = [m(p) for p in occ.next]
     keys = {"triphone": [tri_key(a, b, c) for a, b, c in zip(pv, ph, nx)],
             "biphone": [bi_key(a, b) for a, b in zip(pv, ph)], "phone": ph}
-    levels = {lvl: _level(keys[lvl], occ.coef) for lvl in LEVELS}
+    levels = {lvl: _level(keys[lvl], occ.coef) for lvl in PAPER_LEVELS}
+    classes = None
+    if label_map is None:
+        every = [context_keys(a, b, c) for a, b, c in zip(pv, ph, nx)]
+        classes = {lvl: _level([k[lvl] for k in every], occ.coef) for lvl in CLASS_LEVELS}
     names, groups = _group(ph)
     fcount = np.array([len(g) for g in groups], dtype=np.int64)
     flat = Flat(tuple(names), fcount, *_mean_var(occ.pose, groups))
     dmean, dvar = _mean_var(occ.duration[:, None], groups)
     keyposes = _key_levels(occ, keys, ph) if occ.key_pose is not None else None
     return Inventory(**levels, flat=flat, dur_keys=tuple(names), dur_mean=dmean[:, 0],
-                     dur_std=np.sqrt(dvar[:, 0]), dur_count=fcount, keyposes=keyposes)
+                     dur_std=np.sqrt(dvar[:, 0]), dur_count=fcount, keyposes=keyposes,
+                     classes=classes)
 
 
 def _key_levels(occ: Occurrences, keys: dict[str, list[str]], units: list[str]) -> dict | None:
@@ -333,11 +367,21 @@ def shrink_inventory(inv: Inventory, kappa: float) -> Inventory:
     """Context tables whose sparse groups borrow strength from the coarser level.
 
     ``kappa`` = 0 is the paper (each level's own statistics); kappa > 0 shrinks biphones toward
-    their phone and triphones toward their (shrunk) left biphone, by kappa pseudo-occurrences.
+    their phone and triphones toward their (shrunk) left biphone, by kappa pseudo-occurrences;
+    likewise class biphones and right biphones toward their phone and class triphones toward
+    their (shrunk) class biphone.
     """
     if kappa <= 0:
         return inv
-    bi = _shrink_level(inv.biphone, inv.phone, lambda k: k.split("-", 1)[1], kappa)
-    tri = _shrink_level(inv.triphone, bi, lambda k: k.split("+", 1)[0], kappa)
+    left = lambda k: k.split("+", 1)[0]                        # noqa: E731  a-b+c -> a-b
+    centre = lambda k: k.split("-", 1)[1]                      # noqa: E731  a-b -> b
+    bi = _shrink_level(inv.biphone, inv.phone, centre, kappa)
+    tri = _shrink_level(inv.triphone, bi, left, kappa)
+    classes = None
+    if inv.classes:
+        cbi = _shrink_level(inv.classes["class-biphone"], inv.phone, centre, kappa)
+        classes = {"class-biphone": cbi,
+                   "class-triphone": _shrink_level(inv.classes["class-triphone"], cbi, left, kappa),
+                   "right-biphone": _shrink_level(inv.classes["right-biphone"], inv.phone, left, kappa)}
     return Inventory(tri, bi, inv.phone, inv.flat, inv.dur_keys, inv.dur_mean, inv.dur_std,
-                     inv.dur_count, inv.keyposes)
+                     inv.dur_count, inv.keyposes, classes)

@@ -13,16 +13,23 @@ per utterance, averaged). A figure that does not apply is ``None``.
 
 References, reported beside the methods: ``basis`` (the captured frames projected onto the
 basis: the floor any synthesis in this basis has) and ``neutral`` (the rest face throughout).
+
+``evaluate_contexts`` scores where the context was lost: the per-frame error (points: the
+largest lip-point error, mm; weights: the channel RMSE) of each system, averaged over the
+frames of the phones whose triphone the model never saw in training, and over the frames of
+the phones at each context level the model's cstv used (free text's situation, measured on
+captured truth), with each level's share of the phones.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 
 import numpy as np
 
 from animeme.errors import InvalidInput
-from animeme.phones import BILABIALS
+from animeme.animemes import neighbours, tri_key
+from animeme.phones import BILABIALS, SIL
 from animeme.basis import Basis, fit_weights
 from animeme.corpus import Corpus, Utterance
 from animeme.model import Model
@@ -135,3 +142,96 @@ def evaluate_model(model: Model, corpus: Corpus, methods: Sequence[str] = METHOD
     if references:
         result["references"] = {m: _summarise(per[m], clos[m], model.kind) for m in ("basis", "neutral")}
     return result
+
+
+UNSEEN = "unseen-triphone"   # the group of phones whose triphone never occurred in training
+
+
+def frame_errors(model: Model, u: Utterance, Y: np.ndarray, meta: dict) -> np.ndarray:
+    """(T,) per-frame error of ``Y`` against ``u.X``: points, the largest lip-point error (mm,
+    the per-frame term of ``lve_mm``); weights, the RMSE over channels."""
+    if model.kind == "weights":
+        return np.sqrt(np.mean((u.X - Y) ** 2, axis=1))
+    lips = np.asarray(meta.get("lip_points") or range(u.X.shape[1] // 3))
+    return np.linalg.norm(_pts(u.X)[:, lips] - _pts(Y)[:, lips], axis=2).max(axis=1)
+
+
+def _phone_owner(u: Utterance, segments: list[dict]) -> np.ndarray:
+    """(T,) per frame: the index of the phone (of ``segments``) whose window holds it, -1 none."""
+    t = np.arange(u.n_frames) / u.fps
+    owner = np.full(u.n_frames, -1)
+    for k, sg in enumerate(segments):
+        owner[(t >= sg["start"]) & (t < sg["end"])] = k
+    return owner
+
+
+def evaluate_contexts(systems: Mapping[str, tuple[Model, str]], corpus: Corpus, levels_of: str,
+                      allow_train: bool = False,
+                      progress: Callable[[int, int], None] | None = None) -> dict:
+    """The usual figures and the per-context frame errors of several systems on ``corpus``.
+
+    Parameters
+    ----------
+    systems : label -> (model, method); e.g. ``{"cstv": (m, "cstv"), "flat": (m, "flat"),
+        "cstv, paper contexts": (m.with_params(...contexts="paper"), "cstv")}``. Every model
+        must be held out from ``corpus`` and share one kind and channel set.
+    levels_of : the label whose synthesis says which context level each phone used, and whose
+        model's training triphones decide which phones are ``unseen-triphone``.
+
+    Returns
+    -------
+    ``{"n_utterances", "kind", "systems": {label: figures}, "levels": {level: {"phones",
+    "share"}}, "groups": {group: {"phones", "frames", "error": {label: mean}}}}``: groups are
+    ``unseen-triphone`` and each level used; figures as ``evaluate_model``'s; error in mm
+    (points: the largest lip error per frame) or weight units (RMSE).
+    """
+    ref_model, ref_method = systems[levels_of]
+    for model, method in systems.values():
+        if method not in METHODS:
+            raise InvalidInput(f"`methods`: {method!r} is not one of {', '.join(METHODS)}")
+        _check(model, corpus, allow_train)
+    meta = {**dict(ref_model.meta), **corpus.meta}
+    seen = ref_model.inventories["phones"].triphone.index()
+    per = {k: [] for k in systems}
+    clos = {k: [] for k in systems}
+    sums: dict[str, dict[str, float]] = {}
+    frames: dict[str, int] = {}
+    phones: dict[str, int] = {}
+    levels: dict[str, int] = {}
+    for n, u in enumerate(corpus.utterances):
+        syn = {k: synthesize(m, u.phones, fps=u.fps, method=meth, n_frames=u.n_frames)
+               for k, (m, meth) in systems.items()}
+        segs = syn[levels_of].segments
+        owner = _phone_owner(u, segs)
+        ctx = neighbours([sg["phoneme"] for sg in segs], SIL)
+        groups = []                                    # per phone: the groups it counts in
+        for sg, c in zip(segs, ctx):
+            g = [f"level:{sg['context']}"] + ([UNSEEN] if tri_key(*c) not in seen else [])
+            groups.append(g)
+            levels[sg["context"]] = levels.get(sg["context"], 0) + 1
+            for name in g:
+                phones[name] = phones.get(name, 0) + 1
+        err = {k: frame_errors(systems[k][0], u, syn[k].values, meta) for k in systems}
+        for k, (m, _) in systems.items():
+            f, c = utterance_figures(m, u, syn[k].values, meta)
+            per[k].append(f)
+            clos[k] += c
+        for ph, g in enumerate(groups):
+            sel = owner == ph
+            nf = int(sel.sum())
+            for name in g:
+                frames[name] = frames.get(name, 0) + nf
+                acc = sums.setdefault(name, dict.fromkeys(systems, 0.0))
+                for k in systems:
+                    acc[k] += float(err[k][sel].sum())
+        if progress:
+            progress(n + 1, len(corpus.utterances))
+    total = sum(levels.values())
+    return {
+        "n_utterances": len(corpus.utterances), "kind": ref_model.kind, "levels_of": levels_of,
+        "systems": {k: _summarise(per[k], clos[k], ref_model.kind) for k in systems},
+        "levels": {lv: {"phones": c, "share": c / max(total, 1)} for lv, c in levels.items()},
+        "groups": {g: {"phones": phones[g], "frames": frames[g],
+                       "error": {k: sums[g][k] / max(frames[g], 1) for k in systems}}
+                   for g in sorted(sums)},
+    }

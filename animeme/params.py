@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 from types import MappingProxyType
 from typing import Any
 
+from animeme.animemes import CONTEXTS
 from animeme.errors import InvalidInput
 
 SOLVED_METHODS = ("cstv", "citv", "flat")     # the methods that use lambda (dominance does not)
@@ -40,6 +41,8 @@ class Params:
     d_power : ``D_t = n_i^-d_power`` for the n_i frames of phone i (paper: 1).
     closure_weight : weight of the bilabial closure keypose target (paper: 0, none).
     closure_hold_s : the keypose target covers +- this around its time.
+    contexts : the context levels cstv consults, a name of ``animeme.animemes.CONTEXTS``
+        (paper: ``"paper"``, triphone -> biphone -> phone).
     """
 
     lam: Mapping[str, float] = field(default_factory=_lams)
@@ -54,8 +57,11 @@ class Params:
     d_power: float = 1.0
     closure_weight: float = 0.0
     closure_hold_s: float = 0.02
+    contexts: str = "paper"
 
     def __post_init__(self) -> None:
+        if self.contexts not in CONTEXTS:
+            raise InvalidInput(f"`contexts` must be one of {', '.join(CONTEXTS)}; got {self.contexts!r}")
         lam = {**_lams(), **{m: float(v) for m, v in dict(self.lam).items()}}  # missing: default
         object.__setattr__(self, "lam", MappingProxyType(lam))
 

@@ -44,3 +44,31 @@ def normalize_phone(phone: str, *, field: str = "phoneme") -> str:
             f"optional, case-insensitive): {' '.join(PHONES)}"
         )
     return p
+
+
+# Articulatory classes of the phones as the lips and jaw show them (place for consonants;
+# front, open, rounded or r-coloured for vowels and glides). The context levels
+# ``class-triphone`` and ``class-biphone`` (``animeme.animemes``) name a phone's neighbours by
+# these classes, so a context the corpus never had can borrow the statistics of contexts whose
+# neighbours look alike. Lower-case names never collide with a phone.
+PHONE_CLASSES: dict[str, tuple[str, ...]] = {
+    "sil": ("SIL", "SP"),
+    "bilabial": ("P", "B", "M"),
+    "labiodental": ("F", "V"),
+    "dental": ("TH", "DH"),
+    "alveolar": ("T", "D", "N", "L", "S", "Z"),
+    "postalveolar": ("CH", "JH", "SH", "ZH"),
+    "back": ("K", "G", "NG", "HH"),
+    "front": ("IY", "IH", "EY", "EH", "AE", "Y"),
+    "open": ("AA", "AH", "AY", "AW"),
+    "rounded": ("UW", "UH", "OW", "AO", "OY", "W"),
+    "rhotic": ("R", "ER"),
+}
+PHONE_CLASS: dict[str, str] = {p: c for c, members in PHONE_CLASSES.items() for p in members}
+assert set(PHONE_CLASS) == PHONE_SET, "every phone has exactly one class"
+
+
+def phone_class(unit: str) -> str:
+    """The articulatory class of a phone (``PHONE_CLASSES``); a unit outside the phone set
+    (a viseme label) is its own class."""
+    return PHONE_CLASS.get(unit, unit)

@@ -17,7 +17,9 @@ Decisions the paper leaves open, fixed here:
 - **Audio-visual lead.** Phone windows are moved ``av_lead_s`` earlier (lips lead sound),
   the same shift the build applied when it cut the occurrences.
 - **Context.** cstv takes, per phone, the triphone statistics when their count >= min_count,
-  else the left biphone's, else the phone's (silence pads both edges). citv takes the phone's,
+  else the left biphone's, else the phone's (silence pads both edges); a model whose
+  ``contexts`` is not ``"paper"`` consults the class levels of ``animeme.animemes.CONTEXTS``
+  in between (``class-triphone`` before the left biphone, ``class-biphone`` after it). citv takes the phone's,
   flat its constant mean/variance (Ezzat's MMM). ``dominance`` is a Cohen-Massaro blend of
   the flat targets (no solve). The level used is returned per phone.
 - **Beyond the paper** (each chosen on held-out data at build time, off when 0): sparse
@@ -41,7 +43,7 @@ from functools import cached_property
 
 import numpy as np
 
-from animeme.animemes import GRID, LEVELS, N_COEF, context_keys, fallback, neighbours
+from animeme.animemes import CONTEXTS, GRID, N_COEF, context_keys, fallback, neighbours
 from animeme.errors import InvalidInput
 from animeme.model import Model
 from animeme.params import FPS_MAX, METHODS
@@ -150,7 +152,7 @@ def _choose(model: Model, phones, method: str, inventory: str):
     if method in ("flat", "dominance"):
         ix = inv.flat.index()
         return [("flat", inv.flat, ix[p]) for p in names]
-    levels = LEVELS if method == "cstv" else ("phone",)
+    levels = CONTEXTS[model.params.contexts] if method == "cstv" else ("phone",)
     tables = inv.levels
     min_count = model.params.min_count
     by_context = method == "cstv"                               # citv reads the phone alone
@@ -180,12 +182,13 @@ def _keyposes(model: Model, phones, picks, inventory: str) -> list[tuple[int, ob
     has = kp["phone"].index() if "phone" in kp else None      # None: look every phone up
     edge = silence_unit(inventory)
     min_count = model.params.min_count
+    order = CONTEXTS[model.params.contexts]       # keyposes exist at the paper's levels only
     out = []
     for n, ph in enumerate(names):
         if has is not None and ph not in has:
             continue
         ctx = (names[n - 1] if n else edge, ph, names[n + 1] if n + 1 < len(names) else edge)
-        found = fallback(kp, context_keys(*ctx), min_count, LEVELS[LEVELS.index(picks[n][0]):])
+        found = fallback(kp, context_keys(*ctx), min_count, order[order.index(picks[n][0]):])
         if found is not None:
             out.append((n, kp[found[0]], found[1]))
     return out

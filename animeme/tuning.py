@@ -6,7 +6,8 @@ are assembled from the fit part and every candidate is scored on the validation 
 the squared weight error through the basis, ``(y - w*) G (y - w*)^T`` with ``G`` giving the
 mean squared point error over all points plus that over the lip points (``score_matrix``;
 the lips are what lip-sync is judged by); for a weight model the squared channel error. The audio-visual lead, the variance floor, the context
-shrinkage, the phone-length weight exponent and the minimum context count are chosen for
+shrinkage, the phone-length weight exponent, the minimum context count and the context
+levels consulted (``Params.contexts``: the paper's, or with the class levels) are chosen for
 cstv by coordinate descent (each with its best lambda), then the bilabial closure keypose
 weight (``_tune_closure``), then each method's lambda at that
 setting, and the dominance baseline's (theta, c) likewise, so every baseline's own free
@@ -21,6 +22,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from animeme.animemes import CONTEXTS
 from animeme.assemble import Prepared, Progress, assemble
 from animeme.evaluate import utterance_figures
 from animeme.model import Model
@@ -36,6 +38,7 @@ STAGES: tuple[tuple[str, tuple, bool], ...] = (
     ("shrink", (0.0, 1.0, 3.0, 10.0), True),
     ("d_power", (1.0, 0.5, 0.0), False),
     ("min_count", (2, 3, 5), False),
+    ("contexts", tuple(CONTEXTS), False),
 )
 # Bilabial closure keyposes (cstv): (closure_weight, closure_hold_s) candidates. The error
 # objective barely sees a closure, so this stage maximises the validation closure rate among

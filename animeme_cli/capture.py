@@ -58,6 +58,10 @@ def register(sub) -> None:
     s.add_argument("corpus")
     s.add_argument("--split", default=str(DEFAULT_SPLIT), help='{"heldout": [...], "train": [...]}')
     s.add_argument("-o", "--output-prefix", default=None, help="default: the corpus path")
+    s.add_argument("--hold-out-words", default=None,
+                   help="comma-separated words: instead of --split, hold out every utterance whose "
+                        "transcript has any of them (the unseen-words protocol, docs/evaluation.md)")
+    s.add_argument("--write-split", default=None, help="with --hold-out-words: write that split JSON here")
     s.set_defaults(func=cmd_split_corpus)
 
 
@@ -121,6 +125,19 @@ def cmd_ingest_arkit(args) -> int:
 
 
 def cmd_split_corpus(args) -> int:
-    for name, n in split_corpus(args.corpus, args.split, args.output_prefix).items():
+    split = args.split
+    if args.hold_out_words is not None:
+        from model_store.corpus import words_split
+
+        if not args.write_split:
+            raise InvalidInput("`--hold-out-words` needs `--write-split SPLIT.json` (the split to commit)")
+        doc = words_split(args.corpus, args.hold_out_words.split(","))
+        split = Path(args.write_split)
+        split.write_text(json.dumps(doc, indent=1) + "\n")
+        print(f"wrote {split}: {len(doc['train'])} training, {len(doc['heldout'])} held-out "
+              f"utterances (words {', '.join(doc['words'])})", file=sys.stderr)
+    elif args.write_split:
+        raise InvalidInput("`--write-split` needs `--hold-out-words`")
+    for name, n in split_corpus(args.corpus, split, args.output_prefix).items():
         print(f"wrote {name}: {n} utterances", file=sys.stderr)
     return 0

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import json
 import os
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 import numpy as np
@@ -191,3 +191,28 @@ def split_corpus(corpus: str | Path, split: str | Path, prefix: str | Path | Non
                      default=m.get("default_channel_set"))
         out[path] = len(keep)
     return out
+
+
+def words_split(corpus: str | Path, words: Sequence[str]) -> dict:
+    """The unseen-words split of ``corpus``: every utterance whose transcript contains any of
+    ``words`` (case-insensitive, whole words) is held out, the rest is training.
+
+    The proxy for free text that can be scored against captured truth: a model built from the
+    training part has never seen these words, so many of their triphones are new to it.
+    Returns the split document (``{"corpus", "method", "words", "heldout", "train"}``, the
+    ``read_split`` form); an utterance without a transcript is an error naming it.
+    """
+    held_words = sorted({w.strip().lower() for w in words if w.strip()})
+    if not held_words:
+        raise CorpusError("`words`: give at least one word to hold out")
+    train, held = [], []
+    for u in read_manifest(corpus)["utterances"]:
+        if not isinstance(u.get("transcript"), str):
+            raise CorpusError(f"`words`: utterance {u.get('id')!r} of {corpus} has no transcript")
+        (held if set(u["transcript"].lower().split()) & set(held_words) else train).append(u["id"])
+    if not held or not train:
+        raise CorpusError(f"`words`: holding out {held_words} leaves {len(train)} training and "
+                          f"{len(held)} held-out utterances; both parts must be non-empty")
+    return {"corpus": Path(corpus).name, "method": "hold out every utterance whose transcript "
+            "contains any of `words` (animeme split-corpus --hold-out-words)",
+            "words": held_words, "heldout": sorted(held), "train": sorted(train)}

@@ -14,10 +14,14 @@ Layout (format_version 1)::
     /inventories/NAME/flat/{keys,count,mean,var}           (K,), (K,), (K,N), (K,N)
     /inventories/NAME/durations/{keys,mean,std,count}      (K,) each
     /inventories/NAME/keyposes/{tri,bi,uni}/{keys,count,pose,var,tau}   bilabial closures
+    /inventories/NAME/{ctri,rbi,cbi}/{keys,count,coef,var}   optional: the class levels
 
 The groups ``tri``, ``bi`` and ``uni`` hold the context levels ``triphone``, ``biphone``
-(left) and ``phone`` (the phone alone) of ``animeme.animemes.LEVELS``; ``params`` is
-``Params.to_dict()`` (a key a file lacks reads as its default).
+(left) and ``phone`` (the phone alone) of ``animeme.animemes.LEVELS``; ``ctri``, ``rbi`` and
+``cbi`` its ``class-triphone``, ``right-biphone`` and ``class-biphone`` (the phones inventory of
+a model built since they existed; a file without them loads with none, and its
+``params.contexts`` is ``"paper"``). ``params`` is ``Params.to_dict()`` (a key a file lacks reads
+as its default).
 
 ``NAME`` is ``phones`` and, optionally, ``visemes:SCHEME``. ``load_model`` reads everything
 into numpy arrays (no h5py handle escapes), checks shapes against each other and returns a
@@ -35,7 +39,7 @@ from types import MappingProxyType
 import h5py
 import numpy as np
 
-from animeme.animemes import GRID, LEVELS, N_COEF, Flat, Inventory, KeyLevel, Level
+from animeme.animemes import CLASS_LEVELS, GRID, N_COEF, PAPER_LEVELS, Flat, Inventory, KeyLevel, Level
 from animeme.errors import InvalidInput, ModelFormatError
 from animeme.model import Model, freeze
 from animeme.params import Params
@@ -44,7 +48,8 @@ FORMAT = "animeme-model"
 FORMAT_VERSION = 1
 _STR = h5py.string_dtype(encoding="utf-8")
 # On-disk group of each context level (format_version 1 spelled them short).
-_GROUP = {"triphone": "tri", "biphone": "bi", "phone": "uni"}
+_GROUP = {"triphone": "tri", "biphone": "bi", "phone": "uni",
+          "class-triphone": "ctri", "right-biphone": "rbi", "class-biphone": "cbi"}
 
 
 def _ro(a) -> np.ndarray:
@@ -83,8 +88,8 @@ def save_model(model: Model, path: str | os.PathLike) -> Path:
             f.create_dataset("train_ids", data=np.array(model.train_ids, dtype=object), dtype=_STR)
             for name, inv in model.inventories.items():
                 g = f.create_group(f"inventories/{name}")
-                for lvl in LEVELS:
-                    _write_level(g.create_group(_GROUP[lvl]), getattr(inv, lvl))
+                for lvl, table in inv.levels.items():
+                    _write_level(g.create_group(_GROUP[lvl]), table)
                 fl = g.create_group("flat")
                 fl.create_dataset("keys", data=np.array(inv.flat.keys, dtype=object), dtype=_STR)
                 fl.create_dataset("count", data=inv.flat.count.astype(np.int32))
@@ -127,7 +132,9 @@ def _read_level(g: h5py.Group, N: int, where: str) -> Level:
 
 
 def _read_inventory(g: h5py.Group, N: int, where: str) -> Inventory:
-    levels = {lv: _read_level(g[_GROUP[lv]], N, f"{where}/{_GROUP[lv]}") for lv in LEVELS}
+    levels = {lv: _read_level(g[_GROUP[lv]], N, f"{where}/{_GROUP[lv]}") for lv in PAPER_LEVELS}
+    classes = {lv: _read_level(g[_GROUP[lv]], N, f"{where}/{_GROUP[lv]}")
+               for lv in CLASS_LEVELS if _GROUP[lv] in g} or None
     fl = g["flat"]
     fkeys = _strs(fl["keys"])
     flat = Flat(fkeys, _ro(fl["count"][()]), _ro(fl["mean"][()].astype(np.float64)),
@@ -148,7 +155,8 @@ def _read_inventory(g: h5py.Group, N: int, where: str) -> Inventory:
                 raise ModelFormatError(f"{where}/keyposes/{grp}: inconsistent shapes")
             keyposes[lvl] = kl
     return Inventory(**levels, flat=flat, dur_keys=_strs(d["keys"]), dur_mean=_ro(d["mean"][()]),
-                     dur_std=_ro(d["std"][()]), dur_count=_ro(d["count"][()]), keyposes=keyposes)
+                     dur_std=_ro(d["std"][()]), dur_count=_ro(d["count"][()]), keyposes=keyposes,
+                     classes=classes)
 
 
 def load_model(path: str | os.PathLike) -> Model:

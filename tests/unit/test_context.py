@@ -12,7 +12,7 @@ from types import MappingProxyType
 import numpy as np
 import pytest
 
-from animeme.animemes import LEVELS, GRID, N_COEF, Level, fallback
+from animeme.animemes import GRID, N_COEF, PAPER_LEVELS, Level, fallback
 from animeme.segments import Segment
 from animeme.synthesis import synthesize
 
@@ -114,7 +114,7 @@ def test_keyposes_follow_the_same_rule(synthetic_model) -> None:
     m = synthetic_model
     inv = m.inventories["phones"]
     kp = inv.keyposes
-    assert kp is not None and set(kp) == set(LEVELS)
+    assert kp is not None and set(kp) == set(PAPER_LEVELS)
     key = next(k for k, c in zip(kp["triphone"].keys, kp["triphone"].count) if c >= 2
                and inv.triphone.count[inv.triphone.index()[k]] >= 2)
     a, rest = key.split("-")
