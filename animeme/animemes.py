@@ -12,7 +12,7 @@ Context tables group the occurrences three ways in the paper (``PAPER_LEVELS``):
 words, three more (``LEVELS`` holds all six, most specific first): ``class-triphone``
 ``c(prev)-ph+c(next)`` and ``class-biphone`` ``c(prev)-ph`` name the neighbours by their
 articulatory class (``animeme.phones.PHONE_CLASSES``), ``right-biphone`` ``ph+next`` keeps the
-right neighbour (anticipatory rounding). Which of them synthesis consults, in ``LEVELS``'s
+right neighbour (anticipatory rounding) and ``class-right`` ``ph+c(next)`` its class. Which of them synthesis consults, in ``LEVELS``'s
 order, is the model's ``Params.contexts`` (a name of ``CONTEXTS``), chosen on validation at
 build time. Each group stores its count, the mean coefficients
 (so the instantaneous mean ``mu(tau)`` is the mean polynomial) and the instantaneous
@@ -40,12 +40,13 @@ N_COEF = DEGREE + 1
 N_SAMPLES = 21
 GRID = 11
 PAPER_LEVELS = ("triphone", "biphone", "phone")       # the paper's (4.3); every inventory has them
-CLASS_LEVELS = ("class-triphone", "right-biphone", "class-biphone")   # the phones inventory's extras
-LEVELS = ("triphone", "class-triphone", "biphone", "right-biphone", "class-biphone", "phone")
+CLASS_LEVELS = ("class-triphone", "right-biphone", "class-biphone", "class-right")   # phones only
+LEVELS = ("triphone", "class-triphone", "biphone", "right-biphone", "class-biphone", "class-right",
+          "phone")
 # The level sequences synthesis may consult (``Params.contexts``), each in LEVELS's order.
 CONTEXTS: dict[str, tuple[str, ...]] = {
     "paper": PAPER_LEVELS,
-    "classes": ("triphone", "class-triphone", "biphone", "class-biphone", "phone"),
+    "classes": ("triphone", "class-triphone", "biphone", "class-biphone", "class-right", "phone"),
     "right": ("triphone", "biphone", "right-biphone", "phone"),
     "classes+right": LEVELS,
 }
@@ -68,7 +69,7 @@ def context_keys(prev: str, ph: str, nxt: str) -> dict[str, str]:
     cp, cn = phone_class(prev), phone_class(nxt)
     return {"triphone": tri_key(prev, ph, nxt), "class-triphone": tri_key(cp, ph, cn),
             "biphone": bi_key(prev, ph), "right-biphone": right_key(ph, nxt),
-            "class-biphone": bi_key(cp, ph), "phone": ph}
+            "class-biphone": bi_key(cp, ph), "class-right": right_key(ph, cn), "phone": ph}
 
 
 def neighbours(units: Sequence[str], edge: str) -> list[tuple[str, str, str]]:
@@ -368,7 +369,7 @@ def shrink_inventory(inv: Inventory, kappa: float) -> Inventory:
 
     ``kappa`` = 0 is the paper (each level's own statistics); kappa > 0 shrinks biphones toward
     their phone and triphones toward their (shrunk) left biphone, by kappa pseudo-occurrences;
-    likewise class biphones and right biphones toward their phone and class triphones toward
+    likewise class biphones and (class) right biphones toward their phone and class triphones toward
     their (shrunk) class biphone.
     """
     if kappa <= 0:
@@ -382,6 +383,7 @@ def shrink_inventory(inv: Inventory, kappa: float) -> Inventory:
         cbi = _shrink_level(inv.classes["class-biphone"], inv.phone, centre, kappa)
         classes = {"class-biphone": cbi,
                    "class-triphone": _shrink_level(inv.classes["class-triphone"], cbi, left, kappa),
-                   "right-biphone": _shrink_level(inv.classes["right-biphone"], inv.phone, left, kappa)}
+                   "right-biphone": _shrink_level(inv.classes["right-biphone"], inv.phone, left, kappa),
+                   "class-right": _shrink_level(inv.classes["class-right"], inv.phone, left, kappa)}
     return Inventory(tri, bi, inv.phone, inv.flat, inv.dur_keys, inv.dur_mean, inv.dur_std,
                      inv.dur_count, inv.keyposes, classes)

@@ -165,8 +165,8 @@ def _phone_owner(u: Utterance, segments: list[dict]) -> np.ndarray:
     return owner
 
 
-def evaluate_contexts(systems: Mapping[str, tuple[Model, str]], corpus: Corpus, levels_of: str,
-                      allow_train: bool = False,
+def evaluate_contexts(systems: Mapping[str, tuple[Model, str]], corpus: Corpus,
+                      group_by: Sequence[str], allow_train: bool = False,
                       progress: Callable[[int, int], None] | None = None) -> dict:
     """The usual figures and the per-context frame errors of several systems on ``corpus``.
 
@@ -175,17 +175,20 @@ def evaluate_contexts(systems: Mapping[str, tuple[Model, str]], corpus: Corpus, 
     systems : label -> (model, method); e.g. ``{"cstv": (m, "cstv"), "flat": (m, "flat"),
         "cstv, paper contexts": (m.with_params(...contexts="paper"), "cstv")}``. Every model
         must be held out from ``corpus`` and share one kind and channel set.
-    levels_of : the label whose synthesis says which context level each phone used, and whose
-        model's training triphones decide which phones are ``unseen-triphone``.
+    group_by : labels whose synthesis's per-phone context level groups the frames (group
+        ``"LABEL: LEVEL"``). The first one's model's training triphones decide which phones
+        are ``unseen-triphone`` (all models must share the training utterances for that to
+        mean the same for every system).
 
     Returns
     -------
-    ``{"n_utterances", "kind", "systems": {label: figures}, "levels": {level: {"phones",
-    "share"}}, "groups": {group: {"phones", "frames", "error": {label: mean}}}}``: groups are
-    ``unseen-triphone`` and each level used; figures as ``evaluate_model``'s; error in mm
-    (points: the largest lip error per frame) or weight units (RMSE).
+    ``{"n_utterances", "kind", "systems": {label: figures}, "levels": {label: {level:
+    {"phones", "share"}}}, "groups": {group: {"phones", "frames", "error": {label: mean}}}}``:
+    figures as ``evaluate_model``'s; levels for every label of ``group_by``; error in mm
+    (points: the largest lip error per frame, whose mean over all frames is ``lve_mm``) or
+    weight units (weights: RMSE over channels).
     """
-    ref_model, ref_method = systems[levels_of]
+    ref_model = systems[group_by[0]][0]
     for model, method in systems.values():
         if method not in METHODS:
             raise InvalidInput(f"`methods`: {method!r} is not one of {', '.join(METHODS)}")
@@ -197,20 +200,18 @@ def evaluate_contexts(systems: Mapping[str, tuple[Model, str]], corpus: Corpus, 
     sums: dict[str, dict[str, float]] = {}
     frames: dict[str, int] = {}
     phones: dict[str, int] = {}
-    levels: dict[str, int] = {}
+    levels: dict[str, dict[str, int]] = {k: {} for k in group_by}
     for n, u in enumerate(corpus.utterances):
         syn = {k: synthesize(m, u.phones, fps=u.fps, method=meth, n_frames=u.n_frames)
                for k, (m, meth) in systems.items()}
-        segs = syn[levels_of].segments
+        segs = syn[group_by[0]].segments
         owner = _phone_owner(u, segs)
         ctx = neighbours([sg["phoneme"] for sg in segs], SIL)
-        groups = []                                    # per phone: the groups it counts in
-        for sg, c in zip(segs, ctx):
-            g = [f"level:{sg['context']}"] + ([UNSEEN] if tri_key(*c) not in seen else [])
-            groups.append(g)
-            levels[sg["context"]] = levels.get(sg["context"], 0) + 1
-            for name in g:
-                phones[name] = phones.get(name, 0) + 1
+        groups = [[UNSEEN] if tri_key(*c) not in seen else [] for c in ctx]   # per phone
+        for label in group_by:
+            for g, sg in zip(groups, syn[label].segments):
+                g.append(f"{label}: {sg['context']}")
+                levels[label][sg["context"]] = levels[label].get(sg["context"], 0) + 1
         err = {k: frame_errors(systems[k][0], u, syn[k].values, meta) for k in systems}
         for k, (m, _) in systems.items():
             f, c = utterance_figures(m, u, syn[k].values, meta)
@@ -220,17 +221,18 @@ def evaluate_contexts(systems: Mapping[str, tuple[Model, str]], corpus: Corpus, 
             sel = owner == ph
             nf = int(sel.sum())
             for name in g:
+                phones[name] = phones.get(name, 0) + 1
                 frames[name] = frames.get(name, 0) + nf
                 acc = sums.setdefault(name, dict.fromkeys(systems, 0.0))
                 for k in systems:
                     acc[k] += float(err[k][sel].sum())
         if progress:
             progress(n + 1, len(corpus.utterances))
-    total = sum(levels.values())
     return {
-        "n_utterances": len(corpus.utterances), "kind": ref_model.kind, "levels_of": levels_of,
+        "n_utterances": len(corpus.utterances), "kind": ref_model.kind,
         "systems": {k: _summarise(per[k], clos[k], ref_model.kind) for k in systems},
-        "levels": {lv: {"phones": c, "share": c / max(total, 1)} for lv, c in levels.items()},
+        "levels": {label: {lv: {"phones": c, "share": c / max(sum(lv_counts.values()), 1)}
+                           for lv, c in lv_counts.items()} for label, lv_counts in levels.items()},
         "groups": {g: {"phones": phones[g], "frames": frames[g],
                        "error": {k: sums[g][k] / max(frames[g], 1) for k in systems}}
                    for g in sorted(sums)},

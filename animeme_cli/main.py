@@ -1,7 +1,7 @@
 """The ``animeme`` command line: the top floor, which may import every package.
 
 The method's commands live here (build, synthesize, evaluate, info, report,
-synthetic-corpus); ``animeme_cli.capture`` adds the capture commands and
+report-contexts, synthetic-corpus); ``animeme_cli.capture`` adds the capture commands and
 ``animeme_cli.service`` the service, worker and registry commands. Heavy imports happen
 inside the commands, so ``animeme --help`` is quick. Every AnimemeError becomes one line on
 stderr and exit status 2.
@@ -223,6 +223,46 @@ def cmd_report(args) -> int:
     return 0
 
 
+def cmd_report_contexts(args) -> int:
+    from tqdm import tqdm
+
+    from animeme.evaluate import evaluate_contexts
+    from animeme_formats.report import (PAPER_LABEL, context_systems, contexts_section,
+                                        free_text_contexts, read_sentences, replace_section)
+    from model_store.corpus import load_corpus
+
+    model = _load_model(args.model)
+    split = _read_json(args.split, "--split")
+    if not isinstance(split, dict) or not isinstance(split.get("words"), list):
+        raise InvalidInput(f"`--split`: {args.split} is not an unseen-words split (no `words`; "
+                           "write one with `animeme split-corpus --hold-out-words`)")
+    split["path"] = args.split
+    corpus = load_corpus(args.heldout, kind=model.kind)
+    bar = tqdm(total=len(corpus.utterances), desc="unseen words", unit="utt", file=sys.stderr, leave=False)
+
+    def step(n, total):
+        bar.n = n
+        bar.refresh()
+
+    try:
+        unseen = evaluate_contexts(context_systems(model), corpus, ["cstv", PAPER_LABEL], progress=step)
+    finally:
+        bar.close()
+    free_model = _load_model(args.free_text_model)
+    sentences = read_sentences(args.free_text)
+    paper = free_model.with_params(free_model.params.replace(contexts="paper"))
+    free = {"file": args.free_text, "chosen": free_text_contexts(free_model, sentences),
+            "paper": free_text_contexts(paper, sentences)}
+    command = (f"animeme report-contexts --model {args.model} --heldout {args.heldout} --split "
+               f"{args.split} --free-text {args.free_text} --free-text-model {args.free_text_model} "
+               f"-o {args.output}")
+    page = replace_section(args.output, contexts_section(unseen, split, model, free, free_model, command))
+    Path(page).with_name(Path(page).stem + "-contexts.json").write_text(
+        json.dumps({"unseen_words": unseen, "free_text": free}, indent=1))
+    print(f"wrote {page}", file=sys.stderr)
+    return 0
+
+
 def cmd_synthetic_corpus(args) -> int:
     from model_store.corpus import write_corpus
     from model_store.synthetic import synthetic_corpus
@@ -291,6 +331,16 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--pair", action="append", required=True, help="MODEL=HELDOUT_CORPUS (repeatable)")
     r.add_argument("-o", "--output", default="docs", help="folder for evaluation.md and figures")
     r.set_defaults(func=cmd_report)
+
+    c = sub.add_parser("report-contexts", help="unseen-words split and free-text context levels: "
+                                               "the section of docs/evaluation.md (issue 11)")
+    c.add_argument("--model", required=True, help="model built from the unseen-words split's training part")
+    c.add_argument("--heldout", required=True, help="the split's held-out corpus")
+    c.add_argument("--split", required=True, help="the unseen-words split JSON (split-corpus --hold-out-words)")
+    c.add_argument("--free-text", required=True, help="sentences, one a line (e.g. docs/free-text/harvard-1-5.txt)")
+    c.add_argument("--free-text-model", default="default", help="model the free text is synthesised with")
+    c.add_argument("-o", "--output", default="docs/evaluation.md", help="page whose section is rewritten")
+    c.set_defaults(func=cmd_report_contexts)
 
     g = sub.add_parser("synthetic-corpus", help="write a SYNTHETIC virtual-speaker corpus (tests, benchmarks)")
     g.add_argument("-o", "--output", required=True)

@@ -160,6 +160,162 @@ def write_report(pairs: Sequence[tuple[Model, Corpus]], out_dir: str | Path,
         lines += [f"![Figure 1 analogue for {model.name}]({fig.name})", "",
                   f"*Figure 1 analogue: {'basis weight 0' if model.kind == 'points' else model.channels[dim]} "
                   f"over held-out utterance {u.id} (\"{u.transcript}\"), captured against each method.*", ""]
-    (out_dir / page).write_text("\n".join(lines) + "\n")
+    kept = _kept_section(out_dir / page)              # the report-contexts section stays
+    (out_dir / page).write_text("\n".join(lines) + "\n" + (f"\n{kept}\n" if kept else ""))
     (out_dir / (Path(page).stem + ".json")).write_text(json.dumps(results, indent=1))
     return out_dir / page
+
+
+def read_sentences(path: str | Path) -> list[str]:
+    """The sentences of a free-text list: one a line; blank lines and ``#`` comments skipped."""
+    lines = [x.strip() for x in Path(path).read_text(encoding="utf-8").splitlines()]
+    return [x for x in lines if x and not x.startswith("#")]
+
+
+def free_text_contexts(model: Model, sentences: Sequence[str], method: str = "cstv") -> dict:
+    """The context level synthesis used for each phone of free text (``text -> timings ->
+    synthesis``, the API's text path), pooled over ``sentences``.
+
+    Pauses (SIL, SP) are not counted: they are not phones of the text. Returns ``{"phones",
+    "sentences", "path", "levels": {level: {"phones", "share"}}, "substituted": {asked: used}}``.
+    """
+    from animeme_formats.text import text_to_segments
+
+    levels: dict[str, int] = {}
+    subs: dict[str, str] = {}
+    paths = set()
+    for text in sentences:
+        res = text_to_segments(text, model)
+        paths.add(res.path)
+        subs.update(res.substitutions)
+        for sg in synthesize(model, res.segments, method=method).segments:
+            if sg["phoneme"] not in ("SIL", "SP"):
+                levels[sg["context"]] = levels.get(sg["context"], 0) + 1
+    n = sum(levels.values())
+    return {"phones": n, "sentences": len(sentences), "path": ", ".join(sorted(paths)),
+            "levels": {lv: {"phones": c, "share": c / max(n, 1)} for lv, c in levels.items()},
+            "substituted": dict(sorted(subs.items()))}
+
+
+# ------------------------------------------------------- free text and unseen words (issue 11)
+
+SECTION_BEGIN = "<!-- contexts:begin (animeme report-contexts rewrites this section) -->"
+SECTION_END = "<!-- contexts:end -->"
+PAPER_LABEL = "cstv, paper contexts"
+UNSEEN_TARGETS = {"bare_phone_share": 0.20, "unseen_vs_flat": 0.15}
+
+
+def context_systems(model: Model) -> dict[str, tuple[Model, str]]:
+    """The systems the unseen-words report compares: the model's cstv (its chosen
+    ``contexts``), the same tables read by the paper's rule (triphone -> biphone -> phone),
+    and the baselines."""
+    paper = model.with_params(model.params.replace(contexts="paper"))
+    return {"cstv": (model, "cstv"), PAPER_LABEL: (paper, "cstv"), "citv": (model, "citv"),
+            "flat": (model, "flat"), "dominance": (model, "dominance")}
+
+
+def _pct_below(x: float, ref: float) -> str:
+    return f"{100 * (1 - x / ref):+.0f} %" if ref else "-"
+
+
+def _level_rows(shares: dict[str, dict], labels: Sequence[str]) -> list[str]:
+    from animeme.animemes import LEVELS
+
+    lines = ["| level | " + " | ".join(labels) + " |", "|---|" + "---|" * len(labels)]
+    for lv in LEVELS:
+        if any(lv in shares[k] for k in labels):
+            cells = [f"{100 * shares[k][lv]['share']:.0f} % ({shares[k][lv]['phones']})"
+                     if lv in shares[k] else "-" for k in labels]
+            lines.append(f"| {lv} | " + " | ".join(cells) + " |")
+    return lines
+
+
+def contexts_section(unseen: dict, split: dict, model: Model, free: dict, free_model: Model,
+                     command: str) -> list[str]:
+    """The Markdown section: the unseen-words table, the frame errors where the context was
+    lost, the context-level shares (unseen words and free text) and the targets of issue 11."""
+    sys_ = unseen["systems"]
+    chosen = model.params.contexts
+    lines = [SECTION_BEGIN, "", "## Words the model never saw, and free text", "",
+             f"Written by `{command}` on {_dt.date.today().isoformat()}.", "",
+             f"**Unseen-words split** (`{split['path']}`): every utterance whose transcript has any "
+             f"of {', '.join(repr(w) for w in split['words'])} is held out ({len(split['heldout'])} "
+             f"utterances; {unseen['n_utterances']} scored), the model `{model.name}` is built from "
+             f"the other {len(model.train_ids)} (tuned on its own validation part, never on these). "
+             "The proxy for free text that can be scored against captured truth. "
+             f"`cstv` reads the context levels the build chose (`contexts = {chosen}`), "
+             f"`{PAPER_LABEL}` the same tables by the paper's rule (triphone -> biphone -> phone: "
+             "the rule before issue 11).", ""]
+    lines += ["| system | gamma % | disp % | lip disp % | LVE mm | closure (< 1.5 mm) |", "|---|---|---|---|---|---|"]
+    for k, f in sys_.items():
+        lines.append(f"| {k} | {_fmt(f['gamma'])} | {_fmt(f['disp_error'], digits=1)} | "
+                     f"{_fmt(f['lip_disp_error'], digits=1)} | {_fmt(f['lve_mm'])} | "
+                     f"{_fmt(f['closure_rate'], pct=True)} (n={f['closure_n']}) |")
+    lines += ["", "Mean per-frame largest lip error (mm) over the frames of the phones whose triphone "
+              "never occurred in training, and over the frames of the phones at each context level "
+              "(the level each cstv variant used); the last column is cstv against flat.", ""]
+    names = list(sys_)
+    lines += ["| frames of | phones | frames | " + " | ".join(names) + " | cstv below flat |",
+              "|---|---|---|" + "---|" * (len(names) + 1)]
+    from animeme.animemes import LEVELS
+    from animeme.evaluate import UNSEEN
+
+    order = [UNSEEN] + [f"{label}: {lv}" for label in unseen["levels"] for lv in LEVELS]
+    for g in [g for g in order if g in unseen["groups"]]:
+        d = unseen["groups"][g]
+        e = d["error"]
+        lines.append(f"| {g} | {d['phones']} | {d['frames']} | " + " | ".join(f"{e[k]:.2f}" for k in names)
+                     + f" | {_pct_below(e['cstv'], e['flat'])} |")
+    lines += ["", "Share of the held-out phones at each context level:", ""]
+    lines += _level_rows(unseen["levels"], ["cstv", PAPER_LABEL])
+    lines += ["", f"**Free text** (`{free['file']}`, {free['chosen']['sentences']} sentences, "
+              f"{free['chosen']['phones']} phones without pauses; `text -> timings -> synthesis` on the "
+              f"{free['chosen']['path']} path) with model `{free_model.name}` (`contexts = "
+              f"{free_model.params.contexts}`) and the same tables by the paper's rule. Phones the "
+              f"corpus lacks stand in as: {', '.join(f'{a} -> {b}' for a, b in free['chosen']['substituted'].items()) or 'none'}.", ""]
+    lines += _level_rows({"cstv": free["chosen"]["levels"], PAPER_LABEL: free["paper"]["levels"]},
+                         ["cstv", PAPER_LABEL])
+    lines += ["", "Targets of issue 11:", "", "| target | measured | met |", "|---|---|---|"]
+    bare = free["chosen"]["levels"].get("phone", {"share": 0.0})["share"]
+    lines.append(f"| free text: at most 20 % of phones at the bare-phone level | {100 * bare:.0f} % | "
+                 f"{'yes' if bare <= UNSEEN_TARGETS['bare_phone_share'] else 'no'} |")
+    figs = ["gamma", "disp_error", "lip_disp_error", "lve_mm"]
+    beats = all(sys_["cstv"][f] < min(sys_["flat"][f], sys_["dominance"][f]) for f in figs)
+    lines.append(f"| unseen words: cstv below flat and dominance on gamma, disp, lip disp, LVE | "
+                 + ", ".join(f"{sys_['cstv'][f]:.2f} vs {min(sys_['flat'][f], sys_['dominance'][f]):.2f}" for f in figs)
+                 + f" | {'yes' if beats else 'no'} |")
+    better = all(sys_["cstv"][f] < sys_[PAPER_LABEL][f] for f in figs)
+    lines.append(f"| unseen words: the chosen contexts beat plain cstv on the same figures | "
+                 + ", ".join(f"{sys_['cstv'][f]:.2f} vs {sys_[PAPER_LABEL][f]:.2f}" for f in figs)
+                 + f" | {'yes' if better else 'no'} |")
+    g = unseen["groups"].get(UNSEEN)
+    if g:
+        below = 1 - g["error"]["cstv"] / g["error"]["flat"]
+        lines.append(f"| unseen triphones: largest lip error >= 15 % below flat | {g['error']['cstv']:.2f} vs "
+                     f"{g['error']['flat']:.2f} mm ({100 * below:.0f} % below) | "
+                     f"{'yes' if below >= UNSEEN_TARGETS['unseen_vs_flat'] else 'no'} |")
+    lines += ["", SECTION_END]
+    return lines
+
+
+def replace_section(page: str | Path, lines: Sequence[str]) -> Path:
+    """Write ``lines`` (a section starting ``SECTION_BEGIN``, ending ``SECTION_END``) into
+    ``page``, in place of the one there or at its end."""
+    page = Path(page)
+    text = page.read_text() if page.is_file() else ""
+    block = "\n".join(lines)
+    if SECTION_BEGIN in text and SECTION_END in text:
+        a, b = text.index(SECTION_BEGIN), text.index(SECTION_END) + len(SECTION_END)
+        text = text[:a] + block + text[b:]
+    else:
+        text = text.rstrip("\n") + ("\n\n" if text else "") + block + "\n"
+    page.write_text(text)
+    return page
+
+
+def _kept_section(page: Path) -> str:
+    """The contexts section of an existing page (``write_report`` keeps it), or ''."""
+    text = page.read_text() if page.is_file() else ""
+    if SECTION_BEGIN in text and SECTION_END in text:
+        return text[text.index(SECTION_BEGIN):text.index(SECTION_END) + len(SECTION_END)]
+    return ""

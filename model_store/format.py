@@ -14,11 +14,11 @@ Layout (format_version 1)::
     /inventories/NAME/flat/{keys,count,mean,var}           (K,), (K,), (K,N), (K,N)
     /inventories/NAME/durations/{keys,mean,std,count}      (K,) each
     /inventories/NAME/keyposes/{tri,bi,uni}/{keys,count,pose,var,tau}   bilabial closures
-    /inventories/NAME/{ctri,rbi,cbi}/{keys,count,coef,var}   optional: the class levels
+    /inventories/NAME/{ctri,rbi,cbi,crt}/{keys,count,coef,var}   optional: the class levels
 
 The groups ``tri``, ``bi`` and ``uni`` hold the context levels ``triphone``, ``biphone``
-(left) and ``phone`` (the phone alone) of ``animeme.animemes.LEVELS``; ``ctri``, ``rbi`` and
-``cbi`` its ``class-triphone``, ``right-biphone`` and ``class-biphone`` (the phones inventory of
+(left) and ``phone`` (the phone alone) of ``animeme.animemes.LEVELS``; ``ctri``, ``rbi``, ``cbi``
+and ``crt`` its ``class-triphone``, ``right-biphone``, ``class-biphone`` and ``class-right`` (the phones inventory of
 a model built since they existed; a file without them loads with none, and its
 ``params.contexts`` is ``"paper"``). ``params`` is ``Params.to_dict()`` (a key a file lacks reads
 as its default).
@@ -49,7 +49,7 @@ FORMAT_VERSION = 1
 _STR = h5py.string_dtype(encoding="utf-8")
 # On-disk group of each context level (format_version 1 spelled them short).
 _GROUP = {"triphone": "tri", "biphone": "bi", "phone": "uni",
-          "class-triphone": "ctri", "right-biphone": "rbi", "class-biphone": "cbi"}
+          "class-triphone": "ctri", "right-biphone": "rbi", "class-biphone": "cbi", "class-right": "crt"}
 
 
 def _ro(a) -> np.ndarray:
