@@ -253,12 +253,22 @@ def cmd_report_contexts(args) -> int:
     paper = free_model.with_params(free_model.params.replace(contexts="paper"))
     free = {"file": args.free_text, "chosen": free_text_contexts(free_model, sentences),
             "paper": free_text_contexts(paper, sentences)}
+    standard = None
+    if args.standard:
+        ref, sep, held = args.standard.partition("=")
+        if not sep or not ref or not held:
+            raise InvalidInput(f"`--standard` must be MODEL=HELDOUT_CORPUS, got {args.standard!r}")
+        std_model = _load_model(ref)
+        systems = {k: v for k, v in context_systems(std_model).items() if k in ("cstv", PAPER_LABEL, "flat")}
+        standard = evaluate_contexts(systems, load_corpus(held, kind=std_model.kind), ["cstv"])
+        standard["model"], standard["contexts"] = std_model.name, std_model.params.contexts
     command = (f"animeme report-contexts --model {args.model} --heldout {args.heldout} --split "
                f"{args.split} --free-text {args.free_text} --free-text-model {args.free_text_model} "
-               f"-o {args.output}")
-    page = replace_section(args.output, contexts_section(unseen, split, model, free, free_model, command))
+               + (f"--standard {args.standard} " if args.standard else "") + f"-o {args.output}")
+    page = replace_section(args.output, contexts_section(unseen, split, model, free, free_model, command,
+                                                         standard))
     Path(page).with_name(Path(page).stem + "-contexts.json").write_text(
-        json.dumps({"unseen_words": unseen, "free_text": free}, indent=1))
+        json.dumps({"unseen_words": unseen, "free_text": free, "standard": standard}, indent=1))
     print(f"wrote {page}", file=sys.stderr)
     return 0
 
@@ -339,6 +349,8 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("--split", required=True, help="the unseen-words split JSON (split-corpus --hold-out-words)")
     c.add_argument("--free-text", required=True, help="sentences, one a line (e.g. docs/free-text/harvard-1-5.txt)")
     c.add_argument("--free-text-model", default="default", help="model the free text is synthesised with")
+    c.add_argument("--standard", default=None, help="MODEL=HELDOUT_CORPUS: also the chosen contexts "
+                                                    "against the paper's on the standard held-out split")
     c.add_argument("-o", "--output", default="docs/evaluation.md", help="page whose section is rewritten")
     c.set_defaults(func=cmd_report_contexts)
 

@@ -231,7 +231,7 @@ def _level_rows(shares: dict[str, dict], labels: Sequence[str]) -> list[str]:
 
 
 def contexts_section(unseen: dict, split: dict, model: Model, free: dict, free_model: Model,
-                     command: str) -> list[str]:
+                     command: str, standard: dict | None = None) -> list[str]:
     """The Markdown section: the unseen-words table, the frame errors where the context was
     lost, the context-level shares (unseen words and free text) and the targets of issue 11."""
     sys_ = unseen["systems"]
@@ -275,6 +275,16 @@ def contexts_section(unseen: dict, split: dict, model: Model, free: dict, free_m
               f"corpus lacks stand in as: {', '.join(f'{a} -> {b}' for a, b in free['chosen']['substituted'].items()) or 'none'}.", ""]
     lines += _level_rows({"cstv": free["chosen"]["levels"], PAPER_LABEL: free["paper"]["levels"]},
                          ["cstv", PAPER_LABEL])
+    if standard:
+        st = standard["systems"]
+        lines += ["", f"**Standard held-out split** ({standard['n_utterances']} utterances) with model "
+                  f"`{standard['model']}` (`contexts = {standard['contexts']}`) and the same tables by the "
+                  "paper's rule:", "",
+                  "| system | gamma % | disp % | lip disp % | LVE mm | closure (< 1.5 mm) |", "|---|---|---|---|---|---|"]
+        for k, f in st.items():
+            lines.append(f"| {k} | {_fmt(f['gamma'])} | {_fmt(f['disp_error'], digits=1)} | "
+                         f"{_fmt(f['lip_disp_error'], digits=1)} | {_fmt(f['lve_mm'])} | "
+                         f"{_fmt(f['closure_rate'], pct=True)} (n={f['closure_n']}) |")
     lines += ["", "Targets of issue 11:", "", "| target | measured | met |", "|---|---|---|"]
     bare = free["chosen"]["levels"].get("phone", {"share": 0.0})["share"]
     lines.append(f"| free text: at most 20 % of phones at the bare-phone level | {100 * bare:.0f} % | "
@@ -294,6 +304,12 @@ def contexts_section(unseen: dict, split: dict, model: Model, free: dict, free_m
         lines.append(f"| unseen triphones: largest lip error >= 15 % below flat | {g['error']['cstv']:.2f} vs "
                      f"{g['error']['flat']:.2f} mm ({100 * below:.0f} % below) | "
                      f"{'yes' if below >= UNSEEN_TARGETS['unseen_vs_flat'] else 'no'} |")
+    if standard:
+        st = standard["systems"]
+        ok = all(st["cstv"][f] <= st[PAPER_LABEL][f] for f in ("gamma", "lve_mm"))
+        lines.append(f"| standard split: no worse than the paper's contexts (gamma, LVE) | "
+                     f"{st['cstv']['gamma']:.2f} vs {st[PAPER_LABEL]['gamma']:.2f}, "
+                     f"{st['cstv']['lve_mm']:.2f} vs {st[PAPER_LABEL]['lve_mm']:.2f} | {'yes' if ok else 'no'} |")
     lines += ["", SECTION_END]
     return lines
 

@@ -212,15 +212,18 @@ def test_report_contexts_rewrites_only_its_section(synthetic_model, synthetic_mo
     page = tmp_path / "evaluation.md"
     page.write_text("# Held-out evaluation\n\nthe standard report\n")
     argv = ["report-contexts", "--model", str(synthetic_model_path), "--heldout", str(held), "--split",
-            str(split), "--free-text", str(text), "--free-text-model", str(synthetic_model_path), "-o", str(page)]
+            str(split), "--free-text", str(text), "--free-text-model", str(synthetic_model_path),
+            "--standard", f"{synthetic_model_path}={held}", "-o", str(page)]
     assert main(argv) == 0
     assert main(argv) == 0
     out = page.read_text()
     assert out.startswith("# Held-out evaluation\n\nthe standard report\n")
     assert out.count(SECTION_BEGIN) == 1 and out.count(SECTION_END) == 1
-    assert "| unseen-triphone |" in out and "Targets of issue 11" in out
+    assert "| unseen-triphone |" in out and "Targets of issue 11" in out and "Standard held-out split" in out
     data = json.loads((tmp_path / "evaluation-contexts.json").read_text())
     free = data["free_text"]["paper"]
     assert free["sentences"] == 2
     assert sum(v["phones"] for v in free["levels"].values()) == free["phones"] > 20
     assert set(data["unseen_words"]["systems"]) == {"cstv", "cstv, paper contexts", "citv", "flat", "dominance"}
+    assert set(data["standard"]["systems"]) == {"cstv", "cstv, paper contexts", "flat"}
+    assert main(argv[:-4] + ["--standard", "no-equals-sign", "-o", str(page)]) == 2
