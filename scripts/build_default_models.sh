@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Rebuild the two default models and the held-out report from ../shared, with the project's
 # own pipeline: ingest (MediaPipe + pocketsphinx; cached by clip hash), the committed split,
-# build (held-out tuning inside the training split), then the report in docs/.
+# build (held-out tuning inside the training split), then the report in docs/ (both sections).
 #   bash scripts/build_default_models.sh [SHARED_DIR]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -20,5 +20,14 @@ $A build "${C}_train" --kind weights -o model_store/models/grid-s1-arkit.h5 --na
     --leads="$LEADS" --heldout "${C}_heldout" --attribution "$ATTR"
 $A report --pair model_store/models/grid-s1.h5="${C}_heldout" \
           --pair model_store/models/grid-s1-arkit.h5="${C}_heldout" -o docs
+# Words the model never saw (issue 11): the committed unseen-words split, a model built from its
+# training part (never shipped), and the section of docs/evaluation.md it and free text fill.
+U=var/corpora/grid-s1-unseen
+USPLIT=model_store/models/grid-s1-unseen-split.json
+$A split-corpus "$C" --split "$USPLIT" -o "$U"
+$A build "${U}_train" --kind points -o var/models/grid-s1-unseen.h5 --name grid-s1-unseen --leads="$LEADS"
+$A report-contexts --model var/models/grid-s1-unseen.h5 --heldout "${U}_heldout" --split "$USPLIT" \
+    --free-text docs/free-text/harvard-1-5.txt --free-text-model model_store/models/grid-s1.h5 \
+    --standard model_store/models/grid-s1.h5="${C}_heldout" -o docs/evaluation.md
 $A info model_store/models/grid-s1.h5
 $A info model_store/models/grid-s1-arkit.h5

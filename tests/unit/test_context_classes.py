@@ -227,3 +227,15 @@ def test_report_contexts_rewrites_only_its_section(synthetic_model, synthetic_mo
     assert set(data["unseen_words"]["systems"]) == {"cstv", "cstv, paper contexts", "citv", "flat", "dominance"}
     assert set(data["standard"]["systems"]) == {"cstv", "cstv, paper contexts", "flat"}
     assert main(argv[:-4] + ["--standard", "no-equals-sign", "-o", str(page)]) == 2
+
+
+def test_the_committed_unseen_words_split_follows_its_rule(repo, shared) -> None:
+    """model_store/models/grid-s1-unseen-split.json holds out exactly the GRID s1 utterances
+    with one of its words (from the shared manifest's transcripts), 100+ of them."""
+    import csv
+
+    doc = json.loads((repo / "model_store/models/grid-s1-unseen-split.json").read_text())
+    rows = list(csv.DictReader((shared / "corpora/grid-s1/manifest.csv").read_text().splitlines()))
+    held = sorted(r["id"] for r in rows if set(r["transcript"].split()) & set(doc["words"]))
+    assert doc["heldout"] == held and len(held) >= 100
+    assert sorted(doc["train"]) == sorted(set(r["id"] for r in rows) - set(held))
