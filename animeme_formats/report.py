@@ -240,7 +240,10 @@ def contexts_section(unseen: dict, split: dict, model: Model, free: dict, free_m
              f"Written by `{command}` on {_dt.date.today().isoformat()}.", "",
              f"**Unseen-words split** (`{split['path']}`): every utterance whose transcript has any "
              f"of {', '.join(repr(w) for w in split['words'])} is held out ({len(split['heldout'])} "
-             f"utterances; {unseen['n_utterances']} scored), the model `{model.name}` is built from "
+             f"utterances; {unseen['n_utterances']} scored"
+             + ("" if unseen["n_utterances"] == len(split["heldout"]) else
+                ": the corpus scored holds only these of them")
+             + f"), the model `{model.name}` is built from "
              f"the other {len(model.train_ids)} (tuned on its own validation part, never on these). "
              "The proxy for free text that can be scored against captured truth. "
              f"`cstv` reads the context levels the build chose (`contexts = {chosen}`), "
