@@ -19,6 +19,9 @@ from animeme.errors import InvalidInput
 SOLVED_METHODS = ("cstv", "citv", "flat")     # the methods that use lambda (dominance does not)
 METHODS = SOLVED_METHODS + ("dominance",)     # every synthesis method (``animeme.synthesis``)
 FPS_MAX = 1000.0                              # output frame rates synthesis accepts: (0, FPS_MAX]
+# Largest lambda synthesis accepts: 3 decades above the tuning grid's top (10), 6 below where
+# the banded Cholesky first failed on the shipped models (1e10 at 240 fps; 1e305 overflowed).
+LAM_MAX = 1e4
 
 
 def _lams(value: float = 1.0) -> Mapping[str, float]:

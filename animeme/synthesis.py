@@ -44,7 +44,7 @@ import numpy as np
 from animeme.animemes import GRID, LEVELS, N_COEF, context_keys, fallback, neighbours
 from animeme.errors import InvalidInput
 from animeme.model import Model
-from animeme.params import FPS_MAX, METHODS
+from animeme.params import FPS_MAX, LAM_MAX, METHODS
 from animeme.phones import SIL
 from animeme.segments import Segment
 from animeme.solver import smooth_solve
@@ -399,8 +399,9 @@ def _plan(model: Model, segments: Sequence, fps: float, method: str, inventory: 
 
 
 def _check_lam(lam) -> None:
-    if lam is not None and (isinstance(lam, bool) or not np.isfinite(lam) or lam < 0):
-        raise InvalidInput(f"`lam` (lambda) must be a finite number >= 0, got {lam!r}")
+    if lam is not None and (isinstance(lam, bool) or not np.isfinite(lam)
+                            or not 0 <= lam <= LAM_MAX):
+        raise InvalidInput(f"`lam` (lambda) must be a number from 0 to {LAM_MAX:g}, got {lam!r}")
 
 
 def _solve(model: Model, plan: _Plan, method: str, lam: float | None) -> tuple[np.ndarray, float | None]:

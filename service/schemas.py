@@ -10,7 +10,7 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
-from animeme.params import FPS_MAX, METHODS
+from animeme.params import FPS_MAX, LAM_MAX, METHODS
 
 MODEL_REF = r"^[A-Za-z0-9][A-Za-z0-9._-]{0,63}(@[A-Za-z0-9]+)?$"
 Method = Literal[METHODS]  # type: ignore[valid-type]
@@ -50,7 +50,9 @@ class SynthesisRequest(BaseModel):
     fps: float = Field(60.0, gt=0, le=FPS_MAX, description="Output frame rate; the server's "
                        "`max_fps` may be lower.")
     output: Output = "curves"
-    lam: float | None = Field(None, ge=0, description="Override the model's smoothness weight.")
+    lam: float | None = Field(None, ge=0, le=LAM_MAX, description="Override the model's "
+                              f"smoothness weight (0 to {LAM_MAX:g}; tuned values lie in "
+                              "1e-4..10).")
     inventory: str = Field("phones", pattern=r"^(phones|visemes:[A-Za-z0-9_-]{1,32})$",
                            description="`phones`, or `visemes:SCHEME` for viseme-labelled input.")
     wait_s: float | None = Field(None, ge=0, description="How long to wait for the result "

@@ -118,6 +118,8 @@ def test_bad_phonemes_are_422_naming_the_item(client: TestClient, items, pattern
     ({"fps": 0}, r"`fps`"),
     ({"fps": "60"}, r"`fps`"),
     ({"lam": -1}, r"`lam`"),
+    ({"lam": 1e15}, r"`lam`.*less than or equal to 10000"),   # was a 500 (Cholesky failed)
+    ({"lam": 1e305}, r"`lam`.*less than or equal to 10000"),  # was a 200 full of nulls
     ({"wait_s": -1}, r"`wait_s`"),
     ({"inventory": "visemes:nope"}, r"inventor"),
     ({"phonems": []}, r"`phonems`"),

@@ -95,6 +95,18 @@ def test_any_output_rate_samples_the_same_curve(synthetic_model):
     assert np.abs(hi[::2][: g.shape[0]] - g).max() < 0.05 * np.ptp(g, axis=0).max()
 
 
+def test_largest_lambda_solves_finite(synthetic_model):
+    """LAM_MAX stays far inside what the banded solve handles: a 20 s utterance at the
+    highest service frame rate gives finite curves, and a nearly flat (smoothest) one."""
+    from animeme.params import LAM_MAX
+
+    seq = _seq(["AA", "B", "IY", "M", "OW", "P", "UW"] * 24, dur=0.12)
+    r = synthesize(synthetic_model, seq, fps=240, method="cstv", lam=LAM_MAX)
+    assert np.isfinite(r.values).all() and np.isfinite(r.weights).all()
+    rough = synthesize(synthetic_model, seq, fps=240, method="cstv", lam=1e-3)
+    assert np.abs(np.diff(r.weights, 2, axis=0)).max() < np.abs(np.diff(rough.weights, 2, axis=0)).max()
+
+
 def test_bad_inputs_are_named(synthetic_model):
     m = synthetic_model
     with pytest.raises(InvalidInput, match="method"):
@@ -103,6 +115,9 @@ def test_bad_inputs_are_named(synthetic_model):
         synthesize(m, _seq(["AA"]), fps=0)
     with pytest.raises(InvalidInput, match="lambda"):
         synthesize(m, _seq(["AA"]), lam=-1.0)
+    for lam in (1e15, 1e305, float("inf")):
+        with pytest.raises(InvalidInput, match=r"`lam` \(lambda\) must be a number from 0 to 10000"):
+            synthesize(m, _seq(["AA"]), lam=lam)
     with pytest.raises(InvalidInput, match="inventory"):
         synthesize(m, _seq(["AA"]), inventory="visemes:nope")
     with pytest.raises(InvalidInput, match=r"`phonemes\[1\].phoneme` 'XX' is not a known phone"):
