@@ -12,6 +12,7 @@ from fastapi.staticfiles import StaticFiles
 
 import animeme
 from service import errors
+from service.guard import HostOriginMiddleware
 from service.metrics import MetricsMiddleware
 from service.routers import health, jobs, models, synthesize
 from service.runtime import Runtime
@@ -52,6 +53,8 @@ def create_app(settings: Settings | None = None, *, inprocess_workers: int = 0) 
     app.add_middleware(BodyLimitMiddleware, limits={
         "/v1/models": ("max_upload_bytes", settings.max_upload_bytes),
         "/v1/synthesize": ("max_request_bytes", settings.max_request_bytes)})
+    app.add_middleware(HostOriginMiddleware, hosts=settings.hosts,
+                       origins=settings.allowed_origins)
     app.add_middleware(MetricsMiddleware, metrics=runtime.metrics)
     if STATIC_DIR.is_dir():  # the demo page, when it is installed
         app.mount("/", StaticFiles(directory=STATIC_DIR, html=True), name="static")

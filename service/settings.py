@@ -18,6 +18,7 @@ from animeme.params import FPS_MAX
 
 Scope = Literal["synthesize", "admin"]
 SCOPES: tuple[str, ...] = ("synthesize", "admin")
+LOOPBACK_HOSTS = ("localhost", "127.0.0.1", "::1")
 
 
 class Settings(BaseSettings):
@@ -56,6 +57,19 @@ class Settings(BaseSettings):
         default_factory=dict,
         description="`KEY:scope+scope,KEY2:scope` or a JSON object {key: [scopes]}; "
         "empty: open mode, localhost only.")
+    allowed_hosts: Annotated[list[str], NoDecode] = Field(
+        default_factory=list,
+        description="Host header names (no port) the service answers, comma-separated; `*`: "
+        "any. Empty: the loopback names (localhost, 127.0.0.1, ::1) in open mode, any with "
+        "keys. Another Host is a 400 (DNS rebinding).")
+    allowed_origins: Annotated[list[str], NoDecode] = Field(
+        default_factory=list,
+        description="Origins (`https://app.example:8443`) besides the service's own whose "
+        "pages may POST or DELETE, comma-separated. A browser request from any other "
+        "origin is a 403; requests without `Origin` (curl, backends) are not affected.")
+    max_queue_depth: int = Field(
+        1000, ge=0, description="Queued (not yet running) jobs beyond which a request that "
+        "needs the queue gets 429 with `Retry-After` (builds: 503); 0: no limit.")
 
     # limits
     max_duration_s: float = Field(120.0, gt=0, description="Longest utterance accepted.")
@@ -90,6 +104,22 @@ class Settings(BaseSettings):
                     out[key] = [s for s in scopes.split("+") if s] or ["synthesize"]
             return out
         return v
+
+    @field_validator("allowed_hosts", "allowed_origins", mode="before")
+    @classmethod
+    def _parse_list(cls, v: object) -> object:
+        if isinstance(v, str):
+            v = v.strip()
+            return json.loads(v) if v.startswith("[") else [x.strip() for x in v.split(",")
+                                                            if x.strip()]
+        return v
+
+    @property
+    def hosts(self) -> frozenset[str]:
+        """The Host names answered (lower case; ``*`` for any)."""
+        if self.allowed_hosts:
+            return frozenset(h.lower().strip("[]") for h in self.allowed_hosts)
+        return frozenset(LOOPBACK_HOSTS) if self.open_mode else frozenset({"*"})
 
     @property
     def models_path(self) -> Path:

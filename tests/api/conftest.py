@@ -21,9 +21,14 @@ from service.app import create_app
 from service.settings import Settings
 
 
+# TestClient sends `Host: testserver`; the defaults (loopback names in open mode) are
+# tested in tests/api/test_guard.py with a loopback base URL
+TEST_HOSTS = ["testserver", "localhost", "127.0.0.1"]
+
+
 def make_settings(tmp_path: Path, builtin_dir: Path, **kw: Any) -> Settings:
     base = dict(data_dir=tmp_path / "var", builtin_model_dir=builtin_dir, job_stale_s=1.0,
-                job_heartbeat_s=0.2)
+                job_heartbeat_s=0.2, allowed_hosts=TEST_HOSTS)
     return Settings(**(base | kw))
 
 

@@ -27,7 +27,8 @@ def _app():
     builtin = root / "builtin"
     builtin.mkdir()
     save_model(build_untuned(synthetic_corpus(20, seed=3), name="grid-s1"), builtin / "grid-s1.h5")
-    return create_app(Settings(data_dir=root / "var", builtin_model_dir=builtin))
+    return create_app(Settings(data_dir=root / "var", builtin_model_dir=builtin,
+                               allowed_hosts=["testserver", "localhost"]))
 
 
 schema = schemathesis.openapi.from_asgi("/openapi.json", _app())
