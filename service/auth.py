@@ -7,7 +7,9 @@ binds to localhost only.
 
 from __future__ import annotations
 
+import hashlib
 import hmac
+from dataclasses import dataclass
 from typing import Annotated
 
 from fastapi import Depends, Request, Security
@@ -27,17 +29,38 @@ def _lookup(keys: dict[str, list[str]], given: str) -> list[str] | None:
     return found
 
 
+@dataclass(frozen=True)
+class Caller:
+    """Who sent a request: ``owner`` identifies the key (a digest, never the key itself;
+    ``"open"`` in open mode) and is stored with the jobs it makes; ``admin`` sees all."""
+
+    owner: str
+    admin: bool
+
+    def may_see(self, owner: str | None) -> bool:
+        return self.admin or (owner is not None and hmac.compare_digest(owner, self.owner))
+
+
+OPEN = Caller("open", admin=True)
+
+
+def key_owner(key: str) -> str:
+    """The stored identity of an API key: 16 hex digits of its SHA-256."""
+    return hashlib.sha256(key.encode()).hexdigest()[:16]
+
+
 def require(scope: str):
-    """A dependency that admits a request whose key has ``scope`` (or ``admin``)."""
+    """A dependency that admits a request whose key has ``scope`` (or ``admin``) and
+    returns its ``Caller``."""
 
     async def check(
         request: Request,
         key: Annotated[str | None, Security(api_key_header)] = None,
         cred: Annotated[HTTPAuthorizationCredentials | None, Security(bearer)] = None,
-    ) -> str:
+    ) -> Caller:
         settings = request.app.state.runtime.settings
         if settings.open_mode:
-            return "open"
+            return OPEN
         given = key or (cred.credentials if cred is not None else None)
         if not given:
             raise AuthError("missing API key: send `Authorization: Bearer KEY` or "
@@ -48,10 +71,25 @@ def require(scope: str):
         if scope not in scopes and "admin" not in scopes:
             raise AuthError(f"this API key lacks the `{scope}` scope (it has: "
                             f"{', '.join(scopes) or 'none'})", 403)
-        return scope
+        return Caller(key_owner(given), admin="admin" in scopes)
 
     return check
 
 
-SynthesizeScope = Annotated[str, Depends(require("synthesize"))]
-AdminScope = Annotated[str, Depends(require("admin"))]
+async def optional_caller(
+    request: Request,
+    key: Annotated[str | None, Security(api_key_header)] = None,
+    cred: Annotated[HTTPAuthorizationCredentials | None, Security(bearer)] = None,
+) -> Caller | None:
+    """The caller of a route anyone may call (``/readyz``): None without a known key."""
+    settings = request.app.state.runtime.settings
+    if settings.open_mode:
+        return OPEN
+    given = key or (cred.credentials if cred is not None else None)
+    scopes = _lookup(settings.api_keys, given) if given else None
+    return None if scopes is None else Caller(key_owner(given), admin="admin" in scopes)
+
+
+SynthesizeScope = Annotated[Caller, Depends(require("synthesize"))]
+AdminScope = Annotated[Caller, Depends(require("admin"))]
+OptionalCaller = Annotated[Caller | None, Depends(optional_caller)]

@@ -4,11 +4,12 @@ from __future__ import annotations
 
 from fastapi import APIRouter, Response
 
-from service.auth import SynthesizeScope
+from animeme.errors import JobNotFound
+from service.auth import Caller, SynthesizeScope
 from service.errors import JobNotReady
 from service.runtime import JobStoreDep
 from service.schemas import ErrorResponse, JobStatusResponse
-from worker.jobs import Job
+from worker.jobs import Job, JobStore
 
 router = APIRouter(prefix="/v1/jobs", tags=["jobs"])
 
@@ -22,10 +23,19 @@ def job_response(job: Job) -> JobStatusResponse:
         summary=job.summary)
 
 
+def owned_job(jobs: JobStore, job_id: str, caller: Caller) -> Job:
+    """The job, if ``caller`` made it (or is admin); another key's job is a 404, as an
+    unknown id is (its existence is not revealed)."""
+    job = jobs.get(job_id)
+    if not caller.may_see(job.params.get("owner")):
+        raise JobNotFound(f"no job with id {job_id!r}")
+    return job
+
+
 @router.get("/{job_id}", response_model=JobStatusResponse,
             responses={404: {"model": ErrorResponse}})
-async def get_job(job_id: str, jobs: JobStoreDep, _: SynthesizeScope) -> JobStatusResponse:
-    return job_response(jobs.get(job_id))
+async def get_job(job_id: str, jobs: JobStoreDep, caller: SynthesizeScope) -> JobStatusResponse:
+    return job_response(owned_job(jobs, job_id, caller))
 
 
 @router.get("/{job_id}/result", response_class=Response,
@@ -33,8 +43,8 @@ async def get_job(job_id: str, jobs: JobStoreDep, _: SynthesizeScope) -> JobStat
                              "new model version of a build)"},
                        404: {"model": ErrorResponse},
                        409: {"model": ErrorResponse, "description": "Not finished, or failed"}})
-async def get_result(job_id: str, jobs: JobStoreDep, _: SynthesizeScope) -> Response:
-    job = jobs.get(job_id)
+async def get_result(job_id: str, jobs: JobStoreDep, caller: SynthesizeScope) -> Response:
+    job = owned_job(jobs, job_id, caller)
     if job.status != "succeeded":
         why = f": {job.error}" if job.error else ""
         raise JobNotReady(f"job {job_id} is {job.status}{why}", job_response(job).model_dump())

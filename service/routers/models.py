@@ -14,7 +14,7 @@ from fastapi.responses import JSONResponse
 
 from animeme.errors import InvalidInput
 from model_store.registry import ModelVersion, Registry, check_name
-from service.auth import AdminScope, SynthesizeScope
+from service.auth import AdminScope, Caller, SynthesizeScope
 from service.errors import LimitExceeded
 from service.routers.jobs import job_response
 from service.runtime import RegistryDep, Runtime, RuntimeDep
@@ -34,10 +34,14 @@ from worker.tasks import find_corpus_root
 router = APIRouter(prefix="/v1/models", tags=["models"])
 VIDEO_SUFFIXES = {".mp4", ".mpg", ".mpeg", ".mov", ".avi", ".mkv", ".webm"}
 _META_FIELDS = {"created", "kind", "channels", "n_basis", "coverage", "evaluation"}
+_ADMIN_META = {"job", "source"}  # the build job's id and the uploaded file's name
 
 
-def version_response(v: ModelVersion, default: ModelVersion | None) -> ModelVersionResponse:
+def version_response(v: ModelVersion, default: ModelVersion | None,
+                     caller: Caller) -> ModelVersionResponse:
     meta = dict(v.meta)
+    if not caller.admin:
+        meta = {k: x for k, x in meta.items() if k not in _ADMIN_META}
     return ModelVersionResponse(
         name=v.name, version=v.version, ref=v.ref,
         default=default is not None and default.path == v.path, builtin=v.builtin,
@@ -53,15 +57,15 @@ def _default(registry: Registry) -> ModelVersion | None:
 
 
 @router.get("", response_model=ModelListResponse)
-async def list_models(registry: RegistryDep, _: SynthesizeScope) -> ModelListResponse:
+async def list_models(registry: RegistryDep, caller: SynthesizeScope) -> ModelListResponse:
     default = _default(registry)
     versions = await run_in_threadpool(registry.list)
     return ModelListResponse(default=default.ref if default else registry.default_ref(),
-                             models=[version_response(v, default) for v in versions])
+                             models=[version_response(v, default, caller) for v in versions])
 
 
 @router.get("/{ref}", response_model=ModelResponse, responses={404: {"model": ErrorResponse}})
-async def get_model(ref: str, registry: RegistryDep, _: SynthesizeScope) -> ModelResponse:
+async def get_model(ref: str, registry: RegistryDep, caller: SynthesizeScope) -> ModelResponse:
     """``name`` lists its versions; ``name@version`` (or ``default``) shows that one."""
     if not re.match(MODEL_REF, ref):
         raise InvalidInput(f"`model` {ref!r} is not a model reference (`name`, "
@@ -72,7 +76,7 @@ async def get_model(ref: str, registry: RegistryDep, _: SynthesizeScope) -> Mode
     if "@" in ref or ref == "default":
         versions = [x for x in versions if x.path == v.path]
     return ModelResponse(name=v.name, default=default.ref if default else "",
-                         versions=[version_response(x, default) for x in versions])
+                         versions=[version_response(x, default, caller) for x in versions])
 
 
 @router.delete("/{name}/{version}", response_model=DeletedResponse,
@@ -120,7 +124,7 @@ def _stage(rt: Runtime, upload: UploadFile) -> tuple[str, Path]:
                         422: {"model": ErrorResponse}})
 async def upload_model(
     rt: RuntimeDep,
-    _: AdminScope,
+    caller: AdminScope,
     file: Annotated[UploadFile, File(description="zip/tar(.gz/.bz2/.xz) of a prepared corpus "
                                                  "(corpus.json + frames) or videos + transcripts")],
     name: Annotated[str, Form(description="model name; the build becomes its next version")],
@@ -133,7 +137,7 @@ async def upload_model(
     check_name(name)
     key, _dest = await run_in_threadpool(_stage, rt, file)
     params = {"upload": key, "name": name, "make_default": make_default, "n_basis": n_basis,
-              "channel_set": channel_set, "filename": file.filename}
+              "channel_set": channel_set, "filename": file.filename, "owner": caller.owner}
     job = rt.jobs.create(JobKind.build.value, params)
     rt.ctx.enqueue(job.id)
     return JSONResponse(job_response(job).model_dump(), status_code=202,

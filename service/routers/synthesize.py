@@ -70,7 +70,7 @@ def check_limits(req: SynthesisRequest, rt: Runtime, segments: list) -> tuple[fl
                422: {"model": ErrorResponse}},
     response_class=Response,
 )
-async def synthesize(req: SynthesisRequest, rt: RuntimeDep, _: SynthesizeScope) -> Response:
+async def synthesize(req: SynthesisRequest, rt: RuntimeDep, caller: SynthesizeScope) -> Response:
     try:
         ref, model = rt.registry.load(req.model)  # resolved once; the ref pins the version
     except ModelNotFound as e:
@@ -95,7 +95,7 @@ async def synthesize(req: SynthesisRequest, rt: RuntimeDep, _: SynthesizeScope) 
             rt.metrics.jobs.labels(JobKind.synthesize.value, "inline", outcome).observe(
                 time.perf_counter() - t0)
         return Response(body, media_type=media, headers=headers)
-    job = rt.jobs.create(JobKind.synthesize.value, params)
+    job = rt.jobs.create(JobKind.synthesize.value, params | {"owner": caller.owner})
     rt.ctx.enqueue(job.id)
     if wait > 0:
         job = await rt.wait(job.id, wait)

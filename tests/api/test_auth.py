@@ -7,9 +7,10 @@ from fastapi.testclient import TestClient
 
 from service.app import create_app
 from service.settings import Settings
-from tests.api.conftest import make_settings, phonemes
+from tests.api.conftest import make_settings, phonemes, wait_job
 
 KEYS = "synth-key:synthesize,admin-key:admin"
+OWNERS = "alice:synthesize,bob:synthesize,root:admin"
 
 
 @pytest.fixture
@@ -61,7 +62,52 @@ def test_admin_scope_needed_for_upload_and_delete(secured: TestClient) -> None:
     assert r.status_code == 409  # admitted, then refused: built in
 
 
-def test_health_and_metrics_need_no_key(secured: TestClient) -> None:
+def test_health_needs_no_key_metrics_do(secured: TestClient) -> None:
     assert secured.get("/healthz").status_code == 200
     assert secured.get("/readyz").status_code == 200
-    assert secured.get("/metrics").status_code == 200
+    assert secured.get("/metrics").status_code == 401
+    assert secured.get("/metrics", headers={"X-API-Key": "wrong"}).status_code == 401
+    r = secured.get("/metrics", headers={"X-API-Key": "synth-key"})
+    assert r.status_code == 200 and "animeme_http_requests_total" in r.text
+
+
+def test_anonymous_readyz_shows_no_internal_addresses(tmp_path, builtin_dir) -> None:
+    s = make_settings(tmp_path, builtin_dir, api_keys=KEYS, redis_url="redis://10.9.8.7:6399/3")
+    with TestClient(create_app(s)) as c:   # an unreachable Redis: the check fails
+        r = c.get("/readyz")
+        assert r.status_code == 503
+        assert r.json()["checks"]["queue"] == "failed"
+        assert "10.9.8.7" not in r.text and "6399" not in r.text
+        r = c.get("/readyz", headers={"X-API-Key": "admin-key"})   # an operator sees why
+        assert r.status_code == 503 and "failed: " in r.json()["checks"]["queue"]
+
+
+def test_jobs_belong_to_the_key_that_made_them(tmp_path, builtin_dir) -> None:
+    s = make_settings(tmp_path, builtin_dir, api_keys=OWNERS)
+    with TestClient(create_app(s, inprocess_workers=1)) as c:
+        r = c.post("/v1/synthesize", json={"phonemes": phonemes(), "wait_s": 0},
+                   headers={"X-API-Key": "alice"})
+        assert r.status_code == 202, r.text
+        job = r.json()["id"]
+        mine = wait_job(c, job, headers={"X-API-Key": "alice"})
+        assert mine["status"] == "succeeded"
+        for path in (f"/v1/jobs/{job}", f"/v1/jobs/{job}/result"):
+            r = c.get(path, headers={"X-API-Key": "bob"})
+            assert r.status_code == 404, (path, r.text)          # as an unknown id
+            assert r.json()["error"]["type"] == "JobNotFound"
+            assert c.get(path, headers={"X-API-Key": "alice"}).status_code == 200
+            assert c.get(path, headers={"X-API-Key": "root"}).status_code == 200  # admin: all
+
+
+def test_build_details_are_for_admins(tmp_path, builtin_dir) -> None:
+    s = make_settings(tmp_path, builtin_dir, api_keys=OWNERS)
+    with TestClient(create_app(s)) as c:
+        c.app.state.runtime.registry.register(
+            "spk", builtin_dir / "grid-s1.h5",
+            meta={"job": "0123abcd", "source": "acme-voice-actors.tar.gz", "kind": "points"})
+        for path in ("/v1/models", "/v1/models/spk"):
+            r = c.get(path, headers={"X-API-Key": "alice"})
+            assert r.status_code == 200
+            assert "0123abcd" not in r.text and "acme-voice-actors" not in r.text, path
+            r = c.get(path, headers={"X-API-Key": "root"})
+            assert "0123abcd" in r.text and "acme-voice-actors" in r.text, path
