@@ -62,3 +62,19 @@ def error_class(name: str | None) -> type[AnimemeError] | None:
             return cls
         todo += cls.__subclasses__()
     return None
+
+
+def redact_paths(message: str, roots: dict[str, str]) -> str:
+    """``message`` with each directory of ``roots`` (as given and resolved) replaced by its
+    label: what a server shows a remote caller, who must not learn its file layout
+    (``{"/srv/models/.uploads/ab12": "", "/srv/models": "<models>"}``; longest first)."""
+    import os
+
+    pairs = []
+    for root, label in roots.items():
+        for form in {str(root), os.path.realpath(root), os.path.abspath(root)}:
+            if form and form not in (".", "/"):
+                pairs.append((form.rstrip("/"), label))
+    for form, label in sorted(pairs, key=lambda p: -len(p[0])):
+        message = message.replace(form + "/", f"{label}/" if label else "").replace(form, label or ".")
+    return message

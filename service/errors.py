@@ -15,7 +15,7 @@ from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
-from animeme.errors import AnimemeError, InvalidInput
+from animeme.errors import AnimemeError, InvalidInput, redact_paths
 
 
 class LimitExceeded(InvalidInput):
@@ -66,7 +66,19 @@ async def _animeme(request: Request, exc: AnimemeError) -> JSONResponse:
     """Every AnimemeError: the status its class (or instance) carries, one body shape."""
     code = exc.status_code
     headers = {"WWW-Authenticate": "Bearer"} if code == 401 else None
-    return JSONResponse(error_body(exc, **exc.details()), status_code=code, headers=headers)
+    body = error_body(exc, **exc.details())
+    body["error"]["message"] = redact_paths(body["error"]["message"],
+                                            _server_dirs(request.app.state.runtime.settings))
+    return JSONResponse(body, status_code=code, headers=headers)
+
+
+def _server_dirs(settings: Any) -> dict[str, str]:
+    """The directories no error message shows (a backstop: messages are written without)."""
+    dirs = {str(settings.models_path / ".uploads"): "<upload>",
+            str(settings.models_path): "<models>", str(settings.data_dir): "<data>"}
+    if settings.builtin_model_dir is not None:
+        dirs[str(settings.builtin_model_dir)] = "<builtin>"
+    return dirs
 
 
 def _loc(loc: tuple) -> str:

@@ -63,9 +63,11 @@ class _Budget:
         self.limits, self.packed = limits, max(packed, 1)
         self.written = 0
         self.members = 0
+        self.current = ""  # the member being unpacked (its name in the archive)
 
-    def member(self) -> None:
+    def member(self, name: str = "") -> None:
         self.members += 1
+        self.current = name
         if self.members > self.limits.max_members:
             raise LimitExceeded("max_archive_members", f"`file` has more than "
                                 f"{self.limits.max_members} members (limit "
@@ -127,6 +129,9 @@ def extract(archive: Path, dest: Path, limits: ArchiveLimits) -> int:
         shutil.rmtree(dest, ignore_errors=True)
         if isinstance(e, FileExistsError):
             raise InvalidInput("`file`: an archive member appears twice") from None
+        if isinstance(e, OSError) and e.strerror:  # its str() names the server's path
+            raise InvalidInput(f"`file`: archive member {budget.current[:200]!r} cannot be "
+                               f"unpacked: {e.strerror}") from None
         raise InvalidInput(f"`file` is a damaged or truncated {kind} archive: {e}") from None
     except BaseException:
         shutil.rmtree(dest, ignore_errors=True)
@@ -150,7 +155,7 @@ def _extract_zip(archive: Path, dest: Path, budget: _Budget) -> int:
         members = list(_zip_members(zf))
         budget.declared(sum(i.file_size for i in members))
         for info in members:
-            budget.member()
+            budget.member(info.filename)
             target = _target(dest, info.filename)
             if info.is_dir():
                 target.mkdir(parents=True, exist_ok=True)
@@ -166,7 +171,7 @@ def _extract_tar(archive: Path, dest: Path, budget: _Budget) -> int:
     declared = 0
     with tarfile.open(archive, mode="r:*") as tf:
         for member in tf:  # streaming: headers are read as we go
-            budget.member()
+            budget.member(member.name)
             if not (member.isfile() or member.isdir()):
                 raise InvalidInput(f"`file`: archive member {member.name!r} is a link or a "
                                    "device file: rejected")

@@ -22,7 +22,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Callable
 
-from animeme.errors import AnimemeError, CorpusError, InvalidInput
+from animeme.errors import AnimemeError, CorpusError, InvalidInput, redact_paths
 from animeme.segments import Segment, parse_phonemes
 from model_store.registry import Registry, describe_model
 from worker import queue as q
@@ -250,11 +250,11 @@ def run_job(ctx: WorkerContext, job_id: str) -> None:
             logger.warning("job %s: %s", job_id, e)
         except AnimemeError as e:
             logger.warning("job %s (%s) failed: %s", job_id, job.kind, e)
-            if ctx.jobs.fail(job_id, f"{type(e).__name__}: {e}", me, type(e).__name__):
+            if ctx.jobs.fail(job_id, public_error(ctx, job.params, e), me, type(e).__name__):
                 _cleanup_upload(job.params, ctx)  # not when another worker holds the job
         except Exception as e:
             logger.exception("job %s (%s) crashed", job_id, job.kind)
-            if ctx.jobs.fail(job_id, f"internal error: {type(e).__name__}: {e}", me,
+            if ctx.jobs.fail(job_id, "internal error: " + public_error(ctx, job.params, e), me,
                              type(e).__name__):
                 _cleanup_upload(job.params, ctx)
         else:
@@ -265,6 +265,18 @@ def run_job(ctx: WorkerContext, job_id: str) -> None:
                 logger.warning("job %s finished but was taken over (no heartbeat in time)", job_id)
     for observe in ctx.job_observers:
         observe(job.kind, outcome, time.perf_counter() - t0)
+
+
+def public_error(ctx: WorkerContext, params: dict[str, Any], e: Exception) -> str:
+    """``Class: message`` as a job's caller may read it: paths inside the upload are
+    relative to the archive, other server directories are labels (``<models>``)."""
+    roots = {str(ctx.config.model_dir): "<models>", str(ctx.config.data_dir): "<data>"}
+    if ctx.config.builtin_dir is not None:
+        roots[str(ctx.config.builtin_dir)] = "<builtin>"
+    if params.get("upload"):
+        staging = ctx.uploads_dir() / params["upload"]
+        roots |= {str(staging / "_corpus"): "", str(staging): ""}
+    return redact_paths(f"{type(e).__name__}: {e}", roots)
 
 
 def _cleanup_upload(params: dict[str, Any], ctx: WorkerContext) -> None:

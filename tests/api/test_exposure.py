@@ -1,0 +1,53 @@
+"""Errors never name server paths (issue 14 item 10): upload members, failed build jobs.
+
+(Anonymous ``/readyz`` and ``/metrics`` with keys: tests/api/test_auth.py.)
+"""
+
+from __future__ import annotations
+
+import io
+import tarfile
+
+from fastapi.testclient import TestClient
+
+from tests.api.conftest import wait_job
+
+
+def _tgz(members: list[tuple[str, bytes]]) -> bytes:
+    buf = io.BytesIO()
+    with tarfile.open(fileobj=buf, mode="w:gz") as tf:
+        for name, data in members:
+            info = tarfile.TarInfo(name)
+            info.size = len(data)
+            tf.addfile(info, io.BytesIO(data))
+    return buf.getvalue()
+
+
+def _no_server_paths(text: str, settings) -> None:
+    for p in (settings.data_dir, settings.models_path, settings.builtin_model_dir):
+        assert str(p) not in text and str(p.resolve()) not in text, text
+    assert ".uploads" not in text, text
+
+
+def test_a_long_member_name_is_named_without_the_upload_path(client: TestClient, settings) -> None:
+    long = "a" * 300 + "/corpus.json"
+    r = client.post("/v1/models", data={"name": "spk"},
+                    files={"file": ("c.tgz", _tgz([(long, b"{}")]), "application/gzip")})
+    assert r.status_code == 422, r.text
+    msg = r.json()["error"]["message"]
+    assert "cannot be unpacked: File name too long" in msg and "'aaaa" in msg
+    _no_server_paths(r.text, settings)
+
+
+def test_a_failed_build_names_paths_inside_the_archive(client: TestClient, settings) -> None:
+    r = client.post("/v1/models", data={"name": "spk"},
+                    files={"file": ("c.tgz", _tgz([("speaker/corpus.json", b"{nope")]),
+                                    "application/gzip")})
+    assert r.status_code == 202, r.text
+    job = wait_job(client, r.json()["id"])
+    assert job["status"] == "failed"
+    assert job["error"].startswith("CorpusError: speaker/corpus.json: not valid JSON"), job
+    _no_server_paths(str(job), settings)
+    r = client.get(f"/v1/jobs/{job['id']}/result")
+    assert r.status_code == 409
+    _no_server_paths(r.text, settings)
