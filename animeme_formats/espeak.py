@@ -6,15 +6,21 @@ together with ``espeakEVENT_PHONEME`` events that carry the phoneme's start as a
 A phoneme lasts until the next phoneme event; the last one until the end of the audio.
 
 The library keeps global state, so one process-wide lock serialises synthesis; the library is
-initialised once, on first use.
+initialised once, on first use. The lock is handed over in order of each request's
+``priority`` (its arrival time plus its expected cost: shortest expected finish first), and
+long texts are spoken in sentence chunks of about ``CHUNK_CHARS`` (:func:`speak_chunked`),
+so a short request waits for at most one chunk of a long one, never for the whole text.
 """
 
 from __future__ import annotations
 
 import ctypes
 import ctypes.util
+import heapq
 import io
+import itertools
 import threading
+import time
 import wave
 from dataclasses import dataclass
 
@@ -119,11 +125,65 @@ class EspeakOutput:
         return buf.getvalue()
 
 
+CHUNK_CHARS = 250       # sentences are grouped into chunks of about this many characters
+COST_S_PER_CHAR = 1e-4  # eSpeak NG's time per character on the 2-core VM (450 ms for 5,000)
+
+
+class _PriorityLock:
+    """A lock handed to the waiter with the smallest priority (ties: first come).
+
+    ``with lock:`` (priority: now) works as a plain lock; ``lock.hold(priority)`` queues.
+    """
+
+    def __init__(self) -> None:
+        self._mutex = threading.Lock()
+        self._held = False
+        self._waiters: list[tuple[float, int, threading.Event]] = []
+        self._seq = itertools.count()
+
+    def acquire(self, priority: float | None = None) -> None:
+        with self._mutex:
+            if not self._held and not self._waiters:
+                self._held = True
+                return
+            me = threading.Event()
+            heapq.heappush(self._waiters, (time.monotonic() if priority is None else priority,
+                                           next(self._seq), me))
+        me.wait()  # release() hands the lock over by setting this event
+
+    def release(self) -> None:
+        with self._mutex:
+            if self._waiters:
+                heapq.heappop(self._waiters)[2].set()  # stays held, by the next owner
+            else:
+                self._held = False
+
+    def hold(self, priority: float | None = None) -> "_Held":
+        return _Held(self, priority)
+
+    def __enter__(self) -> None:
+        self.acquire()
+
+    def __exit__(self, *exc: object) -> None:
+        self.release()
+
+
+class _Held:
+    def __init__(self, lock: _PriorityLock, priority: float | None) -> None:
+        self.lock, self.priority = lock, priority
+
+    def __enter__(self) -> None:
+        self.lock.acquire(self.priority)
+
+    def __exit__(self, *exc: object) -> None:
+        self.lock.release()
+
+
 class _Espeak:
     """The process-wide library handle (initialised once, used under a lock)."""
 
     def __init__(self) -> None:
-        self.lock = threading.Lock()
+        self.lock = _PriorityLock()
         self.lib: ctypes.CDLL | None = None
         self.sample_rate = 0
         self._chunks: list[bytes] = []
@@ -173,8 +233,9 @@ class _Espeak:
             i += 1
         return 0
 
-    def synth(self, text: str, voice: str, rate_wpm: int) -> EspeakOutput:
-        with self.lock:
+    def synth(self, text: str, voice: str, rate_wpm: int,
+              priority: float | None = None) -> EspeakOutput:
+        with self.lock.hold(priority):
             lib = self.load()
             if lib.espeak_SetVoiceByName(voice.encode()) != 0:
                 raise InvalidInput(f"`voice` {voice!r} is not an espeak-ng voice (e.g. en-us, en-gb)")
@@ -203,17 +264,56 @@ def available() -> bool:
         return False
 
 
-def synthesize_speech(text: str, *, voice: str = "en-us", rate_wpm: int = RATE_NORMAL) -> EspeakOutput:
+def synthesize_speech(text: str, *, voice: str = "en-us", rate_wpm: int = RATE_NORMAL,
+                      priority: float | None = None) -> EspeakOutput:
     """Speak ``text`` with eSpeak NG; return the audio and the phoneme events.
 
-    ``rate_wpm`` is the speaking rate in words per minute (80-450). Raises EspeakUnavailable
-    when the library is missing, InvalidInput for an unknown voice or a rate out of range.
+    ``rate_wpm`` is the speaking rate in words per minute (80-450); ``priority`` orders the
+    wait for the library (smaller first; default: now). Raises EspeakUnavailable when the
+    library is missing, InvalidInput for an unknown voice or a rate out of range.
     """
     if isinstance(rate_wpm, bool) or not isinstance(rate_wpm, (int, float)) or not 80 <= rate_wpm <= 450:
         raise InvalidInput(f"`rate` must be 80-450 words per minute, got {rate_wpm!r}")
     if not isinstance(voice, str) or not voice.replace("-", "").replace("+", "").isalnum():
         raise InvalidInput(f"`voice` must be an espeak-ng voice name such as 'en-us', got {voice!r}")
-    return _ENGINE.synth(text, voice, int(rate_wpm))
+    return _ENGINE.synth(text, voice, int(rate_wpm), priority)
+
+
+def speak_chunked(sentences: list[str], *, voice: str = "en-us",
+                  rate_wpm: int = RATE_NORMAL) -> EspeakOutput:
+    """Speak ``" ".join(sentences)`` as chunks of whole sentences (about ``CHUNK_CHARS``
+    each), the library released between chunks; one output, as if spoken at once (word
+    positions refer to the joined text, samples and events run on).
+
+    All chunks wait with the same priority: the request's arrival plus its expected cost.
+    """
+    text = " ".join(sentences)
+    priority = time.monotonic() + COST_S_PER_CHAR * len(text)
+    chunks: list[str] = []
+    for sent in sentences:
+        if chunks and len(chunks[-1]) + 1 + len(sent) <= CHUNK_CHARS:
+            chunks[-1] += " " + sent
+        else:
+            chunks.append(sent)
+    outs, offset = [], 0
+    for chunk in chunks:
+        outs.append((offset, synthesize_speech(chunk, voice=voice, rate_wpm=rate_wpm,
+                                               priority=priority)))
+        offset += len(chunk) + 1
+    return _concat(outs)
+
+
+def _concat(outs: list[tuple[int, EspeakOutput]]) -> EspeakOutput:
+    """One output from (character offset, output) pieces spoken one after the other."""
+    if len(outs) == 1:
+        return outs[0][1]
+    phonemes, words, start = [], [], 0
+    for offset, o in outs:
+        phonemes += [(n, s + start) for n, s in o.phonemes]
+        words += [(p + offset, n, s + start) for p, n, s in o.words]
+        start += len(o.samples)
+    samples = np.concatenate([o.samples for _, o in outs])
+    return EspeakOutput(phonemes, words, samples, outs[0][1].sample_rate)
 
 
 def pad(out: EspeakOutput, lead_s: float, tail_s: float) -> EspeakOutput:

@@ -14,6 +14,7 @@ Two paths, both reading the same normalised tokens (:mod:`animeme_formats.normal
 from __future__ import annotations
 
 import dataclasses
+import re
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -39,6 +40,13 @@ DEFAULT_DURATIONS: dict[str, float] = {
     **dict.fromkeys("M N NG L R W Y".split(), 0.060),
     "SP": 0.150, "SIL": 0.350,
 }
+# At most this many letters are spoken per second. Measured on varied English (pangrams,
+# GRID sentences, short words, long words, spelled letters, acronyms, numbers): eSpeak NG at
+# 175 wpm spoke 5-17 letters/s, the dictionary path with grid-s1's durations 7-19; a word
+# counts at most MAX_WORD_LETTERS letters (eSpeak reads "aaaa..." faster than letter by letter).
+MAX_LETTERS_PER_S = 25.0
+MAX_WORD_LETTERS = 24
+_WORD = re.compile(r"[A-Za-z]+")
 EDGE_SIL_S = (0.15, 0.25)  # silence added before and after the utterance (both paths)
 MAX_PAUSE_S = {"SP": 0.30, "SIL": 0.60}  # model SIL statistics include long utterance edges
 
@@ -73,6 +81,15 @@ class TextResult:
                 "audio": self.wav_bytes is not None, "sample_rate": self.sample_rate,
                 "oov": list(self.oov), "substitutions": dict(self.substitutions),
                 "words": [{"word": w, "start": round(s, 4), "end": round(e, 4)} for w, s, e in self.words]}
+
+
+def min_duration_s(text: str) -> float:
+    """A lower bound of the seconds ``text`` takes to speak, in about a millisecond for 5,000
+    characters (no TTS, no dictionary): its ASCII letters, at most ``MAX_WORD_LETTERS`` per
+    word, at ``MAX_LETTERS_PER_S``. Digits and symbols count nothing (they only add words),
+    so the bound holds for them too; it lets a service refuse an over-long text before
+    eSpeak NG spends seconds on it."""
+    return sum(min(len(w), MAX_WORD_LETTERS) for w in _WORD.findall(text)) / MAX_LETTERS_PER_S
 
 
 def warm() -> str:
@@ -128,11 +145,18 @@ def _fit_to_model(result: TextResult, model: Any) -> TextResult:
 
 def _espeak_path(tokens: list[str], voice: str, rate: int) -> TextResult:
     spoken = spoken_text(tokens)
-    out = espeak.synthesize_speech(spoken + ".", voice=voice, rate_wpm=rate)
+    out = espeak.speak_chunked(_sentences(spoken), voice=voice, rate_wpm=rate)
     out = espeak.pad(out, *EDGE_SIL_S)
     segs = make_segments(espeak.timed_phones(out), source="espeak-ng")
     words = _espeak_words(out, spoken, segs)
     return TextResult(segs, out.wav_bytes(), "espeak-ng", tokens, [], words, out.sample_rate)
+
+
+def _sentences(spoken: str) -> list[str]:
+    """``spoken`` (from ``spoken_text``) cut after each sentence's ``.``: joined with single
+    spaces the pieces give ``spoken`` back (plus a final ``.``, as eSpeak NG is given it)."""
+    parts = spoken.split(". ")
+    return [p + "." for p in parts[:-1]] + [parts[-1] + "."]
 
 
 def _espeak_words(out: espeak.EspeakOutput, spoken: str, segs: list) -> list[tuple[str, float, float]]:

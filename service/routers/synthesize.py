@@ -116,9 +116,17 @@ async def _from_text(req: SynthesisRequest, rt: Runtime, model: Model) -> tuple[
     """Timed phones for ``req.text`` and what the curves reply carries about them."""
     from animeme_formats import text_to_segments  # eSpeak NG is loaded by Runtime's warm-up
 
-    if len(req.text or "") > rt.settings.max_text_chars:
+    from animeme_formats.text import MAX_LETTERS_PER_S, min_duration_s
+
+    s = rt.settings
+    if len(req.text or "") > s.max_text_chars:
         raise LimitExceeded("max_text_chars", f"`text` has {len(req.text or '')} characters; "
-                            f"the limit `max_text_chars` is {rt.settings.max_text_chars}")
+                            f"the limit `max_text_chars` is {s.max_text_chars}")
+    least = min_duration_s(req.text or "")
+    if least > s.max_duration_s:  # before any TTS: refusing must cost nothing
+        raise LimitExceeded("max_duration_s", f"`text` takes at least {least:.0f} s to speak "
+                            f"(its letters at {MAX_LETTERS_PER_S:g} per second); the limit "
+                            f"`max_duration_s` is {s.max_duration_s:g} s")
     res = await run_in_threadpool(text_to_segments, req.text, model, engine=req.engine,
                                   voice=req.voice)
     attach: dict = {"text": res.summary(), "text_path": res.path}

@@ -203,6 +203,28 @@ def test_text_limit_names_the_limit(tmp_path, builtin_dir) -> None:
         assert r.status_code == 422 and r.json()["error"]["limit"] == "max_text_chars"
 
 
+def test_an_overlong_text_is_refused_before_any_tts(client: TestClient, monkeypatch) -> None:
+    """5,000 characters (~290 s of speech): 422 naming `max_duration_s`, and neither eSpeak
+    NG nor the dictionary ran (they cost ~0.5 s and ~0.1 s for it, under a lock)."""
+    from animeme_formats import espeak, text
+
+    calls: list[str] = []
+    for mod, name in ((espeak, "synthesize_speech"), (text, "_dictionary_path"),
+                      (text, "normalize_text")):
+        real = getattr(mod, name)
+        monkeypatch.setattr(mod, name, lambda *a, _real=real, _n=name, **k: (calls.append(_n),
+                                                                            _real(*a, **k))[1])
+    long = ("The quick brown fox jumps over the lazy dog. " * 120)[:5000]
+    for engine in ("auto", "cmudict"):
+        r = client.post("/v1/synthesize", json={"text": long, "engine": engine})
+        assert r.status_code == 422, r.text
+        err = r.json()["error"]
+        assert err["limit"] == "max_duration_s" and "at least" in err["message"], err
+    assert calls == []
+    r = client.post("/v1/synthesize", json={"text": "hello world"})
+    assert r.status_code == 200 and calls  # the spies do see a text that is spoken
+
+
 def test_request_body_limit_names_the_limit(tmp_path, builtin_dir) -> None:
     with TestClient(create_app(make_settings(tmp_path, builtin_dir, max_request_bytes=2000))) as c:
         r = c.post("/v1/synthesize", json={"phonemes": phonemes() * 20})

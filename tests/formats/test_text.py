@@ -212,3 +212,105 @@ def test_phones_the_model_lacks_are_substituted(points_model):
     assert r.substitutions["SH"] == "CH" and r.substitutions["NG"] == "N"
     assert r.summary()["substitutions"] == r.substitutions
     assert dc.is_dataclass(r)
+
+
+LONG_TEXTS = {
+    "pangram": "The quick brown fox jumps over the lazy dog while seven wizards quietly hex a "
+               "jovial bard. ",
+    "grid": "bin blue at f two now. place green by d seven soon. ",
+    "long words": "internationalization telecommunications extraordinarily responsibilities. ",
+    "short words": "to be or not to be, that is it. I am a man. go on, do it. ",
+    "acronyms": "NASA FBI CIA USA IBM. ",
+    "garbage": "a" * 400 + " ",
+}
+
+
+@pytest.mark.parametrize("name", sorted(LONG_TEXTS))
+def test_min_duration_is_a_lower_bound(name, points_model):
+    from animeme_formats.text import min_duration_s
+
+    text = LONG_TEXTS[name] * 3
+    engines = ["cmudict"] + (["espeak-ng"] if espeak.available() else [])
+    for engine in engines:
+        spoken = text_to_segments(text, points_model, engine=engine).segments[-1].end
+        assert min_duration_s(text) <= spoken, (engine, min_duration_s(text), spoken)
+    # and it is not vacuous: within a factor of 3 of the slowest path
+    assert min_duration_s(text) * 3 > spoken or name in ("garbage", "acronyms")
+
+
+def test_min_duration_refuses_5000_characters_cheaply():
+    import time
+
+    from animeme_formats.text import min_duration_s
+
+    text = (LONG_TEXTS["pangram"] * 60)[:5000]
+    t0 = time.perf_counter()
+    least = min_duration_s(text)
+    assert least > 120  # the service's default max_duration_s
+    print(f"min_duration_s of 5,000 characters: {1e3 * (time.perf_counter() - t0):.2f} ms")
+
+
+def test_priority_lock_hands_over_smallest_first():
+    import threading
+    import time
+
+    lock = espeak._PriorityLock()
+    order: list[int] = []
+    lock.acquire()
+    threads = [threading.Thread(target=lambda p=p: (lock.acquire(p), order.append(p), lock.release()))
+               for p in (3, 1, 2)]
+    for t in threads:
+        t.start()
+    while len(lock._waiters) < 3:
+        time.sleep(0.001)
+    lock.release()
+    for t in threads:
+        t.join(5)
+    assert order == [1, 2, 3]
+    with lock:  # a plain lock again once free
+        assert lock._held
+    assert not lock._held
+
+
+@needs_espeak
+def test_a_short_text_does_not_wait_for_a_long_one():
+    """The lock is released between sentence chunks and handed to the earliest expected
+    finish: 'hello world' sent while 3,000 characters are being spoken waits for about one
+    chunk, not for the rest of the long text (which a plain lock made it do)."""
+    import threading
+    import time
+
+    long_text = (LONG_TEXTS["pangram"] * 40)[:3000]
+    spoken = espeak.synthesize_speech
+    t_long: list[float] = []
+
+    def speak_long() -> None:
+        t0 = time.perf_counter()
+        spoken(long_text)  # the library's time for the whole text, for scale
+        t_long.append(time.perf_counter() - t0)
+        text_to_segments(long_text, engine="espeak-ng")
+
+    t = threading.Thread(target=speak_long)
+    t.start()
+    while not t_long:
+        time.sleep(0.001)
+    espeak._ENGINE._chunks = []
+    while not espeak._ENGINE._chunks:  # the long text is being spoken (audio arrives)
+        time.sleep(0.0005)
+    t0 = time.perf_counter()
+    r = text_to_segments("hello world", engine="espeak-ng")
+    waited = time.perf_counter() - t0
+    t.join(60)
+    assert [w for w, _, _ in r.words] == ["hello", "world"]
+    assert waited < 0.35 * t_long[0], (waited, t_long[0])
+
+
+@needs_espeak
+def test_chunked_speech_keeps_word_positions():
+    text = (LONG_TEXTS["pangram"] + "Bin blue at F two now, please. ") * 8   # ~1,000 chars
+    r = text_to_segments(text, engine="espeak-ng")
+    words = [w for w, _, _ in r.words]
+    assert words[:4] == ["the", "quick", "brown", "fox"] and words[-3:] == ["two", "now", "please"]
+    assert words.count("wizards") == 8 and len(r.words) >= 170
+    assert all(a[2] <= b[1] + 1e-6 for a, b in zip(r.words, r.words[1:]))  # in time order
+    _assert_tiles(r.segments)
