@@ -65,7 +65,9 @@ def error_body(exc: Exception, **extra: Any) -> dict[str, Any]:
 async def _animeme(request: Request, exc: AnimemeError) -> JSONResponse:
     """Every AnimemeError: the status its class (or instance) carries, one body shape."""
     code = exc.status_code
-    headers = {"WWW-Authenticate": "Bearer"} if code == 401 else None
+    headers = {"WWW-Authenticate": "Bearer"} if code == 401 else {}
+    if getattr(exc, "retry_after", None) is not None:  # backpressure (service.backpressure)
+        headers["Retry-After"] = str(exc.retry_after)
     body = error_body(exc, **exc.details())
     body["error"]["message"] = redact_paths(body["error"]["message"],
                                             _server_dirs(request.app.state.runtime.settings))

@@ -15,6 +15,7 @@ from fastapi.responses import JSONResponse
 from animeme.errors import InvalidInput
 from model_store.registry import ModelVersion, Registry, check_name
 from service.auth import AdminScope, Caller, SynthesizeScope
+from service.backpressure import check_backlog
 from service.errors import LimitExceeded
 from service.routers.jobs import job_response
 from service.runtime import RegistryDep, Runtime, RuntimeDep
@@ -135,6 +136,7 @@ async def upload_model(
 ) -> JSONResponse:
     """Upload a corpus archive: 202 with a build job; the new version appears when it ends."""
     check_name(name)
+    check_backlog(rt, JobKind.build.value)  # before the upload is staged
     key, _dest = await run_in_threadpool(_stage, rt, file)
     params = {"upload": key, "name": name, "make_default": make_default, "n_basis": n_basis,
               "channel_set": channel_set, "filename": file.filename, "owner": caller.owner}

@@ -20,6 +20,7 @@ from fastapi.responses import JSONResponse
 from animeme.errors import InvalidInput, ModelNotFound, error_class
 from animeme.segments import parse_phonemes
 from service.auth import SynthesizeScope
+from service.backpressure import check_backlog
 from service.errors import LimitExceeded
 from service.routers.jobs import job_response
 from service.runtime import Runtime, RuntimeDep
@@ -95,6 +96,7 @@ async def synthesize(req: SynthesisRequest, rt: RuntimeDep, caller: SynthesizeSc
             rt.metrics.jobs.labels(JobKind.synthesize.value, "inline", outcome).observe(
                 time.perf_counter() - t0)
         return Response(body, media_type=media, headers=headers)
+    check_backlog(rt, JobKind.synthesize.value)
     job = rt.jobs.create(JobKind.synthesize.value, params | {"owner": caller.owner})
     rt.ctx.enqueue(job.id)
     if wait > 0:
