@@ -2,7 +2,7 @@
 
 Rejected with a clear error, before anything is written outside a fresh staging folder:
 an unknown file type (by content, not by name), absolute or ``..`` member paths, links and
-device files, too many members, more unpacked bytes than ``max_unpacked_bytes`` (counted
+device files, too many members (counted from the headers before any file is written), more unpacked bytes than ``max_unpacked_bytes`` (counted
 while writing, so a lying header does not help) and a compression ratio above
 ``max_compression_ratio`` (a zip bomb). The size of the upload itself is limited by
 ``BodyLimitMiddleware`` while the body is received.
@@ -68,6 +68,13 @@ class _Budget:
     def member(self, name: str = "") -> None:
         self.members += 1
         self.current = name
+
+    def count(self, n: int) -> None:
+        """All members at once, before anything is written."""
+        if n > self.limits.max_members:
+            raise LimitExceeded("max_archive_members", f"`file` has more than "
+                                f"{self.limits.max_members} members (limit "
+                                "`max_archive_members`); nothing was unpacked", 413)
         if self.members > self.limits.max_members:
             raise LimitExceeded("max_archive_members", f"`file` has more than "
                                 f"{self.limits.max_members} members (limit "
@@ -152,6 +159,7 @@ def _target(dest: Path, name: str) -> Path:
 def _extract_zip(archive: Path, dest: Path, budget: _Budget) -> int:
     n = 0
     with zipfile.ZipFile(archive) as zf:
+        budget.count(len(zf.infolist()))  # the central directory: counted before writing
         members = list(_zip_members(zf))
         budget.declared(sum(i.file_size for i in members))
         for info in members:
@@ -170,17 +178,22 @@ def _extract_tar(archive: Path, dest: Path, budget: _Budget) -> int:
     n = 0
     declared = 0
     with tarfile.open(archive, mode="r:*") as tf:
-        for member in tf:  # streaming: headers are read as we go
-            budget.member(member.name)
+        members = []
+        for member in tf:  # first every header (no data is written): count, types, sizes
+            budget.count(len(members) + 1)
             if not (member.isfile() or member.isdir()):
                 raise InvalidInput(f"`file`: archive member {member.name!r} is a link or a "
                                    "device file: rejected")
+            _safe_name(member.name)
+            declared += member.size if member.isfile() else 0
+            budget.declared(declared)
+            members.append(member)
+        for member in members:
+            budget.member(member.name)
             target = _target(dest, member.name)
             if member.isdir():
                 target.mkdir(parents=True, exist_ok=True)
                 continue
-            declared += member.size
-            budget.declared(declared)
             src = tf.extractfile(member)
             assert src is not None
             _copy(src, target, budget, member.size)

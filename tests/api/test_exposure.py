@@ -51,3 +51,34 @@ def test_a_failed_build_names_paths_inside_the_archive(client: TestClient, setti
     r = client.get(f"/v1/jobs/{job['id']}/result")
     assert r.status_code == 409
     _no_server_paths(r.text, settings)
+
+
+def test_archive_members_are_counted_before_anything_is_written(tmp_path, builtin_dir,
+                                                                monkeypatch) -> None:
+    """51 empty members against a limit of 50: refused from the headers (tar and zip),
+    without writing a file (before: 50 files were written, then the 51st was refused)."""
+    import zipfile
+
+    from service import uploads
+    from service.app import create_app
+    from tests.api.conftest import make_settings
+
+    written: list[str] = []
+    real = uploads._copy
+    monkeypatch.setattr(uploads, "_copy", lambda src, dest, *a: (written.append(dest.name),
+                                                                 real(src, dest, *a)))
+    zbuf = io.BytesIO()
+    with zipfile.ZipFile(zbuf, "w") as zf:
+        for i in range(51):
+            zf.writestr(f"c/{i}.txt", b"")
+    archives = {"c.tgz": _tgz([(f"c/{i}.txt", b"") for i in range(51)]), "c.zip": zbuf.getvalue()}
+    s = make_settings(tmp_path, builtin_dir, max_archive_members=50)
+    with TestClient(create_app(s)) as c:
+        for name, data in archives.items():
+            r = c.post("/v1/models", data={"name": "spk"}, files={"file": (name, data)})
+            assert r.status_code == 413, r.text
+            assert r.json()["error"]["limit"] == "max_archive_members"
+        assert written == []
+        ok = _tgz([(f"c/{i}.txt", b"") for i in range(50)])  # at the limit: unpacked
+        r = c.post("/v1/models", data={"name": "spk"}, files={"file": ("c.tgz", ok)})
+        assert r.status_code == 422 and len(written) == 50  # (no corpus.json in it)
