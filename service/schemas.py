@@ -31,9 +31,12 @@ class PhonemeItem(BaseModel):
 
 
 class SynthesisRequest(BaseModel):
-    """Phone timings (or text) in, curves (or CSV/GLB) out; the CLI's phonemes.json works."""
+    """Phone timings (or text) in, curves (or CSV/GLB) out; the CLI's phonemes.json works.
 
-    model_config = ConfigDict(strict=True, extra="forbid")
+    Give exactly one of `phonemes` or `text` (both, or neither, is a 422)."""
+
+    model_config = ConfigDict(strict=True, extra="forbid", json_schema_extra={
+        "oneOf": [{"required": ["phonemes"]}, {"required": ["text"]}]})
 
     phonemes: list[PhonemeItem] | None = Field(None, min_length=1,
                                                description="Timed phones (give this or `text`).")

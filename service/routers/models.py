@@ -13,7 +13,7 @@ from fastapi.concurrency import run_in_threadpool
 from fastapi.responses import JSONResponse
 
 from animeme.errors import InvalidInput
-from model_store.registry import ModelVersion, Registry, check_name
+from model_store.registry import NAME_RE, ModelVersion, Registry, check_name
 from service.auth import AdminScope, Caller, SynthesizeScope
 from service.backpressure import check_backlog
 from service.errors import LimitExceeded
@@ -121,14 +121,21 @@ def _stage(rt: Runtime, upload: UploadFile) -> tuple[str, Path]:
 
 
 @router.post("", status_code=202, response_model=JobStatusResponse,
-             responses={413: {"model": ErrorResponse}, 415: {"model": ErrorResponse},
-                        422: {"model": ErrorResponse}})
+             responses={400: {"model": ErrorResponse, "description": "The multipart body "
+                              "cannot be parsed (e.g. no boundary)"},
+                        413: {"model": ErrorResponse}, 415: {"model": ErrorResponse},
+                        422: {"model": ErrorResponse, "description": "Invalid content: a "
+                              "missing or empty `name` or `file`, a bad archive or corpus"},
+                        503: {"model": ErrorResponse, "description": "The queue is full "
+                              "(`max_queue_depth`): retry after `Retry-After` seconds"}})
 async def upload_model(
     rt: RuntimeDep,
     caller: AdminScope,
     file: Annotated[UploadFile, File(description="zip/tar(.gz/.bz2/.xz) of a prepared corpus "
                                                  "(corpus.json + frames) or videos + transcripts")],
-    name: Annotated[str, Form(description="model name; the build becomes its next version")],
+    name: Annotated[str, Form(min_length=1, max_length=64, pattern=NAME_RE.pattern,
+                              description="model name, required and not empty (not "
+                              "`default`); the build becomes its next version")],
     make_default: Annotated[bool, Form(description="move `default` to the new version once "
                                                    "the build succeeds")] = False,
     n_basis: Annotated[int | None, Form(ge=1, le=256)] = None,

@@ -64,11 +64,18 @@ def check_limits(req: SynthesisRequest, rt: Runtime, segments: list) -> tuple[fl
 @router.post(
     "",
     summary="Synthesise curves for timed phonemes or text",
+    description="Send exactly one of `phonemes` (timed phones) or `text`. Short utterances "
+    "are answered at once; longer ones (or `wait_s: 0`) become jobs.",
     responses={200: {"description": "The result", "content": RESULT_TYPES},
                202: {"model": JobStatusResponse, "description": "Not ready within `wait_s`: "
                      "poll the job at `Location`"},
                401: {"model": ErrorResponse}, 403: {"model": ErrorResponse},
-               422: {"model": ErrorResponse}},
+               413: {"model": ErrorResponse, "description": "Body above `max_request_bytes`"},
+               422: {"model": ErrorResponse, "description": "Invalid content, naming the "
+                     "field: also a body that is not JSON, both or neither of `phonemes` and "
+                     "`text`, or a limit (`limit` names the setting)"},
+               429: {"model": ErrorResponse, "description": "The queue is full "
+                     "(`max_queue_depth`): retry after `Retry-After` seconds"}},
     response_class=Response,
 )
 async def synthesize(req: SynthesisRequest, rt: RuntimeDep, caller: SynthesizeScope) -> Response:

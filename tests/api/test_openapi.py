@@ -34,3 +34,29 @@ def test_output_formats_are_the_renderers() -> None:
     from service.schemas import Output
 
     assert get_args(Output) == OUTPUT_FORMATS
+
+
+def test_schema_states_the_rules_clients_hit() -> None:
+    """The phonemes-or-text rule, a non-empty `name`, the 400 for an unparseable upload
+    body, and the backpressure answers are in the document, not only in the code."""
+    doc = schema()
+    req = doc["components"]["schemas"]["SynthesisRequest"]
+    assert req["oneOf"] == [{"required": ["phonemes"]}, {"required": ["text"]}]
+    assert "exactly one of `phonemes` or `text`" in req["description"]
+    upload = doc["paths"]["/v1/models"]["post"]
+    ref = upload["requestBody"]["content"]["multipart/form-data"]["schema"]["$ref"]
+    body = doc["components"]["schemas"][ref.rsplit("/", 1)[1]]
+    assert "name" in body["required"] and body["properties"]["name"]["minLength"] == 1
+    assert body["properties"]["name"]["pattern"].startswith("^[A-Za-z0-9]")
+    assert {"400", "413", "415", "422", "503"} <= set(upload["responses"])
+    assert "parsed" in upload["responses"]["400"]["description"]
+    synth = doc["paths"]["/v1/synthesize"]["post"]["responses"]
+    assert "not JSON" in synth["422"]["description"] and "429" in synth
+
+
+def test_an_unparseable_upload_body_is_400_as_documented(client) -> None:
+    r = client.post("/v1/models", content=b"garbage",
+                    headers={"content-type": "multipart/form-data"})
+    assert r.status_code == 400 and r.json()["error"]["message"]
+    r = client.post("/v1/models", data={"name": ""}, files={"file": ("a.zip", b"PK")})
+    assert r.status_code == 422 and "`name`" in r.json()["error"]["message"]
