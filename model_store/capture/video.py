@@ -52,6 +52,7 @@ class Options:
     filter_order: int = 2
     max_stable_rms_mm: float = 3.0   # stable points this far off the neutral face: a bad frame
     max_bad_share: float = 0.1       # more bad frames than this share: skip the clip
+    min_video_cover: float = 0.9     # the frames must span this share of the clip's sound
     snap_to_given_words: bool = False  # phones moved onto given word boundaries (measured worse on GRID)
     bundle: str | None = None
     cache: str | None = None
@@ -227,6 +228,17 @@ def arkit_from_mediapipe(scores: np.ndarray, names: list[str]) -> np.ndarray:
     return out
 
 
+def check_video_cover(n_frames: int, fps: float, audio_s: float, min_cover: float) -> None:
+    """Raise CaptureError when ``n_frames`` at ``fps`` span less than ``min_cover`` of the
+    ``audio_s`` seconds of sound from the first frame on: a truncated or damaged video
+    would otherwise become a few frames of face for a whole sentence."""
+    video_s = n_frames / fps
+    if video_s < min_cover * audio_s:
+        raise CaptureError(f"video too short: its {n_frames} frame(s) cover {video_s:.2f} s of "
+                           f"the clip's {audio_s:.2f} s of sound (at least {min_cover:.0%} "
+                           "needed; a truncated or damaged video?)")
+
+
 def process_clip(clip: Clip, opts: Options) -> ClipResult:
     """Stage 1 for one clip; any failure becomes ``ok=False`` with the reason."""
     try:
@@ -238,8 +250,8 @@ def process_clip(clip: Clip, opts: Options) -> ClipResult:
 
 
 def _process_clip(clip: Clip, opts: Options) -> ClipResult:
-    from model_store.capture.align import (read_audio, read_grid_align, snap_to_words,
-                                           word_boundary_disagreement)
+    from model_store.capture.align import (SAMPLE_RATE, read_audio, read_grid_align,
+                                           snap_to_words, word_boundary_disagreement)
 
     if not clip.transcript:
         raise CaptureError("no transcript (manifest.csv row or ID.txt beside the video)")
@@ -253,6 +265,7 @@ def _process_clip(clip: Clip, opts: Options) -> ClipResult:
     P, blend = to_uniform_grid(track.times, fps, P, blend)
     duration = len(P) / fps
     audio = read_audio(clip.video, start_at=float(track.times[0]))
+    check_video_cover(len(P), fps, len(audio) / SAMPLE_RATE, opts.min_video_cover)
     alignment = _aligner().align(audio, clip.transcript, duration)
     t2 = time.perf_counter()
     dis, phones = None, alignment.phones
@@ -475,7 +488,7 @@ def _report(results, good, clips, jit_raw, jit_out, mm_per_px, wall, jobs) -> di
 def _reason_kind(reason: str | None) -> str:
     """Group skip reasons: the text before the first number or colon."""
     r = reason or "unknown"
-    for key in ("tracking lost", "no face", "implausible tracking", "disagrees", "not in the pronouncing dictionary",
+    for key in ("video too short", "tracking lost", "no face", "implausible tracking", "disagrees", "not in the pronouncing dictionary",
                 "alignment", "no transcript", "cannot open", "no audio"):
         if key in r:
             return key

@@ -279,3 +279,46 @@ def test_grid_clips_get_the_committed_split_without_asking(grid, manifest, captu
     assert load_corpus(tmp_path / "C_heldout").ids == ["bbaf4p"]
     assert main(["ingest-video", str(src), "-o", str(tmp_path / "D"), "--split", "none"]) == 0
     assert not (tmp_path / "D_train").exists() and not (tmp_path / "D_heldout").exists()
+
+
+def test_a_video_covering_a_sliver_of_its_sound_is_refused(ingested, mini_grid, capture_cache,
+                                                           tmp_path, monkeypatch):
+    """One frame (0.04 s) of video over 3 s of sound: skipped with the reason, not ingested
+    as a 1-frame utterance (the good clip beside it still is)."""
+    import av
+
+    from model_store.capture.align import read_audio
+    from model_store.capture.extract import decode_frames
+
+    src = tmp_path / "short"
+    src.mkdir()
+    _, frames = decode_frames(mini_grid / "video" / "bbaf2n.mp4")
+    first = next(frames)[1]
+    with av.open(str(src / "cut001.mp4"), "w") as out:
+        vs = out.add_stream("libx264", rate=25)
+        vs.width, vs.height, vs.pix_fmt = first.shape[1], first.shape[0], "yuv420p"
+        aus = out.add_stream("aac", rate=16000)
+        aus.layout = "mono"
+        for p in vs.encode(av.VideoFrame.from_ndarray(first, format="rgb24")):
+            out.mux(p)
+        for p in vs.encode(None):
+            out.mux(p)
+        _encode_audio(out, aus, read_audio(mini_grid / "video" / "bbaf2n.mp4"))
+    (src / "cut001.txt").write_text("bin blue at f two now")
+    (src / "bgaa6n.mp4").symlink_to((mini_grid / "video" / "bgaa6n.mp4").resolve())
+    (src / "bgaa6n.txt").write_text("bin green at a six now")
+    monkeypatch.setenv("ANIMEME_CACHE_DIR", str(capture_cache))
+    assert main(["ingest-video", str(src), "-o", str(tmp_path / "c")]) == 0
+    r = json.loads((tmp_path / "c" / "ingest_report.json").read_text())
+    assert r["ingested"] == 1
+    reason = json.dumps(r["skipped_clips"])
+    assert "cut001" in reason and "video too short" in reason and "0.04 s" in reason, reason
+
+
+def test_video_cover_rule():
+    from animeme.errors import CaptureError
+    from model_store.capture.video import check_video_cover
+
+    check_video_cover(74, 25.0, 3.0, 0.9)        # GRID's 74-frame originals: 2.96 of 3 s
+    with pytest.raises(CaptureError, match=r"1 frame\(s\) cover 0.04 s of the clip's 3.00 s"):
+        check_video_cover(1, 25.0, 3.0, 0.9)
