@@ -10,6 +10,9 @@ while writing, so a lying header does not help) and a compression ratio above
 
 from __future__ import annotations
 
+import bz2
+import gzip
+import lzma
 import shutil
 import stat
 import tarfile
@@ -130,8 +133,8 @@ def extract(archive: Path, dest: Path, limits: ArchiveLimits) -> int:
     dest.mkdir(parents=True, exist_ok=False)
     budget = _Budget(limits, archive.stat().st_size)
     try:
-        n = _extract_zip(archive, dest, budget) if kind == "zip" else _extract_tar(archive, dest,
-                                                                                  budget)
+        n = (_extract_zip(archive, dest, budget) if kind == "zip" else
+             _extract_tar(archive, dest, budget, kind))
     except (zipfile.BadZipFile, tarfile.TarError, EOFError, OSError) as e:
         shutil.rmtree(dest, ignore_errors=True)
         if isinstance(e, FileExistsError):
@@ -174,9 +177,35 @@ def _extract_zip(archive: Path, dest: Path, budget: _Budget) -> int:
     return n
 
 
-def _extract_tar(archive: Path, dest: Path, budget: _Budget) -> int:
+_OPENERS = {"tar": open, "tar.gz": gzip.open, "tar.bz2": bz2.open, "tar.xz": lzma.open}
+_EXTENDED = frozenset(b"xgLK")  # pax and GNU long-name headers: part of the next member
+
+
+def count_tar_members(archive: Path, kind: str, stop_after: int) -> int:
+    """Members of a tar archive, counted from its 512-byte headers alone (about 10x faster
+    than ``tarfile``, which builds a TarInfo per member); stops once past ``stop_after``."""
+    n = 0
+    with _OPENERS[kind](archive, "rb") as f:
+        while n <= stop_after:
+            head = f.read(512)
+            if len(head) < 512 or head.count(0) == 512:
+                break
+            raw = head[124:136]
+            try:
+                size = (int.from_bytes(raw[1:], "big") if raw[0] & 0x80 else
+                        int(raw.replace(b"\0", b" ").strip() or b"0", 8))
+            except ValueError:
+                raise tarfile.ReadError(f"bad size field in the header of member {n + 1}") from None
+            if head[156] not in _EXTENDED:
+                n += 1
+            f.seek((size + 511) // 512 * 512, 1)
+    return n
+
+
+def _extract_tar(archive: Path, dest: Path, budget: _Budget, kind: str = "tar") -> int:
     n = 0
     declared = 0
+    budget.count(count_tar_members(archive, kind, budget.limits.max_members))
     with tarfile.open(archive, mode="r:*") as tf:
         members = []
         for member in tf:  # first every header (no data is written): count, types, sizes

@@ -82,3 +82,25 @@ def test_archive_members_are_counted_before_anything_is_written(tmp_path, builti
         ok = _tgz([(f"c/{i}.txt", b"") for i in range(50)])  # at the limit: unpacked
         r = c.post("/v1/models", data={"name": "spk"}, files={"file": ("c.tgz", ok)})
         assert r.status_code == 422 and len(written) == 50  # (no corpus.json in it)
+
+
+def test_the_header_count_agrees_with_tarfile(tmp_path) -> None:
+    """GNU and pax long names, directories, data padded to blocks; each compression."""
+    from service.uploads import count_tar_members
+
+    for fmt in (tarfile.GNU_FORMAT, tarfile.PAX_FORMAT, tarfile.USTAR_FORMAT):
+        for kind, mode in (("tar", "w"), ("tar.gz", "w:gz"), ("tar.bz2", "w:bz2"), ("tar.xz", "w:xz")):
+            path = tmp_path / f"{fmt}.{kind}"
+            with tarfile.open(path, mode, format=fmt) as tf:
+                d = tarfile.TarInfo("dir")
+                d.type = tarfile.DIRTYPE
+                tf.addfile(d)
+                long = "n" * (90 if fmt == tarfile.USTAR_FORMAT else 300)
+                for name, data in ((f"dir/{long}", b"x" * 1000), ("b", b""), ("c", b"y" * 513),
+                                   ("\u00fc-\u00f1", b"z")):
+                    info = tarfile.TarInfo(name)
+                    info.size = len(data)
+                    tf.addfile(info, io.BytesIO(data))
+            with tarfile.open(path) as tf:
+                assert count_tar_members(path, kind, 100) == len(tf.getmembers()) == 5
+            assert count_tar_members(path, kind, 2) == 3  # stops once past the limit
