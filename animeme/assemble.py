@@ -21,9 +21,9 @@ from animeme.basis import Basis, fit_weights, identity_basis, select_basis
 from animeme.corpus import Corpus
 from animeme.errors import InvalidInput
 from animeme.evaluate import CLOSED_MM
+from animeme.frame import Frame, rest_face
 from animeme.model import Model, freeze
 from animeme.params import Params
-from animeme.phones import SIL
 from animeme.visemes import SCHEMES
 
 Progress = Callable[[str, float], None]
@@ -58,23 +58,9 @@ def prepare(corpus: Corpus, n_basis: int | None = None, var_share: float = 0.99,
     Wall, residual = fit_weights(X, basis)
     bounds = np.cumsum([0] + [u.n_frames for u in corpus.utterances])
     W = [Wall[a:b] for a, b in zip(bounds[:-1], bounds[1:])]
-    neutral = _neutral(corpus, X)
+    neutral = rest_face(corpus)
     note("weights", 0.6)
     return Prepared(corpus, basis, W, residual, neutral)
-
-
-def _neutral(corpus: Corpus, X: np.ndarray) -> np.ndarray:
-    """The rest face: mean of the frames inside SIL segments (all frames if there are none)."""
-    rows = []
-    for u in corpus.utterances:
-        t = np.arange(u.n_frames) / u.fps
-        sel = np.zeros(u.n_frames, bool)
-        for p, s, e in u.phones:
-            if p == SIL:
-                sel |= (t >= s) & (t < e)
-        if sel.any():
-            rows.append(u.X[sel])
-    return np.concatenate(rows).mean(axis=0) if rows else X.mean(axis=0)
 
 
 def assemble(prep: Prepared, params: Params | None = None, name: str = "model",
@@ -101,6 +87,7 @@ def assemble(prep: Prepared, params: Params | None = None, name: str = "model",
     Wsub = np.concatenate([prep.W[i] for i in idx])
     weight_var = np.maximum(Wsub.var(axis=0), 1e-12)
     m = dict(prep.corpus.meta)
+    frame = _frame(prep.corpus, m.pop("frame", None))
     m.update(meta or {})
     m.setdefault("synthetic", prep.corpus.synthetic)
     m["fit_residual_rms"] = float(np.sqrt(np.mean(prep.residual ** 2)))
@@ -115,8 +102,21 @@ def assemble(prep: Prepared, params: Params | None = None, name: str = "model",
         params=p, train_ids=tuple(u.id for u in utts),
         meta=MappingProxyType(m),
         created=_dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds"),
+        frame=frame,
     )
     return freeze(model)
+
+
+def _frame(corpus: Corpus, meta: dict | None) -> Frame | None:
+    """The face frame a points corpus names in its meta (``frame``), checked against its
+    channels; None if it names none."""
+    if meta is None or corpus.kind != "points":
+        return None
+    frame = Frame.from_meta(meta, f"channel set {corpus.channel_set!r}")
+    if 3 * frame.n_points != corpus.n_channels:
+        raise InvalidInput(f"channel set {corpus.channel_set!r}: its `frame` template has "
+                           f"{frame.n_points} points, the channels {corpus.n_channels // 3}")
+    return frame
 
 
 def aperture_fn(kind: str, channels, meta: dict, basis: Basis):

@@ -29,6 +29,20 @@ class CorpusError(InvalidInput):
     """A corpus on disk (or being ingested) is malformed; the message names the utterance."""
 
 
+class FrameMismatch(InvalidInput):
+    """A points corpus does not fit a model's face frame: another face or landmark layout.
+
+    The message and ``details()`` give the stable-point residual (mm) and the limit."""
+
+    def __init__(self, message: str, residual_mm: float, limit_mm: float) -> None:
+        super().__init__(message)
+        self.residual_mm, self.limit_mm = residual_mm, limit_mm
+
+    def details(self) -> dict:
+        residual = self.residual_mm if self.residual_mm != float("inf") else None
+        return {"residual_mm": residual, "limit_mm": self.limit_mm}
+
+
 class ModelNotFound(AnimemeError, LookupError):
     """No model of that name, version or path; the message lists the available ones."""
 

@@ -11,6 +11,11 @@ corpus: of those whose captured inner-lip gap closes below 1.5 mm within the pho
 whose synthesis closes below 1.5 mm too. Weight models get ``rmse`` over channels (pooled
 per utterance, averaged). A figure that does not apply is ``None``.
 
+A points corpus is first put into the model's face frame (``animeme.frame.to_frame``: a
+similarity fit of its stable points; a corpus of another face is refused with
+``FrameMismatch``), and the result says so under ``frame`` with the fit's residual; a model
+without a frame (an older file) scores the corpus as it is (``frame`` None).
+
 References, reported beside the methods: ``basis`` (the captured frames projected onto the
 basis: the floor any synthesis in this basis has) and ``neutral`` (the rest face throughout).
 """
@@ -25,6 +30,7 @@ from animeme.errors import InvalidInput
 from animeme.phones import BILABIALS
 from animeme.basis import Basis, fit_weights
 from animeme.corpus import Corpus, Utterance
+from animeme.frame import FrameFit, to_frame
 from animeme.model import Model
 from animeme.synthesis import METHODS, synthesize
 
@@ -94,6 +100,14 @@ def _check(model: Model, corpus: Corpus, allow_train: bool) -> None:
                                "pass allow_train (--allow-train) to score them anyway")
 
 
+def in_model_frame(model: Model, corpus: Corpus) -> tuple[Corpus, FrameFit | None]:
+    """A points ``corpus`` put into ``model``'s face frame and the fit (None: the model has no
+    frame, or is a weights model, and the corpus is returned as it is)."""
+    if model.kind != "points" or model.frame is None:
+        return corpus, None
+    return to_frame(corpus, model.frame)
+
+
 def _summarise(per_utt: list[dict], closures: list[bool], kind: str) -> dict:
     out = {}
     for k in FIGURES:
@@ -106,12 +120,18 @@ def _summarise(per_utt: list[dict], closures: list[bool], kind: str) -> dict:
 
 def evaluate_model(model: Model, corpus: Corpus, methods: Sequence[str] = METHODS,
                    allow_train: bool = False, references: bool = True,
-                   progress: Callable[[int, int], None] | None = None) -> dict:
-    """Score ``methods`` on every utterance of ``corpus`` (held out from ``model``)."""
+                   progress: Callable[[int, int], None] | None = None,
+                   frame_fit: bool = True) -> dict:
+    """Score ``methods`` on every utterance of ``corpus`` (held out from ``model``).
+
+    ``frame_fit=False`` scores a points corpus in its own frame, as it is (for comparison
+    only: figures of a corpus in another frame measure the frames' difference too).
+    """
     for m in methods:
         if m not in METHODS:
             raise InvalidInput(f"`methods`: {m!r} is not one of {', '.join(METHODS)}")
     _check(model, corpus, allow_train)
+    corpus, fit = in_model_frame(model, corpus) if frame_fit else (corpus, None)
     meta = {**dict(model.meta), **corpus.meta}
     basis = model_basis(model)
     names = list(methods) + (["basis", "neutral"] if references else [])
@@ -131,6 +151,7 @@ def evaluate_model(model: Model, corpus: Corpus, methods: Sequence[str] = METHOD
         if progress:
             progress(n + 1, len(corpus.utterances))
     result = {"n_utterances": len(corpus.utterances), "model": model.name, "kind": model.kind,
+              "frame": None if fit is None else fit.summary(),
               "methods": {m: _summarise(per[m], clos[m], model.kind) for m in methods}}
     if references:
         result["references"] = {m: _summarise(per[m], clos[m], model.kind) for m in ("basis", "neutral")}

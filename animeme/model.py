@@ -2,7 +2,9 @@
 
 ``Model`` holds the basis (``x0``, ``B``, bounds), the rest face, the per-dimension weight
 variance, the context tables of every unit inventory (``phones`` and ``visemes:SCHEME``), the
-synthesis parameters (a frozen ``Params``), the training utterance ids and free metadata.
+synthesis parameters (a frozen ``Params``), the training utterance ids, free metadata and, for
+a points model, its face frame (``animeme.frame.Frame``: the neutral template and the stable
+points of its training corpus's head alignment; None for weights and for older files).
 Its arrays are read-only once ``freeze``d (``assemble`` and ``load_model`` both freeze).
 """
 
@@ -15,6 +17,7 @@ from functools import cached_property
 import numpy as np
 
 from animeme.animemes import Inventory
+from animeme.frame import Frame
 from animeme.params import Params
 
 
@@ -37,6 +40,7 @@ class Model:
     train_ids: tuple[str, ...]
     meta: Mapping = field(default_factory=dict)
     created: str = ""
+    frame: Frame | None = None
 
     @property
     def n_basis(self) -> int:
@@ -97,4 +101,6 @@ def freeze(model: Model) -> Model:
     """Make a model's arrays read-only (used by assemble and load)."""
     for f in ("x0", "B", "lower", "upper", "explained", "neutral", "weight_var"):
         getattr(model, f).setflags(write=False)
+    if model.frame is not None:
+        model.frame.template.setflags(write=False)
     return model

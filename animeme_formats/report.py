@@ -16,7 +16,7 @@ import numpy as np
 from animeme.corpus import Corpus
 from animeme.model import Model
 from animeme.basis import fit_weights
-from animeme.evaluate import evaluate_model, model_basis
+from animeme.evaluate import evaluate_model, in_model_frame, model_basis
 from animeme.synthesis import METHODS, synthesize
 
 PAPER = {"cstv": "1.15-1.53", "citv": "2.53-2.91", "flat": "6.24-6.96"}
@@ -144,6 +144,7 @@ def write_report(pairs: Sequence[tuple[Model, Corpus]], out_dir: str | Path,
     for model, corpus in pairs:
         res = evaluate_model(model, corpus, METHODS)
         results[model.name] = res
+        corpus = in_model_frame(model, corpus)[0]  # the plot shows what was scored
         fig = out_dir / f"figure1-{model.name}.png"
         u = max(corpus.utterances, key=lambda x: sum(p[0] in ("P", "B", "M") for p in x.phones))
         dim = 0 if model.kind == "points" else (list(model.channels).index("jawOpen")

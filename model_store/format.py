@@ -14,10 +14,13 @@ Layout (format_version 1)::
     /inventories/NAME/flat/{keys,count,mean,var}           (K,), (K,), (K,N), (K,N)
     /inventories/NAME/durations/{keys,mean,std,count}      (K,) each
     /inventories/NAME/keyposes/{tri,bi,uni}/{keys,count,pose,var,tau}   bilabial closures
+    /frame/template      (K, 3) optional (points models): the face frame's neutral template, mm;
+                         attrs: stable_points (S,) int, the points head alignment fits on
 
 The groups ``tri``, ``bi`` and ``uni`` hold the context levels ``triphone``, ``biphone``
 (left) and ``phone`` (the phone alone) of ``animeme.animemes.LEVELS``; ``params`` is
-``Params.to_dict()`` (a key a file lacks reads as its default).
+``Params.to_dict()`` (a key a file lacks reads as its default). A file without ``/frame``
+(older, or a weights model) loads with ``Model.frame`` None.
 
 ``NAME`` is ``phones`` and, optionally, ``visemes:SCHEME``. ``load_model`` reads everything
 into numpy arrays (no h5py handle escapes), checks shapes against each other and returns a
@@ -36,7 +39,8 @@ import h5py
 import numpy as np
 
 from animeme.animemes import GRID, LEVELS, N_COEF, Flat, Inventory, KeyLevel, Level
-from animeme.errors import InvalidInput, ModelFormatError
+from animeme.errors import CorpusError, InvalidInput, ModelFormatError
+from animeme.frame import check_frame
 from animeme.model import Model, freeze
 from animeme.params import Params
 
@@ -81,6 +85,9 @@ def save_model(model: Model, path: str | os.PathLike) -> Path:
             f.create_dataset("neutral", data=model.neutral.astype(np.float64))
             f.create_dataset("weight_var", data=model.weight_var.astype(np.float64))
             f.create_dataset("train_ids", data=np.array(model.train_ids, dtype=object), dtype=_STR)
+            if model.frame is not None:
+                fr = f.create_dataset("frame/template", data=model.frame.template.astype(np.float64))
+                fr.attrs["stable_points"] = np.asarray(model.frame.stable, dtype=np.int32)
             for name, inv in model.inventories.items():
                 g = f.create_group(f"inventories/{name}")
                 for lvl in LEVELS:
@@ -169,6 +176,22 @@ def load_model(path: str | os.PathLike) -> Model:
         raise ModelFormatError(f"{path}: corrupt or incomplete animeme model ({exc})") from None
 
 
+def _read_frame(f: h5py.File, C: int, path: Path):
+    """The optional face frame; ModelFormatError if it is there but broken."""
+    if "frame" not in f:
+        return None
+    ds = f["frame/template"]
+    try:
+        frame = check_frame(ds[()], ds.attrs["stable_points"].tolist(), f"{path}: /frame")
+    except CorpusError as exc:
+        raise ModelFormatError(str(exc)) from None
+    if 3 * frame.n_points != C:
+        raise ModelFormatError(f"{path}: /frame/template has {frame.n_points} points, the "
+                               f"model {C} channels")
+    frame.template.setflags(write=False)
+    return frame
+
+
 def _read(f: h5py.File, path: Path) -> Model:
     if f.attrs.get("format") != FORMAT:
         raise ModelFormatError(f"{path}: not an animeme model (format attribute is "
@@ -195,6 +218,7 @@ def _read(f: h5py.File, path: Path) -> Model:
     except (InvalidInput, TypeError) as exc:
         raise ModelFormatError(f"{path}: invalid `params` attribute ({exc})") from None
     model = Model(
+        frame=_read_frame(f, C, path),
         name=str(f.attrs["name"]), kind=kind, channels=channels, x0=x0, B=B,
         lower=b["lower"][()], upper=b["upper"][()], explained=b["explained"][()],
         neutral=f["neutral"][()], weight_var=f["weight_var"][()],

@@ -17,6 +17,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from animeme.frame import similarity_fit  # noqa: F401  (the one Umeyama fit; tests use it from here)
+
 EYE_OUTER = (33, 263)
 EYE_CORNER_MM = 90.0
 # Forehead, nose bridge and the eye corners: points that move with the skull, not the jaw,
@@ -27,21 +29,6 @@ STABLE_POINTS = (10, 151, 9, 8, 168, 6, 197, 195, 33, 133, 362, 263, 127, 356, 2
 def to_face_axes(P: np.ndarray) -> np.ndarray:
     """Image coordinates (x right, y down, z away from the camera) -> x right, y up, z towards."""
     return P * np.array([1.0, -1.0, -1.0], dtype=P.dtype)
-
-
-def similarity_fit(A: np.ndarray, B: np.ndarray) -> tuple[float, np.ndarray, np.ndarray]:
-    """Least-squares ``s, R, t`` with ``s * A @ R.T + t ~ B`` (Umeyama), proper rotation.
-
-    A, B : (K, 3) corresponding points. Returns s (float), R (3, 3), t (3,).
-    """
-    ma, mb = A.mean(0), B.mean(0)
-    A0, B0 = A - ma, B - mb
-    U, S, Vt = np.linalg.svd(B0.T @ A0)
-    d = np.sign(np.linalg.det(U @ Vt))
-    D = np.array([1.0, 1.0, d])
-    R = (U * D) @ Vt
-    s = float((S * D).sum() / (A0 ** 2).sum())
-    return s, R, mb - s * ma @ R.T
 
 
 def align_frames(P: np.ndarray, template: np.ndarray, stable=STABLE_POINTS) -> np.ndarray:
