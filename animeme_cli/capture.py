@@ -38,6 +38,10 @@ def register(sub) -> None:
                         f"(default): {DEFAULT_SPLIT.relative_to(DEFAULT_SPLIT.parents[2])} when "
                         "every ingested clip is one of its ids (GRID s1) and both parts are "
                         "non-empty; 'none': no split")
+    v.add_argument("--frame", default=None, metavar="MODEL",
+                   help="write the corpus in this points model's face frame (a path or a registered "
+                        "reference such as `default`), so the takes extend its corpus; refused if "
+                        "the clips are another face")
     v.add_argument("--no-filter", action="store_true", help="no temporal filtering of the tracks")
     v.add_argument("--max-gap-s", type=float, default=0.2, help="longest tracking loss interpolated")
     v.add_argument("--max-disagreement-ms", type=float, default=100.0,
@@ -70,13 +74,28 @@ def cmd_ingest_video(args) -> int:
                    filter_window=1 if args.no_filter else 5,
                    snap_to_given_words=args.snap_to_given_words, bundle=args.face_landmarker,
                    cache=args.cache_dir)
-    report = ingest_video(args.dir, args.output, jobs=args.jobs, limit=args.limit, opts=opts)
+    ref, frame = frame_of(args.frame) if args.frame else (None, None)
+    report = ingest_video(args.dir, args.output, jobs=args.jobs, limit=args.limit, opts=opts,
+                          frame=frame, frame_of=f"the face frame of model {ref}")
     _print_summary(report, args.output)
     split = _auto_split(args.output) if args.split == "auto" else None if args.split == "none" else args.split
     if split:
         for name, n in split_corpus(args.output, split).items():
             print(f"wrote {name}: {n} utterances (split {split})", file=sys.stderr)
     return 0
+
+
+def frame_of(ref: str):
+    """``(name@version, face frame)`` of the points model ``ref`` (``--frame``); InvalidInput
+    if it has none."""
+    from model_store.registry import Registry
+
+    name, model = Registry().load(ref, field="--frame", allow_paths=True)
+    if model.kind != "points" or model.frame is None:
+        raise InvalidInput(f"`--frame`: model {name} has no face frame "
+                           f"({'a weights model' if model.kind != 'points' else 'built before models kept their frame'}); "
+                           "give a points model built from a video corpus")
+    return name, model.frame
 
 
 def _auto_split(corpus: str) -> Path | None:
@@ -105,9 +124,18 @@ def _print_summary(r: dict, out: str) -> None:
         f"{t['n_from_cache']} from cache), alignment {t['alignment']} s, wall {t['wall_per_clip']} s "
         f"with {t['jobs']} jobs",
         f"stable-point jitter (mm): {r['stable_point_jitter_mm']}",
+        f"face frame: {_frame_line(r.get('frame') or {})}",
         f"report: {Path(out) / 'ingest_report.json'}",
     ]
     print("\n".join(lines), file=sys.stderr)
+
+
+def _frame_line(fr: dict) -> str:
+    if "residual_mm" not in fr:
+        return fr.get("source", "-")
+    return (f"{fr['source']} (this ingest's template fits it with rotation {fr['rotation_deg']:.2f} deg, "
+            f"scale {fr['scale']:.4f}, stable-point residual {fr['residual_mm']:.3f} mm, limit "
+            f"{fr['limit_mm']:g} mm)")
 
 
 def cmd_ingest_arkit(args) -> int:

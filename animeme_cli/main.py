@@ -67,6 +67,7 @@ def cmd_build(args) -> int:
         held = load_corpus(args.heldout, kind=model.kind)
         res = evaluate_model(model, held)
         extra["evaluation"] = {"corpus": Path(args.heldout).name, "n_utterances": res["n_utterances"],
+                               **({"frame": res["frame"]} if res.get("frame") else {}),
                                **{m: {k: v for k, v in f.items() if v is not None}
                                   for m, f in res["methods"].items()}}
     if extra:
@@ -162,6 +163,8 @@ def cmd_evaluate(args) -> int:
     finally:
         bar.close()
     if args.plot:
+        from animeme.evaluate import in_model_frame
+        corpus = in_model_frame(model, corpus)[0]  # the plot shows what was scored
         u = corpus.utterances[0]
         if args.utterance:
             u = next((x for x in corpus.utterances if x.id == args.utterance), None)
@@ -184,6 +187,14 @@ def format_table(result: dict) -> str:
         rows.append((m,) + tuple("-" if f.get(c) is None else f"{f[c]:.3f}" for c in cols))
     widths = [max(len(r[i]) for r in rows) for i in range(len(rows[0]))]
     lines = [f"{result['n_utterances']} held-out utterances, model {result.get('model')}"]
+    fr = result.get("frame")
+    if fr:
+        lines.append(f"corpus put into the model's face frame (from its {fr['source']}): rotation "
+                     f"{fr['rotation_deg']:.2f} deg, scale {fr['scale']:.4f}, translation "
+                     f"{fr['translation_mm']:.2f} mm; stable-point residual {fr['residual_mm']:.3f} mm "
+                     f"(limit {fr['limit_mm']:g} mm)")
+    elif result.get("kind") == "points":
+        lines.append("the model has no face frame (an older file): the corpus is scored in its own frame")
     lines += ["  ".join(c.ljust(w) for c, w in zip(r, widths)) for r in rows]
     return "\n".join(lines)
 

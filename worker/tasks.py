@@ -22,7 +22,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Callable
 
-from animeme.errors import AnimemeError, CorpusError, InvalidInput
+from animeme.errors import AnimemeError, CorpusError, InvalidInput, ModelNotFound
 from animeme.segments import Segment, parse_phonemes
 from model_store.registry import Registry, describe_model
 from worker import queue as q
@@ -31,6 +31,7 @@ from worker.jobs import JobKind, JobStore, open_job_store, worker_id
 # The method (scipy), the render and the HDF5 writer are imported by the job functions that
 # use them: an API process or a worker starts in half the time, and ``Runtime`` warms them.
 if TYPE_CHECKING:
+    from animeme.frame import Frame
     from animeme.model import Model
 
 logger = logging.getLogger("animeme.worker")
@@ -133,7 +134,7 @@ def build_job(ctx: WorkerContext, job_id: str, params: dict[str, Any],
     progress(0.02, "reading corpus")
     root = find_corpus_root(staging)
     if root is None:
-        root = _capture(staging, progress)
+        root = _capture(staging, progress, *existing_frame(ctx.registry, params["name"]))
     corpus = load_corpus(root, channel_set=params.get("channel_set"))
     progress(0.1, f"building from {len(corpus.utterances)} utterances")
 
@@ -158,9 +159,22 @@ def build_job(ctx: WorkerContext, job_id: str, params: dict[str, Any],
     return "application/json", orjson.dumps(summary | {"meta": version.meta}), summary
 
 
-def _capture(folder: Path, progress: Callable[[float, str], None]) -> Path:
+def existing_frame(registry: Registry, name: str) -> tuple[str | None, "Frame | None"]:
+    """``(name@version, face frame)`` of the latest version of ``name`` if it is a points
+    model with a frame, else ``(None, None)``: videos uploaded as a new version of a model
+    are captured in that model's frame, so every version shares one frame."""
+    try:
+        ref, model = registry.load(name)
+    except ModelNotFound:
+        return None, None
+    return (ref, model.frame) if model.kind == "points" and model.frame is not None else (None, None)
+
+
+def _capture(folder: Path, progress: Callable[[float, str], None], frame_ref: str | None = None,
+             frame: "Frame | None" = None) -> Path:
     """Turn raw videos + transcripts into a corpus with ``model_store.capture`` (face
-    landmarks, ARKit scores, forced alignment); CaptureError when it cannot run here."""
+    landmarks, ARKit scores, forced alignment), in ``frame`` if given (the face frame of
+    model ``frame_ref``); CaptureError when capture cannot run here."""
     try:
         from model_store.capture.video import ingest_video
     except ImportError:
@@ -170,7 +184,8 @@ def _capture(folder: Path, progress: Callable[[float, str], None]) -> Path:
         ) from None
     progress(0.03, "capturing video (face tracking, alignment)")
     out = folder / "_corpus"
-    ingest_video(_video_root(folder), out, jobs=1, progress=False)
+    ingest_video(_video_root(folder), out, jobs=1, progress=False, frame=frame,
+                 frame_of=f"the face frame of model {frame_ref}")
     return out
 
 

@@ -27,6 +27,7 @@ import numpy as np
 from scipy.signal import savgol_filter
 
 from animeme.errors import AnimemeError, CaptureError
+from animeme.frame import Frame, fit_frame
 from animeme.phones import SIL
 from model_store.capture import headalign
 from animeme.arkit import ARKIT_NAMES
@@ -303,13 +304,14 @@ def check_plausible(X: np.ndarray, template: np.ndarray, opts: Options) -> None:
             f"off the neutral face in {bad} of {len(X)} frames (damaged video?)")
 
 
-def finish_clip(res: ClipResult, template: np.ndarray, opts: Options) -> tuple[np.ndarray, np.ndarray, dict]:
+def finish_clip(res: ClipResult, template: np.ndarray, opts: Options,
+                stable=headalign.STABLE_POINTS) -> tuple[np.ndarray, np.ndarray, dict]:
     """Head-aligned, filtered points (T, 1434) in mm, clipped ARKit weights (T, 52) and the
     stable-point jitter before filtering.
 
     Raises CaptureError (``check_plausible``) for a clip tracked on a damaged picture.
     """
-    X = headalign.align_frames(res.P, template)
+    X = headalign.align_frames(res.P, template, stable)
     check_plausible(X, template, opts)
     jitter = headalign.stable_jitter(X)
     W = res.blend.astype(np.float64)
@@ -367,9 +369,14 @@ def run_stage1(clips: list[Clip], opts: Options, jobs: int = 1, progress: bool =
 
 def ingest_video(root: str | os.PathLike, out: str | os.PathLike, *, jobs: int = 1,
                  limit: int | None = None, ids: list[str] | None = None,
-                 opts: Options = Options(), progress: bool = True) -> dict:
+                 opts: Options = Options(), progress: bool = True,
+                 frame: Frame | None = None, frame_of: str = "the model") -> dict:
     """Ingest the clips of ``root`` into the corpus directory ``out``; returns the report
-    (also written to ``out/ingest_report.json``). Raises CaptureError if no clip survives."""
+    (also written to ``out/ingest_report.json``). Raises CaptureError if no clip survives.
+
+    ``frame`` (a model's face frame, named ``frame_of`` in the report): head-align onto its
+    template instead of this ingest's own, so the corpus is written in the model's frame;
+    FrameMismatch if this ingest's own template does not fit it (another face)."""
     from animeme.corpus import Corpus, Utterance, point_channels
     from model_store.corpus import write_corpus
 
@@ -387,12 +394,17 @@ def ingest_video(root: str | os.PathLike, out: str | os.PathLike, *, jobs: int =
         reasons = Counter(r.reason for r in results)
         raise CaptureError(f"no clip could be ingested; reasons: {dict(reasons)}")
     template, mm_per_px = make_template(good)
+    stable, frame_report = headalign.STABLE_POINTS, {"source": "this ingest's own template"}
+    if frame is not None:
+        fit = fit_frame(template, frame, what="the ingested clips' neutral face")
+        template, stable = frame.template, frame.stable
+        frame_report = {"source": frame_of, **fit.summary()}
     L, A = [], []
     jit_raw, jit_out = [], []
     finished = []
     for r in good:
         try:
-            finished.append((r, *finish_clip(r, template, opts)))
+            finished.append((r, *finish_clip(r, template, opts, stable)))
         except CaptureError as exc:
             r.ok, r.reason = False, str(exc)
     good = [r for r in good if r.ok]
@@ -408,8 +420,9 @@ def ingest_video(root: str | os.PathLike, out: str | os.PathLike, *, jobs: int =
     lm_meta = {
         "lip_points": list(LIP_POINTS), "closure_pair": list(CLOSURE_PAIR), "units": "mm",
         "scale_reference": SCALE_REFERENCE, "n_points": N_LANDMARKS, "source": "mediapipe face landmarker",
-        "head_alignment": "similarity Procrustes on stable points " + " ".join(map(str, headalign.STABLE_POINTS)),
+        "head_alignment": "similarity Procrustes on stable points " + " ".join(map(str, stable)),
         "filter": _filter_text(opts),
+        "frame": Frame(template, tuple(stable)).to_meta(),
     }
     faces = mesh_faces(template)
     if faces is not None:
@@ -423,6 +436,7 @@ def ingest_video(root: str | os.PathLike, out: str | os.PathLike, *, jobs: int =
     write_corpus(out, sets, default="landmarks")
     np.save(Path(out) / "landmarks.neutral_template.npy", template.astype(np.float32))
     report = _report(results, good, clips, jit_raw, jit_out, mm_per_px, time.perf_counter() - t0, jobs)
+    report["frame"] = frame_report
     _write_json(Path(out) / "ingest_report.json", report)
     return report
 
