@@ -9,10 +9,9 @@ A ``Frame`` is that frame: the neutral ``template`` (K, 3) in mm and the ``stabl
 (rotation, translation, uniform scale: Umeyama 1991) of its stable points onto the model's.
 
 The fit's residual (RMS distance over the stable points after the fit, mm) tells a corpus of
-the same face from another face: ingests of GRID s1 clips sit at most ~0.1 mm off each other,
-another face (or a point layout in another order) at 1 mm or more; above
-``MAX_RESIDUAL_MM`` the corpus is refused with ``FrameMismatch`` naming both figures
-(docs/capture.md, "The face frame", gives the measurement).
+the same face from another face; above ``MAX_RESIDUAL_MM`` the corpus is refused with
+``FrameMismatch`` naming both figures. docs/capture.md ("One face frame") gives the
+measurement the limit comes from.
 """
 
 from __future__ import annotations
@@ -26,9 +25,10 @@ from animeme.corpus import Corpus
 from animeme.errors import CorpusError, FrameMismatch
 from animeme.phones import SIL
 
-# Stable-point residual above which a corpus is another face (docs/capture.md: same-speaker
-# ingests of GRID s1 at most 0.08 mm; a between-person change of face shape 1.2 mm and more).
-MAX_RESIDUAL_MM = 0.5
+# Stable-point residual above which a corpus is another face. GRID s1 templates made from a
+# single clip reach 1.33 mm (from 5 clips 0.49 mm); MediaPipe's canonical face sits 3.6 mm
+# from s1's, a face 5 % wider and 5 % shorter 1.95 mm (docs/capture.md, "One face frame").
+MAX_RESIDUAL_MM = 1.5
 
 
 @dataclass(frozen=True)

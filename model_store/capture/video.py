@@ -398,7 +398,7 @@ def ingest_video(root: str | os.PathLike, out: str | os.PathLike, *, jobs: int =
     if frame is not None:
         fit = fit_frame(template, frame, what="the ingested clips' neutral face")
         template, stable = frame.template, frame.stable
-        frame_report = {"source": frame_of, **fit.summary()}
+        frame_report = {**fit.summary(), "source": frame_of}
     L, A = [], []
     jit_raw, jit_out = [], []
     finished = []

@@ -6,7 +6,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from animeme.corpus import Corpus
+from animeme.corpus import Corpus, Utterance
 from animeme.errors import FrameMismatch
 from animeme.evaluate import evaluate_model
 from animeme.frame import MAX_RESIDUAL_MM, Frame, fit_frame, to_frame
@@ -74,23 +74,36 @@ def test_corpus_without_frame_is_fitted_by_its_rest_face(framed, synthetic_test)
     assert got["methods"]["cstv"]["lve_mm"] == pytest.approx(want["methods"]["cstv"]["lve_mm"], rel=0.03)
 
 
-def test_other_face_is_refused_with_its_residual(framed, synthetic_test):
-    """A change of face shape between people (6 % wider eyes, a nose 4 mm deeper) is no
-    similarity: refused, naming the residual and the limit."""
-    template = framed.frame.template
-    other = template.copy()
-    other[22:24, 0] *= 1.06
-    other[21, 2] += 4.0
-    with pytest.raises(FrameMismatch, match=r"residual \d+\.\d+ mm .*limit") as exc:
-        fit_frame(other, framed.frame)
+@pytest.fixture(scope="module")
+def grid_model():
+    """The committed GRID s1 points model: a real face and its frame."""
+    from model_store.registry import BUILTIN_DIR
+    m = load_model(BUILTIN_DIR / "grid-s1.h5")
+    assert m.frame is not None, "the committed grid-s1 model must carry its face frame"
+    return m
+
+
+def test_other_face_is_refused_with_its_residual(grid_model):
+    """GRID s1's face made 5 % wider and 5 % shorter (a difference of face proportions
+    between two people) is no similarity of it: refused, naming the residual and the limit;
+    the same face moved rigidly and rescaled is not."""
+    frame = grid_model.frame
+    c = frame.template - frame.template.mean(0)
+    moved = 0.93 * c @ R.T + T
+    assert fit_frame(moved, frame).residual_mm < 1e-9
+    other = c * np.array([1.05, 0.95, 1.0]) @ R.T + T
+    with pytest.raises(FrameMismatch, match=r"residual 1\.9\d mm .*limit 1\.5 mm") as exc:
+        fit_frame(other, frame)
     assert exc.value.residual_mm > MAX_RESIDUAL_MM
     assert exc.value.details() == {"residual_mm": exc.value.residual_mm, "limit_mm": MAX_RESIDUAL_MM}
     assert exc.value.status_code == 422
-    heldout = synthetic_test.subset(synthetic_test.ids[:3])
-    c = _moved(heldout, template, with_frame=False)
-    c = replace(c, meta={**c.meta, "frame": Frame(other, STABLE).to_meta()})
+    # evaluation refuses it before scoring anything
+    X = np.tile(other.reshape(1, -1), (12, 1))
+    corpus = Corpus("points", list(grid_model.channels),
+                    [Utterance("other1", 25.0, X, [("SIL", 0.0, 0.48)])],
+                    {"frame": Frame(other, frame.stable).to_meta()}, "landmarks")
     with pytest.raises(FrameMismatch, match="another face"):
-        evaluate_model(framed, c, ["cstv"])
+        evaluate_model(grid_model, corpus, ["cstv"])
 
 
 def test_other_layout_is_refused(framed, synthetic_test):
