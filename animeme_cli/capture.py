@@ -93,7 +93,7 @@ def frame_of(ref: str):
     name, model = Registry().load(ref, field="--frame", allow_paths=True)
     if model.kind != "points" or model.frame is None:
         raise InvalidInput(f"`--frame`: model {name} has no face frame "
-                           f"({'a weights model' if model.kind != 'points' else 'built before models kept their frame'}); "
+                           f"({'a weights model' if model.kind != 'points' else 'its corpus named none, or it predates frames'}); "
                            "give a points model built from a video corpus")
     return name, model.frame
 

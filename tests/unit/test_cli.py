@@ -40,3 +40,14 @@ def test_errors_are_one_line_exit_2(tmp_path, capsys):
     assert main(["synthesize", "--model", str(tmp_path / "none.h5"), "--phonemes", str(p)]) == 2
     err = capsys.readouterr().err
     assert "animeme: error:" in err and "none.h5" in err
+
+
+def test_frame_option_wants_a_points_model_with_a_frame(tmp_path, capsys, synthetic_model_path):
+    from model_store.registry import BUILTIN_DIR
+
+    for model, why in ((BUILTIN_DIR / "grid-s1-arkit.h5", "a weights model"),
+                       (synthetic_model_path, "its corpus named none")):
+        assert main(["ingest-video", str(tmp_path), "-o", str(tmp_path / "C"), "--frame", str(model)]) == 2
+        err = capsys.readouterr().err
+        assert "`--frame`" in err and "has no face frame" in err and why in err
+    assert not (tmp_path / "C").exists()
