@@ -132,10 +132,14 @@ def build_job(ctx: WorkerContext, job_id: str, params: dict[str, Any],
     if not staging.is_dir():
         raise CorpusError(f"upload {params['upload']!r} is gone (already built or cleaned)")
     progress(0.02, "reading corpus")
+    frame_ref, frame = existing_frame(ctx.registry, params["name"])
     root = find_corpus_root(staging)
     if root is None:
-        root = _capture(staging, progress, *existing_frame(ctx.registry, params["name"]))
+        root = _capture(staging, progress, frame_ref, frame)
     corpus = load_corpus(root, channel_set=params.get("channel_set"))
+    if frame is not None and corpus.kind == "points" and corpus.n_channels == 3 * frame.n_points:
+        from animeme.frame import to_frame
+        corpus = to_frame(corpus, frame)[0]     # a new version of a model shares its frame
     progress(0.1, f"building from {len(corpus.utterances)} utterances")
 
     def on_build(stage: str, frac: float) -> None:  # build's progress(stage, frac)
@@ -161,8 +165,9 @@ def build_job(ctx: WorkerContext, job_id: str, params: dict[str, Any],
 
 def existing_frame(registry: Registry, name: str) -> tuple[str | None, "Frame | None"]:
     """``(name@version, face frame)`` of the latest version of ``name`` if it is a points
-    model with a frame, else ``(None, None)``: videos uploaded as a new version of a model
-    are captured in that model's frame, so every version shares one frame."""
+    model with a frame, else ``(None, None)``. An upload that becomes a new version of a
+    model uses that frame (videos are captured in it, a prepared point corpus of the same
+    layout is moved into it; FrameMismatch for another face), so every version shares one."""
     try:
         ref, model = registry.load(name)
     except ModelNotFound:

@@ -146,3 +146,23 @@ def test_an_upload_under_an_existing_name_takes_its_frame(framed, synthetic_weig
     np.testing.assert_array_equal(frame.template, framed.frame.template)
     assert existing_frame(reg, "arkit") == (None, None)          # weights: no face frame
     assert existing_frame(reg, "newcomer") == (None, None)       # a new name: its own frame
+
+
+def test_a_corpus_uploaded_as_a_new_version_is_moved_into_its_frame(framed, synthetic_train, tmp_path):
+    """A prepared point corpus in another frame (the planted similarity) uploaded under the
+    name of a framed model: the new version is built in that model's frame."""
+    from model_store.corpus import write_corpus
+    from worker.tasks import QueueConfig, WorkerContext, build_job
+
+    ctx = WorkerContext(QueueConfig(redis_url=None, data_dir=tmp_path / "var",
+                                    model_dir=tmp_path / "models", builtin_dir=tmp_path / "none"))
+    ctx.registry.register("spk", save_model(framed, tmp_path / "spk.h5"))
+    take = _moved(synthetic_train.subset(synthetic_train.ids[:24]), framed.frame.template, with_frame=True)
+    write_corpus(ctx.uploads_dir() / "up1" / "c", take)
+    build_job(ctx, "job1", {"upload": "up1", "name": "spk"}, progress=lambda f, s: None)
+    _, v2 = ctx.registry.load("spk@v2")
+    from animeme.frame import rest_face
+
+    np.testing.assert_allclose(v2.frame.template, framed.frame.template, atol=1e-9)
+    assert np.abs(rest_face(take) - framed.neutral).max() > 3.0      # uploaded in another frame
+    assert np.abs(v2.neutral - framed.neutral).max() < 1.0          # built back in the model's
