@@ -22,7 +22,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Callable
 
-from animeme.errors import AnimemeError, CorpusError, InvalidInput, redact_paths
+from animeme.errors import AnimemeError, CorpusError, InvalidInput, ModelNotFound, redact_paths
 from animeme.segments import Segment, parse_phonemes
 from model_store.registry import Registry, describe_model
 from worker import queue as q
@@ -31,6 +31,7 @@ from worker.jobs import JobKind, JobStore, open_job_store, worker_id
 # The method (scipy), the render and the HDF5 writer are imported by the job functions that
 # use them: an API process or a worker starts in half the time, and ``Runtime`` warms them.
 if TYPE_CHECKING:
+    from animeme.frame import Frame
     from animeme.model import Model
 
 logger = logging.getLogger("animeme.worker")
@@ -131,10 +132,14 @@ def build_job(ctx: WorkerContext, job_id: str, params: dict[str, Any],
     if not staging.is_dir():
         raise CorpusError(f"upload {params['upload']!r} is gone (already built or cleaned)")
     progress(0.02, "reading corpus")
+    frame_ref, frame = existing_frame(ctx.registry, params["name"])
     root = find_corpus_root(staging)
     if root is None:
-        root = _capture(staging, progress)
+        root = _capture(staging, progress, frame_ref, frame)
     corpus = load_corpus(root, channel_set=params.get("channel_set"))
+    if frame is not None and corpus.kind == "points" and corpus.n_channels == 3 * frame.n_points:
+        from animeme.frame import to_frame
+        corpus = to_frame(corpus, frame)[0]     # a new version of a model shares its frame
     progress(0.1, f"building from {len(corpus.utterances)} utterances")
 
     def on_build(stage: str, frac: float) -> None:  # build's progress(stage, frac)
@@ -158,9 +163,23 @@ def build_job(ctx: WorkerContext, job_id: str, params: dict[str, Any],
     return "application/json", orjson.dumps(summary | {"meta": version.meta}), summary
 
 
-def _capture(folder: Path, progress: Callable[[float, str], None]) -> Path:
+def existing_frame(registry: Registry, name: str) -> tuple[str | None, "Frame | None"]:
+    """``(name@version, face frame)`` of the latest version of ``name`` if it is a points
+    model with a frame, else ``(None, None)``. An upload that becomes a new version of a
+    model uses that frame (videos are captured in it, a prepared point corpus of the same
+    layout is moved into it; FrameMismatch for another face), so every version shares one."""
+    try:
+        ref, model = registry.load(name)
+    except ModelNotFound:
+        return None, None
+    return (ref, model.frame) if model.kind == "points" and model.frame is not None else (None, None)
+
+
+def _capture(folder: Path, progress: Callable[[float, str], None], frame_ref: str | None = None,
+             frame: "Frame | None" = None) -> Path:
     """Turn raw videos + transcripts into a corpus with ``model_store.capture`` (face
-    landmarks, ARKit scores, forced alignment); CaptureError when it cannot run here."""
+    landmarks, ARKit scores, forced alignment), in ``frame`` if given (the face frame of
+    model ``frame_ref``); CaptureError when capture cannot run here."""
     try:
         from model_store.capture.video import ingest_video
     except ImportError:
@@ -170,7 +189,8 @@ def _capture(folder: Path, progress: Callable[[float, str], None]) -> Path:
         ) from None
     progress(0.03, "capturing video (face tracking, alignment)")
     out = folder / "_corpus"
-    ingest_video(_video_root(folder), out, jobs=1, progress=False)
+    ingest_video(_video_root(folder), out, jobs=1, progress=False, frame=frame,
+                 frame_of=f"the face frame of model {frame_ref}")
     return out
 
 
