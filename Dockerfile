@@ -19,6 +19,7 @@ RUN apt-get update \
 WORKDIR /app
 COPY pyproject.toml ./
 COPY animeme ./animeme
+COPY animeme_audio ./animeme_audio
 COPY model_store ./model_store
 COPY animeme_formats ./animeme_formats
 COPY worker ./worker
@@ -26,7 +27,8 @@ COPY service ./service
 COPY animeme_cli ./animeme_cli
 # The built-in models (model_store/models/*.h5) and the demo page (service/static) are
 # package data and come with the install.
-RUN pip install . && python -c "import service.app, worker.tasks, model_store.registry, animeme_cli.main"
+# the audio extra (PyAV, pocketsphinx; wheels, no system libraries): recorded voice lines in
+RUN pip install ".[audio]" && python -c "import service.app, worker.tasks, model_store.registry, animeme_cli.main, av, pocketsphinx"
 
 RUN useradd --create-home --uid 10001 animeme \
     && mkdir -p /data/models \

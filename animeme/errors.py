@@ -53,6 +53,22 @@ class CaptureError(AnimemeError):
     """Video capture cannot run (missing model bundle, unreadable video...)."""
 
 
+class AudioError(InvalidInput):
+    """Audio input that cannot be animated; each subclass says why (all 422)."""
+
+
+class UndecodableAudio(AudioError):
+    """The bytes are not audio any decoder here reads (or hold no audio stream)."""
+
+
+class SilentAudio(AudioError):
+    """The audio holds no speech: silence (or near-silence) only."""
+
+
+class TranscriptMismatch(AudioError):
+    """The transcript does not match the audio: the alignment failed or is implausible."""
+
+
 def error_class(name: str | None) -> type[AnimemeError] | None:
     """The AnimemeError subclass called ``name`` among those imported, or None."""
     todo = [AnimemeError]

@@ -103,22 +103,36 @@ def cmd_synthesize(args) -> int:
     from animeme.synthesis import synthesize
 
     model = _load_model(args.model)
-    sources = [x for x in (args.phonemes, args.text, args.timings) if x is not None]
+    sources = [x for x in (args.phonemes, args.text, args.timings, args.audio, args.audio_dir)
+               if x is not None]
     if len(sources) != 1:
-        raise InvalidInput("give exactly one of --phonemes P.json, --text \"...\" or --timings FILE")
+        raise InvalidInput("give exactly one of --phonemes P.json, --text \"...\", --timings FILE, "
+                           "--audio FILE or --audio-dir DIR")
+    if (args.transcript is not None or args.transcript_file is not None) and args.audio is None:
+        raise InvalidInput("`--transcript`/`--transcript-file` go with --audio FILE")
+    if args.audio_dir is not None:
+        return _synthesize_batch(args, model)
     inventory, extra = "phones", {}
     if args.phonemes is not None:
         segments = parse_phonemes(_read_json(args.phonemes, "--phonemes"))
+    elif args.audio is not None:
+        from animeme_formats.audio import audio_to_segments
+
+        res = audio_to_segments(_read_bytes(args.audio, "--audio"), model,
+                                transcript=_transcript(args))
+        segments, extra = res.segments, {"audio_input": res.summary()}
+        conf = "" if res.confidence is None else f", confidence {res.confidence:.3f}"
+        print(f"{args.audio}: {res.duration:.2f} s, {res.path}{conf}, "
+              f"{len(res.segments)} phones", file=sys.stderr)
+    elif args.text is not None:
+        res = formats.text_to_segments(args.text, model)
+        segments, extra = res.segments, {"text_path": res.path}
+        if args.write_audio:
+            if res.wav_bytes is None:
+                raise InvalidInput("`--write-audio`: no speech audio on the dictionary path (espeak-ng is not installed)")
+            Path(args.write_audio).write_bytes(res.wav_bytes)
     else:
-        if args.text is not None:
-            res = formats.text_to_segments(args.text, model)
-            segments, extra = res.segments, {"text_path": res.path}
-            if args.audio:
-                if res.wav_bytes is None:
-                    raise InvalidInput("`--audio`: no speech audio on the dictionary path (espeak-ng is not installed)")
-                Path(args.audio).write_bytes(res.wav_bytes)
-        else:
-            segments, inventory = formats.read_timings(Path(args.timings), args.timings_format)
+        segments, inventory = formats.read_timings(Path(args.timings), args.timings_format)
     result = synthesize(model, segments, fps=args.fps, method=args.method, lam=args.lam,
                         inventory=inventory)
     out = Path(args.output) if args.output else None
@@ -135,6 +149,54 @@ def cmd_synthesize(args) -> int:
         print(f"wrote {out}: {len(result.times)} frames at {result.fps:g} fps, method {result.method}, "
               f"contexts {levels}", file=sys.stderr)
     return 0
+
+
+def _read_bytes(path: str, flag: str) -> bytes:
+    try:
+        return Path(path).read_bytes()
+    except OSError as exc:
+        raise InvalidInput(f"`{flag}`: cannot read {path} ({exc.strerror})") from None
+
+
+def _transcript(args) -> str | None:
+    if args.transcript is not None and args.transcript_file is not None:
+        raise InvalidInput("give at most one of --transcript and --transcript-file")
+    if args.transcript_file is not None:
+        return _read_bytes(args.transcript_file, "--transcript-file").decode("utf-8", "replace")
+    return args.transcript
+
+
+def _synthesize_batch(args, model) -> int:
+    """``--audio-dir DIR -o OUTDIR``: one result per voice line, and OUTDIR/report.json."""
+    from animeme_formats.batch import discover_lines, run_batch
+
+    if not args.output:
+        raise InvalidInput("`--audio-dir` needs `-o OUTDIR` (a folder for the results)")
+    out = Path(args.output)
+    if out.exists() and not out.is_dir():
+        raise InvalidInput(f"`-o` {out} exists and is not a folder")
+    lines = discover_lines(args.audio_dir)
+
+    def write(name: str, data: bytes) -> None:
+        target = out / name
+        target.parent.mkdir(parents=True, exist_ok=True)
+        target.write_bytes(data)
+
+    bar, note = _progress_bar(f"batch of {len(lines)} lines")
+    try:
+        report = run_batch(lines, model, args.model, write=write, output=args.format,
+                           fps=args.fps, method=args.method, lam=args.lam,
+                           progress=lambda f, stage: note(stage, f))
+    finally:
+        bar.close()
+    for item in report["items"]:
+        if not item["ok"]:
+            print(f"{item['line']}: {item['error']['type']}: {item['error']['message']}",
+                  file=sys.stderr)
+    print(f"wrote {out}: {report['succeeded']} of {report['lines']} lines "
+          f"({report['audio_seconds']:.1f} s of audio in {report['seconds']:.1f} s), "
+          f"report {out / 'report.json'}", file=sys.stderr)
+    return 0 if report["failed"] == 0 else 1
 
 
 def cmd_evaluate(args) -> int:
@@ -259,17 +321,26 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--attribution", default=None, help="data attribution stored in the model")
     b.set_defaults(func=cmd_build)
 
-    s = sub.add_parser("synthesize", help="phone timings or text -> curves JSON / CSV / GLB")
+    s = sub.add_parser("synthesize", help="phone timings, text or recorded audio -> curves JSON / CSV / GLB")
     s.add_argument("--model", default="default")
     s.add_argument("--phonemes", default=None, help='{"phonemes": [{"phoneme","start","end"}]}')
     s.add_argument("--text", default=None, help="text, timed by TTS")
     s.add_argument("--timings", default=None, help="Polly/Azure/TextGrid/Rhubarb timing file")
     s.add_argument("--timings-format", default=None)
-    s.add_argument("--audio", default=None, help="with --text: also write the speech (WAV) here")
+    s.add_argument("--write-audio", default=None, help="with --text: also write the speech (WAV) here")
+    s.add_argument("--audio", default=None, help="a recorded voice line (WAV, FLAC, MP3, OGG/Opus, "
+                   "or a video's audio track)")
+    s.add_argument("--transcript", default=None, help="with --audio: what is said (forced alignment); "
+                   "without it the phones are recognised from the audio")
+    s.add_argument("--transcript-file", default=None, help="with --audio: a UTF-8 file holding the transcript")
+    s.add_argument("--audio-dir", default=None, help="a folder of voice lines (LINE.wav + optional "
+                   "LINE.txt); needs -o OUTDIR")
+    s.add_argument("--format", choices=("curves", "csv", "glb"), default="curves",
+                   help="with --audio-dir: the output of each line")
     s.add_argument("--method", choices=METHODS, default="cstv")
     s.add_argument("--fps", type=float, default=60.0)
     s.add_argument("--lam", "--lambda", dest="lam", type=float, default=None)
-    s.add_argument("-o", "--output", default=None, help="OUT.json|.csv|.glb (default: JSON to stdout)")
+    s.add_argument("-o", "--output", default=None, help="OUT.json|.csv|.glb (default: JSON to stdout); with --audio-dir a folder")
     s.set_defaults(func=cmd_synthesize)
 
     e = sub.add_parser("evaluate", help="held-out figures per method")

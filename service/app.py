@@ -13,7 +13,7 @@ from fastapi.staticfiles import StaticFiles
 import animeme
 from service import errors
 from service.metrics import MetricsMiddleware
-from service.routers import health, jobs, models, synthesize
+from service.routers import batch, health, jobs, models, synthesize
 from service.runtime import Runtime
 from service.settings import Settings, get_settings
 from service.uploads import BodyLimitMiddleware
@@ -47,11 +47,13 @@ def create_app(settings: Settings | None = None, *, inprocess_workers: int = 0) 
                   lifespan=lifespan)
     app.state.runtime = runtime
     errors.install(app)
-    for r in (synthesize.router, jobs.router, models.router, health.router):
+    for r in (synthesize.router, batch.router, jobs.router, models.router, health.router):
         app.include_router(r)
     app.add_middleware(BodyLimitMiddleware, limits={
         "/v1/models": ("max_upload_bytes", settings.max_upload_bytes),
-        "/v1/synthesize": ("max_request_bytes", settings.max_request_bytes)})
+        "/v1/synthesize": ("max_request_bytes", settings.max_request_bytes),
+        "/v1/synthesize/batch": ("max_batch_bytes", settings.max_batch_bytes)},
+        multipart={"/v1/synthesize": ("max_audio_bytes", settings.max_audio_bytes + 2**20)})
     app.add_middleware(MetricsMiddleware, metrics=runtime.metrics)
     if STATIC_DIR.is_dir():  # the demo page, when it is installed
         app.mount("/", StaticFiles(directory=STATIC_DIR, html=True), name="static")

@@ -31,7 +31,8 @@ class PhonemeItem(BaseModel):
 
 
 class SynthesisRequest(BaseModel):
-    """Phone timings (or text) in, curves (or CSV/GLB) out; the CLI's phonemes.json works."""
+    """Phone timings (or text, or a voice line) in, curves (or CSV/GLB) out; the CLI's
+    phonemes.json works."""
 
     model_config = ConfigDict(strict=True, extra="forbid")
 
@@ -41,6 +42,15 @@ class SynthesisRequest(BaseModel):
                              description="Plain text (give this or `phonemes`): timings from "
                              "eSpeak NG (the curves reply then carries the speech as WAV in "
                              "`audio`), else from the dictionary and the model's durations.")
+    audio: str | None = Field(None, min_length=1, description="A recorded voice line, base64 "
+                              "(WAV, FLAC, MP3, OGG/Opus, or a video's audio track; any rate and "
+                              "channel count): give this, `phonemes` or `text`. A multipart "
+                              "request sends it as the file part `audio` instead.")
+    transcript: str | None = Field(None, min_length=1, max_length=5000, description="With "
+                                   "`audio`: what is said (forced alignment; the reply's "
+                                   "`audio_input` carries words, phones, times and the "
+                                   "alignment's confidence). Without it the phones are "
+                                   "recognised from the audio.")
     engine: Literal["auto", "espeak-ng", "cmudict"] = "auto"
     voice: str = Field("en-us", pattern=r"^[A-Za-z0-9_+-]{1,32}$",
                        description="eSpeak NG voice (text input only).")
@@ -59,8 +69,10 @@ class SynthesisRequest(BaseModel):
 
     @model_validator(mode="after")
     def _one_source(self) -> "SynthesisRequest":
-        if (self.phonemes is None) == (self.text is None):
-            raise ValueError("give exactly one of `phonemes` or `text`")
+        if sum(x is not None for x in (self.phonemes, self.text, self.audio)) != 1:
+            raise ValueError("give exactly one of `phonemes`, `text` or `audio`")
+        if self.transcript is not None and self.audio is None:
+            raise ValueError("`transcript` goes with `audio`")
         return self
 
 
@@ -76,7 +88,7 @@ class ErrorResponse(BaseModel):
 
 class JobStatusResponse(BaseModel):
     id: str
-    kind: Literal["synthesize", "build"]
+    kind: Literal["synthesize", "build", "batch"]
     status: Status
     progress: float = Field(ge=0, le=1)
     stage: str

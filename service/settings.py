@@ -71,6 +71,14 @@ class Settings(BaseSettings):
     max_compression_ratio: float = Field(200.0, gt=1,
                                          description="Unpacked/packed ratio above which an "
                                          "archive is taken for a zip bomb.")
+    max_audio_s: float = Field(120.0, gt=0, description="Longest voice line (`audio`) accepted, "
+                               "in seconds of audio.")
+    max_audio_bytes: int = Field(32 * 2**20, ge=1, description="Largest `audio` file part of a "
+                                 "multipart synthesis request (JSON requests, base64 audio "
+                                 "included, stay within `max_request_bytes`).")
+    max_batch_bytes: int = Field(256 * 2**20, ge=1, description="Largest voice-line batch "
+                                 "archive (`POST /v1/synthesize/batch`).")
+    max_batch_lines: int = Field(1000, ge=1, description="Most voice lines in one batch.")
     default_wait_s: float = Field(10.0, ge=0)
     max_wait_s: float = Field(60.0, ge=0, description="Longest `wait_s` a request may ask for.")
 

@@ -188,17 +188,29 @@ class BodyLimitMiddleware:
     Content-Length, or while it streams in), before the app parses or stores anything.
 
     ``limits``: POST path -> (setting name, bytes), e.g. ``/v1/models`` ->
-    ``("max_upload_bytes", ...)``.
+    ``("max_upload_bytes", ...)``; ``multipart``: POST path -> the limit of its multipart
+    requests, where they differ (a voice line's file part on ``/v1/synthesize``).
     """
 
-    def __init__(self, app: ASGIApp, limits: dict[str, tuple[str, int]]) -> None:
-        self.app, self.limits = app, limits
+    def __init__(self, app: ASGIApp, limits: dict[str, tuple[str, int]],
+                 multipart: dict[str, tuple[str, int]] | None = None) -> None:
+        self.app, self.limits, self.multipart = app, limits, multipart or {}
+
+    def _limit(self, scope: Scope) -> tuple[str, int] | None:
+        if scope["type"] != "http" or scope["method"] != "POST":
+            return None
+        path = scope["path"].rstrip("/")
+        if path in self.multipart and any(
+                k == b"content-type" and v.lower().startswith(b"multipart/form-data")
+                for k, v in scope.get("headers", [])):
+            return self.multipart[path]
+        return self.limits.get(path)
 
     @staticmethod
     async def _reject(send: Send, name: str, max_bytes: int) -> None:
         import json
 
-        what = "the upload" if name == "max_upload_bytes" else "the request body"
+        what = "the request body" if name == "max_request_bytes" else "the upload"
         exc = LimitExceeded(name, f"{what} is larger than {max_bytes} bytes (limit `{name}`)", 413)
         body = json.dumps(error_body(exc, limit=name)).encode()
         await send({"type": "http.response.start", "status": 413,
@@ -208,8 +220,7 @@ class BodyLimitMiddleware:
         await send({"type": "http.response.body", "body": body})
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
-        limit = self.limits.get(scope["path"].rstrip("/")) if scope["type"] == "http" and \
-            scope["method"] == "POST" else None
+        limit = self._limit(scope)
         if limit is None:
             await self.app(scope, receive, send)
             return

@@ -39,6 +39,7 @@ class JobStatus(str, enum.Enum):
 class JobKind(str, enum.Enum):
     synthesize = "synthesize"
     build = "build"
+    batch = "batch"  # voice lines -> one result each (worker.tasks.batch_job)
 
 
 @dataclass

@@ -101,6 +101,33 @@ def synthesize_request(model: "Model", ref: str, segments: list[Segment],
     return media, body, summary
 
 
+# ---- voice-line batches ------------------------------------------------------------------
+def batch_job(ctx: WorkerContext, params: dict[str, Any],
+              progress: Callable[[float, str], None]) -> tuple[str, bytes, dict[str, Any]]:
+    """Animate an uploaded folder of voice lines (``animeme_formats.batch``): the result is a
+    zip of one output per line plus ``report.json``; a failed line is an entry of the report,
+    never the job's failure. ``run_job`` removes the staging folder once the job's result
+    (or failure) is stored by the worker that holds it: a re-queued run still finds it."""
+    import io
+    import zipfile
+
+    from animeme_formats.batch import discover_lines, run_batch
+
+    staging = ctx.uploads_dir() / params["upload"]
+    if not staging.is_dir():
+        raise InvalidInput(f"upload {params['upload']!r} is gone (already run or cleaned)")
+    ref, model = ctx.registry.load(params["model"])
+    buf = io.BytesIO()
+    with zipfile.ZipFile(buf, "w", zipfile.ZIP_DEFLATED) as zf:
+        report = run_batch(discover_lines(staging), model, ref, write=zf.writestr,
+                           output=params["output"], fps=params["fps"],
+                           method=params["method"], lam=params.get("lam"),
+                           max_s=params.get("max_s"), progress=progress)
+    summary = {k: v for k, v in report.items() if k != "items"}
+    summary["failed_lines"] = [i["line"] for i in report["items"] if not i["ok"]][:50]
+    return "application/zip", buf.getvalue(), summary
+
+
 # ---- builds ------------------------------------------------------------------------------
 def find_corpus_root(folder: Path) -> Path | None:
     """The directory holding ``corpus.json`` (the upload's root or a single sub-folder)."""
@@ -241,6 +268,8 @@ def run_job(ctx: WorkerContext, job_id: str) -> None:
         try:
             if job.kind == JobKind.synthesize.value:
                 media, body, summary = synthesize_job(ctx, job.params)
+            elif job.kind == JobKind.batch.value:
+                media, body, summary = batch_job(ctx, job.params, progress)
             elif job.kind == JobKind.build.value:
                 media, body, summary = build_job(ctx, job_id, job.params, progress, hb.still_mine)
             else:
@@ -260,6 +289,8 @@ def run_job(ctx: WorkerContext, job_id: str) -> None:
         else:
             if ctx.jobs.finish(job_id, me, media, body, summary):
                 outcome = "succeeded"
+                if job.kind == JobKind.batch.value:
+                    _cleanup_upload(job.params, ctx)
             else:
                 outcome = "lost"
                 logger.warning("job %s finished but was taken over (no heartbeat in time)", job_id)

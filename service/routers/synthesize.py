@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING
 import base64
 import time
 
-from fastapi import APIRouter, Response
+from fastapi import APIRouter, Request, Response
 from fastapi.concurrency import run_in_threadpool
 from fastapi.responses import JSONResponse
 
@@ -21,6 +21,7 @@ from animeme.errors import InvalidInput, ModelNotFound, error_class
 from animeme.segments import parse_phonemes
 from service.auth import SynthesizeScope
 from service.errors import LimitExceeded
+from service.routers import audio_input
 from service.routers.jobs import job_response
 from service.runtime import Runtime, RuntimeDep
 from service.schemas import ErrorResponse, JobStatusResponse, SynthesisRequest
@@ -42,7 +43,8 @@ def check_limits(req: SynthesisRequest, rt: Runtime, segments: list) -> tuple[fl
     """Raise LimitExceeded naming the setting; return (duration, wait)."""
     s = rt.settings
     n = len(segments)
-    what = "`phonemes` has" if req.text is None else "`text` gives"
+    what = ("`phonemes` has" if req.phonemes is not None else "`text` gives"
+            if req.text is not None else "`audio` gives")
     if n > s.max_phonemes:
         raise LimitExceeded("max_phonemes", f"{what} {n} phonemes; the limit "
                             f"`max_phonemes` is {s.max_phonemes}")
@@ -60,9 +62,20 @@ def check_limits(req: SynthesisRequest, rt: Runtime, segments: list) -> tuple[fl
     return duration, wait
 
 
+async def synthesize_multipart(request: Request, rt: RuntimeDep, _: SynthesizeScope) -> Response:
+    """The multipart form of ``POST /v1/synthesize`` (documented on the JSON route)."""
+    req, audio = await audio_input.read_form(request, rt.settings.max_audio_bytes)
+    return await _synthesize(req, rt, audio)
+
+
+router.add_api_route("", synthesize_multipart, methods=["POST"], include_in_schema=False,
+                     response_class=Response, route_class_override=audio_input.MultipartRoute)
+
+
 @router.post(
     "",
-    summary="Synthesise curves for timed phonemes or text",
+    summary="Synthesise curves for timed phonemes, text or a recorded voice line",
+    openapi_extra=audio_input.MULTIPART_DOC,
     responses={200: {"description": "The result", "content": RESULT_TYPES},
                202: {"model": JobStatusResponse, "description": "Not ready within `wait_s`: "
                      "poll the job at `Location`"},
@@ -71,14 +84,28 @@ def check_limits(req: SynthesisRequest, rt: Runtime, segments: list) -> tuple[fl
     response_class=Response,
 )
 async def synthesize(req: SynthesisRequest, rt: RuntimeDep, _: SynthesizeScope) -> Response:
+    audio = None
+    if req.audio is not None:
+        try:
+            audio = base64.b64decode(req.audio, validate=True)
+        except ValueError:
+            raise InvalidInput("`audio` is not valid base64 (send the file's bytes base64-"
+                               "encoded, or use a multipart request with an `audio` file part)") from None
+    return await _synthesize(req, rt, audio)
+
+
+async def _synthesize(req: SynthesisRequest, rt: RuntimeDep, audio: bytes | None) -> Response:
     try:
         ref, model = rt.registry.load(req.model)  # resolved once; the ref pins the version
     except ModelNotFound as e:
         raise InvalidInput(str(e)) from None  # bad content of the request: 422
-    params = req.model_dump(exclude={"wait_s", "text", "engine", "voice"})
+    params = req.model_dump(exclude={"wait_s", "text", "engine", "voice", "audio", "transcript"})
     params["model"] = ref
-    if req.text is not None:
-        segments, params["attach"] = await _from_text(req, rt, model)
+    if req.text is not None or audio is not None:
+        if audio is not None:
+            segments, params["attach"] = await audio_input.from_audio(audio, req.transcript, rt, model)
+        else:
+            segments, params["attach"] = await _from_text(req, rt, model)
         params["phonemes"] = [{"phoneme": g.phoneme, "start": g.start, "end": g.end}
                               for g in segments]
     else:

@@ -182,8 +182,8 @@ def test_text_as_a_queued_job_keeps_the_speech(client: TestClient) -> None:
 
 
 @pytest.mark.parametrize("body, pattern", [
-    ({"text": "hello", "phonemes": phonemes()}, "exactly one of `phonemes` or `text`"),
-    ({}, "exactly one of `phonemes` or `text`"),
+    ({"text": "hello", "phonemes": phonemes()}, "exactly one of `phonemes`, `text` or `audio`"),
+    ({}, "exactly one of `phonemes`, `text` or `audio`"),
     ({"text": ""}, "`text`"),
     ({"text": "hello", "engine": "sam"}, "`engine`"),
     ({"text": "hello", "voice": "../x"}, "`voice`"),

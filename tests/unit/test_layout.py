@@ -1,6 +1,7 @@
 """The house: the method imports no storage, web or queue code, and every import points down.
 
-Floors, lowest first: ``animeme`` (the method) -> ``model_store`` (storage) and
+Floors, lowest first: ``animeme`` (the method) -> ``animeme_audio`` (audio decoding and
+alignment, shared by the two above it) -> ``model_store`` (storage) and
 ``animeme_formats`` (user formats), side by side and independent -> ``worker`` (the queue)
 -> ``service`` (HTTP) -> ``animeme_cli`` (the command line).
 """
@@ -16,11 +17,12 @@ from pathlib import Path
 import pytest
 
 REPO = Path(__file__).resolve().parents[2]
-FLOOR = {"animeme": 1, "model_store": 2, "animeme_formats": 2, "worker": 3, "service": 4,
-         "animeme_cli": 5}
+FLOOR = {"animeme": 1, "animeme_audio": 1.5, "model_store": 2, "animeme_formats": 2, "worker": 3,
+         "service": 4, "animeme_cli": 5}
 NOT_IN_CORE = ("h5py", "fastapi", "starlette", "pydantic", "pydantic_settings", "huey", "redis",
                "uvicorn", "prometheus_client", "orjson", "matplotlib", "pygltflib", "tqdm",
-               "model_store", "animeme_formats", "worker", "service", "animeme_cli")
+               "model_store", "animeme_formats", "worker", "service", "animeme_cli", "animeme_audio", "av",
+               "pocketsphinx")
 
 
 def test_every_core_module_imports_only_numpy_scipy_and_stdlib() -> None:

@@ -1,0 +1,183 @@
+"""Recorded voice lines through the model: the held-out table, speed, and the validated choices.
+
+    python bench/audio.py table [--heldout /work/data/grid-s1_heldout] [--video DIR]
+                                [--rhubarb DIR] [--model model_store/models/grid-s1.h5] [--limit N]
+    python bench/audio.py speed [--clips 20]
+    python bench/audio.py validate [--train /work/data/grid-s1_train] [--clips 40]
+
+``table``: for every utterance of a held-out corpus (captured truth), the animation from
+(1) the corpus's own aligned phones (the ingest's reading: the reference), (2) its audio and
+transcript (``animeme_formats.audio``: decode, forced alignment), (3) its audio alone (phone
+recognition), (4-5) Rhubarb Lip Sync 1.14's cues for the clip with and without its dialog
+file, read as Rhubarb shapes (``visemes:rhubarb``); each scored as ``animeme evaluate``
+scores (gamma, lip displacement error, LVE, closure on captured P/B/M) plus the real-time
+factor: seconds of our processing (decode, alignment or recognition, synthesis) per second
+of audio. Rhubarb's own run time is not measured here (the cues are files). Prints a
+Markdown table (docs/evaluation.md) and a JSON line.
+
+``speed``: seconds per second of audio for both modes, median and p90 over clips (a
+benchmark; figures printed, never asserted).
+
+``validate``: on training clips (never the held-out ones) choices of the audio path: the
+phone loop's language weight and word decoding (distance of the audio-only animation from
+the audio+transcript one), the confidence threshold (the clip's own transcript vs another
+clip's), the Rhubarb closure shift (Rhubarb's own rules simulated on the training clips'
+phones).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+import sys
+import time
+from pathlib import Path
+
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO))
+SHARED = REPO.parent / "shared"
+VIDEO = SHARED / "corpora" / "grid-s1" / "video"
+RHUBARB = SHARED / "peers" / "rhubarb-1.14" / "grid-s1"
+MODEL = REPO / "model_store" / "models" / "grid-s1.h5"
+ROWS = ("corpus phones", "audio + transcript", "audio only", "Rhubarb (dialog)",
+        "Rhubarb (no dialog)")
+
+
+def _score(model, u, segments, meta, inventory="phones"):
+    from animeme.evaluate import utterance_figures
+    from animeme.synthesis import synthesize
+
+    Y = synthesize(model, segments, fps=u.fps, method="cstv", n_frames=u.n_frames,
+                   inventory=inventory).values
+    return utterance_figures(model, u, Y, meta)
+
+
+def table(args) -> dict:
+    from animeme.evaluate import _summarise
+    from animeme_formats.audio import audio_to_segments
+    from animeme_formats.timings import read_timings
+    from model_store.corpus import load_corpus
+    from model_store.format import load_model
+
+    model = load_model(args.model)
+    corpus = load_corpus(args.heldout, kind=model.kind)
+    seen = set(corpus.ids) & set(model.train_ids)
+    if seen:
+        raise SystemExit(f"{len(seen)} utterances of {args.heldout} trained the model")
+    meta = {**dict(model.meta), **corpus.meta}
+    utts = corpus.utterances[: args.limit] if args.limit else corpus.utterances
+    per = {r: [] for r in ROWS}
+    clos = {r: [] for r in ROWS}
+    secs = {r: 0.0 for r in ROWS}
+    audio_s = 0.0
+    audio_to_segments(Path(args.video) / f"{utts[0].id}.mp4", model, transcript=utts[0].transcript)  # warm
+    for k, u in enumerate(utts):
+        data = (Path(args.video) / f"{u.id}.mp4").read_bytes()
+        dur = u.n_frames / u.fps
+        audio_s += dur
+        for row in ROWS:
+            t0 = time.perf_counter()
+            inventory = "phones"
+            if row == "corpus phones":
+                segs = u.phones
+            elif row.startswith("audio"):
+                tr = u.transcript if row == "audio + transcript" else None
+                segs = audio_to_segments(data, model, transcript=tr).segments
+            else:
+                sub = "dialog" if row == "Rhubarb (dialog)" else "nodialog"
+                segs, inventory = read_timings(Path(args.rhubarb) / sub / f"{u.id}.json", "rhubarb")
+            f, c = _score(model, u, segs, meta, inventory)
+            secs[row] += time.perf_counter() - t0
+            per[row].append(f)
+            clos[row] += c
+        print(f"{k + 1}/{len(utts)} {u.id}", file=sys.stderr, end="\r")
+    out = {"n_utterances": len(utts), "model": model.name, "audio_s": round(audio_s, 2),
+           "rows": {}}
+    for row in ROWS:
+        s = _summarise(per[row], clos[row], model.kind)
+        out["rows"][row] = {"gamma": s["gamma"], "lip_disp_error": s["lip_disp_error"],
+                            "lve_mm": s["lve_mm"], "closure_rate": s["closure_rate"],
+                            "closure_n": s["closure_n"], "rtf": secs[row] / audio_s}
+    return out
+
+
+def markdown(res: dict) -> str:
+    lines = [f"{res['n_utterances']} held-out utterances ({res['audio_s']:.0f} s of audio), "
+             f"model `{res['model']}`, cstv:", "",
+             "| input | gamma % | lip disp % | LVE mm | closure | real-time factor |",
+             "|---|---|---|---|---|---|"]
+    for row, f in res["rows"].items():
+        lines.append(f"| {row} | {f['gamma']:.2f} | {f['lip_disp_error']:.1f} | "
+                     f"{f['lve_mm']:.2f} | {100 * f['closure_rate']:.0f} % of {f['closure_n']} | "
+                     f"{f['rtf']:.3f} |")
+    return "\n".join(lines)
+
+
+def speed(args) -> dict:
+    from animeme.synthesis import synthesize
+    from animeme_audio.decode import decode_audio
+    from animeme_formats.audio import audio_to_segments
+    from model_store.format import load_model
+    import csv
+
+    model = load_model(args.model)
+    rows = {r["id"]: r for r in csv.DictReader(open(Path(args.video).parent / "manifest.csv"))}
+    split = json.loads((REPO / "model_store/models/grid-s1-split.json").read_text())
+    ids = split["heldout"][: args.clips]
+    audio_to_segments(Path(args.video) / f"{ids[0]}.mp4", model, transcript=rows[ids[0]]["transcript"])
+    out = {}
+    for mode in ("audio + transcript", "audio only"):
+        rtf = []
+        for cid in ids:
+            data = (Path(args.video) / f"{cid}.mp4").read_bytes()
+            dur = len(decode_audio(data)) / 16000
+            t0 = time.perf_counter()
+            res = audio_to_segments(data, model, transcript=rows[cid]["transcript"]
+                                    if mode == "audio + transcript" else None)
+            synthesize(model, res.segments, fps=60)
+            rtf.append((time.perf_counter() - t0) / dur)
+        rtf.sort()
+        out[mode] = {"median": statistics.median(rtf), "p90": rtf[int(0.9 * (len(rtf) - 1))],
+                     "clips": len(rtf)}
+    return out
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    sub = p.add_subparsers(dest="cmd", required=True)
+    t = sub.add_parser("table")
+    t.add_argument("--heldout", default="/work/data/grid-s1_heldout")
+    t.add_argument("--video", default=str(VIDEO))
+    t.add_argument("--rhubarb", default=str(RHUBARB))
+    t.add_argument("--model", default=str(MODEL))
+    t.add_argument("--limit", type=int, default=None)
+    s = sub.add_parser("speed")
+    s.add_argument("--video", default=str(VIDEO))
+    s.add_argument("--model", default=str(MODEL))
+    s.add_argument("--clips", type=int, default=20)
+    v = sub.add_parser("validate")
+    v.add_argument("--train", default="/work/data/grid-s1_train")
+    v.add_argument("--video", default=str(VIDEO))
+    v.add_argument("--model", default=str(MODEL))
+    v.add_argument("--clips", type=int, default=40)
+    args = p.parse_args()
+    if args.cmd == "table":
+        res = table(args)
+        print(markdown(res))
+        print(json.dumps(res))
+    elif args.cmd == "speed":
+        res = speed(args)
+        for mode, f in res.items():
+            print(f"{mode}: {f['median']:.3f} s per s of audio (median), p90 {f['p90']:.3f}, "
+                  f"{f['clips']} clips")
+        print(json.dumps(res))
+    else:
+        from _audio_validate import validate
+        print(json.dumps(validate(args)))
+
+
+if __name__ == "__main__":
+    main()

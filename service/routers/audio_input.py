@@ -1,0 +1,109 @@
+"""Voice lines on ``POST /v1/synthesize``: the multipart form (an ``audio`` file part plus the
+usual fields as form fields) and the audio -> timed phones step both request forms share.
+
+The audio is decoded in memory (PyAV reads the bytes); a multipart file part larger than
+Starlette's 1 MiB spool threshold lives in an anonymous temporary file that is closed, and
+so removed, when the request ends, whether it succeeded or not.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
+from fastapi import Request
+from fastapi.concurrency import run_in_threadpool
+from fastapi.exceptions import RequestValidationError
+from fastapi.routing import APIRoute
+from pydantic import ValidationError
+from starlette.datastructures import UploadFile
+from starlette.routing import Match
+from starlette.types import Scope
+
+from animeme.errors import InvalidInput
+from service.errors import LimitExceeded
+from service.schemas import SynthesisRequest
+
+if TYPE_CHECKING:
+    from animeme.model import Model
+    from service.runtime import Runtime
+
+_FORM_FIELDS = sorted(set(SynthesisRequest.model_fields) - {"audio", "phonemes", "text"})
+
+MULTIPART_DOC: dict[str, Any] = {"requestBody": {"content": {"multipart/form-data": {"schema": {
+    "type": "object", "required": ["audio"],
+    "description": "A recorded voice line as the file part `audio`, with the JSON body's other "
+                   "fields as form fields (`transcript`, `model`, `method`, `fps`, `output`, "
+                   "`lam`, `inventory`, `wait_s`). The file part may be up to the server's "
+                   "`max_audio_bytes`; the JSON form (base64 `audio`) stays within "
+                   "`max_request_bytes`.",
+    "properties": {"audio": {"type": "string", "format": "binary",
+                             "description": "WAV, FLAC, MP3, OGG/Opus or a video file"},
+                   "transcript": {"type": "string", "maxLength": 5000},
+                   "model": {"type": "string"}, "method": {"type": "string"},
+                   "fps": {"type": "number"}, "output": {"type": "string",
+                                                         "enum": ["curves", "csv", "glb"]},
+                   "lam": {"type": "number"}, "inventory": {"type": "string"},
+                   "wait_s": {"type": "number"}}}}}}}
+
+
+class MultipartRoute(APIRoute):
+    """Matches its path only for ``multipart/form-data`` requests, so that one URL takes a
+    JSON body (the next route) or a multipart form (this one)."""
+
+    def matches(self, scope: Scope) -> tuple[Match, Scope]:
+        match, child = super().matches(scope)
+        if match is Match.FULL and not is_multipart(scope):
+            return Match.NONE, {}
+        return match, child
+
+
+def is_multipart(scope: Scope) -> bool:
+    return any(k == b"content-type" and v.lower().startswith(b"multipart/form-data")
+               for k, v in scope.get("headers", []))
+
+
+async def read_form(request: Request, max_bytes: int) -> tuple[SynthesisRequest, bytes]:
+    """The multipart form -> (validated request, the audio's bytes); 422/413 naming the part."""
+    async with request.form(max_files=1, max_fields=len(_FORM_FIELDS) + 1) as form:
+        upload = form.get("audio")
+        if not isinstance(upload, UploadFile):
+            raise InvalidInput("a multipart synthesis request needs the file part `audio` "
+                               "(a WAV, FLAC, MP3, OGG/Opus or video file)")
+        unknown = sorted(k for k in form.keys() if k != "audio" and k not in _FORM_FIELDS)
+        if unknown:
+            raise InvalidInput(f"unknown form field(s) {', '.join(unknown)}; allowed: audio, "
+                               f"{', '.join(_FORM_FIELDS)}")
+        fields = {k: v for k, v in form.items() if k != "audio" and v != ""}  # "": not given
+        if upload.size is not None and upload.size > max_bytes:
+            raise LimitExceeded("max_audio_bytes", f"`audio` is {upload.size} bytes; the limit "
+                                f"`max_audio_bytes` is {max_bytes}", 413)
+        data = await upload.read(max_bytes + 1)
+    if len(data) > max_bytes:
+        raise LimitExceeded("max_audio_bytes", f"`audio` is larger than {max_bytes} bytes "
+                            "(limit `max_audio_bytes`)", 413)
+    if not data:
+        raise InvalidInput("`audio` is empty")
+    try:  # form fields are strings: numbers are read leniently, everything else as in JSON
+        req = SynthesisRequest.model_validate(fields | {"audio": "multipart"}, strict=False)
+    except ValidationError as exc:
+        raise RequestValidationError(exc.errors()) from None
+    return req, data
+
+
+async def from_audio(audio: bytes, transcript: str | None, rt: "Runtime",
+                     model: "Model") -> tuple[list, dict]:
+    """Timed phones for a voice line and what the curves reply carries about them."""
+    from animeme_audio.decode import AudioTooLong
+    from animeme_formats.audio import audio_to_segments
+
+    s = rt.settings
+    if len(audio) > s.max_audio_bytes:
+        raise LimitExceeded("max_audio_bytes", f"`audio` is {len(audio)} bytes; the limit "
+                            f"`max_audio_bytes` is {s.max_audio_bytes}", 413)
+    try:
+        res = await run_in_threadpool(audio_to_segments, audio, model, transcript=transcript,
+                                      max_s=s.max_audio_s)
+    except AudioTooLong as exc:
+        raise LimitExceeded("max_audio_s", f"`audio` lasts {exc.seconds:.1f} s or more; the "
+                            f"limit `max_audio_s` is {s.max_audio_s:g} s") from None
+    return list(res.segments), {"audio_input": res.summary()}
