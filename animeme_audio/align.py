@@ -68,7 +68,7 @@ def normalize_words(transcript: str) -> list[str]:
 
 
 RECOGNIZERS = ("phones", "words")
-PHONE_LM_WEIGHT = 4.0  # language weight of the phone loop (chosen on training clips: bench/audio.py)
+PHONE_LM_WEIGHT = 6.0  # language weight of the phone loop (chosen on training clips: bench/audio.py validate)
 
 
 class PhoneAligner:

@@ -23,6 +23,9 @@ class AudioTooLong(InvalidInput):
         super().__init__(f"the audio lasts {seconds:.1f} s or more; at most {max_s:g} s are allowed")
         self.seconds, self.max_s = seconds, max_s
 
+    def __reduce__(self):  # pickled back from the aligner process with its two numbers
+        return type(self), (self.seconds, self.max_s)
+
 
 def _open(source: str | os.PathLike | bytes, what: str):
     import av

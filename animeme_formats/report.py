@@ -129,6 +129,9 @@ def plot_figure1(model: Model, u: Utterance, methods: Sequence[str], path, dim: 
     plt.close(fig)
 
 
+KEEP = "<!-- sections below are not written by animeme report -->"
+
+
 def write_report(pairs: Sequence[tuple[Model, Corpus]], out_dir: str | Path,
                  page: str = "evaluation.md", command: str = "") -> Path:
     """Evaluate every (model, held-out corpus) pair; write ``out_dir/page`` and its figures."""
@@ -160,6 +163,10 @@ def write_report(pairs: Sequence[tuple[Model, Corpus]], out_dir: str | Path,
         lines += [f"![Figure 1 analogue for {model.name}]({fig.name})", "",
                   f"*Figure 1 analogue: {'basis weight 0' if model.kind == 'points' else model.channels[dim]} "
                   f"over held-out utterance {u.id} (\"{u.transcript}\"), captured against each method.*", ""]
-    (out_dir / page).write_text("\n".join(lines) + "\n")
+    kept = ""
+    if (out_dir / page).is_file():  # sections other commands write (bench/audio.py) stay
+        old = (out_dir / page).read_text()
+        kept = old[old.index(KEEP):] if KEEP in old else ""
+    (out_dir / page).write_text("\n".join(lines) + "\n" + ("\n" + kept if kept else ""))
     (out_dir / (Path(page).stem + ".json")).write_text(json.dumps(results, indent=1))
     return out_dir / page

@@ -4,6 +4,7 @@
                                 [--rhubarb DIR] [--model model_store/models/grid-s1.h5] [--limit N]
     python bench/audio.py speed [--clips 20]
     python bench/audio.py validate [--train /work/data/grid-s1_train] [--clips 40]
+    python bench/audio.py batch [--url http://127.0.0.1:8000] [--lines 100]
 
 ``table``: for every utterance of a held-out corpus (captured truth), the animation from
 (1) the corpus's own aligned phones (the ingest's reading: the reference), (2) its audio and
@@ -17,6 +18,9 @@ Markdown table (docs/evaluation.md) and a JSON line.
 
 ``speed``: seconds per second of audio for both modes, median and p90 over clips (a
 benchmark; figures printed, never asserted).
+
+``batch``: ``--lines`` GRID clips as WAV + transcript in one zip, posted to a running server's
+``POST /v1/synthesize/batch``; the wall time from upload to result.
 
 ``validate``: on training clips (never the held-out ones) choices of the audio path: the
 phone loop's language weight and word decoding (distance of the audio-only animation from
@@ -145,6 +149,53 @@ def speed(args) -> dict:
     return out
 
 
+def batch(args) -> dict:
+    """Post ``--lines`` GRID clips (WAV + transcript; held-out clips first) as one batch job to
+    the server at ``--url`` and wait for it: wall time from upload to result."""
+    import csv
+    import io
+    import wave
+    import zipfile
+
+    import httpx
+
+    from animeme_audio.decode import decode_audio
+
+    rows = list(csv.DictReader(open(Path(args.video).parent / "manifest.csv")))
+    split = json.loads((REPO / "model_store/models/grid-s1-split.json").read_text())
+    order = split["heldout"] + [r["id"] for r in rows if r["id"] not in set(split["heldout"])]
+    text = {r["id"]: r["transcript"] for r in rows}
+    buf, audio_s = io.BytesIO(), 0.0
+    with zipfile.ZipFile(buf, "w") as zf:
+        for cid in order[: args.lines]:
+            x = decode_audio(Path(args.video) / f"{cid}.mp4")
+            audio_s += len(x) / 16000
+            w = io.BytesIO()
+            with wave.open(w, "wb") as f:
+                f.setnchannels(1), f.setsampwidth(2), f.setframerate(16000)
+                f.writeframes(x.tobytes())
+            zf.writestr(f"{cid}.wav", w.getvalue())
+            zf.writestr(f"{cid}.txt", text[cid])
+    body = buf.getvalue()
+    with httpx.Client(base_url=args.url, timeout=120) as c:
+        t0 = time.perf_counter()
+        r = c.post("/v1/synthesize/batch", files={"file": ("lines.zip", body)},
+                   data={"output": args.output, "model": args.model_ref})
+        r.raise_for_status()
+        job = r.json()
+        while job["status"] not in ("succeeded", "failed"):
+            time.sleep(0.5)
+            job = c.get(f"/v1/jobs/{job['id']}").json()
+        res = c.get(f"/v1/jobs/{job['id']}/result") if job["status"] == "succeeded" else None
+        wall = time.perf_counter() - t0
+    return {"lines": args.lines, "audio_s": round(audio_s, 1), "upload_mb": round(len(body) / 2**20, 1),
+            "status": job["status"], "wall_s": round(wall, 1),
+            "job_s": round((job["finished_at"] or 0) - (job["started_at"] or 0), 1),
+            "succeeded": job["summary"].get("succeeded"), "failed": job["summary"].get("failed"),
+            "result_mb": round(len(res.content) / 2**20, 2) if res is not None else None,
+            "rtf": round(wall / audio_s, 3)}
+
+
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     sub = p.add_subparsers(dest="cmd", required=True)
@@ -163,6 +214,12 @@ def main() -> None:
     v.add_argument("--video", default=str(VIDEO))
     v.add_argument("--model", default=str(MODEL))
     v.add_argument("--clips", type=int, default=40)
+    b = sub.add_parser("batch")
+    b.add_argument("--url", default="http://127.0.0.1:8000")
+    b.add_argument("--video", default=str(VIDEO))
+    b.add_argument("--lines", type=int, default=100)
+    b.add_argument("--output", default="curves")
+    b.add_argument("--model-ref", default="default")
     args = p.parse_args()
     if args.cmd == "table":
         res = table(args)
@@ -174,6 +231,8 @@ def main() -> None:
             print(f"{mode}: {f['median']:.3f} s per s of audio (median), p90 {f['p90']:.3f}, "
                   f"{f['clips']} clips")
         print(json.dumps(res))
+    elif args.cmd == "batch":
+        print(json.dumps(batch(args)))
     else:
         from _audio_validate import validate
         print(json.dumps(validate(args)))

@@ -1,17 +1,22 @@
 """Voice lines on ``POST /v1/synthesize``: the multipart form (an ``audio`` file part plus the
 usual fields as form fields) and the audio -> timed phones step both request forms share.
 
-The audio is decoded in memory (PyAV reads the bytes); a multipart file part larger than
+The audio is decoded and aligned in a process of its own (pocketsphinx holds the GIL while it
+decodes), from memory (PyAV reads the bytes); a multipart file part larger than
 Starlette's 1 MiB spool threshold lives in an anonymous temporary file that is closed, and
 so removed, when the request ends, whether it succeeded or not.
 """
 
 from __future__ import annotations
 
+import multiprocessing as mp
+import threading
+from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures.process import BrokenProcessPool
+from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 from fastapi import Request
-from fastapi.concurrency import run_in_threadpool
 from fastapi.exceptions import RequestValidationError
 from fastapi.routing import APIRoute
 from pydantic import ValidationError
@@ -27,6 +32,8 @@ if TYPE_CHECKING:
     from animeme.model import Model
     from service.runtime import Runtime
 
+_POOL: ProcessPoolExecutor | None = None
+_POOL_LOCK = threading.Lock()
 _FORM_FIELDS = sorted(set(SynthesisRequest.model_fields) - {"audio", "phonemes", "text"})
 
 MULTIPART_DOC: dict[str, Any] = {"requestBody": {"content": {"multipart/form-data": {"schema": {
@@ -90,20 +97,56 @@ async def read_form(request: Request, max_bytes: int) -> tuple[SynthesisRequest,
     return req, data
 
 
+@dataclass(frozen=True)
+class _ModelFacts:
+    """What the audio step reads of a model (its phones and durations), small enough to send
+    to the aligner process with every request."""
+
+    phones: tuple[str, ...]
+    durations: dict
+
+
+def _pool() -> ProcessPoolExecutor:
+    """The aligner process (made on first use, one per API process).
+
+    pocketsphinx holds the GIL while it decodes (a 15 s line stalled this process's other
+    threads for 1.3 s here), so the alignment runs in a process of its own and the event
+    loop keeps answering other requests meanwhile.
+    """
+    global _POOL
+    with _POOL_LOCK:
+        if _POOL is None:
+            _POOL = ProcessPoolExecutor(max_workers=1, mp_context=mp.get_context("spawn"))
+        return _POOL
+
+
+def _align_in_process(audio: bytes, facts: _ModelFacts, transcript: str | None, max_s: float):
+    from animeme_formats.audio import audio_to_segments
+
+    return audio_to_segments(audio, facts, transcript=transcript, max_s=max_s)
+
+
 async def from_audio(audio: bytes, transcript: str | None, rt: "Runtime",
                      model: "Model") -> tuple[list, dict]:
     """Timed phones for a voice line and what the curves reply carries about them."""
+    import asyncio
+
     from animeme_audio.decode import AudioTooLong
-    from animeme_formats.audio import audio_to_segments
 
     s = rt.settings
     if len(audio) > s.max_audio_bytes:
         raise LimitExceeded("max_audio_bytes", f"`audio` is {len(audio)} bytes; the limit "
                             f"`max_audio_bytes` is {s.max_audio_bytes}", 413)
+    facts = _ModelFacts(tuple(model.phones), dict(model.durations))
     try:
-        res = await run_in_threadpool(audio_to_segments, audio, model, transcript=transcript,
-                                      max_s=s.max_audio_s)
+        res = await asyncio.get_running_loop().run_in_executor(
+            _pool(), _align_in_process, audio, facts, transcript, s.max_audio_s)
     except AudioTooLong as exc:
         raise LimitExceeded("max_audio_s", f"`audio` lasts {exc.seconds:.1f} s or more; the "
                             f"limit `max_audio_s` is {s.max_audio_s:g} s") from None
+    except BrokenProcessPool:
+        global _POOL
+        with _POOL_LOCK:
+            _POOL = None  # the next request starts a fresh aligner process
+        raise
     return list(res.segments), {"audio_input": res.summary()}
