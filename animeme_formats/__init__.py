@@ -3,6 +3,7 @@
 Imports point down to the method (``animeme``) only; storage, queue and HTTP use these.
 
     text_to_segments(text, model=None, *, engine="auto", voice="en-us") -> TextResult
+    audio_to_segments(audio, model=None, *, transcript=None, max_s=None) -> AudioResult
     read_timings(path_or_bytes, fmt=None) -> (segments, inventory)
     render(synthesis, model_ref, fmt, attach=None) -> (bytes, media_type)   fmt: "curves" | "csv" | "glb"
     format_for_path("out.glb") -> "glb"
@@ -20,10 +21,11 @@ Typical use::
 See docs/formats.md.
 """
 
+from animeme_formats.audio import AudioResult, audio_to_segments
 from animeme_formats.outputs import OUTPUT_FORMATS, curves_document, format_for_path, render
 from animeme_formats.text import TextResult, text_to_segments, warm
 from animeme_formats.timings import FORMATS as TIMING_FORMATS
 from animeme_formats.timings import read_timings
 
-__all__ = ["OUTPUT_FORMATS", "TIMING_FORMATS", "TextResult", "curves_document", "format_for_path", "read_timings",
+__all__ = ["AudioResult", "OUTPUT_FORMATS", "audio_to_segments", "TIMING_FORMATS", "TextResult", "curves_document", "format_for_path", "read_timings",
            "render", "text_to_segments", "warm"]

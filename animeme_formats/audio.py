@@ -31,7 +31,7 @@ from animeme_formats.normalize import PAUSE_LONG, PAUSE_SHORT, normalize_text
 from animeme_formats.text import DEFAULT_DURATIONS, MAX_TEXT_CHARS, _fit_to_model
 
 SILENCE_DB = -45.0      # loudest 10 % of 20 ms frames below this (dBFS): silence only
-MIN_CONFIDENCE = 0.92   # below: the transcript does not explain the audio (bench/audio.py --validate)
+MIN_CONFIDENCE = 0.85   # below: the transcript does not explain the audio (bench/audio.py validate)
 MAX_EDGE_S = 0.4       # longest first/last phone of an utterance (see trim_edges)
 RECOGNIZER = "phones"   # animeme_audio.align.RECOGNIZERS; chosen on training clips
 _lock = threading.Lock()

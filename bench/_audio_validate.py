@@ -47,6 +47,8 @@ def validate(args) -> dict:
 
     al = A.PhoneAligner()
     variants = [("phones", w) for w in WEIGHTS] + [("words", None)]
+    if args.part == "confidence":
+        variants = []
     dist = {v: [] for v in variants}
     secs = {v: 0.0 for v in variants}
     own, other = [], []
@@ -59,7 +61,7 @@ def validate(args) -> dict:
             other.append(al.align(x, rows[ids[(k + 1) % len(ids)]], dur, confidence=True).confidence)
         except A.AlignmentFailed:
             other.append(0.0)
-        target = lip_curves(ref.phones, n)
+        target = lip_curves(ref.phones, n) if variants else None
         for how, w in variants:
             if w is not None:
                 A.PHONE_LM_WEIGHT, al._rec = w, None
@@ -71,7 +73,10 @@ def validate(args) -> dict:
             secs[(how, w)] += (time.perf_counter() - t0) / dur
             got = lip_curves(phones, n)
             dist[(how, w)].append(float(np.linalg.norm(got - target, axis=2).max(axis=1).mean()))
-    return {"clips": len(ids),
+    own_sorted = sorted(own)
+    return {"clips": len(ids), "weight_in_use": A.PHONE_LM_WEIGHT,
+            "confidence_own_lowest": [round(c, 4) for c in own_sorted[:5]],
+            "confidence_other_highest": [round(c, 4) for c in sorted(other)[-5:]],
             "recogniser_mm": {f"{h}" + (f" lw={w:g}" if w else ""): round(statistics.mean(d), 3)
                               for (h, w), d in dist.items()},
             "recogniser_rtf": {f"{h}" + (f" lw={w:g}" if w else ""): round(secs[(h, w)] / len(ids), 3)

@@ -60,6 +60,7 @@ def _score(model, u, segments, meta, inventory="phones"):
 
 
 def table(args) -> dict:
+    from animeme.errors import AnimemeError
     from animeme.evaluate import _summarise
     from animeme_formats.audio import audio_to_segments
     from animeme_formats.timings import read_timings
@@ -76,6 +77,7 @@ def table(args) -> dict:
     per = {r: [] for r in ROWS}
     clos = {r: [] for r in ROWS}
     secs = {r: 0.0 for r in ROWS}
+    refused = {r: [] for r in ROWS}
     audio_s = 0.0
     audio_to_segments(Path(args.video) / f"{utts[0].id}.mp4", model, transcript=utts[0].transcript)  # warm
     for k, u in enumerate(utts):
@@ -89,7 +91,12 @@ def table(args) -> dict:
                 segs = u.phones
             elif row.startswith("audio"):
                 tr = u.transcript if row == "audio + transcript" else None
-                segs = audio_to_segments(data, model, transcript=tr).segments
+                try:
+                    segs = audio_to_segments(data, model, transcript=tr).segments
+                except AnimemeError as exc:   # refused (e.g. TranscriptMismatch): counted
+                    refused[row].append(f"{u.id}: {type(exc).__name__}")
+                    secs[row] += time.perf_counter() - t0
+                    continue
             else:
                 sub = "dialog" if row == "Rhubarb (dialog)" else "nodialog"
                 segs, inventory = read_timings(Path(args.rhubarb) / sub / f"{u.id}.json", "rhubarb")
@@ -104,17 +111,19 @@ def table(args) -> dict:
         s = _summarise(per[row], clos[row], model.kind)
         out["rows"][row] = {"gamma": s["gamma"], "lip_disp_error": s["lip_disp_error"],
                             "lve_mm": s["lve_mm"], "closure_rate": s["closure_rate"],
-                            "closure_n": s["closure_n"], "rtf": secs[row] / audio_s}
+                            "closure_n": s["closure_n"], "rtf": secs[row] / audio_s,
+                            "n": len(per[row]), "refused": refused[row]}
     return out
 
 
 def markdown(res: dict) -> str:
     lines = [f"{res['n_utterances']} held-out utterances ({res['audio_s']:.0f} s of audio), "
              f"model `{res['model']}`, cstv:", "",
-             "| input | gamma % | lip disp % | LVE mm | closure | real-time factor |",
-             "|---|---|---|---|---|---|"]
+             "| input | utterances | gamma % | lip disp % | LVE mm | closure | real-time factor |",
+             "|---|---|---|---|---|---|---|"]
     for row, f in res["rows"].items():
-        lines.append(f"| {row} | {f['gamma']:.2f} | {f['lip_disp_error']:.1f} | "
+        n = f"{f['n']}" + (f" ({len(f['refused'])} refused)" if f["refused"] else "")
+        lines.append(f"| {row} | {n} | {f['gamma']:.2f} | {f['lip_disp_error']:.1f} | "
                      f"{f['lve_mm']:.2f} | {100 * f['closure_rate']:.0f} % of {f['closure_n']} | "
                      f"{f['rtf']:.3f} |")
     return "\n".join(lines)
@@ -214,6 +223,8 @@ def main() -> None:
     v.add_argument("--video", default=str(VIDEO))
     v.add_argument("--model", default=str(MODEL))
     v.add_argument("--clips", type=int, default=40)
+    v.add_argument("--part", choices=("all", "confidence"), default="all",
+                   help="confidence: only the threshold (fast)")
     b = sub.add_parser("batch")
     b.add_argument("--url", default="http://127.0.0.1:8000")
     b.add_argument("--video", default=str(VIDEO))

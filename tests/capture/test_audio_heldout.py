@@ -14,12 +14,12 @@ from animeme_cli.main import main
 
 pytestmark = pytest.mark.capture
 REPO = Path(__file__).resolve().parents[2]
-HELDOUT = json.loads((REPO / "model_store/models/grid-s1-split.json").read_text())["heldout"][:3]
+HELDOUT = json.loads((REPO / "model_store/models/grid-s1-split.json").read_text())["heldout"][:6]
 
 
 @pytest.fixture(scope="module")
 def heldout_corpus(grid, manifest, capture_cache, tmp_path_factory):
-    """Three held-out clips ingested (tracking cached for the session)."""
+    """Six held-out clips ingested (tracking cached for the session)."""
     src = tmp_path_factory.mktemp("heldout-src")
     (src / "video").mkdir()
     with open(src / "manifest.csv", "w", newline="") as f:
