@@ -1,5 +1,6 @@
 """Voice lines of held-out clips against their captured truth: the audio path with the script
-reproduces the corpus's own aligned phones' figures; without it, it is scored too."""
+reproduces the corpus's own aligned phones' figures (within 0.1 mm LVE); without it, it
+loses less than Rhubarb Lip Sync's cues for the same clips do."""
 
 from __future__ import annotations
 
@@ -14,6 +15,7 @@ from animeme_cli.main import main
 
 pytestmark = pytest.mark.capture
 REPO = Path(__file__).resolve().parents[2]
+RHUBARB = REPO.parent / "shared" / "peers" / "rhubarb-1.14" / "grid-s1" / "dialog"
 HELDOUT = json.loads((REPO / "model_store/models/grid-s1-split.json").read_text())["heldout"][:6]
 
 
@@ -50,18 +52,25 @@ def test_audio_with_transcript_equals_corpus_phones_on_held_out_clips(heldout_co
     corpus = load_corpus(heldout_corpus, kind="points")
     assert not set(corpus.ids) & set(model.train_ids)
     meta = {**dict(model.meta), **corpus.meta}
-    lve = {"corpus": [], "aligned": [], "recognized": []}
-    for u in corpus.utterances:
-        from tests.audio.conftest import wav
-        from animeme_audio.decode import decode_audio
+    from animeme_audio.decode import decode_audio
+    from animeme_formats.timings import read_timings
+    from tests.audio.conftest import wav
 
+    lve = {"corpus": [], "aligned": [], "recognized": [], "rhubarb": []}
+    for u in corpus.utterances:
         line = wav(decode_audio(grid / "video" / f"{u.id}.mp4"))     # the clip as a WAV line
-        for key, segs in (("corpus", u.phones),
-                          ("aligned", audio_to_segments(line, model, transcript=u.transcript).segments),
-                          ("recognized", audio_to_segments(line, model).segments)):
-            Y = synthesize(model, segs, fps=u.fps, n_frames=u.n_frames).values
+        cues, inventory = read_timings(RHUBARB / f"{u.id}.json", "rhubarb")
+        for key, segs, inv in (
+                ("corpus", u.phones, "phones"),
+                ("aligned", audio_to_segments(line, model, transcript=u.transcript).segments, "phones"),
+                ("recognized", audio_to_segments(line, model).segments, "phones"),
+                ("rhubarb", cues, inventory)):
+            Y = synthesize(model, segs, fps=u.fps, n_frames=u.n_frames, inventory=inv).values
             lve[key].append(utterance_figures(model, u, Y, meta)[0]["lve_mm"])
-    assert abs(np.mean(lve["aligned"]) - np.mean(lve["corpus"])) < 0.1, lve
-    # Rhubarb 1.14 through the same model on these clips' family: 3.14 mm (the issue's figure)
-    print("LVE mm", {k: round(float(np.mean(v)), 3) for k, v in lve.items()})
-    assert np.mean(lve["recognized"]) < 3.14, lve
+    mean = {k: float(np.mean(v)) for k, v in lve.items()}
+    print("LVE mm", mean)
+    assert abs(mean["aligned"] - mean["corpus"]) < 0.1, lve
+    # a small corpus's face frame is not the model's (its neutral template is made from these
+    # clips only), so the figures are compared with each other, not with a fixed number:
+    # Rhubarb 1.14's cues for the same clips, with their dialog file, through the same model
+    assert mean["recognized"] < mean["rhubarb"], lve
