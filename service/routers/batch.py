@@ -69,7 +69,7 @@ def _stage(rt: Runtime, upload: UploadFile) -> tuple[str, int]:
                         422: {"model": ErrorResponse}})
 async def synthesize_batch(
     rt: RuntimeDep,
-    _: SynthesizeScope,
+    caller: SynthesizeScope,
     file: Annotated[UploadFile, File(description="zip/tar(.gz/.bz2/.xz) of voice lines: "
                                                  "LINE.wav (or .flac, .mp3, .ogg, .opus, a "
                                                  "video) and optionally LINE.txt, its "
@@ -91,7 +91,8 @@ async def synthesize_batch(
         raise InvalidInput(str(e)) from None
     key, n = await run_in_threadpool(_stage, rt, file)
     params = {"upload": key, "model": ref, "method": method, "fps": fps, "output": output,
-              "lam": lam, "max_s": s.max_audio_s, "lines": n, "filename": file.filename}
+              "lam": lam, "max_s": s.max_audio_s, "lines": n, "filename": file.filename,
+              "owner": caller.owner}
     try:
         job = rt.jobs.create(JobKind.batch.value, params)
         rt.ctx.enqueue(job.id)

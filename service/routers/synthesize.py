@@ -20,6 +20,7 @@ from fastapi.responses import JSONResponse
 from animeme.errors import InvalidInput, ModelNotFound, error_class
 from animeme.segments import parse_phonemes
 from service.auth import SynthesizeScope
+from service.backpressure import check_backlog
 from service.errors import LimitExceeded
 from service.routers import audio_input
 from service.routers.jobs import job_response
@@ -62,10 +63,11 @@ def check_limits(req: SynthesisRequest, rt: Runtime, segments: list) -> tuple[fl
     return duration, wait
 
 
-async def synthesize_multipart(request: Request, rt: RuntimeDep, _: SynthesizeScope) -> Response:
+async def synthesize_multipart(request: Request, rt: RuntimeDep,
+                               caller: SynthesizeScope) -> Response:
     """The multipart form of ``POST /v1/synthesize`` (documented on the JSON route)."""
     req, audio = await audio_input.read_form(request, rt.settings.max_audio_bytes)
-    return await _synthesize(req, rt, audio)
+    return await _synthesize(req, rt, caller, audio)
 
 
 router.add_api_route("", synthesize_multipart, methods=["POST"], include_in_schema=False,
@@ -75,15 +77,24 @@ router.add_api_route("", synthesize_multipart, methods=["POST"], include_in_sche
 @router.post(
     "",
     summary="Synthesise curves for timed phonemes, text or a recorded voice line",
+    description="Send exactly one of `phonemes` (timed phones), `text` or `audio` (a recorded "
+    "voice line: base64 in JSON, or the file part `audio` of a multipart form, with an optional "
+    "`transcript`). Short utterances are answered at once; longer ones (or `wait_s: 0`) become "
+    "jobs.",
     openapi_extra=audio_input.MULTIPART_DOC,
     responses={200: {"description": "The result", "content": RESULT_TYPES},
                202: {"model": JobStatusResponse, "description": "Not ready within `wait_s`: "
                      "poll the job at `Location`"},
                401: {"model": ErrorResponse}, 403: {"model": ErrorResponse},
-               422: {"model": ErrorResponse}},
+               413: {"model": ErrorResponse, "description": "Body above `max_request_bytes`"},
+               422: {"model": ErrorResponse, "description": "Invalid content, naming the "
+                     "field: also a body that is not JSON, both or neither of `phonemes` and "
+                     "`text`, or a limit (`limit` names the setting)"},
+               429: {"model": ErrorResponse, "description": "The queue is full "
+                     "(`max_queue_depth`): retry after `Retry-After` seconds"}},
     response_class=Response,
 )
-async def synthesize(req: SynthesisRequest, rt: RuntimeDep, _: SynthesizeScope) -> Response:
+async def synthesize(req: SynthesisRequest, rt: RuntimeDep, caller: SynthesizeScope) -> Response:
     audio = None
     if req.audio is not None:
         try:
@@ -91,10 +102,10 @@ async def synthesize(req: SynthesisRequest, rt: RuntimeDep, _: SynthesizeScope) 
         except ValueError:
             raise InvalidInput("`audio` is not valid base64 (send the file's bytes base64-"
                                "encoded, or use a multipart request with an `audio` file part)") from None
-    return await _synthesize(req, rt, audio)
+    return await _synthesize(req, rt, caller, audio)
 
 
-async def _synthesize(req: SynthesisRequest, rt: RuntimeDep, audio: bytes | None) -> Response:
+async def _synthesize(req: SynthesisRequest, rt: Runtime, caller, audio: bytes | None) -> Response:
     try:
         ref, model = rt.registry.load(req.model)  # resolved once; the ref pins the version
     except ModelNotFound as e:
@@ -122,7 +133,8 @@ async def _synthesize(req: SynthesisRequest, rt: RuntimeDep, audio: bytes | None
             rt.metrics.jobs.labels(JobKind.synthesize.value, "inline", outcome).observe(
                 time.perf_counter() - t0)
         return Response(body, media_type=media, headers=headers)
-    job = rt.jobs.create(JobKind.synthesize.value, params)
+    check_backlog(rt, JobKind.synthesize.value)
+    job = rt.jobs.create(JobKind.synthesize.value, params | {"owner": caller.owner})
     rt.ctx.enqueue(job.id)
     if wait > 0:
         job = await rt.wait(job.id, wait)
@@ -143,9 +155,17 @@ async def _from_text(req: SynthesisRequest, rt: Runtime, model: Model) -> tuple[
     """Timed phones for ``req.text`` and what the curves reply carries about them."""
     from animeme_formats import text_to_segments  # eSpeak NG is loaded by Runtime's warm-up
 
-    if len(req.text or "") > rt.settings.max_text_chars:
+    from animeme_formats.text import MAX_LETTERS_PER_S, min_duration_s
+
+    s = rt.settings
+    if len(req.text or "") > s.max_text_chars:
         raise LimitExceeded("max_text_chars", f"`text` has {len(req.text or '')} characters; "
-                            f"the limit `max_text_chars` is {rt.settings.max_text_chars}")
+                            f"the limit `max_text_chars` is {s.max_text_chars}")
+    least = min_duration_s(req.text or "")
+    if least > s.max_duration_s:  # before any TTS: refusing must cost nothing
+        raise LimitExceeded("max_duration_s", f"`text` takes at least {least:.0f} s to speak "
+                            f"(its letters at {MAX_LETTERS_PER_S:g} per second); the limit "
+                            f"`max_duration_s` is {s.max_duration_s:g} s")
     res = await run_in_threadpool(text_to_segments, req.text, model, engine=req.engine,
                                   voice=req.voice)
     attach: dict = {"text": res.summary(), "text_path": res.path}
