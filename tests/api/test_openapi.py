@@ -37,12 +37,13 @@ def test_output_formats_are_the_renderers() -> None:
 
 
 def test_schema_states_the_rules_clients_hit() -> None:
-    """The phonemes-or-text rule, a non-empty `name`, the 400 for an unparseable upload
+    """The phonemes-text-or-audio rule, a non-empty `name`, the 400 for an unparseable upload
     body, and the backpressure answers are in the document, not only in the code."""
     doc = schema()
     req = doc["components"]["schemas"]["SynthesisRequest"]
-    assert req["oneOf"] == [{"required": ["phonemes"]}, {"required": ["text"]}]
-    assert "exactly one of `phonemes` or `text`" in req["description"]
+    assert req["oneOf"] == [{"required": ["phonemes"]}, {"required": ["text"]},
+                            {"required": ["audio"]}]
+    assert "exactly one of `phonemes`, `text` or `audio`" in req["description"]
     upload = doc["paths"]["/v1/models"]["post"]
     ref = upload["requestBody"]["content"]["multipart/form-data"]["schema"]["$ref"]
     body = doc["components"]["schemas"][ref.rsplit("/", 1)[1]]

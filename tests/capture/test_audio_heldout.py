@@ -20,8 +20,9 @@ HELDOUT = json.loads((REPO / "model_store/models/grid-s1-split.json").read_text(
 
 
 @pytest.fixture(scope="module")
-def heldout_corpus(grid, manifest, capture_cache, tmp_path_factory):
-    """Six held-out clips ingested (tracking cached for the session)."""
+def heldout_corpus(grid, manifest, tmp_path_factory):
+    """Six held-out clips ingested (a tracking cache of their own: test_extract counts the
+    entries of the session's)."""
     src = tmp_path_factory.mktemp("heldout-src")
     (src / "video").mkdir()
     with open(src / "manifest.csv", "w", newline="") as f:
@@ -33,7 +34,7 @@ def heldout_corpus(grid, manifest, capture_cache, tmp_path_factory):
             w.writerow([cid, r["transcript"], r["frames"], r["duration_s"], r["sha256"]])
     out = tmp_path_factory.mktemp("heldout") / "c"
     mp = pytest.MonkeyPatch()
-    mp.setenv("ANIMEME_CACHE_DIR", str(capture_cache))
+    mp.setenv("ANIMEME_CACHE_DIR", str(tmp_path_factory.mktemp("heldout-cache")))
     try:
         assert main(["ingest-video", str(src), "-o", str(out), "--split", "none"]) == 0
     finally:
