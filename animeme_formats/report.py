@@ -129,6 +129,9 @@ def plot_figure1(model: Model, u: Utterance, methods: Sequence[str], path, dim: 
     plt.close(fig)
 
 
+KEEP = "<!-- sections below are not written by animeme report -->"
+
+
 def write_report(pairs: Sequence[tuple[Model, Corpus]], out_dir: str | Path,
                  page: str = "evaluation.md", command: str = "") -> Path:
     """Evaluate every (model, held-out corpus) pair; write ``out_dir/page`` and its figures."""
@@ -162,7 +165,12 @@ def write_report(pairs: Sequence[tuple[Model, Corpus]], out_dir: str | Path,
                   f"*Figure 1 analogue: {'basis weight 0' if model.kind == 'points' else model.channels[dim]} "
                   f"over held-out utterance {u.id} (\"{u.transcript}\"), captured against each method.*", ""]
     kept = _kept_section(out_dir / page)              # the report-contexts section stays
-    (out_dir / page).write_text("\n".join(lines) + "\n" + (f"\n{kept}\n" if kept else ""))
+    old = (out_dir / page).read_text() if (out_dir / page).is_file() else ""
+    tail = old[old.index(KEEP):] if KEEP in old else ""   # and bench/audio.py's, after KEEP
+    if SECTION_BEGIN in tail:
+        kept = ""
+    parts = "".join(f"\n{x.rstrip()}\n" for x in (kept, tail) if x)
+    (out_dir / page).write_text("\n".join(lines) + "\n" + parts)
     (out_dir / (Path(page).stem + ".json")).write_text(json.dumps(results, indent=1))
     return out_dir / page
 

@@ -14,7 +14,7 @@ import animeme
 from service import errors
 from service.guard import HostOriginMiddleware
 from service.metrics import MetricsMiddleware
-from service.routers import health, jobs, models, synthesize
+from service.routers import batch, health, jobs, models, synthesize
 from service.runtime import Runtime
 from service.settings import Settings, get_settings
 from service.uploads import BodyLimitMiddleware
@@ -48,11 +48,13 @@ def create_app(settings: Settings | None = None, *, inprocess_workers: int = 0) 
                   lifespan=lifespan)
     app.state.runtime = runtime
     errors.install(app)
-    for r in (synthesize.router, jobs.router, models.router, health.router):
+    for r in (synthesize.router, batch.router, jobs.router, models.router, health.router):
         app.include_router(r)
     app.add_middleware(BodyLimitMiddleware, limits={
         "/v1/models": ("max_upload_bytes", settings.max_upload_bytes),
-        "/v1/synthesize": ("max_request_bytes", settings.max_request_bytes)})
+        "/v1/synthesize": ("max_request_bytes", settings.max_request_bytes),
+        "/v1/synthesize/batch": ("max_batch_bytes", settings.max_batch_bytes)},
+        multipart={"/v1/synthesize": ("max_audio_bytes", settings.max_audio_bytes + 2**20)})
     app.add_middleware(HostOriginMiddleware, hosts=settings.hosts,
                        origins=settings.allowed_origins)
     app.add_middleware(MetricsMiddleware, metrics=runtime.metrics)
