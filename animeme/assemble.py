@@ -17,6 +17,7 @@ from types import MappingProxyType
 import numpy as np
 
 from animeme.animemes import build_inventory, collect_occurrences, shrink_inventory
+from animeme.avatar import AvatarLayer
 from animeme.basis import Basis, fit_weights, identity_basis, select_basis
 from animeme.corpus import Corpus
 from animeme.errors import InvalidInput
@@ -38,6 +39,7 @@ class Prepared:
     W: list[np.ndarray]          # per utterance (T, N)
     residual: np.ndarray         # (F,) per-frame fit residual over the whole corpus
     neutral: np.ndarray          # (C,)
+    avatar: AvatarLayer | None = None   # weights: speech channels, blinks (``animeme.build``)
 
 
 def prepare(corpus: Corpus, n_basis: int | None = None, var_share: float = 0.99,
@@ -115,6 +117,7 @@ def assemble(prep: Prepared, params: Params | None = None, name: str = "model",
         params=p, train_ids=tuple(u.id for u in utts),
         meta=MappingProxyType(m),
         created=_dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds"),
+        avatar=prep.avatar,
     )
     return freeze(model)
 

@@ -2,7 +2,9 @@
 
 ``build`` prepares the corpus (basis, per-frame weights), chooses every synthesis parameter
 on held-out *training* utterances (``animeme.tuning.tune``) and assembles the final model
-from all training utterances with them. The ``animeme build`` command and a corpus uploaded
+from all training utterances with them. A weights corpus first gets its avatar layer
+(``learn_avatar``: the channels speech drives, which tuning then scores, and the speaker's
+blinks; ``animeme.avatar``). The ``animeme build`` command and a corpus uploaded
 through ``POST /v1/models`` both call it, so a model is the same whichever way it was made.
 """
 
@@ -10,12 +12,13 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-from animeme.assemble import Progress, assemble, prepare
+from animeme.assemble import Prepared, Progress, assemble, prepare
+from animeme.avatar import BLINK_CHANNELS, AvatarLayer, choose_speech, measure_blinks
 from animeme.corpus import Corpus
 from animeme.errors import InvalidInput
 from animeme.model import Model
 from animeme.params import SOLVED_METHODS, Params
-from animeme.tuning import LEADS, tune
+from animeme.tuning import LEADS, explained_variance, tune
 
 
 def build(corpus: Corpus, n_basis: int | None = None, lam: float | None = None,
@@ -36,6 +39,9 @@ def build(corpus: Corpus, n_basis: int | None = None, lam: float | None = None,
         raise InvalidInput(f"`lam` (lambda) must be a number >= 0 or 'auto', got {lam!r}")
     note = progress or (lambda stage, frac: None)
     prep = prepare(corpus, n_basis=n_basis, progress=note)
+    if corpus.kind == "weights":
+        note("speech channels", 0.08)
+        prep.avatar = learn_avatar(prep)
     if lam is None:
         params, table = tune(prep, leads=leads, progress=note)
     else:
@@ -44,3 +50,19 @@ def build(corpus: Corpus, n_basis: int | None = None, lam: float | None = None,
     model = assemble(prep, params, name=name, meta={"tuning": table})
     note("done", 1.0)
     return model
+
+
+def learn_avatar(prep: Prepared) -> AvatarLayer:
+    """A weights corpus' avatar layer: speech channels by held-out explained variance
+    (``tuning.explained_variance``, ``avatar.choose_speech``) and the speaker's blinks
+    (``avatar.measure_blinks`` on the mean of its eyeBlink channels, if it has both)."""
+    corpus = prep.corpus
+    r2 = explained_variance(prep)
+    speech = choose_speech(corpus.channels, r2)
+    blinks = None
+    if all(c in corpus.channels for c in BLINK_CHANNELS):
+        cols = [list(corpus.channels).index(c) for c in BLINK_CHANNELS]
+        utts = corpus.utterances
+        blinks = measure_blinks([u.X[:, cols].mean(axis=1) for u in utts], [u.fps for u in utts],
+                                [u.phones for u in utts])
+    return AvatarLayer(speech, r2, blinks=blinks)

@@ -2,7 +2,8 @@
 
 ``Model`` holds the basis (``x0``, ``B``, bounds), the rest face, the per-dimension weight
 variance, the context tables of every unit inventory (``phones`` and ``visemes:SCHEME``), the
-synthesis parameters (a frozen ``Params``), the training utterance ids and free metadata.
+synthesis parameters (a frozen ``Params``), the training utterance ids, free metadata and,
+for a weights model, what driving an avatar needs (``AvatarLayer``: speech channels, blinks).
 Its arrays are read-only once ``freeze``d (``assemble`` and ``load_model`` both freeze).
 """
 
@@ -15,6 +16,7 @@ from functools import cached_property
 import numpy as np
 
 from animeme.animemes import Inventory
+from animeme.avatar import AvatarLayer
 from animeme.params import Params
 
 
@@ -37,6 +39,7 @@ class Model:
     train_ids: tuple[str, ...]
     meta: Mapping = field(default_factory=dict)
     created: str = ""
+    avatar: AvatarLayer | None = None   # weights models: speech channels, blinks (animeme.avatar)
 
     @property
     def n_basis(self) -> int:
@@ -97,4 +100,7 @@ def freeze(model: Model) -> Model:
     """Make a model's arrays read-only (used by assemble and load)."""
     for f in ("x0", "B", "lower", "upper", "explained", "neutral", "weight_var"):
         getattr(model, f).setflags(write=False)
+    if model.avatar is not None:
+        model.avatar.speech.setflags(write=False)
+        model.avatar.explained.setflags(write=False)
     return model

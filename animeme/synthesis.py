@@ -68,12 +68,19 @@ class Synthesis:
     clipped: float = 0.0              # share of weight samples the bounds changed by > 1 %
     lam: float | None = None
     extras: dict = field(default_factory=dict)
+    channels: tuple[str, ...] = ()    # names of ``values``' columns (default: the model's)
+    driven: np.ndarray | None = field(default=None, repr=False)   # (T, C') from animeme.drive
+
+    def __post_init__(self) -> None:
+        if not self.channels:
+            self.channels = tuple(self.model.channels)
 
     @cached_property
     def values(self) -> np.ndarray:
         """(T, C) channel values (decoded from the weights on first use: a landmark model has
-        ~1400 channels, and a GLB carries the weights, not the points)."""
-        return self.model.decode(self.weights)
+        ~1400 channels, and a GLB carries the weights, not the points); after
+        ``animeme.drive.drive``, the avatar's curves (``channels`` names their columns)."""
+        return self.model.decode(self.weights) if self.driven is None else self.driven
 
 
 def silence_unit(inventory: str) -> str:
@@ -414,11 +421,19 @@ def _solve(model: Model, plan: _Plan, method: str, lam: float | None) -> tuple[n
 
 
 def _clip(model: Model, y: np.ndarray) -> tuple[np.ndarray, float]:
-    """Weights clipped to the bounds, and the share of samples the bounds moved by > 1 %."""
+    """Weights clipped to the bounds, and the share of samples the bounds moved by > 1 %.
+
+    A weights model's channels that speech does not drive (``animeme.avatar``: the upper
+    face, channels the phones do not explain) are held at the speaker's rest.
+    """
     W = np.clip(y, model.lower, model.upper, out=np.empty(y.shape))    # C order, whatever y's
     span = np.maximum(model.upper - model.lower, 1e-12)
     moved = W - y
-    return W, float(np.count_nonzero(np.abs(moved, out=moved) > 0.01 * span) / W.size)
+    clipped = float(np.count_nonzero(np.abs(moved, out=moved) > 0.01 * span) / W.size)
+    if model.avatar is not None and model.kind == "weights":
+        still = ~np.asarray(model.avatar.speech, dtype=bool)
+        W[:, still] = model.neutral[still]          # identity basis: weights are the channels
+    return W, clipped
 
 
 def synthesize(model: Model, segments: Sequence, fps: float = 60.0, method: str = "cstv",

@@ -55,8 +55,11 @@ def _split(n: int, val_share: float, seed: int) -> tuple[list[int], list[int]]:
 
 def score_matrix(model: Model) -> np.ndarray:
     """(N, N) G with ``err = (y - w*) G (y - w*)^T`` the per-point mean squared error over
-    all points plus that over the lip points (points models); the identity for weights."""
+    all points plus that over the lip points (points models); for weights the identity on
+    the speech channels (``animeme.avatar``; the others are held at rest)."""
     if model.kind != "points":
+        if model.avatar is not None:
+            return np.diag(np.asarray(model.avatar.speech, dtype=np.float64))
         return np.eye(model.n_basis)
     B = model.B.reshape(model.n_basis, -1, 3)
     G = np.einsum("npc,mpc->nm", B, B) / B.shape[1]
@@ -144,6 +147,34 @@ def tune(prep: Prepared, lambdas=LAMBDAS, leads=LEADS, stages=STAGES,
     table["dominance"] = [{"theta": t_, "c": c_, "err": e_} for e_, t_, c_ in dom]
     table["chosen"] = params.to_dict()
     return params, table
+
+
+EXPLAINED_LAMBDAS = (0.01, 0.1, 1.0)
+
+
+def explained_variance(prep: Prepared, val_share: float = 0.15, seed: int = 0,
+                       lams: Sequence[float] = EXPLAINED_LAMBDAS) -> np.ndarray:
+    """(C,) share of each channel's variance that the phone context explains on held-out
+    training utterances: ``1 - SSE / SST`` of cstv (default ``Params``, the best of ``lams``
+    per channel) on the validation part of ``tune``'s split, with tables from the fit part;
+    SST about the fit part's channel mean. NaN for a channel constant in the validation part.
+    For a weights corpus (its basis is its channels)."""
+    fit, val = _split(len(prep.W), val_share, seed)
+    if not val:                              # too small to hold out: score in-sample
+        fit = val = list(range(len(prep.W)))
+    model = assemble(prep, Params(), subset=fit, label_maps={})
+    mean = np.concatenate([prep.W[i] for i in fit]).mean(axis=0)
+    sse = np.zeros((len(lams), prep.W[0].shape[1]))
+    sst = np.zeros(prep.W[0].shape[1])
+    for i in val:
+        u = prep.corpus.utterances[i]
+        for j, W in enumerate(weights_for_lambdas(model, u.phones, u.fps, "cstv", lams, u.n_frames)):
+            sse[j] += ((W - prep.W[i]) ** 2).sum(axis=0)
+        sst += ((prep.W[i] - mean) ** 2).sum(axis=0)
+    with np.errstate(divide="ignore", invalid="ignore"):       # constant channels: NaN
+        r2 = 1.0 - sse.min(axis=0) / sst
+    r2[sst <= 1e-12 * max(len(val), 1)] = np.nan
+    return r2
 
 
 def _closure_rate(model: Model, prep: Prepared, val: Sequence[int], lam: float) -> float | None:

@@ -160,3 +160,23 @@ def substitute(phone: str, available) -> str | None:
             if cand in available and table[cand] == table.get(phone):
                 return cand
     return None
+
+
+# The 15 Oculus/Meta viseme targets (OVRLipSync; Ready Player Me, VRChat and TalkingHead
+# avatars name their morph targets so) and each phone's class. An *output* channel set
+# (``animeme.avatar``), not an input scheme: no model inventory is built for it. The classes
+# follow Meta's viseme reference (PP: p b m; FF: f v; TH: th dh; DD: t d; kk: k g; CH: ch jh
+# sh zh; SS: s z; nn: n l; RR: r; aa: car; E: bed; I: tip; O: toe; U: book). Choices it
+# leaves open: NG and HH are kk (velar / Polly's k); ER is RR (r-coloured); Y is I and W is U
+# (their vowels); AE, AH, AW, AY are aa (open), EY is E, IY is I, AO and OY are O, UW is U.
+OCULUS_VISEMES: tuple[str, ...] = tuple(
+    f"viseme_{v}" for v in "sil PP FF TH DD kk CH SS nn RR aa E I O U".split())
+OCULUS: dict[str, str] = {
+    "SIL": "sil", "SP": "sil",
+    "P": "PP", "B": "PP", "M": "PP", "F": "FF", "V": "FF", "TH": "TH", "DH": "TH",
+    "T": "DD", "D": "DD", "K": "kk", "G": "kk", "NG": "kk", "HH": "kk",
+    "CH": "CH", "JH": "CH", "SH": "CH", "ZH": "CH", "S": "SS", "Z": "SS", "N": "nn", "L": "nn",
+    "R": "RR", "ER": "RR", "AA": "aa", "AE": "aa", "AH": "aa", "AW": "aa", "AY": "aa",
+    "EH": "E", "EY": "E", "IH": "I", "IY": "I", "Y": "I", "AO": "O", "OW": "O", "OY": "O",
+    "UH": "U", "UW": "U", "W": "U",
+}

@@ -99,6 +99,7 @@ def _read_json(path: str, flag: str):
 
 def cmd_synthesize(args) -> int:
     import animeme_formats as formats
+    from animeme.drive import drive
     from animeme.segments import parse_phonemes
     from animeme.synthesis import synthesize
 
@@ -121,6 +122,8 @@ def cmd_synthesize(args) -> int:
             segments, inventory = formats.read_timings(Path(args.timings), args.timings_format)
     result = synthesize(model, segments, fps=args.fps, method=args.method, lam=args.lam,
                         inventory=inventory)
+    result = drive(result, blinks=args.blinks, seed=args.seed, intensity=args.intensity,
+                   channels=args.channels)
     out = Path(args.output) if args.output else None
     fmt = formats.format_for_path(out) if out is not None else "curves"
     data, _ = formats.render(result, args.model, fmt, extra)
@@ -269,6 +272,14 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--method", choices=METHODS, default="cstv")
     s.add_argument("--fps", type=float, default=60.0)
     s.add_argument("--lam", "--lambda", dest="lam", type=float, default=None)
+    s.add_argument("--blinks", action=argparse.BooleanOptionalAction, default=None,
+                   help="the speaker's blinks on eyeBlinkLeft/Right (default: on for weights "
+                   "models with blink statistics)")
+    s.add_argument("--seed", type=int, default=0, help="blink seed (0..2**31-1)")
+    s.add_argument("--intensity", type=float, default=1.0,
+                   help="scale the speech channels' displacement from neutral (0..2)")
+    s.add_argument("--channels", choices=("model", "visemes", "both"), default="model",
+                   help="output channels: the model's, the 15 Oculus visemes, or both")
     s.add_argument("-o", "--output", default=None, help="OUT.json|.csv|.glb (default: JSON to stdout)")
     s.set_defaults(func=cmd_synthesize)
 

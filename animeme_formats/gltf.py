@@ -14,8 +14,10 @@ Weight models
     A small procedural stand-in face (a domed oval with a mouth slit), one morph target per
     channel named by the channel - ARKit's spelling (``jawOpen``) when the channel is an ARKit
     blendshape - whose displacement moves the stand-in roughly as that blendshape moves a face.
-    The animation is the decoded channel values, so its ``weights`` channel drives any
-    ARKit-rigged avatar whose morph targets carry the same names.
+    The animation is the synthesis' channel values, so its ``weights`` channel drives any
+    ARKit-rigged avatar whose morph targets carry the same names; with the Oculus visemes
+    (``channels: "visemes"`` or ``"both"``) one target per ``viseme_*`` name too, each moving
+    the stand-in as a mix of ARKit shapes (``_VISEME_SHAPES``).
 
 Both: ``mesh.extras.targetNames`` lists the target names (the convention three.js, Babylon and
 Blender read), the animation has one sampler (LINEAR) with exactly one keyframe per synthesis
@@ -75,7 +77,8 @@ def to_glb(synthesis: Any, model: Any) -> bytes:
         W = np.hstack([W, np.ones((W.shape[0], 1))])  # the "origin" target, always on
         units = "m (model mm x 0.001)"
     elif model.kind == "weights":
-        names = [arkit_name(c) or c for c in model.channels]
+        chans = synthesis.channels if synthesis.driven is not None else model.channels
+        names = [arkit_name(c) or c for c in chans]
         base, faces, targets = _stand_in_face(tuple(names))
         W = np.asarray(synthesis.values, dtype=np.float64)
         units = "m (stand-in face)"
@@ -245,6 +248,23 @@ _BUMPS = {
     "noseSneerRight": (-0.01, 0.0, 0.012, 0.0, 0.004, 0.0),
     "tongueOut": (0.0, _MOUTH_Y - 0.004, 0.012, 0.0, -0.004, 0.012),
 }
+# Oculus/Meta visemes on the stand-in, as mixes of its ARKit shapes (viseme_sil: no shape)
+_VISEME_SHAPES = {
+    "viseme_sil": {}, "viseme_PP": {"mouthClose": 1.0, "mouthPressLeft": 0.5, "mouthPressRight": 0.5},
+    "viseme_FF": {"jawOpen": 0.1, "mouthRollLower": 1.0, "mouthUpperUpLeft": 0.3, "mouthUpperUpRight": 0.3},
+    "viseme_TH": {"jawOpen": 0.2, "tongueOut": 0.6},
+    "viseme_DD": {"jawOpen": 0.25, "mouthStretchLeft": 0.3, "mouthStretchRight": 0.3},
+    "viseme_kk": {"jawOpen": 0.3, "mouthStretchLeft": 0.2, "mouthStretchRight": 0.2},
+    "viseme_CH": {"jawOpen": 0.2, "mouthFunnel": 0.6},
+    "viseme_SS": {"jawOpen": 0.1, "mouthSmileLeft": 0.4, "mouthSmileRight": 0.4},
+    "viseme_nn": {"jawOpen": 0.2, "mouthClose": 0.2},
+    "viseme_RR": {"jawOpen": 0.2, "mouthPucker": 0.5, "mouthFunnel": 0.3},
+    "viseme_aa": {"jawOpen": 0.8},
+    "viseme_E": {"jawOpen": 0.4, "mouthStretchLeft": 0.5, "mouthStretchRight": 0.5},
+    "viseme_I": {"jawOpen": 0.25, "mouthSmileLeft": 0.6, "mouthSmileRight": 0.6},
+    "viseme_O": {"jawOpen": 0.5, "mouthFunnel": 0.8},
+    "viseme_U": {"jawOpen": 0.15, "mouthPucker": 1.0},
+}
 _EYE_LOOK = {"Up": (0.0, 0.002), "Down": (0.0, -0.002), "In": (-1.0, 0.0), "Out": (1.0, 0.0)}
 
 
@@ -271,6 +291,9 @@ def _displacement(name: str, v: np.ndarray, is_lower: np.ndarray) -> np.ndarray:
         if name.startswith("mouthUpper") or name == "mouthShrugUpper":
             out *= ~is_lower[:, None]
         return out
+    if name in _VISEME_SHAPES:
+        return sum((w * _displacement(n, v, is_lower) for n, w in _VISEME_SHAPES[name].items()),
+                   np.zeros_like(v))
     if name.startswith("eyeLook"):
         for key, (dx, dy) in _EYE_LOOK.items():
             side = 1.0 if name.endswith("Left") else -1.0

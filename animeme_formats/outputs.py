@@ -13,6 +13,11 @@ CSV layouts:
   model lacks are 0. ``Timecode`` is ``HH:MM:SS:FF.fff`` (frames at the synthesis fps, with the
   sub-frame fraction), counted from 00:00:00:00.
 * **other models**: ``time`` in seconds, then one column per channel under its own name.
+* **visemes** (``channels: "visemes"``): ``time``, then the 15 ``viseme_*`` columns;
+  ``"both"`` on an ARKit model: the Live Link Face layout followed by the 15 viseme columns.
+
+A driven synthesis (``animeme.drive``) names its own columns (``synthesis.channels``); the
+curves document then also carries ``drive``: the options used and the blinks placed.
 """
 
 from __future__ import annotations
@@ -65,10 +70,12 @@ def curves_document(synthesis: Any, model_ref: str, attach: dict[str, Any] | Non
         "model": model_ref, "method": synthesis.method, "fps": synthesis.fps,
         "duration": synthesis.duration, "inventory": synthesis.inventory,
         "lam": synthesis.lam, "clipped": synthesis.clipped,
-        "channels": list(synthesis.model.channels),
+        "channels": list(synthesis.channels),
         "frames": np.round(np.asarray(synthesis.values, dtype=np.float64), 5),
         "phonemes": synthesis.segments,
     }
+    if synthesis.extras:
+        doc["drive"] = synthesis.extras
     return doc | (attach or {})
 
 
@@ -92,6 +99,12 @@ def render(synthesis: Any, model_ref: str, fmt: str = "curves",
     raise InvalidInput(f"`output` {fmt!r} is not one of: {', '.join(OUTPUT_FORMATS)}")
 
 
+def output_channels(synthesis: Any, model: Any) -> tuple[str, ...]:
+    """Names of ``synthesis.values``' columns: a driven synthesis' own (``animeme.drive``),
+    else ``model``'s channels."""
+    return tuple(synthesis.channels) if synthesis.driven is not None else tuple(model.channels)
+
+
 def timecode(t: float, fps: float) -> str:
     """``HH:MM:SS:FF.fff`` for ``t`` seconds at ``fps`` (frames and their fraction)."""
     whole = int(np.floor(t + 1e-9))
@@ -107,16 +120,20 @@ def to_csv(synthesis: Any, model: Any) -> str:
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
     V = np.asarray(synthesis.values, dtype=float)
-    if is_arkit(model):
+    names = list(output_channels(synthesis, model))
+    if is_arkit(model) and names[:len(model.channels)] == list(model.channels):
         col = {arkit_name(c): j for j, c in enumerate(model.channels) if arkit_name(c)}
         idx = [col.get(n) for n in ARKIT_NAMES]
-        w.writerow(["Timecode", "BlendShapeCount", *LLF_BLENDSHAPES, *LLF_ROTATIONS])
+        extra = list(range(len(model.channels), len(names)))      # "both": the visemes
+        w.writerow(["Timecode", "BlendShapeCount", *LLF_BLENDSHAPES, *LLF_ROTATIONS,
+                    *(names[j] for j in extra)])
         count = len(LLF_BLENDSHAPES) + len(LLF_ROTATIONS)
         for t, row in zip(synthesis.times, V):
             vals = [f"{row[j]:.6f}" if j is not None else "0" for j in idx]
-            w.writerow([timecode(float(t), synthesis.fps), count, *vals, *["0"] * len(LLF_ROTATIONS)])
+            w.writerow([timecode(float(t), synthesis.fps), count, *vals, *["0"] * len(LLF_ROTATIONS),
+                        *(f"{row[j]:.6f}" for j in extra)])
     else:
-        w.writerow(["time", *model.channels])
+        w.writerow(["time", *names])
         for t, row in zip(synthesis.times, V):
             w.writerow([f"{float(t):.6f}", *(f"{v:.6f}" for v in row)])
     return buf.getvalue()

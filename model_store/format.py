@@ -14,12 +14,16 @@ Layout (format_version 1)::
     /inventories/NAME/flat/{keys,count,mean,var}           (K,), (K,), (K,N), (K,N)
     /inventories/NAME/durations/{keys,mean,std,count}      (K,) each
     /inventories/NAME/keyposes/{tri,bi,uni}/{keys,count,pose,var,tau}   bilabial closures
+    /avatar/{speech,explained}   (C,) int8, (C,)  optional (weights models): the channels
+                         phones drive and their held-out R^2; attrs threshold, blinks (JSON
+                         ``BlinkStats.to_dict()`` or null)  (``animeme.avatar.AvatarLayer``)
 
 The groups ``tri``, ``bi`` and ``uni`` hold the context levels ``triphone``, ``biphone``
 (left) and ``phone`` (the phone alone) of ``animeme.animemes.LEVELS``; ``params`` is
 ``Params.to_dict()`` (a key a file lacks reads as its default).
 
-``NAME`` is ``phones`` and, optionally, ``visemes:SCHEME``. ``load_model`` reads everything
+``NAME`` is ``phones`` and, optionally, ``visemes:SCHEME``. A file without ``avatar`` (written
+before it existed) loads with ``Model.avatar`` None. ``load_model`` reads everything
 into numpy arrays (no h5py handle escapes), checks shapes against each other and returns a
 frozen ``Model`` whose arrays are read-only. Anything else raises ``ModelFormatError``.
 """
@@ -36,6 +40,7 @@ import h5py
 import numpy as np
 
 from animeme.animemes import GRID, LEVELS, N_COEF, Flat, Inventory, KeyLevel, Level
+from animeme.avatar import AvatarLayer, BlinkStats
 from animeme.errors import InvalidInput, ModelFormatError
 from animeme.model import Model, freeze
 from animeme.params import Params
@@ -102,6 +107,8 @@ def save_model(model: Model, path: str | os.PathLike) -> Path:
                 d.create_dataset("mean", data=inv.dur_mean.astype(np.float64))
                 d.create_dataset("std", data=inv.dur_std.astype(np.float64))
                 d.create_dataset("count", data=inv.dur_count.astype(np.int32))
+            if model.avatar is not None:
+                _write_avatar(f.create_group("avatar"), model.avatar)
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
@@ -109,7 +116,27 @@ def save_model(model: Model, path: str | os.PathLike) -> Path:
     return path
 
 
+def _write_avatar(g: h5py.Group, av: AvatarLayer) -> None:
+    g.create_dataset("speech", data=np.asarray(av.speech, dtype=np.int8))
+    g.create_dataset("explained", data=np.asarray(av.explained, dtype=np.float64))
+    g.attrs["threshold"] = float(av.threshold)
+    g.attrs["blinks"] = json.dumps(av.blinks.to_dict() if av.blinks is not None else None)
+
+
 # ------------------------------------------------------------------------------- loading
+
+
+def _read_avatar(g: h5py.Group, C: int, where: str) -> AvatarLayer:
+    speech, explained = g["speech"][()], g["explained"][()].astype(np.float64)
+    if speech.shape != (C,) or explained.shape != (C,):
+        raise ModelFormatError(f"{where}: avatar shapes {speech.shape}, {explained.shape} do "
+                               f"not fit {C} channels")
+    blinks = json.loads(g.attrs["blinks"])
+    try:
+        stats = BlinkStats.from_dict(blinks) if blinks is not None else None
+    except (KeyError, TypeError) as exc:
+        raise ModelFormatError(f"{where}: invalid avatar blinks ({exc})") from None
+    return AvatarLayer(_ro(speech.astype(bool)), _ro(explained), float(g.attrs["threshold"]), stats)
 
 
 def _strs(ds) -> tuple[str, ...]:
@@ -201,5 +228,6 @@ def _read(f: h5py.File, path: Path) -> Model:
         inventories=MappingProxyType(invs), params=params,
         train_ids=_strs(f["train_ids"]), meta=MappingProxyType(json.loads(f.attrs["meta"])),
         created=str(f.attrs.get("created", "")),
+        avatar=_read_avatar(f["avatar"], C, f"{path}:avatar") if "avatar" in f else None,
     )
     return freeze(model)

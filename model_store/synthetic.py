@@ -106,6 +106,12 @@ WEIGHT_CHANNELS = [
     "jawOpen", "mouthFunnel", "mouthPucker", "mouthSmileLeft", "mouthSmileRight",
     "mouthClose", "mouthPressLeft", "mouthUpperUpLeft",
 ]
+# ``face=True`` adds an upper face as a face tracker reads it: eyelids that blink (gamma
+# intervals of mean 1 / FACE_BLINK_HZ, FACE_BLINK_S wide at half height, resting at 0.25),
+# an eye-look channel that follows the jaw (tracker crosstalk) and a brow that is noise.
+FACE_CHANNELS = ["eyeBlinkLeft", "eyeBlinkRight", "eyeLookDownLeft", "browInnerUp"]
+FACE_BLINK_HZ = 0.4
+FACE_BLINK_S = 0.16
 LIP_POINTS = list(range(0, 20))   # outer ring 0-11, inner ring 12-19
 CLOSURE_PAIR = [12, 16]           # inner upper / inner lower lip
 
@@ -166,8 +172,10 @@ def synthetic_corpus(
     kind: str = "points",
     fps: float = FPS,
     noise: float | None = None,
+    face: bool = False,
 ) -> Corpus:
-    """A corpus from the virtual speaker; ``seed`` picks the utterances, not the speaker."""
+    """A corpus from the virtual speaker; ``seed`` picks the utterances, not the speaker.
+    ``face`` (weights only): also the upper-face channels ``FACE_CHANNELS``."""
     if kind not in ("points", "weights"):
         raise ValueError("`kind` must be 'points' or 'weights'")
     rng = np.random.default_rng(seed)
@@ -185,10 +193,26 @@ def synthetic_corpus(
             jaw, rnd, spr, close, raise_ = art.T
             W = np.stack([jaw, 0.8 * rnd, rnd * (1 - jaw), spr, 0.95 * spr, close * (1 - jaw),
                           0.7 * close, raise_], axis=1)
+            if face:
+                W = np.hstack([W, _upper_face(rng, jaw, fps)])
             X = np.clip(W + rng.normal(0, 0.01 if noise is None else noise, size=W.shape), 0, 1)
         utts.append(Utterance(f"syn{seed:04d}_{k:05d}", fps, X, phones, transcript))
     if kind == "points":
         meta = {"lip_points": LIP_POINTS, "closure_pair": CLOSURE_PAIR, "units": "mm",
                 "scale_reference": "synthetic virtual speaker (already in mm)", "synthetic": True}
         return Corpus("points", point_channels(24), utts, meta, "landmarks", synthetic=True)
-    return Corpus("weights", list(WEIGHT_CHANNELS), utts, {"synthetic": True}, "arkit", synthetic=True)
+    channels = list(WEIGHT_CHANNELS) + (FACE_CHANNELS if face else [])
+    return Corpus("weights", channels, utts, {"synthetic": True}, "arkit", synthetic=True)
+
+
+def _upper_face(rng: np.random.Generator, jaw: np.ndarray, fps: float) -> np.ndarray:
+    """(n, 4) eyeBlinkLeft, eyeBlinkRight, eyeLookDownLeft, browInnerUp (see FACE_CHANNELS)."""
+    n = jaw.size
+    t = np.arange(n) / fps
+    lid = np.zeros(n)
+    c = rng.uniform(0, 1 / FACE_BLINK_HZ)
+    while c < t[-1] + 1:
+        lid = np.maximum(lid, np.exp(-0.5 * ((t - c) / (FACE_BLINK_S / 2.355)) ** 2))
+        c += rng.gamma(2.0, 0.5 / FACE_BLINK_HZ)
+    blink = 0.25 + 0.65 * lid
+    return np.stack([blink, blink, 0.2 + 0.3 * jaw, 0.1 + rng.normal(0, 0.03, n)], axis=1)

@@ -53,6 +53,16 @@ class SynthesisRequest(BaseModel):
     lam: float | None = Field(None, ge=0, description="Override the model's smoothness weight.")
     inventory: str = Field("phones", pattern=r"^(phones|visemes:[A-Za-z0-9_-]{1,32})$",
                            description="`phones`, or `visemes:SCHEME` for viseme-labelled input.")
+    blinks: bool | None = Field(None, description="Add the speaker's blinks (seeded, learned "
+                                "from the capture) on eyeBlinkLeft/Right. Default (null): on "
+                                "for weights models with blink statistics, off for points models.")
+    seed: int = Field(0, ge=0, le=2**31 - 1, description="Seed of the blink layer: the same "
+                      "request and seed give the same blinks.")
+    intensity: float = Field(1.0, ge=0, le=2, description="Scales the speech channels' "
+                             "displacement from neutral (0..2; 1: the capture speaker's).")
+    channels: Literal["model", "visemes", "both"] = Field(
+        "model", description="Output channels: the model's, the 15 Oculus/Meta visemes "
+        "(viseme_sil ... viseme_U), or the model's followed by the visemes (weights models).")
     wait_s: float | None = Field(None, ge=0, description="How long to wait for the result "
                                  "before answering 202 with the job; 0: always a job. "
                                  "Default: the server's `default_wait_s`.")

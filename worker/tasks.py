@@ -78,7 +78,9 @@ def synthesize_job(ctx: WorkerContext, params: dict[str, Any]) -> tuple[str, byt
     """Run one queued synthesis request; returns (media type, body, summary).
 
     ``params``: ``phonemes`` (list of dicts), ``model`` (a pinned ``name@version``),
-    ``method``, ``fps``, ``output``, ``lam`` (or None), ``inventory``, ``attach``.
+    ``method``, ``fps``, ``output``, ``lam`` (or None), ``inventory``, ``attach``, and the
+    avatar options ``blinks``, ``seed``, ``intensity``, ``channels`` (defaults if absent:
+    a job queued before they existed).
     """
     ref, model = ctx.registry.load(params["model"])
     segments = parse_phonemes(params["phonemes"], normalize=params["inventory"] == "phones")
@@ -89,11 +91,14 @@ def synthesize_request(model: "Model", ref: str, segments: list[Segment],
                        params: dict[str, Any]) -> tuple[str, bytes, dict[str, Any]]:
     """Synthesise validated ``segments`` with ``model`` and render them once: (media type,
     body, summary). The API's inline path and the queued job both end here."""
+    from animeme.drive import drive
     from animeme.synthesis import synthesize
     from animeme_formats.outputs import render
 
     syn = synthesize(model, segments, fps=params["fps"], method=params["method"],
                      lam=params.get("lam"), inventory=params["inventory"])
+    syn = drive(syn, blinks=params.get("blinks"), seed=params.get("seed", 0),
+                intensity=params.get("intensity", 1.0), channels=params.get("channels", "model"))
     output = params["output"]
     body, media = render(syn, ref, output, params.get("attach"))
     summary = {"model": ref, "method": syn.method, "fps": syn.fps,

@@ -1,0 +1,191 @@
+"""A synthesis as an avatar's curves: the request fields ``blinks``, ``seed``, ``intensity``
+and ``channels`` (docs/formats.md).
+
+Weights models (``animeme.avatar`` holds what the build learned):
+
+- every channel is ``clip(intensity * (score - rest), 0, 1)``, rest the speaker's mean score
+  in the capture's silences (``Model.neutral``): silence is the avatar's neutral;
+- channels speech does not drive (``speech_mask``: the upper face, channels the phones do not
+  explain on held-out data) are 0, plus, on ``eyeBlinkLeft``/``eyeBlinkRight``, the seeded
+  blink layer (``animeme.avatar.blink_times``): full blinks at the speaker's rate;
+- ``channels``: ``"model"`` the model's channels; ``"visemes"`` the 15 Oculus/Meta visemes
+  (``animeme.visemes.OCULUS_VISEMES``); ``"both"`` the model's followed by the visemes.
+
+**Visemes from the same synthesis.** Each viseme class has a pose: the count-weighted mean,
+over the model's phones of that class (``animeme.visemes.OCULUS``), of the phone's flat mean
+made neutral-relative on the speech channels; ``viseme_sil`` is the rest (0). Per frame the
+weights ``w`` (15, >= 0, summing to 1) are the non-negative least-squares fit of the frame's
+neutral-relative speech channels by the poses, with a small pull (``VISEME_PRIOR``) toward the
+class of the phone the frame is in (poses of some classes are alike, e.g. DD and nn; the pull
+decides between them). So the visemes move as the solved trajectory does, coarticulation
+included. ``intensity`` scales the 14 speaking visemes (each clipped to 1) and ``viseme_sil``
+takes what is left of 1 (0 if nothing is).
+
+Points models: ``intensity`` scales the displacement from the neutral face (the basis
+weights about the neutral face's own); ``blinks`` and the viseme channel sets need a weights
+model (an InvalidInput names the field).
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+
+from animeme.avatar import BLINK_CHANNELS, blink_curve, blink_times, speech_mask
+from animeme.errors import InvalidInput
+from animeme.model import Model
+from animeme.synthesis import Synthesis
+from animeme.visemes import OCULUS, OCULUS_VISEMES, SCHEMES, substitute
+
+CHANNEL_SETS = ("model", "visemes", "both")
+SEED_MAX = 2**31 - 1
+INTENSITY_MAX = 2.0
+VISEME_PRIOR = 0.05      # pull toward the frame's own class, x the mean squared pose size
+
+
+def check_options(model: Model, blinks: bool | None, seed: int, intensity: float,
+                  channels: str) -> bool:
+    """Validate the drive options once; return whether blinks are on."""
+    if blinks is not None and not isinstance(blinks, bool):
+        raise InvalidInput(f"`blinks` must be true, false or null, got {blinks!r}")
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or not 0 <= seed <= SEED_MAX:
+        raise InvalidInput(f"`seed` must be an integer in 0..{SEED_MAX}, got {seed!r}")
+    if (isinstance(intensity, bool) or not isinstance(intensity, (int, float, np.floating))
+            or not np.isfinite(intensity) or not 0 <= intensity <= INTENSITY_MAX):
+        raise InvalidInput(f"`intensity` must be a number in [0, {INTENSITY_MAX:g}], got {intensity!r}")
+    if channels not in CHANNEL_SETS:
+        raise InvalidInput(f"`channels` must be one of {', '.join(CHANNEL_SETS)}; got {channels!r}")
+    if model.kind != "weights":
+        if blinks:
+            raise InvalidInput(f"`blinks`: model {model.name!r} is a points model (no eyelid "
+                               "channels); allowed: false or null")
+        if channels != "model":
+            raise InvalidInput(f"`channels` {channels!r} needs a weights (blendshape) model; "
+                               f"model {model.name!r} is a points model: allowed: model")
+        return False
+    stats = model.avatar.blinks if model.avatar is not None else None
+    if blinks and stats is None:
+        raise InvalidInput(f"`blinks`: model {model.name!r} has no blink statistics (its capture "
+                           "has no eyeBlink channels, or it was built before blinks were "
+                           "learned); allowed: false or null")
+    return stats is not None if blinks is None else blinks
+
+
+def drive(syn: Synthesis, blinks: bool | None = None, seed: int = 0, intensity: float = 1.0,
+          channels: str = "model") -> Synthesis:
+    """The synthesis as the avatar's curves (a new ``Synthesis``; ``values`` and ``channels``
+    are the output's, ``extras`` records the options and the blinks placed).
+
+    Parameters
+    ----------
+    syn : a ``synthesize`` result.
+    blinks : add the blink layer (None: when the model has blink statistics).
+    seed : 0..2**31-1; the same request and seed give the same blinks.
+    intensity : 0..2, scales the speech channels' displacement from neutral.
+    channels : "model", "visemes" or "both".
+    """
+    model = syn.model
+    on = check_options(model, blinks, seed, intensity, channels)
+    k = float(intensity)
+    extras = {"intensity": k, "seed": int(seed), "channel_set": channels, "blinks": []}
+    if model.kind != "weights":
+        return replace(syn, weights=_scale_points(model, syn.weights, k), extras=extras)
+    rel = np.clip(np.asarray(syn.values, dtype=np.float64) - model.neutral, 0.0, 1.0)
+    speech = speech_mask(model)
+    rel[:, ~speech] = 0.0
+    cols, names = [], []
+    if channels in ("model", "both"):
+        out = np.clip(k * rel, 0.0, 1.0)
+        if on:
+            placed = blink_times(model.avatar.blinks, syn.duration, syn.segments, int(seed))
+            extras["blinks"] = [{"time": round(c, 4), "width": round(w, 4)} for c, w in placed]
+            lid = blink_curve(syn.times, placed, syn.fps)
+            for j, c in enumerate(model.channels):
+                if c in BLINK_CHANNELS:
+                    np.maximum(out[:, j], lid, out=out[:, j])
+        cols.append(out)
+        names += list(model.channels)
+    if channels in ("visemes", "both"):
+        V = viseme_weights(model, rel[:, speech], syn.segments, syn.times, syn.inventory)
+        V[:, 1:] = np.clip(k * V[:, 1:], 0.0, 1.0)
+        V[:, 0] = np.clip(1.0 - V[:, 1:].sum(axis=1), 0.0, 1.0)
+        cols.append(V)
+        names += list(OCULUS_VISEMES)
+    return replace(syn, channels=tuple(names), driven=np.hstack(cols), extras=extras)
+
+
+def _scale_points(model: Model, W: np.ndarray, k: float) -> np.ndarray:
+    """Basis weights whose decoded points are ``neutral + k (points - neutral)`` (up to the
+    neutral face's residual off the basis)."""
+    if k == 1.0:
+        return W
+    w_n = np.linalg.lstsq(model.B.T, model.neutral - model.x0, rcond=None)[0]
+    return w_n + k * (np.asarray(W) - w_n)
+
+
+def viseme_poses(model: Model, speech: np.ndarray) -> np.ndarray:
+    """(15, S) neutral-relative pose of each Oculus viseme on the speech channels (row 0,
+    ``viseme_sil``, is 0). A class none of whose phones the model has takes the pose of a
+    stand-in phone (``animeme.visemes.substitute``); with none, its pose is 0."""
+    flat = model.inventories["phones"].flat
+    row = {p: i for i, p in enumerate(flat.keys)}
+    rel = np.clip(np.asarray(flat.mean) - model.neutral, 0.0, 1.0)[:, speech]
+    P = np.zeros((len(OCULUS_VISEMES), int(speech.sum())))
+    for v, name in enumerate(OCULUS_VISEMES[1:], start=1):
+        cls = name.removeprefix("viseme_")
+        members = [p for p, c in OCULUS.items() if c == cls]
+        have = [p for p in members if p in row]
+        if not have:
+            sub = substitute(members[0], set(row))
+            have = [sub] if sub is not None else []
+        if have:
+            n = np.array([max(int(flat.count[row[p]]), 1) for p in have], dtype=np.float64)
+            P[v] = (n[:, None] * rel[[row[p] for p in have]]).sum(axis=0) / n.sum()
+    return P
+
+
+def _labels(segments, times: np.ndarray, inventory: str = "phones") -> np.ndarray:
+    """(T,) index into OCULUS_VISEMES of the unit each frame time falls in (a viseme-scheme
+    unit counts as the first phone of the phone set it stands for)."""
+    ends = np.array([float(s["end"]) for s in segments])
+    own = np.minimum(np.searchsorted(ends, times, side="right"), len(segments) - 1)
+    index = {n.removeprefix("viseme_"): i for i, n in enumerate(OCULUS_VISEMES)}
+    phone_of = {}
+    scheme = SCHEMES.get(inventory.split(":", 1)[-1]) if inventory != "phones" else None
+    if scheme:
+        for p, label in scheme.items():
+            phone_of.setdefault(label, p)
+    cls = np.array([index[OCULUS.get(phone_of.get(s["phoneme"], s["phoneme"]), "sil")]
+                    for s in segments])
+    return cls[own]
+
+
+def viseme_weights(model: Model, Y: np.ndarray, segments, times: np.ndarray,
+                   inventory: str = "phones") -> np.ndarray:
+    """(T, 15) Oculus viseme weights (>= 0, each row summing to 1) of the neutral-relative
+    speech channels ``Y`` (T, S): per frame, min ||w P - y||^2 + beta ||w - e_label||^2 with
+    w >= 0 and sum w = 1 (a heavily weighted row; then normalised)."""
+    from scipy.optimize import nnls
+
+    P = viseme_poses(model, speech_mask(model))
+    n_vis = P.shape[0]
+    size = float(np.mean((P[1:] ** 2).sum(axis=1))) or 1.0
+    beta, rho = np.sqrt(VISEME_PRIOR * size), 100.0 * np.sqrt(size)
+    A = np.vstack([P.T, beta * np.eye(n_vis), rho * np.ones((1, n_vis))])    # (S + 16, 15)
+    lab = _labels(segments, times, inventory)
+    b = np.zeros(A.shape[0])
+    b[-1] = rho
+    out = np.empty((len(times), n_vis))
+    seen: dict = {}
+    for t in range(len(times)):
+        key = (lab[t], Y[t].tobytes())
+        w = seen.get(key)
+        if w is None:
+            b[:Y.shape[1]] = Y[t]
+            b[Y.shape[1]:-1] = 0.0
+            b[Y.shape[1] + lab[t]] = beta
+            w = nnls(A, b)[0]
+            w = seen[key] = w / max(w.sum(), 1e-12)
+        out[t] = w
+    return out
