@@ -8,8 +8,10 @@ Point models (millimetres, face frame), per utterance with frames and points poo
 
 then averaged over utterances. ``closure_rate`` pools P/B/M occurrences over the whole
 corpus: of those whose captured inner-lip gap closes below 1.5 mm within the phone, the share
-whose synthesis closes below 1.5 mm too. Weight models get ``rmse`` over channels (pooled
-per utterance, averaged). A figure that does not apply is ``None``.
+whose synthesis closes below 1.5 mm too. Weight models get ``rmse`` over all channels and
+``rmse_speech`` over the speech channels (``animeme.avatar.speech_mask``: the ones phones
+drive; the others are held at rest), each pooled per utterance, then averaged. A figure
+that does not apply is ``None``.
 
 References, reported beside the methods: ``basis`` (the captured frames projected onto the
 basis: the floor any synthesis in this basis has) and ``neutral`` (the rest face throughout).
@@ -21,6 +23,7 @@ from collections.abc import Callable, Sequence
 
 import numpy as np
 
+from animeme.avatar import speech_mask
 from animeme.errors import InvalidInput
 from animeme.phones import BILABIALS
 from animeme.basis import Basis, fit_weights
@@ -29,7 +32,7 @@ from animeme.model import Model
 from animeme.synthesis import METHODS, synthesize
 
 CLOSED_MM = 1.5
-FIGURES = ("gamma", "disp_error", "lip_disp_error", "lve_mm", "closure_rate", "rmse")
+FIGURES = ("gamma", "disp_error", "lip_disp_error", "lve_mm", "closure_rate", "rmse", "rmse_speech")
 
 
 def model_basis(model: Model) -> Basis:
@@ -52,7 +55,9 @@ def utterance_figures(model: Model, u: Utterance, Y: np.ndarray, meta: dict) -> 
     """Figures of one utterance (captured ``u.X`` vs synthesised channel values ``Y``, (T, C))
     and its closure records."""
     if model.kind == "weights":
-        return {"rmse": float(np.sqrt(np.mean((u.X - Y) ** 2)))}, []
+        sq = (u.X - Y) ** 2
+        return {"rmse": float(np.sqrt(np.mean(sq))),
+                "rmse_speech": float(np.sqrt(np.mean(sq[:, speech_mask(model)])))}, []
     P, Q = _pts(u.X), _pts(Y)
     neutral = model.neutral.reshape(-1, 3)
     origin = neutral.mean(axis=0)

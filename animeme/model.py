@@ -93,7 +93,17 @@ class Model:
             "phones": len(inv.phone.keys), "train_utterances": len(self.train_ids),
             "inventories": sorted(self.inventories), "synthetic": bool(self.meta.get("synthetic")),
             "created": self.created,
+            **({"avatar": self._avatar_info()} if self.avatar is not None else {}),
         }
+
+    def _avatar_info(self) -> dict:
+        av = self.avatar
+        return {"speech_channels": [c for c, s in zip(self.channels, av.speech) if s],
+                "threshold": av.threshold,
+                "channels": {c: {"rest": float(r), "explained": float(e), "role": why}
+                             for c, r, e, why in zip(self.channels, self.neutral, av.explained,
+                                                     av.reasons(self.channels))},
+                "blinks": av.blinks.to_dict() if av.blinks is not None else None}
 
 
 def freeze(model: Model) -> Model:

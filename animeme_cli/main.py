@@ -180,7 +180,7 @@ def cmd_evaluate(args) -> int:
 
 def format_table(result: dict) -> str:
     """A plain-text table of an evaluation result."""
-    cols = ("gamma", "disp_error", "lip_disp_error", "lve_mm", "closure_rate", "rmse")
+    cols = ("gamma", "disp_error", "lip_disp_error", "lve_mm", "closure_rate", "rmse", "rmse_speech")
     rows = [("method",) + cols]
     allm = dict(result["methods"]) | dict(result.get("references", {}))
     for m, f in allm.items():
@@ -199,14 +199,42 @@ def cmd_info(args) -> int:
                          default=float))
         return 0
     for k, v in info.items():
-        print(f"{k:>18}: {v}")
+        if k != "avatar":                        # one line per channel below
+            print(f"{k:>18}: {v}")
     inv = model.inventories["phones"]
     print(f"{'coverage':>18}: {len(inv.triphone.keys)} triphones "
           f"({int((inv.triphone.count >= 2).sum())} with >= 2), {len(inv.biphone.keys)} left "
           f"biphones ({int((inv.biphone.count >= 2).sum())} with >= 2), {len(inv.phone.keys)} phones")
     if model.meta.get("attribution"):
         print(f"{'attribution':>18}: {model.meta['attribution']}")
+    for line in _avatar_lines(model):
+        print(line)
     return 0
+
+
+def _avatar_lines(model) -> list[str]:
+    """A weights model's channels, one line each: its role (speech or rest, and why)."""
+    from animeme.avatar import speech_mask
+
+    if model.kind != "weights":
+        return []
+    av = model.avatar
+    if av is None:
+        speech = speech_mask(model)
+        return [f"{'channels':>18}: no avatar layer (built before it existed): "
+                f"{int(speech.sum())} non-eye/brow channels driven, no blinks"]
+    lines = [f"{'speech channels':>18}: {int(av.speech.sum())} of {len(model.channels)} "
+             f"(held-out R^2 >= {av.threshold:g}, never the eyes or brows); output is "
+             "clip(score - rest, 0, 1)"]
+    for c, rest, why in zip(model.channels, model.neutral, av.reasons(model.channels)):
+        lines.append(f"{c:>18}: rest {rest:.3f}, {why}")
+    b = av.blinks
+    if b is not None:
+        lines.append(f"{'blinks':>18}: {60 * b.rate_hz:.1f}/min (speaker range {60 * b.rate_lo:.1f}-"
+                     f"{60 * b.rate_hi:.1f}), half-height width {1000 * b.dur_median_s:.0f} ms median "
+                     f"(log sd {b.dur_log_sd:.2f}), {100 * b.pause_share:.0f} % in pauses; from "
+                     f"{b.n_blinks} blinks in {b.seconds:.0f} s of capture")
+    return lines
 
 
 def cmd_report(args) -> int:

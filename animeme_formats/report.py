@@ -48,22 +48,43 @@ def _points_table(res: dict) -> list[str]:
 
 
 def _weights_table(res: dict) -> list[str]:
-    lines = ["| method | RMSE (weights 0-1) |", "|---|---|"]
+    lines = ["| method | RMSE, speech channels (weights 0-1) | RMSE, all channels |", "|---|---|---|"]
     rows = list(res["methods"].items()) + list(res.get("references", {}).items())
     for m, f in rows:
         name = {"basis": "channels themselves (floor)", "neutral": "rest pose"}.get(m, m)
-        lines.append(f"| {name} | {_fmt(f['rmse'], digits=4)} |")
+        lines.append(f"| {name} | {_fmt(f.get('rmse_speech'), digits=4)} | {_fmt(f['rmse'], digits=4)} |")
     return lines
+
+
+def _speech_channels(model: Model) -> list[str]:
+    """The avatar layer of a weights model: which channels speech drives, and blinks."""
+    av = model.avatar
+    if model.kind != "weights" or av is None:
+        return []
+    names = [c for c, s in zip(model.channels, av.speech) if s]
+    out = [f"- speech channels ({len(names)} of {len(model.channels)}; held-out R^2 >= "
+           f"{av.threshold:g}, no eye or brow channel): {', '.join(names)}; every other channel "
+           "is held at the speaker's rest (`animeme info` gives each channel's R^2)"]
+    if av.blinks is not None:
+        b = av.blinks
+        out.append(f"- blinks measured on the capture: {b.n_blinks} in {b.seconds:.0f} s, "
+                   f"{60 * b.rate_hz:.1f} per minute (range {60 * b.rate_lo:.1f}-{60 * b.rate_hi:.1f} over "
+                   f"30 s windows), half-height width {1000 * b.dur_median_s:.0f} ms median, "
+                   f"{100 * b.pause_share:.0f} % peak in pauses")
+    return out
 
 
 def _ordering(res: dict) -> list[str]:
     f = res["methods"]
-    keys = ["gamma", "disp_error", "lip_disp_error", "lve_mm"] if res["kind"] == "points" else ["rmse"]
+    keys = ["gamma", "disp_error", "lip_disp_error", "lve_mm"] if res["kind"] == "points" else ["rmse_speech", "rmse"]
     out = []
     for k in keys:
-        if all(m in f for m in ("cstv", "citv", "flat", "dominance")):
+        if all(m in f and f[m].get(k) is not None for m in ("cstv", "citv", "flat", "dominance")):
             ok = f["cstv"][k] < f["citv"][k] < f["flat"][k] and f["cstv"][k] < f["dominance"][k]
             out.append(f"- {k}: cstv < citv < flat and cstv < dominance: **{'yes' if ok else 'NO'}**")
+            if k == "rmse_speech":
+                ok = ok and f["flat"][k] < f["dominance"][k]
+                out.append(f"- {k}: cstv < citv < flat < dominance: **{'yes' if ok else 'NO'}**")
     if res["kind"] == "points" and f.get("cstv", {}).get("closure_rate") is not None:
         c = f["cstv"]["closure_rate"]
         others = max(f[m]["closure_rate"] or 0 for m in f if m != "cstv")
@@ -156,7 +177,7 @@ def write_report(pairs: Sequence[tuple[Model, Corpus]], out_dir: str | Path,
         if tg:
             lines += ["Targets of issue 3 for cstv on the held-out split:", ""] + tg + [""]
         lines += ["Parameters chosen at build time on held-out *training* utterances (never on these):", ""]
-        lines += _choices(model) + [""]
+        lines += _choices(model) + _speech_channels(model) + [""]
         lines += [f"![Figure 1 analogue for {model.name}]({fig.name})", "",
                   f"*Figure 1 analogue: {'basis weight 0' if model.kind == 'points' else model.channels[dim]} "
                   f"over held-out utterance {u.id} (\"{u.transcript}\"), captured against each method.*", ""]

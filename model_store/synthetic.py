@@ -210,7 +210,7 @@ def _upper_face(rng: np.random.Generator, jaw: np.ndarray, fps: float) -> np.nda
     n = jaw.size
     t = np.arange(n) / fps
     lid = np.zeros(n)
-    c = rng.uniform(0, 1 / FACE_BLINK_HZ)
+    c = -10.0 / FACE_BLINK_HZ                      # started long before: stationary at 0
     while c < t[-1] + 1:
         lid = np.maximum(lid, np.exp(-0.5 * ((t - c) / (FACE_BLINK_S / 2.355)) ** 2))
         c += rng.gamma(2.0, 0.5 / FACE_BLINK_HZ)

@@ -91,3 +91,16 @@ def builtin_dir(tmp_path_factory) -> Path:
     save_model(build_untuned(synthetic_corpus(60, seed=4, kind="weights"), name="grid-s1-arkit"),
                d / "grid-s1-arkit.h5")
     return d
+
+
+@pytest.fixture(scope="session")
+def synthetic_face_model():
+    """An untuned weights model of the SYNTHETIC virtual speaker with an upper face
+    (``synthetic_corpus(face=True)``) and its avatar layer learned as ``build`` learns it."""
+    from animeme.assemble import assemble, prepare
+    from animeme.build import learn_avatar
+    from model_store.synthetic import synthetic_corpus
+
+    prep = prepare(synthetic_corpus(80, seed=21, kind="weights", face=True))
+    prep.avatar = learn_avatar(prep)
+    return assemble(prep, name="syn-face")

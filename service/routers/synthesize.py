@@ -75,6 +75,9 @@ async def synthesize(req: SynthesisRequest, rt: RuntimeDep, _: SynthesizeScope) 
         ref, model = rt.registry.load(req.model)  # resolved once; the ref pins the version
     except ModelNotFound as e:
         raise InvalidInput(str(e)) from None  # bad content of the request: 422
+    from animeme.drive import check_options  # the model (numpy) is loaded by now
+
+    check_options(model, req.blinks, req.seed, req.intensity, req.channels)  # 422 before any job
     params = req.model_dump(exclude={"wait_s", "text", "engine", "voice"})
     params["model"] = ref
     if req.text is not None:
