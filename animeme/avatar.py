@@ -33,7 +33,7 @@ SPEECH_R2 = 0.1            # held-out share of a channel's variance the phones m
 BLINK_HEIGHT = 0.25        # a captured blink rises this much above its utterance's median
 RATE_WINDOW_S = 30.0       # the rate range: 10th-90th percentile over windows this long
 SNAP_S = 0.6               # a blink moves into a pause this close (s)
-MIN_GAP_S = 0.4            # between two blinks (s)
+MIN_GAP_S = 0.25           # between two blinks' peaks (s)
 DURATION_S = (0.08, 0.5)   # blink half-height width bounds (s)
 
 
@@ -97,9 +97,18 @@ class AvatarLayer:
 
 def choose_speech(channels: Sequence[str], explained: np.ndarray,
                   threshold: float = SPEECH_R2) -> np.ndarray:
-    """(C,) bool: explained >= threshold and not an upper-face channel."""
-    ok = np.nan_to_num(np.asarray(explained, dtype=np.float64), nan=-np.inf) >= threshold
-    return ok & ~np.array([is_upper_face(c) for c in channels], dtype=bool)
+    """(C,) bool: not an upper-face channel, and explained >= threshold, a ``...Left`` /
+    ``...Right`` pair judged together on its mean (an avatar does not smile on one side
+    because one side's tracking was noisier)."""
+    r2 = np.nan_to_num(np.asarray(explained, dtype=np.float64), nan=-np.inf)
+    index = {c: j for j, c in enumerate(channels)}
+    score = r2.copy()
+    for j, c in enumerate(channels):
+        for a, b in (("Left", "Right"), ("Right", "Left")):
+            k = index.get(c[:-len(a)] + b) if c.endswith(a) else None
+            if k is not None and np.isfinite(r2[j]) and np.isfinite(r2[k]):
+                score[j] = 0.5 * (r2[j] + r2[k])
+    return (score >= threshold) & ~np.array([is_upper_face(c) for c in channels], dtype=bool)
 
 
 def speech_mask(model) -> np.ndarray:
@@ -198,29 +207,30 @@ def blink_times(stats: BlinkStats, duration: float, segments: Sequence[dict],
                 seed: int) -> list[tuple[float, float]]:
     """Seeded blinks over [0, duration]: (peak time, half-height width) each.
 
-    Intervals are gamma-distributed (shape 2) with the speaker's mean ``1 / rate_hz``; a
-    blink within ``SNAP_S`` of a pause moves into it (the pause point nearest to it, at
-    least half a blink inside the pause); blinks closer than ``MIN_GAP_S`` are dropped;
-    widths are the speaker's log-normal. The same (stats, duration, segments, seed) give the
-    same blinks.
+    Intervals are ``MIN_GAP_S`` plus a gamma (shape 2), so their mean is the speaker's
+    ``1 / rate_hz`` (the process starts well before 0, so the first blink is as likely
+    anywhere). A blink within ``SNAP_S`` of a pause moves into it (the pause point nearest
+    to it, at least half a blink inside), unless that brings it closer than ``MIN_GAP_S`` to
+    the previous one; widths are the speaker's log-normal. The same (stats, duration,
+    segments, seed) give the same blinks.
     """
     rng = np.random.default_rng(seed)
     if stats.rate_hz <= 0 or duration <= 0:
         return []
-    mean = 1.0 / stats.rate_hz
+    mean = max(1.0 / stats.rate_hz, 2 * MIN_GAP_S)
     pauses = _pauses(segments, duration)
-    t = rng.uniform(0.0, mean)                          # a stationary-ish first blink
+    t = -20.0 * mean
     out: list[tuple[float, float]] = []
     while t < duration:
         w = float(np.clip(np.exp(np.log(stats.dur_median_s) + stats.dur_log_sd * rng.standard_normal()),
                           *DURATION_S))
-        c = _snap(t, w, pauses)
-        lo, hi = w, duration - w                        # the whole blink inside the utterance
-        if lo <= hi:
-            c = float(np.clip(c, lo, hi))
-            if not out or c - out[-1][0] >= MIN_GAP_S:
-                out.append((c, w))
-        t += rng.gamma(2.0, mean / 2.0)
+        if t >= 0.0 and w <= duration - w:
+            for c in (_snap(t, w, pauses), t):
+                c = float(np.clip(c, w, duration - w))       # the whole blink inside
+                if not out or c - out[-1][0] >= MIN_GAP_S:
+                    out.append((c, w))
+                    break
+        t += MIN_GAP_S + rng.gamma(2.0, (mean - MIN_GAP_S) / 2.0)
     return out
 
 

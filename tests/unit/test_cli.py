@@ -40,3 +40,36 @@ def test_errors_are_one_line_exit_2(tmp_path, capsys):
     assert main(["synthesize", "--model", str(tmp_path / "none.h5"), "--phonemes", str(p)]) == 2
     err = capsys.readouterr().err
     assert "animeme: error:" in err and "none.h5" in err
+
+
+def test_synthesize_avatar_flags(tmp_path, capsys, synthetic_face_model):
+    import csv
+    import json
+
+    from animeme.visemes import OCULUS_VISEMES
+    from model_store.format import save_model
+
+    model = save_model(synthetic_face_model, tmp_path / "face.h5")
+    p = tmp_path / "p.json"
+    p.write_text(json.dumps({"phonemes": [{"phoneme": "SIL", "start": 0, "end": 0.3},
+                                          {"phoneme": "AA", "start": 0.3, "end": 2.5},
+                                          {"phoneme": "SIL", "start": 2.5, "end": 5.0}]}))
+    out = tmp_path / "v.csv"
+    assert main(["synthesize", "--model", str(model), "--phonemes", str(p), "--channels", "visemes",
+                 "--intensity", "0.5", "-o", str(out)]) == 0
+    rows = list(csv.reader(out.read_text().splitlines()))
+    assert rows[0] == ["time", *OCULUS_VISEMES]
+    docs = []
+    for k, flags in enumerate((["--seed", "5"], ["--seed", "5"], ["--no-blinks"])):
+        doc = tmp_path / f"c{k}.json"
+        assert main(["synthesize", "--model", str(model), "--phonemes", str(p), "-o", str(doc), *flags]) == 0
+        docs.append(json.loads(doc.read_text()))
+    assert docs[0]["drive"]["blinks"] and docs[0]["frames"] == docs[1]["frames"]   # seeded
+    assert docs[2]["drive"]["blinks"] == []
+    assert main(["synthesize", "--model", str(model), "--phonemes", str(p), "--intensity", "3"]) == 2
+    assert "`intensity`" in capsys.readouterr().err
+    assert main(["info", str(model)]) == 0
+    info = capsys.readouterr().out
+    assert "speech channels: 8 of 12" in info
+    assert "eyeLookDownLeft: rest" in info and "upper face: rest" in info
+    assert "blinks:" in info and "/min" in info

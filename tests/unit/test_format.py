@@ -75,3 +75,22 @@ def test_missing_dataset_and_wrong_version(synthetic_model, tmp_path):
 def test_save_is_atomic_and_leaves_no_temp(synthetic_model, tmp_path):
     save_model(synthetic_model, tmp_path / "m.h5")
     assert [p.name for p in tmp_path.iterdir()] == ["m.h5"]
+
+
+def test_avatar_layer_round_trips_and_is_optional(synthetic_face_model, tmp_path):
+    path = save_model(synthetic_face_model, tmp_path / "face.h5")
+    m = load_model(path)
+    a, b = synthetic_face_model.avatar, m.avatar
+    assert np.array_equal(a.speech, b.speech) and a.speech.dtype == b.speech.dtype == bool
+    np.testing.assert_array_equal(a.explained, b.explained)      # NaN where constant
+    assert b.blinks == a.blinks and b.threshold == a.threshold
+    assert not b.speech.flags.writeable
+    with h5py.File(path, "a") as f:                           # a file from before the layer
+        del f["avatar"]
+    assert load_model(path).avatar is None
+    path = save_model(synthetic_face_model, tmp_path / "bad.h5")
+    with h5py.File(path, "a") as f:
+        del f["avatar/speech"]
+        f["avatar/speech"] = np.ones(3, dtype=np.int8)
+    with pytest.raises(ModelFormatError, match="avatar shapes"):
+        load_model(path)
