@@ -14,10 +14,13 @@ Weights models (``animeme.avatar`` holds what the build learned):
 **Visemes from the same synthesis.** Each viseme class has a pose: the count-weighted mean,
 over the model's phones of that class (``animeme.visemes.OCULUS``), of the phone's flat mean
 made neutral-relative on the speech channels; ``viseme_sil`` is the rest (0). Per frame the
-weights ``w`` (15, >= 0, summing to 1) are the non-negative least-squares fit of the frame's
-neutral-relative speech channels by the poses, with a small pull (``VISEME_PRIOR``) toward the
-class of the phone the frame is in (poses of some classes are alike, e.g. DD and nn; the pull
-decides between them). So the visemes move as the solved trajectory does, coarticulation
+weights ``w`` (15, >= 0, summing to 1) are the least-squares fit of the frame's
+neutral-relative speech channels by the poses over the simplex, non-zero only on
+``viseme_sil`` and the classes of the frame's phone and its two neighbours (coarticulation
+spans them; a viseme two phones away would fit tracker noise), with a small pull
+(``VISEME_PRIOR``) toward the frame's own class (poses of some classes are alike, e.g. DD
+and nn; the pull decides between them). ``simplex_qp`` solves the <= 4-variable problems
+exactly, all frames at once. So the visemes move as the solved trajectory does, coarticulation
 included. ``intensity`` scales the 14 speaking visemes (each clipped to 1) and ``viseme_sil``
 takes what is left of 1 (0 if nothing is).
 
@@ -145,47 +148,90 @@ def viseme_poses(model: Model, speech: np.ndarray) -> np.ndarray:
     return P
 
 
-def _labels(segments, times: np.ndarray, inventory: str = "phones") -> np.ndarray:
-    """(T,) index into OCULUS_VISEMES of the unit each frame time falls in (a viseme-scheme
-    unit counts as the first phone of the phone set it stands for)."""
-    ends = np.array([float(s["end"]) for s in segments])
-    own = np.minimum(np.searchsorted(ends, times, side="right"), len(segments) - 1)
+def _classes(segments, inventory: str = "phones") -> np.ndarray:
+    """(L,) index into OCULUS_VISEMES of each segment's unit (a viseme-scheme unit counts as
+    the first phone of the phone set it stands for)."""
     index = {n.removeprefix("viseme_"): i for i, n in enumerate(OCULUS_VISEMES)}
-    phone_of = {}
+    phone_of: dict[str, str] = {}
     scheme = SCHEMES.get(inventory.split(":", 1)[-1]) if inventory != "phones" else None
     if scheme:
         for p, label in scheme.items():
             phone_of.setdefault(label, p)
-    cls = np.array([index[OCULUS.get(phone_of.get(s["phoneme"], s["phoneme"]), "sil")]
-                    for s in segments])
-    return cls[own]
+    return np.array([index[OCULUS.get(phone_of.get(s["phoneme"], s["phoneme"]), "sil")]
+                     for s in segments])
 
 
 def viseme_weights(model: Model, Y: np.ndarray, segments, times: np.ndarray,
                    inventory: str = "phones") -> np.ndarray:
     """(T, 15) Oculus viseme weights (>= 0, each row summing to 1) of the neutral-relative
-    speech channels ``Y`` (T, S): per frame, min ||w P - y||^2 + beta ||w - e_label||^2 with
-    w >= 0 and sum w = 1 (a heavily weighted row; then normalised)."""
-    from scipy.optimize import nnls
+    speech channels ``Y`` (T, S).
 
+    Per frame, ``min ||w P - y||^2 + beta ||w - e_c||^2`` over the simplex, with w non-zero
+    only on ``viseme_sil`` and the classes of the frame's phone (c) and of its two
+    neighbours: the visemes blend as the solved trajectory moves between them.
+    """
     P = viseme_poses(model, speech_mask(model))
     n_vis = P.shape[0]
-    size = float(np.mean((P[1:] ** 2).sum(axis=1))) or 1.0
-    beta, rho = np.sqrt(VISEME_PRIOR * size), 100.0 * np.sqrt(size)
-    A = np.vstack([P.T, beta * np.eye(n_vis), rho * np.ones((1, n_vis))])    # (S + 16, 15)
-    lab = _labels(segments, times, inventory)
-    b = np.zeros(A.shape[0])
-    b[-1] = rho
-    out = np.empty((len(times), n_vis))
-    seen: dict = {}
-    for t in range(len(times)):
-        key = (lab[t], Y[t].tobytes())
-        w = seen.get(key)
-        if w is None:
-            b[:Y.shape[1]] = Y[t]
-            b[Y.shape[1]:-1] = 0.0
-            b[Y.shape[1] + lab[t]] = beta
-            w = nnls(A, b)[0]
-            w = seen[key] = w / max(w.sum(), 1e-12)
-        out[t] = w
-    return out
+    beta = VISEME_PRIOR * (float(np.mean((P[1:] ** 2).sum(axis=1))) or 1.0)
+    H = P @ P.T + beta * np.eye(n_vis)                  # 1/2 w H w - g w, the same objective
+    cls = _classes(segments, inventory)
+    ends = np.array([float(s["end"]) for s in segments])
+    own = np.minimum(np.searchsorted(ends, times, side="right"), len(segments) - 1)
+    G = Y @ P.T
+    G[np.arange(len(times)), cls[own]] += beta
+    L = len(cls)
+    nb = np.stack([cls[np.maximum(np.arange(L) - 1, 0)], cls, cls[np.minimum(np.arange(L) + 1, L - 1)]],
+                  axis=1)
+    slots = np.zeros((L, 4), dtype=int)                 # sil, then the distinct others
+    used = np.ones((L, 4), dtype=bool)
+    for i in range(L):
+        rest = sorted(set(nb[i].tolist()) - {0})
+        slots[i, 1:1 + len(rest)] = rest
+        used[i, 1 + len(rest):] = False
+    V, U = slots[own], used[own]                        # (T, 4) per frame
+    rows = np.arange(len(times))[:, None]
+    Wv = simplex_qp(H[V[:, :, None], V[:, None, :]], G[rows, V], U)
+    W = np.zeros((len(times), n_vis))
+    np.add.at(W, (np.broadcast_to(rows, V.shape), V), np.where(U, Wv, 0.0))
+    return W
+
+
+def simplex_qp(H: np.ndarray, G: np.ndarray, used: np.ndarray | None = None) -> np.ndarray:
+    """Per row t, ``argmin_w 1/2 w H_t w - g_t w`` s.t. ``w >= 0``, ``sum w = 1`` over the
+    row's used variables (a few: n <= ~6). Every non-empty support F is solved by its KKT
+    system ``[[H_FF, 1], [1^T, 0]] [w_F; nu] = [g_F; 1]`` for all rows at once, and each row
+    takes the feasible (w_F >= 0) candidate of least objective, which is the optimum (H
+    positive definite: the optimum is unique and its own support is one of the candidates).
+
+    Parameters
+    ----------
+    H : (T, n, n) symmetric positive definite (on the used variables) per row.
+    G : (T, n) linear terms.
+    used : (T, n) bool, the row's variables (default all); the others are 0.
+
+    Returns
+    -------
+    W : (T, n), rows on the simplex.
+    """
+    T, n = G.shape
+    used = np.ones((T, n), dtype=bool) if used is None else used
+    best, W = np.full(T, np.inf), np.zeros((T, n))
+    for mask in range(1, 2 ** n):
+        f = np.array([j for j in range(n) if mask >> j & 1])
+        ok = used[:, f].all(axis=1)
+        if not ok.any():
+            continue
+        r = np.flatnonzero(ok)
+        k = f.size
+        K = np.zeros((r.size, k + 1, k + 1))
+        K[:, :k, :k] = H[r][:, f][:, :, f]
+        K[:, :k, k] = K[:, k, :k] = 1.0
+        g = G[r][:, f]
+        sol = np.linalg.solve(K, np.concatenate([g, np.ones((r.size, 1))], axis=1)[:, :, None])[:, :k, 0]
+        obj = 0.5 * np.einsum("ti,tij,tj->t", sol, K[:, :k, :k], sol) - np.einsum("ti,ti->t", g, sol)
+        take = (sol.min(axis=1) >= -1e-12) & (obj < best[r])
+        t = r[take]
+        best[t] = obj[take]
+        W[t] = 0.0
+        W[np.ix_(t, f)] = np.maximum(sol[take], 0.0)
+    return W

@@ -206,3 +206,25 @@ def test_points_intensity_scales_the_displacement_from_neutral(synthetic_model, 
     assert np.ptp(v0, axis=0).max() < 1e-3                               # 0: one still face
     assert np.abs(v0[0] - synthetic_model.neutral).max() < 0.5           # ... near the neutral
 
+
+
+def test_simplex_qp_is_the_constrained_optimum() -> None:
+    """Against scipy's NNLS on the same objective (H = R^T R, the sum held by a heavy row)."""
+    from scipy.optimize import nnls
+
+    from animeme.drive import simplex_qp
+
+    rng = np.random.default_rng(0)
+    A = rng.normal(size=(8, 4))
+    H = A.T @ A + 0.01 * np.eye(4)
+    G = rng.normal(size=(200, 4))
+    used = np.ones((200, 4), dtype=bool)
+    used[100:, 3] = False                                   # these rows have 3 variables
+    W = simplex_qp(np.broadcast_to(H, (200, 4, 4)), G, used)
+    for t in range(200):
+        k = 4 if t < 100 else 3
+        Rk = np.linalg.cholesky(H[:k, :k]).T
+        ref = nnls(np.vstack([Rk, 1e4 * np.ones((1, k))]), np.r_[np.linalg.solve(Rk.T, G[t, :k]), 1e4])[0]
+        np.testing.assert_allclose(W[t, :k], ref, atol=1e-6)
+    assert np.all(W[100:, 3] == 0.0) and np.all(W >= 0.0)
+    np.testing.assert_allclose(W.sum(axis=1), 1.0, atol=1e-12)
