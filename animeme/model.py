@@ -2,9 +2,10 @@
 
 ``Model`` holds the basis (``x0``, ``B``, bounds), the rest face, the per-dimension weight
 variance, the context tables of every unit inventory (``phones`` and ``visemes:SCHEME``), the
-synthesis parameters (a frozen ``Params``), the training utterance ids, free metadata and, for
-a points model, its face frame (``animeme.frame.Frame``: the neutral template and the stable
-points of its training corpus's head alignment; None for weights and for older files).
+synthesis parameters (a frozen ``Params``), the training utterance ids, free metadata; for a
+points model, its face frame (``animeme.frame.Frame``: the neutral template and the stable
+points of its training corpus's head alignment; None for weights and for older files); and,
+for a weights model, what driving an avatar needs (``AvatarLayer``: speech channels, blinks).
 Its arrays are read-only once ``freeze``d (``assemble`` and ``load_model`` both freeze).
 """
 
@@ -18,6 +19,7 @@ import numpy as np
 
 from animeme.animemes import Inventory
 from animeme.frame import Frame
+from animeme.avatar import AvatarLayer
 from animeme.params import Params
 
 
@@ -41,6 +43,7 @@ class Model:
     meta: Mapping = field(default_factory=dict)
     created: str = ""
     frame: Frame | None = None
+    avatar: AvatarLayer | None = None   # weights models: speech channels, blinks (animeme.avatar)
 
     @property
     def n_basis(self) -> int:
@@ -94,7 +97,17 @@ class Model:
             "phones": len(inv.phone.keys), "train_utterances": len(self.train_ids),
             "inventories": sorted(self.inventories), "synthetic": bool(self.meta.get("synthetic")),
             "created": self.created,
+            **({"avatar": self._avatar_info()} if self.avatar is not None else {}),
         }
+
+    def _avatar_info(self) -> dict:
+        av = self.avatar
+        return {"speech_channels": [c for c, s in zip(self.channels, av.speech) if s],
+                "threshold": av.threshold,
+                "channels": {c: {"rest": float(r), "explained": float(e), "role": why}
+                             for c, r, e, why in zip(self.channels, self.neutral, av.explained,
+                                                     av.reasons(self.channels))},
+                "blinks": av.blinks.to_dict() if av.blinks is not None else None}
 
 
 def freeze(model: Model) -> Model:
@@ -103,4 +116,7 @@ def freeze(model: Model) -> Model:
         getattr(model, f).setflags(write=False)
     if model.frame is not None:
         model.frame.template.setflags(write=False)
+    if model.avatar is not None:
+        model.avatar.speech.setflags(write=False)
+        model.avatar.explained.setflags(write=False)
     return model

@@ -110,6 +110,9 @@ async def _synthesize(req: SynthesisRequest, rt: Runtime, caller, audio: bytes |
         ref, model = rt.registry.load(req.model)  # resolved once; the ref pins the version
     except ModelNotFound as e:
         raise InvalidInput(str(e)) from None  # bad content of the request: 422
+    from animeme.drive import check_options  # the model (numpy) is loaded by now
+
+    check_options(model, req.blinks, req.seed, req.intensity, req.channels)  # 422 before any job
     params = req.model_dump(exclude={"wait_s", "text", "engine", "voice", "audio", "transcript"})
     params["model"] = ref
     if req.text is not None or audio is not None:
