@@ -1,6 +1,9 @@
 // Drive the demo page in real headless Chromium (Debian's /usr/bin/chromium through
 // playwright-core; no browser download) and print one JSON object of observations on stdout.
-// Usage: node tests/demo/drive.mjs URL AVATAR.glb ARTIFACT_DIR
+// Usage: node tests/demo/drive.mjs URL AVATARS.json ARTIFACT_DIR
+// AVATARS.json: {"main": path, "long": sentence, "others": {file name: path}}: the main avatar is
+// dropped and watched while it speaks; the others (compressed, viseme-only, VRM) are dropped one
+// after the other and their bound curves scrubbed.
 // The assertions live in tests/demo/test_demo_page.py; this script only looks and records.
 
 import fs from 'node:fs';
@@ -8,11 +11,18 @@ import os from 'node:os';
 import path from 'node:path';
 import { chromium } from 'playwright-core';
 
-const [url, avatarPath, artifacts] = process.argv.slice(2);
+const [url, avatarsJson, artifacts] = process.argv.slice(2);
+const avatars = JSON.parse(fs.readFileSync(avatarsJson, 'utf8'));
 fs.mkdirSync(artifacts, { recursive: true });
 const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), 'animeme-chromium-'));
 const out = { phases: {}, console: [], pageErrors: [], failedRequests: [] };
 let phase = 'load';
+const started = Date.now();
+out.timing = {};
+const mark = (name) => {
+  out.timing[phase] = (Date.now() - started) / 1000;
+  phase = name;
+};
 
 const context = await chromium.launchPersistentContext(userDataDir, {
   executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
@@ -85,7 +95,7 @@ try {
   }));
 
   // 2. Speak: one face, its weights animation moves, the curves are drawn.
-  phase = 'speak';
+  mark('speak');
   await page.fill('#text', "Don't be afraid, the bear is friendly.");
   await page.click('#speak');
   const speak = await sampleWhilePlaying(page, ['a']);
@@ -113,7 +123,7 @@ try {
   out.phases.speak.error = await page.evaluate(() => window.animemeDemo.lastError);
 
   // 3. Side by side: cstv and flat on the same sentence.
-  phase = 'compare';
+  mark('compare');
   await page.check('#compare');
   await page.click('#speak');
   const compare = await sampleWhilePlaying(page, ['a', 'b']);
@@ -138,7 +148,7 @@ try {
     }
   }, { b64, name, type });
   const lastError = () => page.evaluate(() => window.animemeDemo.lastError);
-  phase = 'bad-drop';
+  mark('bad-drop');
   out.phases.badDrop = {};
   await drop(Buffer.from('not a model').toString('base64'), 'notes.txt', 'text/plain');
   await page.waitForFunction(() => window.animemeDemo.lastError, null, { timeout: 10000 });
@@ -147,8 +157,8 @@ try {
   await page.waitForFunction(() => (window.animemeDemo.lastError || '').includes('broken.glb'), null, { timeout: 10000 });
   out.phases.badDrop.glb = await lastError();
 
-  phase = 'avatar';
-  await drop(fs.readFileSync(avatarPath).toString('base64'), 'my-avatar.glb', 'model/gltf-binary');
+  mark('avatar');
+  await drop(fs.readFileSync(avatars.main).toString('base64'), 'my-avatar.glb', 'model/gltf-binary');
   await page.waitForFunction(() => window.animemeDemo.avatar.name === 'my-avatar.glb', null, { timeout: 20000 });
   // Sample the avatar by target name, mid-playback take the screenshot.
   const avatar = await page.evaluate(async () => {
@@ -167,24 +177,109 @@ try {
       await new Promise((r) => requestAnimationFrame(r));
       samples.push({ t: d.clock.t, byName: Object.fromEntries(keyed.map(([k, m, i]) => [k, m.morphTargetInfluences[i]])) });
     }
-    return { state: d.state, error: d.lastError, names, matched: d.avatar.matched, channels: d.avatar.channels, unmatched: d.avatar.unmatched, samples };
+    return { state: d.state, error: d.lastError, names, matched: d.avatar.matched, channels: d.avatar.channels, unmatched: d.avatar.unmatched, mode: d.avatar.mode, via: d.avatar.via, samples };
   });
   const ranges = {};
   for (const n of avatar.names || []) {
     const col = avatar.samples.map((s) => s.byName[n]);
     ranges[n] = col.length ? Math.max(...col) - Math.min(...col) : 0;
   }
-  out.phases.avatar = { state: avatar.state, error: avatar.error, names: avatar.names, matched: avatar.matched, channels: avatar.channels, unmatched: avatar.unmatched, n: avatar.samples.length, ranges };
+  out.phases.avatar = { state: avatar.state, error: avatar.error, names: avatar.names, matched: avatar.matched, channels: avatar.channels, unmatched: avatar.unmatched, mode: avatar.mode, via: avatar.via, n: avatar.samples.length, ranges };
 
   // A screenshot of all three faces mid-sentence: replay and grab it near the middle.
-  phase = 'screenshot';
+  mark('screenshot');
   await page.click('#replay');
   await page.waitForFunction(() => window.animemeDemo.state === 'playing' && window.animemeDemo.clock.t > 0.6, null, { timeout: 20000 });
   await page.screenshot({ path: path.join(artifacts, 'demo.png'), fullPage: true });
   await page.waitForFunction(() => window.animemeDemo.state !== 'playing', null, { timeout: 20000 });
 
+  // The page's avatar controls on a long sentence (so that it has blinks): each change asks the
+  // service for the avatar's curves again; the bound curves are scrubbed over their whole length.
+  const drives = () => page.evaluate(() => window.animemeDemo.avatarDrives);
+  const afterDrive = async (before, timeout = 60000) => {
+    await page.waitForFunction((n) => {
+      const d = window.animemeDemo;
+      return d.state === 'error' || (d.avatarDrives > n && d.state === 'playing');
+    }, before, { timeout });
+    return scrub();
+  };
+  const scrub = () => page.evaluate(() => {
+    const d = window.animemeDemo;
+    const view = d.panels.avatar.view;
+    const keyed = view.meshes.flatMap((m) => Object.entries(m.morphTargetDictionary).map(([n, i]) => [`${m.name}/${n}`, m, i]));
+    const max = {};
+    const min = {};
+    const N = 600;
+    for (let s = 0; s <= N; s++) {
+      view.setTime((view.duration * s) / N);
+      for (const [k, m, i] of keyed) {
+        const v = m.morphTargetInfluences[i];
+        max[k] = Math.max(max[k] ?? -Infinity, v);
+        min[k] = Math.min(min[k] ?? Infinity, v);
+      }
+    }
+    const map = view.meshes[0].material && view.meshes[0].material.map;
+    return {
+      state: d.state, error: d.lastError, name: d.avatar.name, mode: d.avatar.mode, via: d.avatar.via,
+      matched: d.avatar.matched, channels: d.avatar.channels, targets: d.avatar.targets,
+      expressions: d.avatar.expressions, extensions: d.avatar.extensions, duration: view.duration, max, min,
+      texture: map ? { compressed: Boolean(map.isCompressedTexture), width: map.image && map.image.width, mipmaps: map.mipmaps ? map.mipmaps.length : 0 } : null,
+      sub: document.querySelector('#view-avatar .sub').textContent,
+    };
+  });
+  mark('controls');
+  out.phases.controls = {};
+  let n0 = await drives();
+  await page.fill('#text', avatars.long);
+  await page.click('#speak');
+  out.phases.controls.auto = await afterDrive(n0);
+  n0 = await drives();
+  await page.selectOption('#avatar-drive', 'arkit');
+  out.phases.controls.arkit = await afterDrive(n0);
+  n0 = await drives();
+  await page.evaluate(() => {
+    const el = document.querySelector('#intensity');
+    el.value = '0.5';
+    el.dispatchEvent(new Event('input', { bubbles: true }));
+    el.dispatchEvent(new Event('change', { bubbles: true }));
+  });
+  out.phases.controls.half = await afterDrive(n0);
+  out.phases.controls.half.label = await page.textContent('#intensity-value');
+  n0 = await drives();
+  await page.evaluate(() => {
+    document.querySelector('#intensity').value = '1';
+  });
+  await page.uncheck('#blinks');
+  out.phases.controls.noBlinks = await afterDrive(n0);
+  n0 = await drives();
+  await page.check('#blinks');
+  await afterDrive(n0);
+  n0 = await drives();
+  await page.selectOption('#avatar-drive', 'auto');
+  await afterDrive(n0);
+
+  // Other avatars, dropped one after the other on the same sentence: compressed, viseme-only, VRM.
+  mark('avatars');
+  out.phases.avatars = {};
+  for (const [name, file] of Object.entries(avatars.others)) {
+    n0 = await drives();
+    await drop(fs.readFileSync(file).toString('base64'), name, 'model/gltf-binary');
+    try {
+      await page.waitForFunction(({ name, n }) => {
+        const d = window.animemeDemo;
+        return (d.state === 'error' && (d.lastError || '').includes(name)) || (d.avatar.name === name && d.avatarDrives > n && d.state === 'playing');
+      }, { name, n: n0 }, { timeout: 60000 });
+      out.phases.avatars[name] = await page.evaluate(() => window.animemeDemo.state) === 'error'
+        ? { state: 'error', error: await lastError() }
+        : await scrub();
+    } catch (e) {
+      out.phases.avatars[name] = { state: 'timeout', error: String(e), lastError: await lastError() };
+    }
+    if (/ktx2|vrm1/.test(name)) await page.locator('#view-avatar').screenshot({ path: path.join(artifacts, `avatar-${name}.png`) });
+  }
+
   // 5. An API error is shown in words: an unknown model.
-  phase = 'error';
+  mark('error');
   await page.uncheck('#compare');
   await page.evaluate(() => {
     const sel = document.querySelector('#model');
@@ -200,7 +295,7 @@ try {
   await page.screenshot({ path: path.join(artifacts, 'demo-error.png') });
 
   // 6. Through the job queue: `?wait_s=0` makes every request a job (202, then polling).
-  phase = 'queue';
+  mark('queue');
   await page.goto(`${url}?wait_s=0`, { waitUntil: 'load' });
   await page.waitForFunction(() => window.animemeDemo && window.animemeDemo.state === 'ready', null, { timeout: 20000 });
   await page.fill('#text', 'Hello world.');
@@ -211,6 +306,7 @@ try {
 } catch (e) {
   out.crash = String(e && e.stack ? e.stack : e);
 } finally {
+  mark('end');
   await context.close();
   fs.rmSync(userDataDir, { recursive: true, force: true });
 }

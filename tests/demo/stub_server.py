@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).parent))
-from glb_fixtures import ARKIT_TARGETS, face_glb  # noqa: E402  (the ARKit names)
+from glb_fixtures import ARKIT_TARGETS, VISEMES, face_glb  # noqa: E402  (the ARKit names)
 
 STATIC = Path(__file__).resolve().parents[2] / "service" / "static"
 MODELS = [
@@ -110,10 +110,20 @@ class Handler(SimpleHTTPRequestHandler):
         arkit = model == "grid-s1-arkit"
         n = len(ARKIT_TARGETS) if arkit else 6
         t, W, segs = _curves(req.get("text", ""), req.get("fps", 60), req.get("method", "cstv"), n)
+        channels = list(ARKIT_TARGETS) if arkit else [f"b{i}" for i in range(n)]
+        if arkit:  # the avatar fields of a weights model, roughly: intensity, one blink, visemes
+            W = np.clip(W * float(req.get("intensity", 1.0)), 0, 1)
+            blink = np.exp(-(((t - 0.5 * t[-1]) / 0.06) ** 2)) if req.get("blinks") is not False \
+                else 0 * t
+            for c in ("eyeBlinkLeft", "eyeBlinkRight"):
+                W[:, channels.index(c)] = blink
+            if req.get("channels") in ("visemes", "both"):
+                V = 0.8 * W[:, np.arange(len(VISEMES)) % 8]  # made up: the mouth channels, reused
+                W = V if req["channels"] == "visemes" else np.concatenate([W, V], axis=1)
+                channels = list(VISEMES) if req["channels"] == "visemes" else channels + list(VISEMES)
         out = req.get("output", "curves")
         if out == "glb":
             return self._answer(req, 200, face_glb(t, W), "model/gltf-binary")
-        channels = list(ARKIT_TARGETS) if arkit else [f"b{i}" for i in range(n)]
         if out == "csv":
             rows = ["time," + ",".join(channels)] + [
                 f"{ti:.4f}," + ",".join(f"{v:.4f}" for v in row) for ti, row in zip(t, W)]

@@ -2,9 +2,11 @@
 
 Starts `animeme serve` (uvicorn, embedded queue) on a free port, then runs tests/demo/drive.mjs
 (playwright-core driving Debian's /usr/bin/chromium; no browser download), which loads the page,
-speaks a sentence, turns on side-by-side, drops an ARKit-named avatar GLB built here, provokes
-an API error, and reports what it saw as JSON. Screenshots and the downloaded CSV are written
-to tests/artifacts/demo/ (gitignored).
+speaks a sentence, turns on side-by-side, drops an avatar GLB built here (ARKit targets, blinks and
+Oculus visemes), works its controls (drive mode, intensity, blinks) on a long sentence, drops the
+same avatar meshopt-, Draco- and KTX2-compressed (tests/demo/compress.mjs), a viseme-only avatar
+and two VRM avatars, provokes an API error, and reports what it saw as JSON. Screenshots and the
+downloaded CSV are written to tests/artifacts/demo/ (gitignored).
 """
 
 from __future__ import annotations
@@ -22,12 +24,28 @@ from pathlib import Path
 import pytest
 
 sys.path.insert(0, str(Path(__file__).parent))
-from glb_fixtures import AVATAR_TARGETS, DECOY_TARGET, TEETH_TARGETS, avatar_glb  # noqa: E402
+from glb_fixtures import (  # noqa: E402
+    AVATAR_TARGETS,
+    BLINK_TARGETS,
+    DECOY_TARGET,
+    TEETH_TARGETS,
+    VISEMES,
+    VRM0_GROUPS,
+    VRM0_MORPHS,
+    VRM1_MORPHS,
+    VRM1_PRESETS,
+    write_avatars,
+)
 
 ROOT = Path(__file__).resolve().parents[2]
 ARTIFACTS = ROOT / "tests" / "artifacts" / "demo"
 CHROMIUM = Path(os.environ.get("CHROMIUM", "/usr/bin/chromium"))
 MOVES = 0.02  # an influence that varies by less than this over a sentence did not move
+BLINK = 0.8   # a full blink closes the eye at least this far (issue 12)
+REST = 0.05   # a channel at the avatar's neutral stays under this (issue 12)
+# Long enough (about 8 s, three phrases) that the speaker's blink rate gives it blinks.
+LONG = ("Welcome back, traveller. The king has been waiting for you, and the road to the castle "
+        "is long. Rest here tonight, and at dawn we ride.")
 
 pytestmark = pytest.mark.slow
 
@@ -121,14 +139,26 @@ def seen(server: str, tmp_path_factory: pytest.TempPathFactory) -> dict:
     _need(CHROMIUM.exists(), str(CHROMIUM))
     _need(shutil.which("node") is not None, "node")
     _need((ROOT / "node_modules" / "playwright-core").is_dir(), "node_modules/playwright-core")
-    avatar = tmp_path_factory.mktemp("avatar") / "my-avatar.glb"
-    avatar.write_bytes(avatar_glb())
+    folder = tmp_path_factory.mktemp("avatar")
+    made = write_avatars(folder)
+    # The main avatar as avatar pipelines write it: meshopt, Draco, KTX2 textures (npm tools).
+    squeeze = subprocess.run(["node", str(ROOT / "tests" / "demo" / "compress.mjs"),
+                              made["my-avatar.glb"], str(folder)],
+                             cwd=ROOT, capture_output=True, text=True, timeout=120)
+    assert squeeze.returncode == 0, squeeze.stderr[-4000:]
+    others = {f"my-avatar-{kind}.glb": str(folder / f"my-avatar-{kind}.glb")
+              for kind in ("meshopt", "draco", "ktx2")}
+    others.update({n: made[n] for n in ("visemes-only.glb", "perfect-sync-vrm0.vrm",
+                                        "vroid-vrm1.vrm")})
+    manifest = folder / "avatars.json"
+    manifest.write_text(json.dumps({"main": made["my-avatar.glb"], "long": LONG,
+                                    "others": others}))
     if ARTIFACTS.exists():
         shutil.rmtree(ARTIFACTS)
     env = {**os.environ, "CHROMIUM": str(CHROMIUM)}
     run = subprocess.run(["node", str(ROOT / "tests" / "demo" / "drive.mjs"), server + "/",
-                          str(avatar), str(ARTIFACTS)],
-                         cwd=ROOT, env=env, capture_output=True, text=True, timeout=150)
+                          str(manifest), str(ARTIFACTS)],
+                         cwd=ROOT, env=env, capture_output=True, text=True, timeout=240)
     assert run.returncode == 0, run.stderr[-4000:]
     out = json.loads(run.stdout)
     (ARTIFACTS / "observed.json").write_text(json.dumps(out, indent=1))
@@ -175,26 +205,131 @@ def test_side_by_side_shows_cstv_and_flat(seen: dict) -> None:
     assert cmp_["maxDiff"] > 1e-3, "cstv and flat gave the same pose throughout"
 
 
-def test_dropped_avatar_is_driven_by_target_name(seen: dict) -> None:
+def _range(scrub: dict, key: str) -> float:
+    return scrub["max"][key] - scrub["min"][key]
+
+
+def test_avatar_with_visemes_speaks_with_them_by_name(seen: dict) -> None:
+    """The dropped avatar has ARKit targets and the Oculus visemes: by default (what it has) it
+    speaks with the visemes, by name, while it plays; its ARKit mouth targets and the decoy rest."""
     av = seen["phases"]["avatar"]
     assert av["state"] == "done" and av["error"] is None, av
-    model_channels = {c.lower() for c in av["channels"] + av["unmatched"]}
-    assert "jawopen" in model_channels, f"{av['unmatched']}"
-    # Each target whose ARKit name the model drives is matched, whatever its spelling, and moves
-    # with the sentence; the others (and the decoy) stay at rest.
+    assert av["mode"] == "visemes" and av["via"] == "morphs", av
+    assert set(VISEMES) <= set(av["matched"]), av["matched"]
+    moving = [v for v in VISEMES if av["ranges"][f"AvatarHead/{v}"] > MOVES]
+    assert len(moving) >= 5, av["ranges"]
     for name, arkit in AVATAR_TARGETS.items():
-        driven = arkit.lower() in model_channels
-        assert (name in av["matched"]) == driven, (name, av["matched"])
-        if not driven:
-            assert av["ranges"][f"AvatarHead/{name}"] == 0, name
-    assert av["ranges"]["AvatarHead/jawOpen"] > MOVES, av["ranges"]
-    moving = [n for n in AVATAR_TARGETS if n in av["matched"] and av["ranges"][f"AvatarHead/{n}"] > 1e-4]
-    assert len(moving) >= 3, av["ranges"]
-    assert av["ranges"][f"AvatarHead/{DECOY_TARGET}"] == 0, "a target with no ARKit name was driven"
+        if not arkit.startswith("eyeBlink"):
+            assert name not in av["matched"] and av["ranges"][f"AvatarHead/{name}"] == 0, name
+    assert set(BLINK_TARGETS) <= set(av["matched"]), "the blinks are driven with the visemes"
+    assert av["ranges"][f"AvatarHead/{DECOY_TARGET}"] == 0, "a target with no known name was driven"
     assert DECOY_TARGET not in av["matched"]
+
+
+def test_avatar_is_driven_by_arkit_name_when_asked(seen: dict) -> None:
+    arkit = seen["phases"]["controls"]["arkit"]
+    assert arkit["state"] == "playing" and arkit["error"] is None, arkit
+    assert arkit["mode"] == "arkit", arkit
+    model_channels = {c.lower() for c in arkit["channels"]}
+    assert "jawopen" in model_channels, arkit["channels"]
+    # Each target whose ARKit name the model drives is matched, whatever its spelling, and moves
+    # with the sentence; the visemes and the decoy stay at rest.
+    for name, channel in AVATAR_TARGETS.items():
+        driven = channel.lower() in model_channels
+        assert (name in arkit["matched"]) == driven, (name, arkit["matched"])
+        if not driven:
+            assert _range(arkit, f"AvatarHead/{name}") == 0, name
+    assert _range(arkit, "AvatarHead/jawOpen") > MOVES, arkit["max"]
+    for v in VISEMES + (DECOY_TARGET,):
+        assert arkit["max"][f"AvatarHead/{v}"] == 0, v
     # A second mesh with the same name (teeth) is driven too, identically.
     for name in TEETH_TARGETS:
-        assert av["ranges"][f"AvatarTeeth/{name}"] == av["ranges"][f"AvatarHead/{name}"], av["ranges"]
+        assert arkit["max"][f"AvatarTeeth/{name}"] == arkit["max"][f"AvatarHead/{name}"], arkit["max"]
+
+
+def test_avatar_blinks_and_rests_at_neutral(seen: dict) -> None:
+    """On the long sentence the avatar blinks full blinks (the model's blink layer, on by default);
+    with the Blinks box unticked its eyes stay open (at the avatar's neutral)."""
+    c = seen["phases"]["controls"]
+    for mode in ("auto", "arkit"):
+        for name in BLINK_TARGETS:
+            assert c[mode]["max"][f"AvatarHead/{name}"] >= BLINK, (mode, name, c[mode]["max"])
+            assert c[mode]["min"][f"AvatarHead/{name}"] <= REST, (mode, name, c[mode]["min"])
+    off = c["noBlinks"]
+    assert off["state"] == "playing" and off["error"] is None, off
+    for name in BLINK_TARGETS:
+        assert off["max"][f"AvatarHead/{name}"] <= REST, (name, off["max"])
+    # Blinks off changes the eyes only: the mouth moves as before.
+    assert off["max"]["AvatarHead/jawOpen"] == pytest.approx(c["arkit"]["max"]["AvatarHead/jawOpen"])
+
+
+def test_intensity_slider_scales_the_speech(seen: dict) -> None:
+    c = seen["phases"]["controls"]
+    half, full = c["half"], c["arkit"]
+    assert half["state"] == "playing" and half["error"] is None, half
+    assert half["label"].startswith("0.50"), half["label"]
+    for name in ("jawOpen", "mouthFunnel"):
+        key = f"AvatarHead/{name}"
+        # intensity scales the displacement from neutral: half of it is half as far
+        assert half["max"][key] == pytest.approx(0.5 * full["max"][key], rel=0.1, abs=2e-3), key
+    # ...and leaves the blinks alone
+    for name in BLINK_TARGETS:
+        assert half["max"][f"AvatarHead/{name}"] >= BLINK, name
+
+
+def _speaks(av: dict, keys: list[str]) -> list[str]:
+    assert av.get("state") == "playing" and av.get("error") is None, av
+    moving = [k for k in keys if _range(av, k) > MOVES]
+    assert len(moving) >= 3, av["max"]
+    return moving
+
+
+@pytest.mark.parametrize("kind,extension", [("meshopt", "EXT_meshopt_compression"),
+                                            ("draco", "KHR_draco_mesh_compression"),
+                                            ("ktx2", "KHR_texture_basisu")])
+def test_compressed_avatar_loads_and_speaks(seen: dict, kind: str, extension: str) -> None:
+    av = seen["phases"]["avatars"][f"my-avatar-{kind}.glb"]
+    assert extension in av.get("extensions", []), av
+    main = seen["phases"]["avatar"]
+    assert av["mode"] == "visemes" and sorted(av["matched"]) == sorted(main["matched"]), av
+    _speaks(av, [f"AvatarHead/{v}" for v in VISEMES])
+    for name in BLINK_TARGETS:
+        assert av["max"][f"AvatarHead/{name}"] >= BLINK, (name, av["max"])
+    assert av["texture"] is not None and av["texture"]["width"] == 64, av["texture"]
+    assert av["texture"]["compressed"] == (kind == "ktx2"), av["texture"]
+
+
+def test_viseme_only_avatar_speaks(seen: dict) -> None:
+    av = seen["phases"]["avatars"]["visemes-only.glb"]
+    assert av["mode"] == "visemes" and set(av["matched"]) == set(VISEMES), av
+    _speaks(av, [f"VisemeHead/{v}" for v in VISEMES])
+    assert av["max"][f"VisemeHead/{DECOY_TARGET}"] == 0
+
+
+def test_vrm0_perfect_sync_avatar_is_driven_through_its_expressions(seen: dict) -> None:
+    av = seen["phases"]["avatars"]["perfect-sync-vrm0.vrm"]
+    assert "VRM" in av["extensions"], av
+    assert av["via"] == "expressions" and av["mode"] == "arkit", av
+    # Its ARKit-named groups are driven (the morphs' own names match nothing); its "a" and
+    # "blink" presets are not, as perfect sync already drives the mouth and the eyes.
+    channels = {c.lower() for c in av["channels"]}
+    expected = {n for n in VRM0_GROUPS if n.lower() in channels}
+    assert {"JawOpen", "EyeBlinkLeft", "EyeBlinkRight"} <= expected
+    assert set(av["matched"]) == expected, av["matched"]
+    assert av.get("state") == "playing" and _range(av, "Face/m_jaw") > MOVES, av
+    for lid in ("Face/m_blink_l", "Face/m_blink_r"):
+        assert av["max"][lid] >= BLINK and av["max"][lid] <= 1.0, (lid, av["max"])
+    assert av["max"][f"Face/{VRM0_MORPHS[-1]}"] == 0
+
+
+def test_vrm1_avatar_speaks_with_its_vowel_and_blink_presets(seen: dict) -> None:
+    av = seen["phases"]["avatars"]["vroid-vrm1.vrm"]
+    assert "VRMC_vrm" in av["extensions"], av
+    assert av["via"] == "expressions" and av["mode"] == "visemes", av
+    assert set(av["matched"]) == set(VRM1_PRESETS), av["matched"]
+    _speaks(av, [f"Face/{m}" for m in VRM1_MORPHS[:5]])
+    assert av["max"]["Face/Fcl_EYE_Close"] >= BLINK, av["max"]
+    assert av["max"]["Face/Fcl_HA_Hide"] == 0
 
 
 def test_wrong_drops_are_explained(seen: dict) -> None:

@@ -1,6 +1,10 @@
 // A three.js view of one face: a GLB with morph targets, posed at a given time.
 // FaceView plays the GLB's own `weights` animation (the service's output=glb);
-// AvatarView drives a user's avatar by morph-target name from ARKit-named curves.
+// AvatarView drives a user's avatar by name from the service's curves: its morph targets, or a
+// VRM's expressions (VRM 0.x blendShapeMaster, VRM 1.0 VRMC_vrm), with ARKit or Oculus viseme names.
+// Avatars load as people export them: meshopt (EXT_meshopt_compression) and Draco
+// (KHR_draco_mesh_compression) meshes, KTX2/Basis textures (KHR_texture_basisu), with the decoders
+// three.js ships, served by the service from decoders/ (web/copy-decoders.mjs copies them).
 
 import {
   AmbientLight,
@@ -18,14 +22,54 @@ import {
   WebGLRenderer,
 } from 'three';
 import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
+import { DRACOLoader } from 'three/addons/loaders/DRACOLoader.js';
+import { KTX2Loader } from 'three/addons/loaders/KTX2Loader.js';
+import { MeshoptDecoder } from 'three/addons/libs/meshopt_decoder.module.js';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import { VRMLoaderPlugin, VRMUtils } from '@pixiv/three-vrm';
 
 const SKIN = new Color(0xe0b39a);
+// The decoders' folder, next to the page (service/static/decoders/).
+const DECODERS = typeof document === 'undefined' ? 'decoders/' : new URL('decoders/', document.baseURI).href;
 
-function parseGLB(bytes) {
+let draco = null;
+let ktx2 = null;
+
+/** One Draco decoder (a pool of workers) for the page, made on first use. */
+function dracoLoader() {
+  if (!draco) draco = new DRACOLoader().setDecoderPath(`${DECODERS}draco/`);
+  return draco;
+}
+
+/** One KTX2/Basis transcoder for the page; it needs a renderer to know the GPU's formats. */
+function ktx2Loader(renderer) {
+  if (!ktx2) ktx2 = new KTX2Loader().setTranscoderPath(`${DECODERS}basis/`).detectSupport(renderer);
+  return ktx2;
+}
+
+/**
+ * Parse a GLB. `renderer` (for KTX2 textures) and `vrm` (read VRM extensions) are optional.
+ * Returns three's gltf object; a VRM's expression manager is in gltf.userData.
+ */
+function parseGLB(bytes, { renderer = null, vrm = false } = {}) {
+  const loader = new GLTFLoader();
+  loader.setMeshoptDecoder(MeshoptDecoder);
+  loader.setDRACOLoader(dracoLoader());
+  if (renderer) loader.setKTX2Loader(ktx2Loader(renderer));
+  if (vrm) loader.register((parser) => new VRMLoaderPlugin(parser));
   return new Promise((resolve, reject) => {
-    new GLTFLoader().parse(bytes, '', resolve, (e) => reject(new Error(`not a readable glTF binary: ${e.message ?? e}`)));
+    loader.parse(bytes, '', resolve, (e) => {
+      let why = e.message ?? String(e);
+      if (!renderer && /KTX2/i.test(why)) why += ' (KTX2 textures need WebGL, which this browser could not start)';
+      reject(new Error(`not a readable glTF binary: ${why}`));
+    });
   });
+}
+
+/** Which compression and texture extensions a parsed glTF uses (for the page to say so). */
+export function extensionsOf(gltf) {
+  const used = (gltf.parser && gltf.parser.json.extensionsUsed) || [];
+  return used.filter((e) => /meshopt|draco|basisu|texture_webp|mesh_quantization|VRM/i.test(e));
 }
 
 /** Meshes of `root` that carry morph targets. */
@@ -86,9 +130,11 @@ export class FaceView {
 
   /** Replace the shown model with the GLB in `bytes`. Returns the morph meshes found. */
   async load(bytes) {
-    const gltf = await parseGLB(bytes);
+    const gltf = await parseGLB(bytes, this.loaderOptions());
     if (this.root) this.scene.remove(this.root);
+    this.gltf = gltf;
     this.root = gltf.scene;
+    this.adopt(gltf);
     this.scene.add(this.root);
     this.prepareMaterials();
     this.frame();
@@ -107,6 +153,14 @@ export class FaceView {
     this.render();
     return this.meshes;
   }
+
+  /** Options for parseGLB: the service's own GLBs need no VRM or textures. */
+  loaderOptions() {
+    return {};
+  }
+
+  /** A hook for subclasses, called with the parsed glTF before it is shown. */
+  adopt(gltf) {} // eslint-disable-line no-unused-vars
 
   prepareMaterials() {
     this.root.traverse((o) => {
@@ -175,9 +229,14 @@ export class FaceView {
   }
 }
 
-/** "mouthSmile_L", "Mouth.Smile.L", "ARKit_mouthSmileLeft" -> one comparable key. */
+// VRChat spells the Oculus visemes "vrc.v_aa", with ih/oh/ou for I/O/U.
+const VRC_VISEMES = { sil: 'sil', pp: 'PP', ff: 'FF', th: 'TH', dd: 'DD', kk: 'kk', ch: 'CH', ss: 'SS', nn: 'nn', rr: 'RR', aa: 'aa', e: 'E', ih: 'I', oh: 'O', ou: 'U' };
+
+/** "mouthSmile_L", "Mouth.Smile.L", "ARKit_mouthSmileLeft", "vrc.v_aa" -> one comparable key. */
 export function targetKey(name) {
   let s = String(name);
+  const vrc = /^vrc\.v_([a-z]+)$/i.exec(s);
+  if (vrc && VRC_VISEMES[vrc[1].toLowerCase()]) s = `viseme_${VRC_VISEMES[vrc[1].toLowerCase()]}`;
   const dot = s.lastIndexOf('.');
   if (dot >= 0 && dot < s.length - 1 && /^[A-Za-z]/.test(s.slice(dot + 1)) && s.slice(dot + 1).length > 3) s = s.slice(dot + 1);
   s = s.replace(/^(arkit|blendshape\d*|bs|morph)[_\-.:]/i, '');
@@ -185,9 +244,56 @@ export function targetKey(name) {
   return s.toLowerCase().replace(/[^a-z0-9]/g, '');
 }
 
+const isViseme = (name) => targetKey(name).startsWith('viseme');
+/** Channels that speech moves (the ARKit mouth set); the rest (blinks, eyes, brows) are not. */
+const isMouth = (name) => /^(jaw|mouth|cheek|tongue)/.test(targetKey(name));
+
+/**
+ * Which curve channels a drive mode uses: "arkit" the model's own (ARKit) channels, "visemes"
+ * the 15 Oculus visemes plus the model's channels that are not the mouth (its blinks), "both" all.
+ */
+export function channelsFor(mode, channels) {
+  if (mode === 'arkit') return channels.filter((c) => !isViseme(c));
+  if (mode === 'visemes') return channels.filter((c) => isViseme(c) || !isMouth(c));
+  return channels.slice();
+}
+
+// VRM's own presets, driven when the avatar has no "perfect sync" (ARKit-named) expression for
+// them: the five vowels from the Oculus visemes, the blinks from ARKit's eyeBlink channels.
+const VRM_PRESETS = { aa: 'viseme_aa', ih: 'viseme_I', ou: 'viseme_U', ee: 'viseme_E', oh: 'viseme_O', blinkLeft: 'eyeBlinkLeft', blinkRight: 'eyeBlinkRight', blink: 'eyeBlinkLeft' };
+
+/** What an avatar can be driven by: {visemes, arkitMouth, vrmVowels} booleans from its target names. */
+export function avatarKinds(names, expressionNames = []) {
+  const all = [...names, ...expressionNames];
+  return {
+    visemes: all.some(isViseme),
+    arkitMouth: all.some(isMouth),
+    vrmVowels: ['aa', 'ih', 'ou', 'ee', 'oh'].some((n) => expressionNames.includes(n)),
+  };
+}
+
+/** "auto" made concrete: the visemes for an avatar that has them (or only VRM vowels), else ARKit. */
+export function autoMode(kinds) {
+  return kinds.visemes || (kinds.vrmVowels && !kinds.arkitMouth) ? 'visemes' : 'arkit';
+}
+
 export class AvatarView extends FaceView {
   prepareMaterials() {
     // A user's avatar keeps its own materials.
+  }
+
+  loaderOptions() {
+    return { renderer: this.renderer, vrm: true };
+  }
+
+  adopt(gltf) {
+    this.vrm = gltf.userData.vrm ?? null;
+    this.expressionManager = (this.vrm && this.vrm.expressionManager) || gltf.userData.vrmExpressionManager || null;
+    // VRM 0.x avatars face -z (1.0 and plain glTF face +z, where the camera is): turn them round.
+    if (gltf.parser.json.extensions && gltf.parser.json.extensions.VRM) {
+      if (this.vrm) VRMUtils.rotateVRM0(this.vrm);
+      else gltf.scene.rotation.y = Math.PI;
+    }
   }
 
   async load(bytes) {
@@ -203,6 +309,7 @@ export class AvatarView extends FaceView {
     this.mixer = null;
     this.action = null;
     this.binding = null;
+    this.extensions = extensionsOf(this.gltf);
     return meshes;
   }
 
@@ -213,31 +320,66 @@ export class AvatarView extends FaceView {
     return [...names];
   }
 
+  /** A VRM's expression names (presets as VRM 1.0 names them, then custom ones), or []. */
+  expressionNames() {
+    return this.expressionManager ? this.expressionManager.expressions.map((e) => e.expressionName) : [];
+  }
+
+  /** The concrete drive mode for `mode` ("auto", "arkit", "visemes" or "both"). */
+  resolveMode(mode) {
+    return mode === 'auto' ? autoMode(avatarKinds(this.targetNames(), this.expressionNames())) : mode;
+  }
+
   /**
-   * Bind ARKit-named curves to the avatar's targets by name.
-   * curves: {times, channels, values}. Returns {matched: [avatar target names driven],
-   * channels: [curve channels used], unmatched: [curve channels the avatar lacks]}.
+   * Bind curves to the avatar by name. curves: {times, channels, values}; mode: see channelsFor.
+   * A VRM is driven through its expressions (perfect-sync ARKit names, else its vowel and blink
+   * presets), any other avatar through its morph targets. Returns {via, mode, matched: [avatar
+   * targets or expressions driven], channels: [curve channels used], unmatched: [offered
+   * channels the avatar lacks]}.
    */
-  bind(curves) {
-    const byKey = new Map(curves.channels.map((c, j) => [targetKey(c), j]));
+  bind(curves, mode = 'auto') {
+    mode = this.resolveMode(mode);
+    const offered = channelsFor(mode, curves.channels.filter((c) => !c.startsWith('_')));
+    const column = new Map(curves.channels.map((c, j) => [c, j]));
+    const byKey = new Map(offered.map((c) => [targetKey(c), column.get(c)]));
     const links = [];
     const matched = new Set();
     const used = new Set();
-    for (const mesh of this.meshes || []) {
-      for (const [name, i] of Object.entries(mesh.morphTargetDictionary || {})) {
-        const j = byKey.get(targetKey(name));
-        if (j === undefined) continue;
-        links.push({ mesh, i, j });
-        matched.add(name);
-        used.add(curves.channels[j]);
+    // Start from the avatar's neutral: what an earlier binding drove and this one does not must not
+    // keep its last pose.
+    for (const mesh of this.meshes || []) mesh.morphTargetInfluences.fill(0);
+    if (this.expressionManager) {
+      for (const e of this.expressionManager.expressions) e.weight = 0;
+      this.expressionManager.update();
+    }
+    const link = (target, j, extra) => {
+      links.push({ j, ...extra });
+      matched.add(target);
+      used.add(curves.channels[j]);
+    };
+    if (this.expressionManager) {
+      const names = this.expressionNames();
+      const direct = names.filter((n) => byKey.has(targetKey(n)));
+      for (const n of direct) link(n, byKey.get(targetKey(n)), { expression: n });
+      const has = (re) => direct.some((n) => re.test(targetKey(n)));
+      for (const [preset, channel] of Object.entries(VRM_PRESETS)) {
+        if (!names.includes(preset) || direct.includes(preset) || !byKey.has(targetKey(channel))) continue;
+        if (preset.startsWith('blink') ? has(/^eyeblink/) : has(/^(jaw|mouth)/)) continue; // perfect sync wins
+        if (preset === 'blink' && names.includes('blinkLeft') && names.includes('blinkRight')) continue; // no double blink
+        link(preset, byKey.get(targetKey(channel)), { expression: preset });
       }
     }
-    this.binding = { curves, links };
-    return {
-      matched: [...matched],
-      channels: [...used],
-      unmatched: curves.channels.filter((c) => !used.has(c) && !c.startsWith('_')),
-    };
+    const via = links.length ? 'expressions' : 'morphs';
+    if (!links.length) {
+      for (const mesh of this.meshes || []) {
+        for (const [name, i] of Object.entries(mesh.morphTargetDictionary || {})) {
+          const j = byKey.get(targetKey(name));
+          if (j !== undefined) link(name, j, { mesh, i });
+        }
+      }
+    }
+    this.binding = { curves, links, via };
+    return { via, mode, matched: [...matched], channels: [...used], unmatched: offered.filter((c) => !used.has(c)) };
   }
 
   get duration() {
@@ -264,12 +406,16 @@ export class AvatarView extends FaceView {
       }
       k = lo;
     }
+    k = Math.max(k, 0);
     const k1 = Math.min(k + 1, T - 1);
     const span = times[k1] - times[k] || 1;
     const a = Math.min(Math.max((t - times[k]) / span, 0), 1);
-    for (const { mesh, i, j } of this.binding.links) {
-      const v = values[k][j] * (1 - a) + values[k1][j] * a;
-      mesh.morphTargetInfluences[i] = Math.min(Math.max(v, 0), 1);
+    for (const { mesh, i, j, expression } of this.binding.links) {
+      const v = Math.min(Math.max(values[k][j] * (1 - a) + values[k1][j] * a, 0), 1);
+      if (expression) this.expressionManager.setValue(expression, v);
+      else mesh.morphTargetInfluences[i] = v;
     }
+    // The expressions write their binds' morph-target influences.
+    if (this.binding.via === 'expressions') this.expressionManager.update();
   }
 }

@@ -27,6 +27,10 @@ const ui = {
   dlGlb: $('#dl-glb'),
   dlGlbB: $('#dl-glb-b'),
   dlCsv: $('#dl-csv'),
+  blinks: $('#blinks'),
+  intensity: $('#intensity'),
+  intensityValue: $('#intensity-value'),
+  drive: $('#avatar-drive'),
 };
 
 function makePanel(id) {
@@ -50,7 +54,8 @@ const demo = {
   models: [],
   panels,
   clock: { t: 0, playing: false, source: 'none' },
-  avatar: { name: null, targets: [], matched: [], unmatched: [] },
+  avatar: { name: null, targets: [], expressions: [], extensions: [], matched: [], unmatched: [] },
+  avatarDrives: 0, // how many times curves were bound to an avatar (the tests wait on it)
   api: stats,
   influences(key) {
     const p = panels[key];
@@ -199,6 +204,25 @@ function baseRequest() {
   return req;
 }
 
+function isWeightsModel(name) {
+  const m = models.find((x) => x.name === name) ?? (name === 'default' ? models.find((x) => x.isDefault) : null);
+  return Boolean(m && m.kind === 'weights');
+}
+
+/**
+ * The avatar fields (blinks, intensity) for a request to `model`: a weights model's curves rest at
+ * the avatar's neutral and carry the blink layer; a points model has neither, so they are left out.
+ * Defaults (blinks on, intensity 1) are the service's own and are not sent.
+ */
+function avatarFields(model) {
+  if (!isWeightsModel(model)) return {};
+  const out = {};
+  if (!ui.blinks.checked) out.blinks = false;
+  const k = Number(ui.intensity.value);
+  if (Number.isFinite(k) && Math.abs(k - 1) > 1e-9) out.intensity = k;
+  return out;
+}
+
 async function loadFace(panel, bytes, label, segments) {
   if (!panel.view) panel.view = new FaceView(panel.gl);
   panel.fig.hidden = false;
@@ -250,15 +274,16 @@ async function speak() {
   say(`Synthesising “${req.text}” with ${req.model} (${methods.join(' and ')})…`);
   try {
     const progress = (job) => say(`Job ${job.status}${job.stage ? ` (${job.stage})` : ''}${job.progress != null ? ` ${Math.round(job.progress * 100)}%` : ''}…`);
-    const curvesP = synthesize({ ...req, method: methods[0], output: 'curves' }, { what: 'Synthesis (curves)', onProgress: progress });
-    const glbPs = methods.map((m) => synthesize({ ...req, method: m, output: 'glb' }, { what: `Synthesis (GLB, ${m})` }));
+    const fields = avatarFields(req.model);
+    const curvesP = synthesize({ ...req, ...fields, method: methods[0], output: 'curves' }, { what: 'Synthesis (curves)', onProgress: progress });
+    const glbPs = methods.map((m) => synthesize({ ...req, ...fields, method: m, output: 'glb' }, { what: `Synthesis (GLB, ${m})` }));
     const avatarP = avatarBytes ? avatarCurves(req.text) : Promise.resolve(null);
     // Wait for all of them together, so that a failure of one is never left unhandled.
     const [curves, avatarAnswer, ...glbs] = await Promise.all([curvesP, avatarP, ...glbPs]);
     const json = curves.kind === 'json' ? curves.json : {};
     const audio = audioOf(json, curves.headers);
     const segments = phonemesOf(json);
-    last = { req, methods, json, audioUrl: audio ? audio.url : null, glbs: glbs.map(glbBytesOf) };
+    last = { req: { ...req, ...fields }, methods, json, audioUrl: audio ? audio.url : null, glbs: glbs.map(glbBytesOf) };
     await loadFace(panels.a, last.glbs[0], `${req.model} · ${methods[0]}`, segments);
     setDownload(ui.dlGlb, last.glbs[0], `animeme-${methods[0]}.glb`);
     if (compare) {
@@ -296,31 +321,54 @@ async function avatarCurves(text) {
     throw new ApiError(`Your avatar needs the ${AVATAR_MODEL} model, and this service does not have it (it has: ${[...new Set(models.map((m) => m.name))].join(', ')}).`);
   }
   const method = ui.compare.checked ? 'cstv' : ui.method.value || 'cstv';
-  const ans = await synthesize({ ...baseRequest(), text, model: AVATAR_MODEL, method, output: 'curves' }, { what: `Synthesis for your avatar (${AVATAR_MODEL})` });
+  const mode = panels.avatar.view.resolveMode(ui.drive.value);
+  // The visemes come after the model's own channels with channels: "both"; the model's
+  // non-mouth channels (the blinks) are driven with them.
+  const channels = mode === 'arkit' ? {} : { channels: 'both' };
+  const req = { ...baseRequest(), text, model: AVATAR_MODEL, method, output: 'curves', ...avatarFields(AVATAR_MODEL), ...channels };
+  const ans = await synthesize(req, { what: `Synthesis for your avatar (${AVATAR_MODEL})` });
   if (ans.kind !== 'json') throw new ApiError('The service answered a curves request with no JSON');
-  return { curves: curvesOf(ans.json), segments: phonemesOf(ans.json) };
+  return { curves: curvesOf(ans.json), segments: phonemesOf(ans.json), mode, req };
 }
 
-async function driveAvatar({ curves, segments }) {
+const MODE_WORDS = { arkit: 'ARKit names', visemes: 'Oculus visemes (and blinks)', both: 'ARKit names and Oculus visemes' };
+
+async function driveAvatar({ curves, segments, mode }) {
   const p = panels.avatar;
-  const res = p.view.bind(curves);
-  demo.avatar.matched = res.matched;
-  demo.avatar.unmatched = res.unmatched;
-  demo.avatar.channels = res.channels;
+  const res = p.view.bind(curves, mode);
+  Object.assign(demo.avatar, { matched: res.matched, unmatched: res.unmatched, channels: res.channels, via: res.via, mode: res.mode });
+  demo.avatarDrives += 1;
   const C = curves.channels.filter((c) => !c.startsWith('_')).length;
   const idx = curves.channels.map((c, j) => j).filter((j) => res.channels.includes(curves.channels[j]));
   p.plot.set({ times: curves.times, values: curves.values.map((row) => idx.map((j) => row[j])), n: idx.length, names: idx.map((j) => curves.channels[j]) }, segments);
-  p.sub.textContent = `${res.channels.length} of ${C} ${AVATAR_MODEL} channels drive ${res.matched.length} of its targets by name`;
+  const what = res.via === 'expressions' ? 'VRM expressions' : 'morph targets';
+  p.sub.textContent = `${MODE_WORDS[res.mode]}: ${res.channels.length} of ${C} ${AVATAR_MODEL} channels drive ${res.matched.length} ${what} by name`;
   if (!res.matched.length) {
-    showError(`None of your avatar's morph targets has an ARKit name that the ${AVATAR_MODEL} model drives (it drives: ${curves.channels.join(', ')}).`);
+    const has = res.mode === 'arkit' ? 'an ARKit name' : 'an Oculus viseme name (viseme_aa, viseme_PP…) or ARKit blink name';
+    showError(`None of your avatar's ${what} has ${has} that the ${AVATAR_MODEL} model drives (it drives: ${res.unmatched.join(', ')}).`);
+  }
+}
+
+/** Ask again for the avatar's curves (the blinks, intensity or drive mode changed) and play. */
+async function redriveAvatar() {
+  if (!avatarBytes || !last || demo.state === 'loading') return;
+  clearError();
+  try {
+    demo.state = 'loading';
+    clock.playing = false;
+    await driveAvatar(await avatarCurves(last.req.text));
+    await play();
+  } catch (e) {
+    demo.state = 'error';
+    showError(words(e));
   }
 }
 
 async function loadAvatar(file) {
   clearError();
   const p = panels.avatar;
-  if (!/\.glb$/i.test(file.name) && file.type !== 'model/gltf-binary') {
-    showError(`“${file.name}” is not a .glb file: drop a binary glTF avatar whose morph targets have ARKit names.`);
+  if (!/\.(glb|vrm)$/i.test(file.name) && file.type !== 'model/gltf-binary') {
+    showError(`“${file.name}” is not a .glb or .vrm file: drop a binary glTF avatar whose morph targets (or VRM expressions) have ARKit or Oculus viseme names.`);
     return;
   }
   try {
@@ -333,14 +381,16 @@ async function loadAvatar(file) {
     p.view.resize();
     const meshes = await p.view.load(bytes);
     const targets = p.view.targetNames();
-    demo.avatar = { name: file.name, targets, matched: [], unmatched: [] };
+    const expressions = p.view.expressionNames();
+    const extensions = p.view.extensions;
+    demo.avatar = { name: file.name, targets, expressions, extensions, matched: [], unmatched: [] };
     p.title.textContent = `your avatar · ${file.name}`;
     if (!meshes.length) {
       showError(`“${file.name}” has no morph targets, so there is nothing to drive. An ARKit-rigged avatar has targets named jawOpen, mouthClose, mouthFunnel…`);
       p.sub.textContent = 'no morph targets';
       return;
     }
-    p.sub.textContent = `${targets.length} morph targets`;
+    p.sub.textContent = [`${targets.length} morph targets`, expressions.length ? `${expressions.length} VRM expressions` : null, ...extensions].filter(Boolean).join(' · ');
     avatarBytes = bytes;
     demo.state = 'avatar-loaded';
     const text = ui.text.value.trim();
@@ -439,6 +489,13 @@ ui.compare.addEventListener('change', () => {
   }
 });
 ui.dlCsv.addEventListener('click', downloadCsv);
+const showIntensity = () => {
+  ui.intensityValue.textContent = `${Number(ui.intensity.value).toFixed(2)}×`;
+};
+ui.intensity.addEventListener('input', showIntensity);
+showIntensity();
+// A finished slide (or a toggle) re-asks for the avatar's curves; the faces get it on the next Speak.
+for (const el of [ui.intensity, ui.blinks, ui.drive]) el.addEventListener('change', redriveAvatar);
 window.addEventListener('resize', () => {
   for (const p of Object.values(panels)) if (p.view) p.view.resize();
 });
