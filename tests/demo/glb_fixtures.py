@@ -221,7 +221,7 @@ def avatar_glb() -> bytes:
     blinks, the Oculus visemes and a decoy, and teeth with their own jawOpen; no animation."""
     return build_glb([("AvatarHead", [*AVATAR_TARGETS, *VISEMES, DECOY_TARGET], 0.1,
                        (0.0, 0.0, 0.0)),
-                      ("AvatarTeeth", list(TEETH_TARGETS), 0.03, (0.0, -0.04, 0.02))],
+                      ("AvatarTeeth", list(TEETH_TARGETS), 0.03, (0.0, -0.04, -0.01))],
                      textured=True)
 
 
