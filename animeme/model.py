@@ -2,7 +2,8 @@
 
 ``Model`` holds the basis (``x0``, ``B``, bounds), the rest face, the per-dimension weight
 variance, the context tables of every unit inventory (``phones`` and ``visemes:SCHEME``), the
-synthesis parameters (a frozen ``Params``), the training utterance ids and free metadata.
+synthesis parameters (a frozen ``Params``), the training utterance ids, free metadata and,
+for a weights model, what driving an avatar needs (``AvatarLayer``: speech channels, blinks).
 Its arrays are read-only once ``freeze``d (``assemble`` and ``load_model`` both freeze).
 """
 
@@ -15,6 +16,7 @@ from functools import cached_property
 import numpy as np
 
 from animeme.animemes import Inventory
+from animeme.avatar import AvatarLayer
 from animeme.params import Params
 
 
@@ -37,6 +39,7 @@ class Model:
     train_ids: tuple[str, ...]
     meta: Mapping = field(default_factory=dict)
     created: str = ""
+    avatar: AvatarLayer | None = None   # weights models: speech channels, blinks (animeme.avatar)
 
     @property
     def n_basis(self) -> int:
@@ -90,11 +93,24 @@ class Model:
             "phones": len(inv.phone.keys), "train_utterances": len(self.train_ids),
             "inventories": sorted(self.inventories), "synthetic": bool(self.meta.get("synthetic")),
             "created": self.created,
+            **({"avatar": self._avatar_info()} if self.avatar is not None else {}),
         }
+
+    def _avatar_info(self) -> dict:
+        av = self.avatar
+        return {"speech_channels": [c for c, s in zip(self.channels, av.speech) if s],
+                "threshold": av.threshold,
+                "channels": {c: {"rest": float(r), "explained": float(e), "role": why}
+                             for c, r, e, why in zip(self.channels, self.neutral, av.explained,
+                                                     av.reasons(self.channels))},
+                "blinks": av.blinks.to_dict() if av.blinks is not None else None}
 
 
 def freeze(model: Model) -> Model:
     """Make a model's arrays read-only (used by assemble and load)."""
     for f in ("x0", "B", "lower", "upper", "explained", "neutral", "weight_var"):
         getattr(model, f).setflags(write=False)
+    if model.avatar is not None:
+        model.avatar.speech.setflags(write=False)
+        model.avatar.explained.setflags(write=False)
     return model
