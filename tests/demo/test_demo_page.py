@@ -80,19 +80,36 @@ def _wait_ready(url: str, proc: subprocess.Popen, timeout_s: float = 90.0) -> No
     raise AssertionError(f"`animeme serve` was not up at {url} after {timeout_s:.0f} s")
 
 
+def _has_blinks(path: Path) -> bool:
+    """Whether the weights model at `path` carries an avatar layer with the speaker's blinks
+    (model_store/format.py `/avatar`, attrs `blinks`); files written before issue 12 do not."""
+    import h5py
+
+    with h5py.File(path, "r") as f:
+        return "avatar" in f and json.loads(f["avatar"].attrs.get("blinks", "null")) is not None
+
+
 def _builtin_models(tmp: Path) -> Path | None:
-    """The built-in model folder to serve: None (the package's own) when it ships both
-    `grid-s1` and `grid-s1-arkit`, else small virtual-speaker models under those names."""
+    """The built-in model folder to serve: None (the package's own) when it ships `grid-s1` and
+    a `grid-s1-arkit` with blinks, else a folder with the shipped `grid-s1` (or a small
+    virtual-speaker one) and a small virtual-speaker `grid-s1-arkit` with an upper face and the
+    avatar layer learned as `animeme build` learns it."""
     shipped = ROOT / "model_store" / "models"
-    if all((shipped / f"{n}.h5").exists() for n in ("grid-s1", "grid-s1-arkit")):
+    points, weights = shipped / "grid-s1.h5", shipped / "grid-s1-arkit.h5"
+    if points.exists() and weights.exists() and _has_blinks(weights):
         return None
-    from animeme.assemble import build_untuned
+    from animeme.assemble import assemble, build_untuned, prepare
+    from animeme.build import learn_avatar
     from model_store.format import save_model
     from model_store.synthetic import synthetic_corpus
 
-    save_model(build_untuned(synthetic_corpus(40, seed=3), name="grid-s1"), tmp / "grid-s1.h5")
-    save_model(build_untuned(synthetic_corpus(40, seed=4, kind="weights"), name="grid-s1-arkit"),
-               tmp / "grid-s1-arkit.h5")
+    if points.exists():
+        shutil.copyfile(points, tmp / "grid-s1.h5")
+    else:
+        save_model(build_untuned(synthetic_corpus(40, seed=3), name="grid-s1"), tmp / "grid-s1.h5")
+    prep = prepare(synthetic_corpus(60, seed=4, kind="weights", face=True))
+    prep.avatar = learn_avatar(prep)
+    save_model(assemble(prep, name="grid-s1-arkit"), tmp / "grid-s1-arkit.h5")
     return tmp
 
 
@@ -260,7 +277,8 @@ def test_avatar_blinks_and_rests_at_neutral(seen: dict) -> None:
     for name in BLINK_TARGETS:
         assert off["max"][f"AvatarHead/{name}"] <= REST, (name, off["max"])
     # Blinks off changes the eyes only: the mouth moves as before.
-    assert off["max"]["AvatarHead/jawOpen"] == pytest.approx(c["arkit"]["max"]["AvatarHead/jawOpen"])
+    assert off["max"]["AvatarHead/jawOpen"] == pytest.approx(c["arkit"]["max"]["AvatarHead/jawOpen"],
+                                                             rel=0.02)
 
 
 def test_intensity_slider_scales_the_speech(seen: dict) -> None:

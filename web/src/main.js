@@ -67,6 +67,8 @@ window.animemeDemo = demo;
 let models = [];
 let last = null; // the last spoken request and its answers
 let avatarBytes = null;
+const avatarCache = new Map(); // request JSON -> {curves, segments}, oldest first
+const AVATAR_CACHE = 8;
 let blobUrls = [];
 
 // ---- messages ---------------------------------------------------------------------------------
@@ -210,14 +212,14 @@ function isWeightsModel(name) {
 }
 
 /**
- * The avatar fields (blinks, intensity) for a request to `model`: a weights model's curves rest at
- * the avatar's neutral and carry the blink layer; a points model has neither, so they are left out.
- * Defaults (blinks on, intensity 1) are the service's own and are not sent.
+ * The avatar options for a request to `model` (docs/formats.md, "Avatar options"): `intensity`
+ * scales any model's displacement from its neutral; `blinks` is a weights model's blink layer
+ * (a points model has none, so it is left out). The service's defaults (blinks on where the
+ * model has them, intensity 1) are not sent.
  */
 function avatarFields(model) {
-  if (!isWeightsModel(model)) return {};
   const out = {};
-  if (!ui.blinks.checked) out.blinks = false;
+  if (isWeightsModel(model) && !ui.blinks.checked) out.blinks = false;
   const k = Number(ui.intensity.value);
   if (Number.isFinite(k) && Math.abs(k - 1) > 1e-9) out.intensity = k;
   return out;
@@ -326,9 +328,18 @@ async function avatarCurves(text) {
   // non-mouth channels (the blinks) are driven with them.
   const channels = mode === 'arkit' ? {} : { channels: 'both' };
   const req = { ...baseRequest(), text, model: AVATAR_MODEL, method, output: 'curves', ...avatarFields(AVATAR_MODEL), ...channels };
-  const ans = await synthesize(req, { what: `Synthesis for your avatar (${AVATAR_MODEL})` });
-  if (ans.kind !== 'json') throw new ApiError('The service answered a curves request with no JSON');
-  return { curves: curvesOf(ans.json), segments: phonemesOf(ans.json), mode, req };
+  // The same request gives the same curves (blinks are seeded): another avatar dropped on the same
+  // sentence, or a control set back, reuses them instead of asking again.
+  const key = JSON.stringify(req);
+  let answer = avatarCache.get(key);
+  if (!answer) {
+    const ans = await synthesize(req, { what: `Synthesis for your avatar (${AVATAR_MODEL})` });
+    if (ans.kind !== 'json') throw new ApiError('The service answered a curves request with no JSON');
+    answer = { curves: curvesOf(ans.json), segments: phonemesOf(ans.json) };
+    avatarCache.set(key, answer);
+    while (avatarCache.size > AVATAR_CACHE) avatarCache.delete(avatarCache.keys().next().value);
+  }
+  return { ...answer, mode, req };
 }
 
 const MODE_WORDS = { arkit: 'ARKit names', visemes: 'Oculus visemes (and blinks)', both: 'ARKit names and Oculus visemes' };
