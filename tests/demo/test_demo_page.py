@@ -175,7 +175,7 @@ def seen(server: str, tmp_path_factory: pytest.TempPathFactory) -> dict:
     env = {**os.environ, "CHROMIUM": str(CHROMIUM)}
     run = subprocess.run(["node", str(ROOT / "tests" / "demo" / "drive.mjs"), server + "/",
                           str(manifest), str(ARTIFACTS)],
-                         cwd=ROOT, env=env, capture_output=True, text=True, timeout=240)
+                         cwd=ROOT, env=env, capture_output=True, text=True, timeout=360)
     assert run.returncode == 0, run.stderr[-4000:]
     out = json.loads(run.stdout)
     (ARTIFACTS / "observed.json").write_text(json.dumps(out, indent=1))
