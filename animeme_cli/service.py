@@ -9,6 +9,7 @@ directory. With no API keys configured the service is open and binds to localhos
 from __future__ import annotations
 
 import argparse
+import contextlib
 import ipaddress
 import logging
 import os
@@ -132,6 +133,94 @@ def start_workers(n: int) -> list[subprocess.Popen]:
             for _ in range(n)]
 
 
+class WorkerSupervisor:
+    """Keeps ``n`` embedded ``animeme worker`` processes running for ``serve``.
+
+    A worker that exits (a crash, ``kill -9``, the OOM killer) is reaped at once (no
+    zombie) and started again after a back-off (1 s, doubling while it keeps dying young,
+    at most 30 s); its job is retried by the reaper as for any lost worker. The state is
+    written to ``status_file`` (JSON) for ``/readyz``, which reports a dead worker.
+    """
+
+    def __init__(self, n: int, status_file: Any, poll_s: float = 0.2) -> None:
+        import threading
+
+        self.n, self.status_file, self.poll_s = n, status_file, poll_s
+        self.procs: list[subprocess.Popen] = []
+        self.slots: list[dict[str, Any]] = []
+        self._stop, self._stopped = threading.Event(), threading.Event()
+        self._thread = threading.Thread(target=self._run, daemon=True, name="worker-supervisor")
+
+    def start(self) -> "WorkerSupervisor":
+        self._thread.start()  # the children are the thread's (PR_SET_PDEATHSIG follows it)
+        return self
+
+    def _spawn(self, i: int) -> None:
+        import time
+
+        p = start_workers(1)[0]
+        self.procs[i] = p
+        self.slots[i].update(pid=p.pid, alive=True, started_at=time.time(), restart_at=None)
+
+    def _run(self) -> None:
+        import time
+
+        self.procs = [None] * self.n  # type: ignore[list-item]
+        self.slots = [{"restarts": 0, "last_exit": None, "backoff_s": 1.0} for _ in range(self.n)]
+        for i in range(self.n):
+            self._spawn(i)
+        self._write()
+        while not self._stop.wait(self.poll_s):
+            changed = False
+            for i, p in enumerate(self.procs):
+                slot = self.slots[i]
+                rc = p.poll() if p is not None else None  # poll() reaps: no zombie
+                if slot["alive"] and rc is not None:
+                    young = time.time() - slot["started_at"] < 30
+                    slot["backoff_s"] = min(30.0, slot["backoff_s"] * 2) if young else 1.0
+                    slot.update(alive=False, last_exit=_exit_text(rc),
+                                restart_at=time.time() + slot["backoff_s"])
+                    logger.warning("embedded worker %d (pid %d) %s; restarting in %g s", i,
+                                   p.pid, slot["last_exit"], slot["backoff_s"])
+                    changed = True
+                elif not slot["alive"] and time.time() >= slot["restart_at"]:
+                    self._spawn(i)
+                    slot["restarts"] += 1
+                    logger.warning("embedded worker %d restarted (pid %d)", i, slot["pid"])
+                    changed = True
+            if changed:
+                self._write()
+        self._stopped.wait()  # the children die with this thread: wait for stop()
+
+    def _write(self) -> None:
+        import json
+        import time
+
+        doc = {"supervisor_pid": os.getpid(), "expected": self.n, "updated_at": time.time(),
+               "workers": [{k: v for k, v in s.items() if k != "backoff_s"} for s in self.slots]}
+        tmp = f"{self.status_file}.tmp"
+        with open(tmp, "w") as f:
+            json.dump(doc, f)
+        os.replace(tmp, self.status_file)
+
+    def stop(self) -> None:
+        self._stop.set()
+        try:
+            stop_workers([p for p in self.procs if p is not None])
+        finally:
+            self._stopped.set()
+            self._thread.join(5)
+            with contextlib.suppress(OSError):
+                os.unlink(self.status_file)
+
+
+def _exit_text(rc: int) -> str:
+    if rc < 0:
+        with contextlib.suppress(ValueError):
+            return f"was killed by {signal.Signals(-rc).name}"
+    return f"exited with status {rc}"
+
+
 def stop_workers(procs: list[subprocess.Popen], timeout: float = 10.0) -> None:
     for p in procs:
         if p.poll() is None:
@@ -149,7 +238,10 @@ def cmd_serve(args: argparse.Namespace) -> int:
 
     from service.settings import get_settings
 
+    from worker.tasks import install_outage_log_filter
+
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(levelname)s %(message)s")
+    install_outage_log_filter()
     settings = get_settings()
     if settings.open_mode:
         if not _is_loopback(args.host):
@@ -164,14 +256,21 @@ def cmd_serve(args: argparse.Namespace) -> int:
     print(f"animeme serve: backend {settings.backend}, models in {settings.models_path}, "
           f"{n} worker process(es), http://{args.host}:{args.port}", file=sys.stderr)
     _multiprocess_metrics(settings.data_dir / "prometheus")
-    procs = start_workers(n)
+    supervisor = None
+    if n:
+        status = settings.data_dir / "embedded-workers.json"
+        settings.data_dir.mkdir(parents=True, exist_ok=True)
+        os.environ["ANIMEME_WORKER_STATUS_FILE"] = str(status)  # read by /readyz
+        get_settings.cache_clear()
+        supervisor = WorkerSupervisor(n, status).start()
     try:
         uvicorn.run("service.app:app_factory", factory=True, host=args.host, port=args.port,
                     workers=args.api_workers or settings.api_workers,
                     access_log=args.access_log, log_level="info",
                     loop="auto", http="auto", timeout_graceful_shutdown=10)
     finally:
-        stop_workers(procs)
+        if supervisor is not None:
+            supervisor.stop()
     return 0
 
 
@@ -195,6 +294,7 @@ def cmd_worker(args: argparse.Namespace) -> int:
     from worker import tasks
 
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(levelname)s %(message)s")
+    tasks.install_outage_log_filter()
     settings = get_settings()
     threads = args.threads or settings.worker_threads
     ctx = tasks.WorkerContext(queue_config(settings))

@@ -326,18 +326,28 @@ class Registry:
         *,
         meta: dict[str, Any] | None = None,
         make_default: bool = False,
+        job: str | None = None,
     ) -> ModelVersion:
         """Copy the model file ``source`` in as the next version of ``name``.
 
         The new version appears complete or not at all; ``default`` moves to it only after
         the file is in place (``make_default``). Returns the new ModelVersion.
+        ``job`` makes the registration idempotent: a version of ``name`` already
+        registered by that job is returned (and made default if asked), no second one.
         """
         check_name(name)
         source = Path(source)
         info = dict(meta) if meta is not None else self._safe_describe(source)
         info.pop("error", None)
+        if job is not None:
+            info["job"] = job
         folder = self.root / name
         with self._locked():
+            done = self.version_of_job(name, job) if job is not None else None
+            if done is not None:
+                if make_default:
+                    self._write_default(done.ref)
+                return done
             folder.mkdir(parents=True, exist_ok=True)
             fd, tmp = tempfile.mkstemp(prefix=".tmp-", suffix=".h5", dir=folder)
             try:
@@ -359,6 +369,14 @@ class Registry:
             if make_default:
                 self._write_default(version.ref)
         return version
+
+    def version_of_job(self, name: str, job: str) -> ModelVersion | None:
+        """The version of ``name`` that build job ``job`` registered, if any."""
+        for v in reversed(self._registered(name)):
+            v = self._with_meta(v)
+            if v.meta.get("job") == job:
+                return v
+        return None
 
     def set_default(self, ref: str) -> ModelVersion:
         """Point ``default`` at ``ref`` (resolved now to a fixed ``name@version``)."""

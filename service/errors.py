@@ -66,6 +66,8 @@ async def _animeme(request: Request, exc: AnimemeError) -> JSONResponse:
     """Every AnimemeError: the status its class (or instance) carries, one body shape."""
     code = exc.status_code
     headers = {"WWW-Authenticate": "Bearer"} if code == 401 else None
+    if getattr(exc, "retry_after", None) is not None:  # e.g. StoreUnavailable (503)
+        headers = {"Retry-After": str(exc.retry_after)}
     return JSONResponse(error_body(exc, **exc.details()), status_code=code, headers=headers)
 
 

@@ -18,7 +18,7 @@ from fastapi import Depends, Request
 from model_store.registry import Registry
 from service.settings import Settings
 from worker import tasks
-from worker.jobs import JobStore
+from worker.jobs import JobStore, StoreUnavailable
 from worker.queue import queue_depth
 
 logger = logging.getLogger("animeme.service")
@@ -31,7 +31,8 @@ def queue_config(settings: Settings) -> tasks.QueueConfig:
         model_dir=settings.models_path, builtin_dir=settings.builtin_model_dir,
         queue_name=settings.queue_name, stale_s=settings.job_stale_s,
         heartbeat_s=settings.job_heartbeat_s, max_attempts=settings.job_max_attempts,
-        ttl_s=settings.job_ttl_s)
+        ttl_s=settings.job_ttl_s, result_ttl_s=settings.result_ttl_s,
+        max_results_bytes=settings.max_results_bytes, maintain_s=settings.job_maintain_s)
 
 
 class Runtime:
@@ -113,6 +114,17 @@ class Runtime:
             except Exception:
                 logger.exception("task %s crashed", task)
 
+    def create_job(self, kind: str, params: dict[str, Any]) -> Any:
+        """Record a job and send its message (blocking: call it off the event loop). A
+        message that cannot be sent is not lost: the reaper sends it once the queue is back
+        (``tasks.resend_stranded``)."""
+        job = self.jobs.create(kind, params)
+        try:
+            self.ctx.enqueue(job.id)
+        except StoreUnavailable as e:
+            logger.warning("job %s recorded but not sent (%s); the reaper will send it", job.id, e)
+        return job
+
     def ready(self) -> dict[str, str]:
         """Readiness checks: default model loaded, job store and queue reachable."""
         checks: dict[str, str] = {}
@@ -126,20 +138,54 @@ class Runtime:
             checks["queue"] = f"ok ({self.settings.backend}, depth {queue_depth(self.ctx.huey)})"
         except Exception as e:
             checks["queue"] = f"failed: {type(e).__name__}: {e}"
+        if self.settings.worker_status_file is not None:
+            checks["workers"] = embedded_workers_check(self.settings.worker_status_file)
         return checks
 
     async def wait(self, job_id: str, timeout: float) -> Any:
         """Poll the job store until the job is done or ``timeout`` seconds passed."""
         import asyncio
 
+        from fastapi.concurrency import run_in_threadpool
+
         deadline = time.monotonic() + timeout
         delay = 0.001
         while True:
-            job = self.jobs.get(job_id)
+            job = await run_in_threadpool(self.jobs.get, job_id)  # never blocks the loop
             if job.done or time.monotonic() >= deadline:
                 return job
             await asyncio.sleep(min(delay, max(0.0, deadline - time.monotonic())))
             delay = min(delay * 1.5, 0.05)
+
+
+def _alive(pid: int) -> bool:
+    """The process exists and is not a zombie (an exited child nobody reaped)."""
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            return f.read().rsplit(")", 1)[1].split()[0] not in ("Z", "X")
+    except (OSError, IndexError):
+        return False
+
+
+def embedded_workers_check(status_file: Any) -> str:
+    """/readyz's view of the worker processes ``animeme serve`` supervises."""
+    import json
+
+    try:
+        doc = json.loads(open(status_file).read())
+    except (OSError, ValueError) as e:
+        return f"failed: no report from the worker supervisor ({type(e).__name__})"
+    if not _alive(int(doc.get("supervisor_pid", 0))):
+        return "failed: the worker supervisor is gone"
+    slots = doc.get("workers", [])
+    alive = [s for s in slots if s.get("alive") and _alive(int(s.get("pid", 0)))]
+    restarts = sum(int(s.get("restarts", 0)) for s in slots)
+    what = f"{len(alive)}/{doc.get('expected', len(slots))} embedded worker(s) alive, " \
+           f"{restarts} restart(s)"
+    if len(alive) == doc.get("expected", len(slots)):
+        return f"ok ({what})"
+    dead = [s.get("last_exit") or "not running" for s in slots if s not in alive]
+    return f"failed: {what}; {', '.join(dead)} (restarting)"
 
 
 def _warm_text() -> None:

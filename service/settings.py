@@ -40,11 +40,19 @@ class Settings(BaseSettings):
                                   description="`animeme serve` starts this many worker processes "
                                   "on the embedded (SQLite) queue.")
     worker_threads: int = Field(1, ge=1, le=64, description="Job threads per worker process.")
+    worker_status_file: Path | None = Field(None, description="Set by `animeme serve`: where "
+                                            "its embedded-worker supervisor reports (/readyz).")
     job_stale_s: float = Field(30.0, gt=0, description="A running job whose worker sent no "
                                "heartbeat for this long is retried or failed.")
     job_heartbeat_s: float = Field(2.0, gt=0)
     job_max_attempts: int = Field(2, ge=1, le=10)
     job_ttl_s: float = Field(7 * 86400.0, gt=0, description="Finished jobs are kept this long.")
+    result_ttl_s: float = Field(86400.0, gt=0, description="Results of finished jobs are kept "
+                                "this long (at most `job_ttl_s`); then 410.")
+    max_results_bytes: int = Field(1 << 30, ge=0, description="Stored results (compressed) are "
+                                   "kept within this many bytes, the oldest dropped first.")
+    job_maintain_s: float = Field(60.0, gt=0, description="How often retention and the result "
+                                  "cap are applied (off the event loop, in small batches).")
 
     # synthesis in the API process (see docs/service.md: latency)
     inline_max_duration_s: float = Field(
@@ -62,6 +70,8 @@ class Settings(BaseSettings):
     max_phonemes: int = Field(4000, ge=1, description="Most phonemes in one request.")
     max_fps: float = Field(240.0, gt=0, le=FPS_MAX,
                            description="Highest `fps` accepted (at most the method's own bound).")
+    max_output_values: int = Field(2_000_000, ge=1, description="Most values (frames x "
+                                   "channels) one result may hold; checked before any work.")
     max_text_chars: int = Field(5000, ge=1, description="Longest `text` accepted.")
     max_request_bytes: int = Field(4 * 2**20, ge=1, description="Largest synthesis request body.")
     max_upload_bytes: int = Field(512 * 2**20, ge=1, description="Largest corpus archive.")

@@ -15,7 +15,6 @@ from __future__ import annotations
 
 import logging
 import shutil
-import tempfile
 import threading
 import time
 from dataclasses import dataclass
@@ -26,7 +25,15 @@ from animeme.errors import AnimemeError, CorpusError, InvalidInput
 from animeme.segments import Segment, parse_phonemes
 from model_store.registry import Registry, describe_model
 from worker import queue as q
-from worker.jobs import JobKind, JobStore, open_job_store, worker_id
+from worker.jobs import (
+    JobKind,
+    JobStore,
+    StoreUnavailable,
+    open_job_store,
+    outage_errors,
+    unavailable_as,
+    worker_id,
+)
 
 # The method (scipy), the render and the HDF5 writer are imported by the job functions that
 # use them: an API process or a worker starts in half the time, and ``Runtime`` warms them.
@@ -49,6 +56,9 @@ class QueueConfig:
     heartbeat_s: float = 2.0
     max_attempts: int = 2
     ttl_s: float = 7 * 86400.0
+    result_ttl_s: float = 86400.0
+    max_results_bytes: int = 1 << 30
+    maintain_s: float = 60.0
 
 
 class WorkerContext:
@@ -57,7 +67,8 @@ class WorkerContext:
     def __init__(self, config: QueueConfig) -> None:
         self.config = config
         self.jobs: JobStore = open_job_store(config.redis_url, config.data_dir,
-                                             prefix=config.queue_name, ttl_s=config.ttl_s)
+                                             prefix=config.queue_name, ttl_s=config.ttl_s,
+                                             result_ttl_s=config.result_ttl_s)
         self.huey = q.make_huey(config.redis_url, config.data_dir, name=config.queue_name)
         self.task = q.register_task(self.huey, self._run)
         self.registry = Registry(config.model_dir, config.builtin_dir)
@@ -67,7 +78,13 @@ class WorkerContext:
         run_job(self, job_id)
 
     def enqueue(self, job_id: str) -> None:
-        self.task(job_id)
+        with unavailable_as("queue"):
+            self.task(job_id)
+
+    def pending_ids(self) -> set[str]:
+        """Job ids of the messages waiting in the queue."""
+        with unavailable_as("queue"):
+            return {str(t.args[0]) for t in self.huey.pending() if t.args}
 
     def uploads_dir(self) -> Path:
         return self.config.model_dir / ".uploads"
@@ -117,19 +134,34 @@ def build_job(ctx: WorkerContext, job_id: str, params: dict[str, Any],
               still_mine: Callable[[], bool] = lambda: True
               ) -> tuple[str, bytes, dict[str, Any]]:
     """Build a model from an uploaded corpus folder (``animeme.build.build``: the same tuned
-    build as ``animeme build``) and register it as a new version.
+    build as ``animeme build``) and register it as a new version, exactly once.
 
     ``still_mine()`` is asked right before registering: a worker whose job was taken over
-    (it stalled past ``stale_s``) must not register a second version of the same build."""
+    (it stalled past ``stale_s``) must not register a second version of the same build.
+    The registration is idempotent on the job id (the version's metadata names its job):
+    a retry of a job whose worker died after registering finds that version and only
+    writes the job's final state."""
     import orjson
 
+    done = ctx.registry.version_of_job(params["name"], job_id)
+    if done is None:  # a retry after the version was registered goes straight to the end
+        staging = ctx.uploads_dir() / params["upload"]
+        if not staging.is_dir():
+            raise CorpusError(f"upload {params['upload']!r} is gone (already built or cleaned)")
+        done = _build_and_register(ctx, job_id, staging, params, progress, still_mine)
+    _cleanup_upload(params, ctx)
+    summary = {"model": done.ref, "name": done.name, "version": done.version,
+               "default": bool(params.get("make_default"))}
+    return "application/json", orjson.dumps(summary | {"meta": done.meta}), summary
+
+
+def _build_and_register(ctx: WorkerContext, job_id: str, staging: Path, params: dict[str, Any],
+                        progress: Callable[[float, str], None],
+                        still_mine: Callable[[], bool]) -> Any:
     from animeme.build import build
     from model_store.corpus import load_corpus
     from model_store.format import save_model
 
-    staging = ctx.uploads_dir() / params["upload"]
-    if not staging.is_dir():
-        raise CorpusError(f"upload {params['upload']!r} is gone (already built or cleaned)")
     progress(0.02, "reading corpus")
     root = find_corpus_root(staging)
     if root is None:
@@ -142,20 +174,15 @@ def build_job(ctx: WorkerContext, job_id: str, params: dict[str, Any],
 
     model = build(corpus, n_basis=params.get("n_basis"), name=params["name"], progress=on_build)
     progress(0.92, "saving")
-    with tempfile.TemporaryDirectory(dir=ctx.uploads_dir()) as tmp:
-        path = Path(tmp) / "model.h5"
-        save_model(model, path)
-        meta = describe_model(model) | {"source": params.get("filename"), "job": job_id,
-                                        "n_utterances": len(corpus.utterances),
-                                        "channel_set": corpus.channel_set}
-        if not still_mine():
-            raise JobLost(f"job {job_id} was taken over by another worker; not registering")
-        version = ctx.registry.register(params["name"], path, meta=meta,
-                                        make_default=bool(params.get("make_default")))
-    shutil.rmtree(staging, ignore_errors=True)
-    summary = {"model": version.ref, "name": version.name, "version": version.version,
-               "default": bool(params.get("make_default"))}
-    return "application/json", orjson.dumps(summary | {"meta": version.meta}), summary
+    path = staging / ".model.h5"  # inside the staging folder: removed with it, never left over
+    save_model(model, path)
+    meta = describe_model(model) | {"source": params.get("filename"), "job": job_id,
+                                    "n_utterances": len(corpus.utterances),
+                                    "channel_set": corpus.channel_set}
+    if not still_mine():
+        raise JobLost(f"job {job_id} was taken over by another worker; not registering")
+    return ctx.registry.register(params["name"], path, meta=meta, job=job_id,
+                                 make_default=bool(params.get("make_default")))
 
 
 def _capture(folder: Path, progress: Callable[[float, str], None]) -> Path:
@@ -250,15 +277,17 @@ def run_job(ctx: WorkerContext, job_id: str) -> None:
             logger.warning("job %s: %s", job_id, e)
         except AnimemeError as e:
             logger.warning("job %s (%s) failed: %s", job_id, job.kind, e)
-            if ctx.jobs.fail(job_id, f"{type(e).__name__}: {e}", me, type(e).__name__):
+            if _settle(lambda: ctx.jobs.fail(job_id, f"{type(e).__name__}: {e}", me,
+                                             type(e).__name__), ctx.config.stale_s):
                 _cleanup_upload(job.params, ctx)  # not when another worker holds the job
         except Exception as e:
             logger.exception("job %s (%s) crashed", job_id, job.kind)
-            if ctx.jobs.fail(job_id, f"internal error: {type(e).__name__}: {e}", me,
-                             type(e).__name__):
+            if _settle(lambda: ctx.jobs.fail(job_id, f"internal error: {type(e).__name__}: "
+                                             f"{e}", me, type(e).__name__), ctx.config.stale_s):
                 _cleanup_upload(job.params, ctx)
         else:
-            if ctx.jobs.finish(job_id, me, media, body, summary):
+            if _settle(lambda: ctx.jobs.finish(job_id, me, media, body, summary),
+                       ctx.config.stale_s):
                 outcome = "succeeded"
             else:
                 outcome = "lost"
@@ -267,13 +296,31 @@ def run_job(ctx: WorkerContext, job_id: str) -> None:
         observe(job.kind, outcome, time.perf_counter() - t0)
 
 
+def _settle(write: Callable[[], bool], patience_s: float) -> bool:
+    """Write a job's final state, retrying through a store outage for up to
+    ``max(patience_s, 30)`` seconds (the work is done; losing its result to a short
+    outage would run it again). False when the job is no longer this worker's."""
+    deadline = time.monotonic() + max(patience_s, 30.0)
+    delay = 0.1
+    while True:
+        try:
+            return write()
+        except StoreUnavailable:
+            if time.monotonic() > deadline:
+                raise
+            time.sleep(delay)
+            delay = min(delay * 2, 2.0)
+
+
 def _cleanup_upload(params: dict[str, Any], ctx: WorkerContext) -> None:
     if params.get("upload"):
         shutil.rmtree(ctx.uploads_dir() / params["upload"], ignore_errors=True)
 
 
 def reap(ctx: WorkerContext) -> list[tuple[str, str]]:
-    """Re-queue or fail running jobs whose worker stopped sending heartbeats."""
+    """Re-queue or fail running jobs whose worker stopped sending heartbeats, and send
+    again the message of a job queued for longer than ``stale_s`` that is not in the queue
+    (a worker took the message and died before claiming the job)."""
     done = ctx.jobs.reap(ctx.config.stale_s, ctx.config.max_attempts)
     for job_id, action in done:
         logger.warning("job %s: worker lost, %s", job_id, action)
@@ -282,28 +329,99 @@ def reap(ctx: WorkerContext) -> list[tuple[str, str]]:
         else:
             job = ctx.jobs.get(job_id)
             _cleanup_upload(job.params, ctx)
+    return done + resend_stranded(ctx)
+
+
+def resend_stranded(ctx: WorkerContext) -> list[tuple[str, str]]:
+    """Enqueue again every job queued since before ``now - stale_s`` whose message is gone.
+
+    A duplicate message is harmless (``claim`` is atomic; a second delivery is skipped),
+    so at-least-once delivery holds even when a worker dies between taking a message and
+    claiming its job."""
+    old = ctx.jobs.queued_before(time.time() - ctx.config.stale_s)
+    if not old:
+        return []
+    pending = ctx.pending_ids()
+    out = []
+    for job_id in old:
+        if job_id not in pending:
+            logger.warning("job %s: queued with no message in the queue; sent again", job_id)
+            ctx.enqueue(job_id)
+            out.append((job_id, "resent"))
+    return out
+
+
+def maintain(ctx: WorkerContext) -> dict[str, int]:
+    """Retention and the result cap (``JobStore.maintain``, in short batches)."""
+    c = ctx.config
+    done = ctx.jobs.maintain(c.ttl_s, c.result_ttl_s, c.max_results_bytes)
+    if any(done.values()):
+        logger.info("store maintenance: %d job record(s), %d result(s) dropped",
+                    done["jobs"], done["results"])
     return done
 
 
 def start_reaper(ctx: WorkerContext, stop: threading.Event) -> threading.Thread:
-    """A daemon thread calling ``reap`` every few seconds (and purging finished jobs older
-    than ``ttl_s`` every few minutes) until ``stop`` is set."""
+    """A daemon thread calling ``reap`` every few seconds and ``maintain`` every
+    ``maintain_s`` (off the event loop; the store's maintenance writes in short batches)
+    until ``stop`` is set. An outage is logged once, not at every pass."""
     interval = max(0.5, min(5.0, ctx.config.stale_s / 3))
 
     def loop() -> None:
-        last_purge = 0.0
+        last_maintain = time.monotonic()
+        down = False
         while not stop.wait(interval):
             try:
                 reap(ctx)
-                if time.monotonic() - last_purge > 300:
-                    last_purge = time.monotonic()
-                    ctx.jobs.purge(ctx.config.ttl_s)
+                if time.monotonic() - last_maintain > ctx.config.maintain_s:
+                    last_maintain = time.monotonic()
+                    maintain(ctx)
+                if down:
+                    logger.warning("job store reachable again")
+                down = False
+            except outage_errors() as e:
+                if not down:
+                    logger.warning("job store or queue unavailable (%s: %s); retrying every "
+                                   "%g s", type(e).__name__, e, interval)
+                down = True
             except Exception:
                 logger.exception("reaper pass failed")
 
     t = threading.Thread(target=loop, daemon=True, name="animeme-reaper")
     t.start()
     return t
+
+
+class OutageLogFilter(logging.Filter):
+    """Collapse the tracebacks huey (and anything else) logs for an unreachable Redis into
+    one line per ``every_s`` seconds, saying how many were left out."""
+
+    def __init__(self, every_s: float = 30.0) -> None:
+        super().__init__()
+        self.every_s = every_s
+        self._last = -1e9
+        self._dropped = 0
+
+    def filter(self, record: logging.LogRecord) -> bool:
+        exc = record.exc_info[1] if record.exc_info else None
+        if exc is None or not isinstance(exc, outage_errors()):
+            return True
+        now = time.monotonic()
+        if now - self._last < self.every_s:
+            self._dropped += 1
+            return False
+        record.msg = f"{record.getMessage()}: {type(exc).__name__}: {exc}" + (
+            f" ({self._dropped} similar message(s) left out)" if self._dropped else "")
+        record.args, record.exc_info, record.exc_text = None, None, None
+        self._last, self._dropped = now, 0
+        return True
+
+
+def install_outage_log_filter() -> None:
+    """Put one OutageLogFilter on every handler of the root logger."""
+    f = OutageLogFilter()
+    for h in logging.getLogger().handlers:
+        h.addFilter(f)
 
 
 def run_consumer(ctx: WorkerContext, threads: int) -> None:

@@ -2,13 +2,14 @@
 
 from __future__ import annotations
 
-from fastapi import APIRouter, Response
+from fastapi import APIRouter, Request, Response
+from fastapi.concurrency import run_in_threadpool
 
 from service.auth import SynthesizeScope
 from service.errors import JobNotReady
 from service.runtime import JobStoreDep
 from service.schemas import ErrorResponse, JobStatusResponse
-from worker.jobs import Job
+from worker.jobs import GZIP, Job, JobStore
 
 router = APIRouter(prefix="/v1/jobs", tags=["jobs"])
 
@@ -25,18 +26,37 @@ def job_response(job: Job) -> JobStatusResponse:
 @router.get("/{job_id}", response_model=JobStatusResponse,
             responses={404: {"model": ErrorResponse}})
 async def get_job(job_id: str, jobs: JobStoreDep, _: SynthesizeScope) -> JobStatusResponse:
-    return job_response(jobs.get(job_id))
+    return job_response(await run_in_threadpool(jobs.get, job_id))
 
 
 @router.get("/{job_id}/result", response_class=Response,
             responses={200: {"description": "The job's result (curves JSON, CSV, GLB, or the "
                              "new model version of a build)"},
                        404: {"model": ErrorResponse},
-                       409: {"model": ErrorResponse, "description": "Not finished, or failed"}})
-async def get_result(job_id: str, jobs: JobStoreDep, _: SynthesizeScope) -> Response:
-    job = jobs.get(job_id)
+                       409: {"model": ErrorResponse, "description": "Not finished, or failed"},
+                       410: {"model": ErrorResponse, "description": "Succeeded, but the result "
+                             "is no longer kept (`result_ttl_s`, `max_results_bytes`)"}})
+async def get_result(job_id: str, jobs: JobStoreDep, _: SynthesizeScope,
+                     request: Request) -> Response:
+    job = await run_in_threadpool(jobs.get, job_id)
     if job.status != "succeeded":
         why = f": {job.error}" if job.error else ""
         raise JobNotReady(f"job {job_id} is {job.status}{why}", job_response(job).model_dump())
-    media, body = jobs.result(job_id)
-    return Response(body, media_type=media)
+    return await stored_result(jobs, job_id, request)
+
+
+async def stored_result(jobs: JobStore, job_id: str, request: Request,
+                        headers: dict[str, str] | None = None) -> Response:
+    """A stored result as it is stored (gzip) to a client that accepts gzip, else inflated;
+    read off the event loop."""
+    media, body, encoding = await run_in_threadpool(jobs.result_raw, job_id)
+    headers = dict(headers or {})
+    if encoding == GZIP:
+        headers["Vary"] = "Accept-Encoding"
+        if "gzip" in request.headers.get("accept-encoding", "").lower():
+            headers["Content-Encoding"] = "gzip"
+        else:
+            import gzip
+
+            body = await run_in_threadpool(gzip.decompress, body)
+    return Response(body, media_type=media, headers=headers)

@@ -134,7 +134,10 @@ async def upload_model(
     key, _dest = await run_in_threadpool(_stage, rt, file)
     params = {"upload": key, "name": name, "make_default": make_default, "n_basis": n_basis,
               "channel_set": channel_set, "filename": file.filename}
-    job = rt.jobs.create(JobKind.build.value, params)
-    rt.ctx.enqueue(job.id)
+    try:
+        job = await run_in_threadpool(rt.create_job, JobKind.build.value, params)
+    except BaseException:  # no job recorded: nothing will ever build or remove the upload
+        await run_in_threadpool(shutil.rmtree, _dest, True)
+        raise
     return JSONResponse(job_response(job).model_dump(), status_code=202,
                         headers={"Location": f"/v1/jobs/{job.id}"})

@@ -11,9 +11,10 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 import base64
+import math
 import time
 
-from fastapi import APIRouter, Response
+from fastapi import APIRouter, Request, Response
 from fastapi.concurrency import run_in_threadpool
 from fastapi.responses import JSONResponse
 
@@ -21,7 +22,7 @@ from animeme.errors import InvalidInput, ModelNotFound, error_class
 from animeme.segments import parse_phonemes
 from service.auth import SynthesizeScope
 from service.errors import LimitExceeded
-from service.routers.jobs import job_response
+from service.routers.jobs import job_response, stored_result
 from service.runtime import Runtime, RuntimeDep
 from service.schemas import ErrorResponse, JobStatusResponse, SynthesisRequest
 from worker import tasks
@@ -38,7 +39,8 @@ RESULT_TYPES = {"application/json": {"schema": {"type": "object", "description":
                 "model/gltf-binary": {"schema": {"type": "string", "format": "binary"}}}
 
 
-def check_limits(req: SynthesisRequest, rt: Runtime, segments: list) -> tuple[float, float]:
+def check_limits(req: SynthesisRequest, rt: Runtime, segments: list,
+                 n_channels: int = 0) -> tuple[float, float]:
     """Raise LimitExceeded naming the setting; return (duration, wait)."""
     s = rt.settings
     n = len(segments)
@@ -53,6 +55,12 @@ def check_limits(req: SynthesisRequest, rt: Runtime, segments: list) -> tuple[fl
     if req.fps > s.max_fps:
         raise LimitExceeded("max_fps", f"`fps` {req.fps:g} is above the limit `max_fps` "
                             f"({s.max_fps:g})")
+    frames = max(1, math.ceil(duration * req.fps - 1e-9))  # what the synthesis will make
+    if frames * n_channels > s.max_output_values:
+        raise LimitExceeded("max_output_values", f"the result would hold {frames} frames x "
+                            f"{n_channels} channels = {frames * n_channels} values; the limit "
+                            f"`max_output_values` is {s.max_output_values} (lower `fps`, split "
+                            "the utterance, or use a model with fewer channels)")
     wait = s.default_wait_s if req.wait_s is None else req.wait_s
     if wait > s.max_wait_s:
         raise LimitExceeded("max_wait_s", f"`wait_s` {wait:g} is above the limit `max_wait_s` "
@@ -70,7 +78,8 @@ def check_limits(req: SynthesisRequest, rt: Runtime, segments: list) -> tuple[fl
                422: {"model": ErrorResponse}},
     response_class=Response,
 )
-async def synthesize(req: SynthesisRequest, rt: RuntimeDep, _: SynthesizeScope) -> Response:
+async def synthesize(req: SynthesisRequest, rt: RuntimeDep, _: SynthesizeScope,
+                     request: Request) -> Response:
     try:
         ref, model = rt.registry.load(req.model)  # resolved once; the ref pins the version
     except ModelNotFound as e:
@@ -83,7 +92,7 @@ async def synthesize(req: SynthesisRequest, rt: RuntimeDep, _: SynthesizeScope) 
                               for g in segments]
     else:
         segments = parse_phonemes(params["phonemes"], normalize=req.inventory == "phones")
-    duration, wait = check_limits(req, rt, segments)
+    duration, wait = check_limits(req, rt, segments, len(model.channels))
     headers = {"X-Animeme-Model": ref}
     if wait > 0 and duration <= rt.settings.inline_max_duration_s:
         t0 = time.perf_counter()
@@ -95,14 +104,12 @@ async def synthesize(req: SynthesisRequest, rt: RuntimeDep, _: SynthesizeScope) 
             rt.metrics.jobs.labels(JobKind.synthesize.value, "inline", outcome).observe(
                 time.perf_counter() - t0)
         return Response(body, media_type=media, headers=headers)
-    job = rt.jobs.create(JobKind.synthesize.value, params)
-    rt.ctx.enqueue(job.id)
+    job = await run_in_threadpool(rt.create_job, JobKind.synthesize.value, params)
     if wait > 0:
         job = await rt.wait(job.id, wait)
     headers["X-Animeme-Job"] = job.id
     if job.status == "succeeded":
-        media, body = rt.jobs.result(job.id)
-        return Response(body, media_type=media, headers=headers)
+        return await stored_result(rt.jobs, job.id, request, headers)
     if job.status == "failed":
         cls = error_class(job.error_type)     # stored as data by the worker
         code = cls.status_code if cls is not None else 500

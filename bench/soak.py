@@ -1,0 +1,170 @@
+"""Soak: N clients for S seconds against a real ``animeme serve``, a share of them long
+(queued) jobs; then every job must be done, the store within its cap, and no error.
+
+    OPENBLAS_NUM_THREADS=1 .venv/bin/python bench/soak.py                      # embedded
+    .venv/bin/python bench/soak.py --backend redis --clients 50 --seconds 60 --long 0.2
+
+Short requests (a 3 s utterance) are solved inline; long ones (15 s, over
+``INLINE_MAX_DURATION_S``) are jobs: the request waits for its result (``wait_s`` default)
+and, when answered 202, the client polls the job and reads ``/v1/jobs/{id}/result``. The
+server runs with a small result cap (``--cap-mb``) and a short maintenance period so the
+retention path runs under load. Prints figures; exits 1 when a check fails. Not part of
+the test suite (it takes a minute); its figures are in docs/service.md and the issue note.
+"""
+
+from __future__ import annotations
+
+import argparse
+import asyncio
+import json
+import random
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import httpx
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+from bench.service import REDIS_BENCH_URL, Server, synthetic_builtin, utterance  # noqa: E402
+
+
+def store_bytes(backend: str, data_dir: Path) -> dict[str, int]:
+    if backend == "redis":
+        import redis
+
+        r = redis.Redis.from_url(REDIS_BENCH_URL)
+        return {"redis_used_memory": int(r.info("memory")["used_memory"]),
+                "result_bytes": int(r.get("animeme:results:bytes") or 0)}
+    files = [data_dir / n for n in ("jobs.db", "jobs.db-wal")]
+    return {"jobs_db_bytes": sum(p.stat().st_size for p in files if p.exists())}
+
+
+async def soak(url: str, clients: int, seconds: float, long_share: float, model: str,
+               seed: int = 0) -> dict:
+    short = json.dumps({"phonemes": utterance(3.0), "model": model}).encode()
+    long = json.dumps({"phonemes": utterance(15.0), "model": model}).encode()
+    rng = random.Random(seed)
+    stats = {"short": [], "long": [], "errors": {}, "jobs": []}
+    limits = httpx.Limits(max_connections=clients + 5, max_keepalive_connections=clients + 5)
+    hdrs = {"content-type": "application/json"}
+
+    def error(what: str) -> None:
+        stats["errors"][what] = stats["errors"].get(what, 0) + 1
+
+    async with httpx.AsyncClient(base_url=url, limits=limits, timeout=120) as c:
+        t_end = time.perf_counter() + seconds
+
+        async def finish_job(job_id: str) -> bool:
+            while True:
+                job = (await c.get(f"/v1/jobs/{job_id}")).json()
+                if job["status"] in ("succeeded", "failed"):
+                    break
+                await asyncio.sleep(0.1)
+            if job["status"] != "succeeded":
+                error(f"job {job['status']}: {job.get('error')}")
+                return False
+            r = await c.get(f"/v1/jobs/{job_id}/result")
+            if r.status_code != 200:
+                error(f"result {r.status_code}")
+            return r.status_code == 200
+
+        async def client() -> None:
+            while time.perf_counter() < t_end:
+                is_long = rng.random() < long_share
+                t0 = time.perf_counter()
+                try:
+                    r = await c.post("/v1/synthesize", content=long if is_long else short,
+                                     headers=hdrs)
+                    if r.status_code == 202:
+                        stats["jobs"].append(r.json()["id"])
+                        ok = await finish_job(r.json()["id"])
+                    else:
+                        ok = r.status_code == 200
+                        if not ok:
+                            error(f"HTTP {r.status_code}: {r.text[:120]}")
+                        elif "x-animeme-job" in r.headers:
+                            stats["jobs"].append(r.headers["x-animeme-job"])
+                except httpx.HTTPError as e:
+                    ok = False
+                    error(type(e).__name__)
+                if ok:
+                    stats["long" if is_long else "short"].append(time.perf_counter() - t0)
+
+        t0 = time.perf_counter()
+        await asyncio.gather(*(client() for _ in range(clients)))
+        stats["wall_s"] = time.perf_counter() - t0
+        statuses: dict[str, int] = {}
+        for job_id in stats["jobs"]:
+            s = (await c.get(f"/v1/jobs/{job_id}")).json()["status"]
+            statuses[s] = statuses.get(s, 0) + 1
+        stats["job_statuses"] = statuses
+    return stats
+
+
+def pct(xs: list[float], p: float) -> float:
+    xs = sorted(xs)
+    return 1e3 * xs[min(len(xs) - 1, int(p * len(xs)))] if xs else float("nan")
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--backend", choices=["embedded", "redis"], default="embedded")
+    ap.add_argument("--clients", type=int, default=50)
+    ap.add_argument("--seconds", type=float, default=60)
+    ap.add_argument("--long", type=float, default=0.2, help="share of long (queued) jobs")
+    ap.add_argument("--model", default="grid-s1-arkit")
+    ap.add_argument("--workers", type=int, default=2, help="worker processes")
+    ap.add_argument("--api-workers", type=int, default=2)
+    ap.add_argument("--cap-mb", type=float, default=8.0, help="ANIMEME_MAX_RESULTS_BYTES")
+    ap.add_argument("--synthetic", action="store_true", help="SYNTHETIC built-in models")
+    args = ap.parse_args(argv)
+
+    import os
+
+    cap = int(args.cap_mb * 2**20)
+    os.environ.update(ANIMEME_MAX_RESULTS_BYTES=str(cap), ANIMEME_JOB_MAINTAIN_S="5")
+    with tempfile.TemporaryDirectory(prefix="animeme-soak-") as tmp:
+        data = Path(tmp)
+        builtin = synthetic_builtin(data / "builtin") if args.synthetic else None
+        srv = Server(args.backend, "inline", args.api_workers,
+                     args.workers if args.backend == "embedded" else 0, builtin, data)
+        workers = []
+        if args.backend == "redis":
+            import subprocess
+
+            env = dict(os.environ, OPENBLAS_NUM_THREADS="1", ANIMEME_DATA_DIR=str(data),
+                       ANIMEME_REDIS_URL=REDIS_BENCH_URL)
+            if builtin is not None:
+                env["ANIMEME_BUILTIN_MODEL_DIR"] = str(builtin)
+            workers = [subprocess.Popen([sys.executable, "-m", "animeme_cli.main", "worker"],
+                                        env=env, cwd=data, stdout=subprocess.DEVNULL,
+                                        stderr=subprocess.DEVNULL)
+                       for _ in range(args.workers)]
+        try:
+            res = asyncio.run(soak(srv.url, args.clients, args.seconds, args.long, args.model))
+            time.sleep(6)  # one maintenance pass after the load
+            size = store_bytes(args.backend, data)
+        finally:
+            for w in workers:
+                w.terminate()
+                w.wait()
+            srv.stop()
+    n_short, n_long = len(res["short"]), len(res["long"])
+    print(f"soak: backend {args.backend}, {args.clients} clients, {res['wall_s']:.1f} s, "
+          f"{args.long:.0%} long (15 s, queued), model {args.model}")
+    print(f"  short (3 s, inline): {n_short} ok, p50 {pct(res['short'], .5):.1f} ms, "
+          f"p99 {pct(res['short'], .99):.1f} ms")
+    print(f"  long (15 s, jobs):   {n_long} ok, p50 {pct(res['long'], .5):.1f} ms, "
+          f"p99 {pct(res['long'], .99):.1f} ms; job statuses at the end {res['job_statuses']}")
+    print(f"  requests/s {(n_short + n_long) / res['wall_s']:.1f}; errors "
+          f"{sum(res['errors'].values())} {res['errors'] or ''}")
+    print(f"  store after the run: {size}; result cap {cap} bytes")
+    ok = (not res["errors"] and set(res["job_statuses"]) <= {"succeeded"}
+          and size.get("result_bytes", size.get("jobs_db_bytes", 0)) <= cap + 8 * 2**20)
+    print("  checks:", "all jobs done, store within its cap, 0 errors" if ok else "FAILED")
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,231 @@
+"""Faults that need real processes (issue 14): a worker stopped with a message in hand and
+killed, a killed embedded worker, a Redis outage (a private ``redis-server`` stopped and
+restarted), a store write lock held while inline requests arrive."""
+
+from __future__ import annotations
+
+import os
+import shutil
+import signal
+import socket
+import sqlite3
+import subprocess
+import threading
+import time
+from pathlib import Path
+
+import httpx
+import pytest
+
+from tests.api.conftest import phonemes, tar_gz
+from tests.e2e.conftest import REDIS_URL, Stack, free_port, wait_status
+
+pytestmark = pytest.mark.e2e
+
+
+def test_a_job_taken_by_a_worker_that_is_stopped_and_killed_is_not_stranded(
+        tmp_path, builtin_dir, redis_db) -> None:
+    """SIGSTOP the only worker; its blocking pop still takes the next message; SIGKILL it.
+    The job must not stay ``queued`` forever: another worker runs it."""
+    stack = Stack(tmp_path / "var", builtin_dir, REDIS_URL)
+    stack.data_dir.mkdir()
+    try:
+        stack.start_server("--workers", "0")
+        w = stack.start_worker()
+        with stack.client() as c:
+            r = c.post("/v1/synthesize", json={"phonemes": phonemes(), "wait_s": 0})
+            assert wait_status(c, r.json()["id"], ("succeeded",))  # the worker is up
+            os.kill(w.pid, signal.SIGSTOP)
+            job_id = c.post("/v1/synthesize", json={"phonemes": phonemes(),
+                                                    "wait_s": 0}).json()["id"]
+            deadline = time.monotonic() + 10
+            while redis_db.llen("huey.redis.animeme") > 0:  # the stopped worker took it
+                assert time.monotonic() < deadline, "the message was never taken"
+                time.sleep(0.05)
+            os.kill(w.pid, signal.SIGKILL)
+            w.wait()
+            assert c.get(f"/v1/jobs/{job_id}").json()["status"] == "queued"
+            stack.start_worker()
+            job = wait_status(c, job_id, ("succeeded", "failed"), timeout=30)
+            assert job["status"] == "succeeded", job
+    finally:
+        stack.stop()
+
+
+def _children(pid: int) -> list[int]:
+    out = []
+    for p in os.listdir("/proc"):
+        if p.isdigit():
+            try:
+                with open(f"/proc/{p}/stat") as f:
+                    if int(f.read().rsplit(")", 1)[1].split()[1]) == pid:
+                        out.append(int(p))
+            except (OSError, ValueError, IndexError):
+                pass
+    return out
+
+
+def _state(pid: int) -> str | None:
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            return f.read().rsplit(")", 1)[1].split()[0]
+    except OSError:
+        return None
+
+
+def test_a_killed_embedded_worker_is_reported_reaped_and_restarted(tmp_path, builtin_dir) -> None:
+    stack = Stack(tmp_path / "var", builtin_dir, None)
+    stack.data_dir.mkdir()
+    try:
+        stack.start_server("--workers", "1")
+        with stack.client() as c:
+            assert "1/1 embedded worker(s) alive" in c.get("/readyz").json()["checks"]["workers"]
+            (old,) = _children(stack.server.pid)
+            os.kill(old, signal.SIGKILL)
+            seen_dead = None
+            deadline = time.monotonic() + 20
+            while True:
+                r = c.get("/readyz")
+                if r.status_code == 503 and seen_dead is None:
+                    seen_dead = r.json()["checks"]["workers"]
+                if r.status_code == 200 and seen_dead is not None:
+                    break
+                assert time.monotonic() < deadline, f"never restarted: {r.json()}"
+                time.sleep(0.05)
+            assert "0/1 embedded worker(s) alive" in seen_dead and "SIGKILL" in seen_dead
+            assert "1 restart(s)" in r.json()["checks"]["workers"]
+            assert _state(old) is None  # reaped, not a zombie
+            (new,) = _children(stack.server.pid)
+            assert new != old
+            job_id = c.post("/v1/synthesize", json={"phonemes": phonemes(),
+                                                    "wait_s": 0}).json()["id"]
+            assert wait_status(c, job_id, ("succeeded", "failed"))["status"] == "succeeded"
+    finally:
+        stack.stop()
+
+
+def test_inline_requests_do_not_wait_for_a_busy_job_store(tmp_path, builtin_dir) -> None:
+    """Another process holds the SQLite write lock (as a long purge did). A request that
+    creates a job waits for it; inline synthesis, which never touches the store, must not."""
+    stack = Stack(tmp_path / "var", builtin_dir, None)
+    stack.data_dir.mkdir()
+    try:
+        stack.start_server("--workers", "0")
+        with stack.client() as c:
+            assert c.post("/v1/synthesize", json={"phonemes": phonemes()}).status_code == 200
+            db = sqlite3.connect(stack.data_dir / "jobs.db", isolation_level=None)
+            db.execute("BEGIN IMMEDIATE")  # the write lock, held for 3 s
+            queued: list = []
+            t = threading.Thread(target=lambda: queued.append(httpx.post(
+                stack.url + "/v1/synthesize", json={"phonemes": phonemes(), "wait_s": 0},
+                timeout=60)))
+            t.start()
+            time.sleep(0.3)  # the job request is now waiting for the lock
+            t0 = time.monotonic()
+            inline = c.post("/v1/synthesize", json={"phonemes": phonemes()})
+            took = time.monotonic() - t0
+            time.sleep(max(0.0, 3.0 - took))
+            db.execute("COMMIT")
+            db.close()
+            t.join(60)
+            assert inline.status_code == 200
+            assert took < 1.0, f"inline request waited {took:.2f} s for the store's lock"
+            assert queued and queued[0].status_code == 202
+    finally:
+        stack.stop()
+
+
+# ---- a Redis outage ----------------------------------------------------------------------
+class PrivateRedis:
+    def __init__(self, folder: Path) -> None:
+        if shutil.which("redis-server") is None:
+            pytest.skip("redis-server is not installed")
+        self.folder, self.port = folder, free_port()
+        self.url = f"redis://127.0.0.1:{self.port}/0"
+        self.proc: subprocess.Popen | None = None
+
+    def start(self) -> None:
+        self.proc = subprocess.Popen(
+            ["redis-server", "--port", str(self.port), "--bind", "127.0.0.1", "--save", "",
+             "--appendonly", "yes", "--dir", str(self.folder)], stdout=subprocess.DEVNULL)
+        deadline = time.monotonic() + 10
+        while True:
+            try:
+                with socket.create_connection(("127.0.0.1", self.port), 0.2) as s:
+                    s.sendall(b"PING\r\n")
+                    if s.recv(16).startswith(b"+PONG"):
+                        return
+            except OSError:
+                pass
+            assert time.monotonic() < deadline, "redis-server did not start"
+            time.sleep(0.05)
+
+    def stop(self) -> None:
+        if self.proc is not None and self.proc.poll() is None:
+            self.proc.terminate()  # SIGTERM: appendonly file flushed, like a restart
+            self.proc.wait(10)
+
+
+def _raw(sock: socket.socket, request: bytes) -> tuple[int, dict[str, str], bytes]:
+    """One HTTP/1.1 exchange on an open keep-alive socket."""
+    sock.sendall(request)
+    data = b""
+    while b"\r\n\r\n" not in data:
+        chunk = sock.recv(65536)
+        assert chunk, "the server closed the connection"
+        data += chunk
+    head, _, body = data.partition(b"\r\n\r\n")
+    lines = head.decode().split("\r\n")
+    headers = {k.lower(): v.strip() for k, v in (x.split(":", 1) for x in lines[1:])}
+    while len(body) < int(headers.get("content-length", 0)):
+        body += sock.recv(65536)
+    return int(lines[0].split()[1]), headers, body
+
+
+def test_a_redis_outage_is_503_with_the_envelope_and_the_connection_kept(
+        tmp_path, builtin_dir, corpus_dir) -> None:
+    redis = PrivateRedis(tmp_path)
+    redis.start()
+    stack = Stack(tmp_path / "var", builtin_dir, redis.url)
+    stack.data_dir.mkdir()
+    try:
+        stack.start_server("--workers", "0")
+        stack.start_worker()
+        port = stack.port
+        body = httpx.Request("POST", "/", json={"phonemes": phonemes(), "wait_s": 0}).read()
+        post = (f"POST /v1/synthesize HTTP/1.1\r\nHost: 127.0.0.1:{port}\r\n"
+                f"Content-Type: application/json\r\nContent-Length: {len(body)}\r\n\r\n"
+                ).encode() + body
+        health = f"GET /healthz HTTP/1.1\r\nHost: 127.0.0.1:{port}\r\n\r\n".encode()
+        with socket.create_connection(("127.0.0.1", port)) as sock:
+            assert _raw(sock, post)[0] == 202
+            redis.stop()
+            outage_t0 = time.monotonic()
+            status, headers, text = _raw(sock, post)
+            assert status == 503, text
+            assert headers["content-type"] == "application/json" and "retry-after" in headers
+            import json
+            err = json.loads(text)["error"]
+            assert err["type"] == "StoreUnavailable" and "job store" in err["message"]
+            assert _raw(sock, health)[0] == 200  # same connection, still open
+        with httpx.Client(base_url=stack.url, timeout=30) as c:
+            r = c.post("/v1/models", data={"name": "spk"},
+                       files={"file": ("c.tgz", tar_gz(corpus_dir))})
+            assert r.status_code == 503 and r.json()["error"]["type"] == "StoreUnavailable"
+            uploads = stack.data_dir / "models" / ".uploads"
+            assert not uploads.exists() or list(uploads.iterdir()) == []  # nothing left staged
+            assert c.get("/readyz").status_code == 503
+            time.sleep(max(0.0, 4.0 - (time.monotonic() - outage_t0)))  # a 4 s outage
+            redis.start()
+            deadline = time.monotonic() + 30
+            while c.get("/readyz").status_code != 200:
+                assert time.monotonic() < deadline, "not ready after Redis came back"
+                time.sleep(0.2)
+            job_id = c.post("/v1/synthesize", json={"phonemes": phonemes(),
+                                                    "wait_s": 0}).json()["id"]
+            assert wait_status(c, job_id, ("succeeded", "failed"))["status"] == "succeeded"
+        log = stack.log("worker0")
+        assert log.count("Traceback") <= 1, log  # one line per outage, not a flood
+    finally:
+        stack.stop()
+        redis.stop()
