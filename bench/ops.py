@@ -151,6 +151,30 @@ class Redis:
             self.proc.wait()
 
 
+def redis_stack(env: Env, tmp: Path, name: str, corpus_utterances: int = 0) -> tuple:
+    """A private redis-server, ``serve --workers 0`` on it and one ``animeme worker``:
+    (data dir, redis, server, url, worker, corpus archive or None)."""
+    data = tmp / name
+    data.mkdir()
+    archive = None
+    if corpus_utterances:
+        env.py(f"from model_store.corpus import write_corpus; from model_store.synthetic import "
+               f"synthetic_corpus; write_corpus({str(data / 'corpus')!r}, "
+               f"synthetic_corpus({corpus_utterances}, seed=5))", data)
+        archive = Path(shutil.make_archive(str(data / "corpus"), "gztar", data, "corpus"))
+    redis = Redis(data).start()
+    srv, url = serve(env, data, "--workers", "0", ANIMEME_REDIS_URL=redis.url)
+    w = env.spawn(["worker"], data, "w1", ANIMEME_REDIS_URL=redis.url)
+    return data, redis, srv, url, w, archive
+
+
+def replace_worker(env: Env, data: Path, w: subprocess.Popen, redis: Redis) -> subprocess.Popen:
+    """SIGKILL worker ``w`` and start another on the same Redis."""
+    os.kill(w.pid, signal.SIGKILL)
+    w.wait()
+    return env.spawn(["worker"], data, "w2", ANIMEME_REDIS_URL=redis.url)
+
+
 def phones(n: int, each: float) -> list[dict]:
     cyc = ["B", "AA1", "M", "IY1", "S", "OW1"]
     return [{"phoneme": cyc[i % 6], "start": round(i * each, 6), "end": round((i + 1) * each, 6)}
@@ -255,13 +279,9 @@ s._db().execute('UPDATE jobs SET finished_at = finished_at - 1e6')
 
 
 def item3(env: Env, tmp: Path) -> None:
-    data = tmp / "i3"
-    data.mkdir()
-    redis = Redis(data).start()
-    srv = w = w2 = None
+    data, redis, srv, url, w, _ = redis_stack(env, tmp, "i3")
+    w2 = None
     try:
-        srv, url = serve(env, data, "--workers", "0", ANIMEME_REDIS_URL=redis.url)
-        w = env.spawn(["worker"], data, "w1", ANIMEME_REDIS_URL=redis.url)
         with httpx.Client(base_url=url, timeout=60) as c:
             j = c.post("/v1/synthesize", json={"phonemes": utterance(3.0), "wait_s": 0}).json()
             wait_job(c, j["id"], 60)
@@ -270,9 +290,7 @@ def item3(env: Env, tmp: Path) -> None:
                                                     "wait_s": 0}).json()["id"]
             time.sleep(1.0)
             depth = c.get("/readyz").json()["checks"]["queue"]
-            os.kill(w.pid, signal.SIGKILL)
-            w.wait()
-            w2 = env.spawn(["worker"], data, "w2", ANIMEME_REDIS_URL=redis.url)
+            w2 = replace_worker(env, data, w, redis)
             t0 = time.monotonic()
             job = wait_job(c, job_id, 20)
             print(f"item 3: worker SIGSTOPped with the message ({depth}), SIGKILLed, a new worker "
@@ -284,17 +302,9 @@ def item3(env: Env, tmp: Path) -> None:
 
 
 def item4(env: Env, tmp: Path) -> None:
-    data = tmp / "i4"
-    data.mkdir()
-    redis = Redis(data).start()
-    srv = w = w2 = None
-    corpus = data / "corpus"
-    env.py(f"from model_store.corpus import write_corpus; from model_store.synthetic import "
-           f"synthetic_corpus; write_corpus({str(corpus)!r}, synthetic_corpus(30, seed=5))", data)
-    archive = shutil.make_archive(str(data / "corpus"), "gztar", data, "corpus")
+    data, redis, srv, url, w, archive = redis_stack(env, tmp, "i4", corpus_utterances=30)
+    w2 = None
     try:
-        srv, url = serve(env, data, "--workers", "0", ANIMEME_REDIS_URL=redis.url)
-        w = env.spawn(["worker"], data, "w1", ANIMEME_REDIS_URL=redis.url)
         with httpx.Client(base_url=url, timeout=60) as c:
             r = c.post("/v1/models", data={"name": "spk"},
                        files={"file": ("c.tgz", open(archive, "rb").read())})
@@ -303,10 +313,8 @@ def item4(env: Env, tmp: Path) -> None:
             deadline = time.monotonic() + 300
             while not v1.exists() and time.monotonic() < deadline:
                 time.sleep(0.001)
-            os.kill(w.pid, signal.SIGKILL)
-            w.wait()
+            w2 = replace_worker(env, data, w, redis)
             state_at_kill = c.get(f"/v1/jobs/{job_id}").json()["status"]
-            w2 = env.spawn(["worker"], data, "w2", ANIMEME_REDIS_URL=redis.url)
             job = wait_job(c, job_id, 300)
             versions = [v["ref"] for v in c.get("/v1/models/spk").json().get("versions", [])]
             left = [p.name for p in (data / "models" / ".uploads").iterdir()] \
@@ -358,17 +366,8 @@ def _exchange(sock: socket.socket, req: bytes) -> str:
 
 
 def item7(env: Env, tmp: Path) -> None:
-    data = tmp / "i7"
-    data.mkdir()
-    redis = Redis(data).start()
-    srv = w = None
-    env.py(f"from model_store.corpus import write_corpus; from model_store.synthetic import "
-           f"synthetic_corpus; write_corpus({str(data / 'corpus')!r}, synthetic_corpus(10, seed=5))",
-           data)
-    archive = shutil.make_archive(str(data / "corpus"), "gztar", data, "corpus")
+    data, redis, srv, url, w, archive = redis_stack(env, tmp, "i7", corpus_utterances=10)
     try:
-        srv, url = serve(env, data, "--workers", "0", ANIMEME_REDIS_URL=redis.url)
-        w = env.spawn(["worker"], data, "w1", ANIMEME_REDIS_URL=redis.url)
         time.sleep(3)
         port = int(url.rsplit(":", 1)[1])
         body = json.dumps({"phonemes": utterance(3.0), "wait_s": 0}).encode()
