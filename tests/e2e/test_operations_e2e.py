@@ -229,3 +229,28 @@ def test_a_redis_outage_is_503_with_the_envelope_and_the_connection_kept(
     finally:
         stack.stop()
         redis.stop()
+
+
+def test_redis_results_are_compressed_capped_oldest_first_and_queued_jobs_indexed(redis_db):
+    from worker.jobs import RedisJobStore, ResultExpired
+
+    store = RedisJobStore(REDIS_URL, result_ttl_s=3600)
+    ids = []
+    for _ in range(30):
+        job = store.create("synthesize", {})
+        assert store.queued_before(time.time() + 1)[-1] == job.id
+        store.claim(job.id, "w")
+        store.finish(job.id, "w", "application/json", b"[" + b"0.125," * 4000 + b"1]")
+        ids.append(job.id)
+    assert store.queued_before(time.time() + 1) == []  # claimed jobs leave the index
+    one = store.result_bytes() / 30
+    assert one < 24_001 / 5  # stored compressed
+    assert redis_db.ttl(f"animeme:job:{ids[0]}:result") <= 3600
+    store.maintain(ttl_s=7 * 86400, result_ttl_s=3600, max_results_bytes=int(10.5 * one))
+    kept = [j for j in ids if redis_db.exists(f"animeme:job:{j}:result")]
+    assert kept == ids[-10:] and store.result_bytes() <= 10.5 * one
+    with pytest.raises(ResultExpired):
+        store.result(ids[0])
+    assert store.result(ids[-1])[1] == b"[" + b"0.125," * 4000 + b"1]"
+    queued = store.create("synthesize", {})
+    assert store.fail(queued.id, "cancelled") and store.queued_before(time.time() + 1) == []
