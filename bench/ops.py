@@ -40,7 +40,8 @@ class Env:
     def env(self, data: Path, **kw: str) -> dict[str, str]:
         e = {k: v for k, v in os.environ.items() if not k.startswith("ANIMEME_")}
         e.update(PYTHONPATH=str(self.repo), OPENBLAS_NUM_THREADS="1", ANIMEME_DATA_DIR=str(data),
-                 ANIMEME_JOB_STALE_S="2", ANIMEME_JOB_HEARTBEAT_S="0.3", **kw)
+                 ANIMEME_JOB_STALE_S="2", ANIMEME_JOB_HEARTBEAT_S="0.3")
+        e.update(kw)
         return e
 
     def spawn(self, args: list[str], data: Path, name: str, **kw: str) -> subprocess.Popen:
@@ -184,8 +185,9 @@ def phones(n: int, each: float) -> list[dict]:
 # ---- the items ---------------------------------------------------------------------------
 def item1(env: Env, tmp: Path) -> None:
     data = tmp / "i1"
-    data.mkdir()
-    srv, url = serve(env, data, "--workers", "1")
+    data.mkdir()  # the default stale time: a long render must not count as a lost worker
+    srv, url = serve(env, data, "--workers", "1", ANIMEME_JOB_STALE_S="30",
+                     ANIMEME_JOB_HEARTBEAT_S="2")
     try:
         with httpx.Client(base_url=url, timeout=300) as c:
             (worker,) = children(srv.pid)
@@ -201,18 +203,20 @@ def item1(env: Env, tmp: Path) -> None:
                 job = wait_job(c, r.json()["id"], 300)
                 t1 = time.perf_counter()
                 res = c.get(f"/v1/jobs/{job['id']}/result", headers={"Accept-Encoding": "identity"})
-                line += (f"; job {job['status']}, result {len(res.content) / 2**20:.0f} MB "
+                line += (f"; job {job['status']} {job.get('error') or ''}, result {len(res.content) / 2**20:.0f} MB "
                          f"(read in {1e3 * (time.perf_counter() - t1):.0f} ms), jobs.db "
                          f"+{db_mb(data) - db0:.0f} MB, worker peak RSS {hwm_mb(worker):.0f} MB")
             else:
                 line += f" ({r.json()['error'].get('limit')}), no job, worker RSS {hwm_mb(worker):.0f} MB"
             print(line, flush=True)
             # ordinary 15 s ARKit jobs: stored bytes per job, then a purge
-            body = {"phonemes": utterance(15.0), "model": "grid-s1-arkit"}
+            body = {"phonemes": utterance(15.0), "model": "grid-s1-arkit", "wait_s": 60}
             db0 = db_mb(data)
             n = 200
             for _ in range(n):
-                assert c.post("/v1/synthesize", json=body).status_code == 200
+                r = c.post("/v1/synthesize", json=body)
+                if r.status_code == 202:
+                    wait_job(c, r.json()["id"], 120)
             per_job = (db_mb(data) - db0) * 2**20 / n / 1e3
             raw = len(c.post("/v1/synthesize", json=body | {"wait_s": 20}).content) / 1e3
     finally:
