@@ -3,6 +3,10 @@
 
     OPENBLAS_NUM_THREADS=1 .venv/bin/python bench/soak.py                      # embedded
     .venv/bin/python bench/soak.py --backend redis --clients 50 --seconds 60 --long 0.2
+    .venv/bin/python bench/soak.py --repo /work/main --python /work/main/.venv/bin/python
+
+``--backend redis`` starts a private ``redis-server`` on a free port and two ``animeme
+worker`` processes.
 
 Short requests (a 3 s utterance) are solved inline; long ones (15 s, over
 ``INLINE_MAX_DURATION_S``) are jobs: the request waits for its result (``wait_s`` default)
@@ -26,14 +30,15 @@ from pathlib import Path
 import httpx
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-from bench.service import REDIS_BENCH_URL, Server, synthetic_builtin, utterance  # noqa: E402
+from bench.ops import Env, Redis, serve, stop  # noqa: E402
+from bench.service import utterance  # noqa: E402
 
 
-def store_bytes(backend: str, data_dir: Path) -> dict[str, int]:
-    if backend == "redis":
+def store_bytes(redis_url: str | None, data_dir: Path) -> dict[str, int]:
+    if redis_url:
         import redis
 
-        r = redis.Redis.from_url(REDIS_BENCH_URL)
+        r = redis.Redis.from_url(redis_url)
         return {"redis_used_memory": int(r.info("memory")["used_memory"]),
                 "result_bytes": int(r.get("animeme:results:bytes") or 0)}
     files = [data_dir / n for n in ("jobs.db", "jobs.db-wal")]
@@ -117,41 +122,37 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--workers", type=int, default=2, help="worker processes")
     ap.add_argument("--api-workers", type=int, default=2)
     ap.add_argument("--cap-mb", type=float, default=8.0, help="ANIMEME_MAX_RESULTS_BYTES")
-    ap.add_argument("--synthetic", action="store_true", help="SYNTHETIC built-in models")
+    ap.add_argument("--repo", type=Path, default=Path(__file__).resolve().parents[1],
+                    help="the checkout to run (first on PYTHONPATH)")
+    ap.add_argument("--python", default=sys.executable)
     args = ap.parse_args(argv)
 
-    import os
-
     cap = int(args.cap_mb * 2**20)
-    os.environ.update(ANIMEME_MAX_RESULTS_BYTES=str(cap), ANIMEME_JOB_MAINTAIN_S="5")
+    limits = dict(ANIMEME_MAX_RESULTS_BYTES=str(cap), ANIMEME_JOB_MAINTAIN_S="5",
+                  ANIMEME_JOB_STALE_S="30", ANIMEME_JOB_HEARTBEAT_S="2")
     with tempfile.TemporaryDirectory(prefix="animeme-soak-") as tmp:
         data = Path(tmp)
-        builtin = synthetic_builtin(data / "builtin") if args.synthetic else None
-        srv = Server(args.backend, "inline", args.api_workers,
-                     args.workers if args.backend == "embedded" else 0, builtin, data)
-        workers = []
-        if args.backend == "redis":
-            import subprocess
-
-            env = dict(os.environ, OPENBLAS_NUM_THREADS="1", ANIMEME_DATA_DIR=str(data),
-                       ANIMEME_REDIS_URL=REDIS_BENCH_URL)
-            if builtin is not None:
-                env["ANIMEME_BUILTIN_MODEL_DIR"] = str(builtin)
-            workers = [subprocess.Popen([sys.executable, "-m", "animeme_cli.main", "worker"],
-                                        env=env, cwd=data, stdout=subprocess.DEVNULL,
-                                        stderr=subprocess.DEVNULL)
-                       for _ in range(args.workers)]
+        env = Env(args.repo.resolve(), args.python, data)
+        redis = Redis(data).start() if args.backend == "redis" else None
+        url_env = {"ANIMEME_REDIS_URL": redis.url} if redis else {}
+        workers: list = []
+        srv = None
         try:
-            res = asyncio.run(soak(srv.url, args.clients, args.seconds, args.long, args.model))
+            n_embedded = 0 if redis else args.workers
+            srv, url = serve(env, data, "--workers", str(n_embedded), "--api-workers",
+                             str(args.api_workers), **limits, **url_env)
+            if redis:
+                workers = [env.spawn(["worker"], data, f"w{i}", **limits, **url_env)
+                           for i in range(args.workers)]
+            res = asyncio.run(soak(url, args.clients, args.seconds, args.long, args.model))
             time.sleep(6)  # one maintenance pass after the load
-            size = store_bytes(args.backend, data)
+            size = store_bytes(redis.url if redis else None, data)
         finally:
-            for w in workers:
-                w.terminate()
-                w.wait()
-            srv.stop()
+            stop(srv, *workers)
+            if redis:
+                redis.stop()
     n_short, n_long = len(res["short"]), len(res["long"])
-    print(f"soak: backend {args.backend}, {args.clients} clients, {res['wall_s']:.1f} s, "
+    print(f"soak: {args.repo}, backend {args.backend}, {args.clients} clients, {res['wall_s']:.1f} s, "
           f"{args.long:.0%} long (15 s, queued), model {args.model}")
     print(f"  short (3 s, inline): {n_short} ok, p50 {pct(res['short'], .5):.1f} ms, "
           f"p99 {pct(res['short'], .99):.1f} ms")
@@ -160,6 +161,7 @@ def main(argv: list[str] | None = None) -> int:
     print(f"  requests/s {(n_short + n_long) / res['wall_s']:.1f}; errors "
           f"{sum(res['errors'].values())} {res['errors'] or ''}")
     print(f"  store after the run: {size}; result cap {cap} bytes")
+    # the cap is on results; SQLite's file also holds the job records (kept JOB_TTL_S)
     ok = (not res["errors"] and set(res["job_statuses"]) <= {"succeeded"}
           and size.get("result_bytes", size.get("jobs_db_bytes", 0)) <= cap + 8 * 2**20)
     print("  checks:", "all jobs done, store within its cap, 0 errors" if ok else "FAILED")
