@@ -177,11 +177,12 @@ class WorkerSupervisor:
                 rc = p.poll() if p is not None else None  # poll() reaps: no zombie
                 if slot["alive"] and rc is not None:
                     young = time.time() - slot["started_at"] < 30
-                    slot["backoff_s"] = min(30.0, slot["backoff_s"] * 2) if young else 1.0
+                    delay = slot["backoff_s"] if young else 1.0
+                    slot["backoff_s"] = min(30.0, delay * 2)
                     slot.update(alive=False, last_exit=_exit_text(rc),
-                                restart_at=time.time() + slot["backoff_s"])
+                                restart_at=time.time() + delay)
                     logger.warning("embedded worker %d (pid %d) %s; restarting in %g s", i,
-                                   p.pid, slot["last_exit"], slot["backoff_s"])
+                                   p.pid, slot["last_exit"], delay)
                     changed = True
                 elif not slot["alive"] and time.time() >= slot["restart_at"]:
                     self._spawn(i)

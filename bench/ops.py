@@ -272,11 +272,16 @@ s._db().execute('UPDATE jobs SET finished_at = finished_at - 1e6')
         for t in threads:
             t.join()
         during_i, during_j = lat_inline[mark[0]:], lat_job[mark[1]:]
+        base_i = lat_inline[:mark[0]]
+
+        def fig(xs: list[float]) -> str:
+            return (f"max {1e3 * max(xs):.0f} ms, p50 {1e3 * sorted(xs)[len(xs) // 2]:.0f} ms, "
+                    f"n={len(xs)}") if xs else "none answered"
+
         print(f"item 2: {n_jobs} finished jobs ({size0:.0f} MB) purged in {purge_s:.1f} s while "
-              f"serving: inline max {1e3 * max(during_i):.0f} ms (p50 "
-              f"{1e3 * sorted(during_i)[len(during_i) // 2]:.0f} ms, n={len(during_i)}), "
-              f"job creation max {1e3 * max(during_j):.0f} ms; jobs.db after {db_mb(data):.0f} MB",
-              flush=True)
+              f"serving: inline during the purge {fig(during_i)} (the 2 s before: "
+              f"{fig(base_i)}); job creation during the purge max "
+              f"{1e3 * max(during_j):.0f} ms; jobs.db after {db_mb(data):.0f} MB", flush=True)
     finally:
         stop_ev.set()
         stop(srv)

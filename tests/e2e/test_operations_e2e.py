@@ -80,23 +80,25 @@ def test_a_killed_embedded_worker_is_reported_reaped_and_restarted(tmp_path, bui
         stack.start_server("--workers", "1")
         with stack.client() as c:
             assert "1/1 embedded worker(s) alive" in c.get("/readyz").json()["checks"]["workers"]
-            (old,) = _children(stack.server.pid)
-            os.kill(old, signal.SIGKILL)
-            seen_dead = None
-            deadline = time.monotonic() + 20
-            while True:
-                r = c.get("/readyz")
-                if r.status_code == 503 and seen_dead is None:
-                    seen_dead = r.json()["checks"]["workers"]
-                if r.status_code == 200 and seen_dead is not None:
-                    break
-                assert time.monotonic() < deadline, f"never restarted: {r.json()}"
-                time.sleep(0.05)
+            seen_dead, killed = None, []
+            deadline = time.monotonic() + 60
+            while seen_dead is None:  # each quick death doubles the restart delay (1, 2, 4 s)
+                (old,) = _children(stack.server.pid)
+                os.kill(old, signal.SIGKILL)
+                killed.append(old)
+                while True:
+                    r = c.get("/readyz", timeout=30)
+                    if r.status_code == 503 and seen_dead is None:
+                        seen_dead = r.json()["checks"]["workers"]
+                    if r.status_code == 200 and f"{len(killed)} restart(s)" in \
+                            r.json()["checks"]["workers"]:
+                        break
+                    assert time.monotonic() < deadline, f"never restarted: {r.json()}"
+                    time.sleep(0.02)
             assert "0/1 embedded worker(s) alive" in seen_dead and "SIGKILL" in seen_dead
-            assert "1 restart(s)" in r.json()["checks"]["workers"]
-            assert _state(old) is None  # reaped, not a zombie
+            assert all(_state(pid) is None for pid in killed)  # reaped, not zombies
             (new,) = _children(stack.server.pid)
-            assert new != old
+            assert new not in killed
             job_id = c.post("/v1/synthesize", json={"phonemes": phonemes(),
                                                     "wait_s": 0}).json()["id"]
             assert wait_status(c, job_id, ("succeeded", "failed"))["status"] == "succeeded"
