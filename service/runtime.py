@@ -184,7 +184,8 @@ def embedded_workers_check(status_file: Any) -> str:
            f"{restarts} restart(s)"
     if len(alive) == doc.get("expected", len(slots)):
         return f"ok ({what})"
-    dead = [s.get("last_exit") or "not running" for s in slots if s not in alive]
+    dead = [f"worker pid {s.get('pid')} {s.get('last_exit') or 'has exited'}"
+            for s in slots if s not in alive]
     return f"failed: {what}; {', '.join(dead)} (restarting)"
 
 

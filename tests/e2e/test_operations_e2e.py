@@ -95,7 +95,8 @@ def test_a_killed_embedded_worker_is_reported_reaped_and_restarted(tmp_path, bui
                         break
                     assert time.monotonic() < deadline, f"never restarted: {r.json()}"
                     time.sleep(0.02)
-            assert "0/1 embedded worker(s) alive" in seen_dead and "SIGKILL" in seen_dead
+            assert "0/1 embedded worker(s) alive" in seen_dead
+            assert any(f"worker pid {pid} " in seen_dead for pid in killed), seen_dead
             assert all(_state(pid) is None for pid in killed)  # reaped, not zombies
             (new,) = _children(stack.server.pid)
             assert new not in killed
