@@ -139,15 +139,15 @@ def test_a_job_whose_message_was_taken_and_never_claimed_is_sent_again(tmp_path,
 
 def test_a_queued_job_with_its_message_waiting_is_not_sent_twice(tmp_path, builtin_dir):
     s = make_settings(tmp_path, builtin_dir, job_stale_s=0.01)
-    with TestClient(create_app(s, inprocess_workers=0)) as c:
-        job_id = c.post("/v1/synthesize", json={"phonemes": phonemes(), "wait_s": 0}).json()["id"]
-        ctx = c.app.state.runtime.ctx
-        time.sleep(0.05)
-        assert tasks.resend_stranded(ctx) == []
-        assert ctx.huey.pending_count() == 1
-        ctx.huey.dequeue()
-        assert tasks.resend_stranded(ctx) == [(job_id, "resent")]
-        assert ctx.pending_ids() == {job_id}
+    c = TestClient(create_app(s, inprocess_workers=0))  # no lifespan: no reaper thread racing us
+    job_id = c.post("/v1/synthesize", json={"phonemes": phonemes(), "wait_s": 0}).json()["id"]
+    ctx = c.app.state.runtime.ctx
+    time.sleep(0.05)
+    assert tasks.resend_stranded(ctx) == []
+    assert ctx.huey.pending_count() == 1
+    ctx.huey.dequeue()
+    assert tasks.resend_stranded(ctx) == [(job_id, "resent")]
+    assert ctx.pending_ids() == {job_id}
 
 
 # ---- 4. a build is registered exactly once -----------------------------------------------
