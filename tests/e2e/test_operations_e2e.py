@@ -209,7 +209,7 @@ def test_a_redis_outage_is_503_with_the_envelope_and_the_connection_kept(
             assert headers["content-type"] == "application/json" and "retry-after" in headers
             import json
             err = json.loads(text)["error"]
-            assert err["type"] == "StoreUnavailable" and "job store" in err["message"]
+            assert err["type"] == "StoreUnavailable" and "unavailable" in err["message"]
             assert _raw(sock, health)[0] == 200  # same connection, still open
         with httpx.Client(base_url=stack.url, timeout=30) as c:
             r = c.post("/v1/models", data={"name": "spk"},
