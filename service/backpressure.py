@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from service.errors import LimitExceeded
 from service.runtime import Runtime
+from worker.jobs import unavailable_as
 from worker.queue import queue_depth
 
 RETRY_AFTER_S = {"synthesize": 2, "build": 60}
@@ -28,7 +29,8 @@ def check_backlog(rt: Runtime, kind: str) -> None:
     limit = rt.settings.max_queue_depth
     if limit <= 0:
         return
-    depth = queue_depth(rt.ctx.huey)
+    with unavailable_as("queue"):  # Redis down: 503 StoreUnavailable, not a 500
+        depth = queue_depth(rt.ctx.huey)
     if depth >= limit:
         raise QueueFull(f"the queue holds {depth} waiting jobs (limit `max_queue_depth` is "
                         f"{limit}); retry after {RETRY_AFTER_S[kind]} s", STATUS[kind],

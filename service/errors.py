@@ -66,7 +66,7 @@ async def _animeme(request: Request, exc: AnimemeError) -> JSONResponse:
     """Every AnimemeError: the status its class (or instance) carries, one body shape."""
     code = exc.status_code
     headers = {"WWW-Authenticate": "Bearer"} if code == 401 else {}
-    if getattr(exc, "retry_after", None) is not None:  # backpressure (service.backpressure)
+    if getattr(exc, "retry_after", None) is not None:  # backpressure, StoreUnavailable (503)
         headers["Retry-After"] = str(exc.retry_after)
     body = error_body(exc, **exc.details())
     body["error"]["message"] = redact_paths(body["error"]["message"],

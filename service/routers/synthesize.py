@@ -11,6 +11,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 import base64
+import math
 import time
 
 from fastapi import APIRouter, Request, Response
@@ -23,7 +24,7 @@ from service.auth import SynthesizeScope
 from service.backpressure import check_backlog
 from service.errors import LimitExceeded
 from service.routers import audio_input
-from service.routers.jobs import job_response
+from service.routers.jobs import job_response, stored_result
 from service.runtime import Runtime, RuntimeDep
 from service.schemas import ErrorResponse, JobStatusResponse, SynthesisRequest
 from worker import tasks
@@ -40,7 +41,8 @@ RESULT_TYPES = {"application/json": {"schema": {"type": "object", "description":
                 "model/gltf-binary": {"schema": {"type": "string", "format": "binary"}}}
 
 
-def check_limits(req: SynthesisRequest, rt: Runtime, segments: list) -> tuple[float, float]:
+def check_limits(req: SynthesisRequest, rt: Runtime, segments: list,
+                 n_channels: int = 0) -> tuple[float, float]:
     """Raise LimitExceeded naming the setting; return (duration, wait)."""
     s = rt.settings
     n = len(segments)
@@ -56,6 +58,12 @@ def check_limits(req: SynthesisRequest, rt: Runtime, segments: list) -> tuple[fl
     if req.fps > s.max_fps:
         raise LimitExceeded("max_fps", f"`fps` {req.fps:g} is above the limit `max_fps` "
                             f"({s.max_fps:g})")
+    frames = max(1, math.ceil(duration * req.fps - 1e-9))  # what the synthesis will make
+    if frames * n_channels > s.max_output_values:
+        raise LimitExceeded("max_output_values", f"the result would hold {frames} frames x "
+                            f"{n_channels} channels = {frames * n_channels} values; the limit "
+                            f"`max_output_values` is {s.max_output_values} (lower `fps`, split "
+                            "the utterance, or use a model with fewer channels)")
     wait = s.default_wait_s if req.wait_s is None else req.wait_s
     if wait > s.max_wait_s:
         raise LimitExceeded("max_wait_s", f"`wait_s` {wait:g} is above the limit `max_wait_s` "
@@ -67,7 +75,7 @@ async def synthesize_multipart(request: Request, rt: RuntimeDep,
                                caller: SynthesizeScope) -> Response:
     """The multipart form of ``POST /v1/synthesize`` (documented on the JSON route)."""
     req, audio = await audio_input.read_form(request, rt.settings.max_audio_bytes)
-    return await _synthesize(req, rt, caller, audio)
+    return await _synthesize(req, rt, caller, audio, request)
 
 
 router.add_api_route("", synthesize_multipart, methods=["POST"], include_in_schema=False,
@@ -94,7 +102,8 @@ router.add_api_route("", synthesize_multipart, methods=["POST"], include_in_sche
                      "(`max_queue_depth`): retry after `Retry-After` seconds"}},
     response_class=Response,
 )
-async def synthesize(req: SynthesisRequest, rt: RuntimeDep, caller: SynthesizeScope) -> Response:
+async def synthesize(req: SynthesisRequest, rt: RuntimeDep, caller: SynthesizeScope,
+                     request: Request) -> Response:
     audio = None
     if req.audio is not None:
         try:
@@ -102,10 +111,11 @@ async def synthesize(req: SynthesisRequest, rt: RuntimeDep, caller: SynthesizeSc
         except ValueError:
             raise InvalidInput("`audio` is not valid base64 (send the file's bytes base64-"
                                "encoded, or use a multipart request with an `audio` file part)") from None
-    return await _synthesize(req, rt, caller, audio)
+    return await _synthesize(req, rt, caller, audio, request)
 
 
-async def _synthesize(req: SynthesisRequest, rt: Runtime, caller, audio: bytes | None) -> Response:
+async def _synthesize(req: SynthesisRequest, rt: Runtime, caller, audio: bytes | None,
+                      request: Request) -> Response:
     try:
         ref, model = rt.registry.load(req.model)  # resolved once; the ref pins the version
     except ModelNotFound as e:
@@ -124,7 +134,7 @@ async def _synthesize(req: SynthesisRequest, rt: Runtime, caller, audio: bytes |
                               for g in segments]
     else:
         segments = parse_phonemes(params["phonemes"], normalize=req.inventory == "phones")
-    duration, wait = check_limits(req, rt, segments)
+    duration, wait = check_limits(req, rt, segments, len(model.channels))
     headers = {"X-Animeme-Model": ref}
     if wait > 0 and duration <= rt.settings.inline_max_duration_s:
         t0 = time.perf_counter()
@@ -136,15 +146,14 @@ async def _synthesize(req: SynthesisRequest, rt: Runtime, caller, audio: bytes |
             rt.metrics.jobs.labels(JobKind.synthesize.value, "inline", outcome).observe(
                 time.perf_counter() - t0)
         return Response(body, media_type=media, headers=headers)
-    check_backlog(rt, JobKind.synthesize.value)
-    job = rt.jobs.create(JobKind.synthesize.value, params | {"owner": caller.owner})
-    rt.ctx.enqueue(job.id)
+    await run_in_threadpool(check_backlog, rt, JobKind.synthesize.value)
+    job = await run_in_threadpool(rt.create_job, JobKind.synthesize.value,
+                                  params | {"owner": caller.owner})
     if wait > 0:
         job = await rt.wait(job.id, wait)
     headers["X-Animeme-Job"] = job.id
     if job.status == "succeeded":
-        media, body = rt.jobs.result(job.id)
-        return Response(body, media_type=media, headers=headers)
+        return await stored_result(rt.jobs, job.id, request, headers)
     if job.status == "failed":
         cls = error_class(job.error_type)     # stored as data by the worker
         code = cls.status_code if cls is not None else 500
