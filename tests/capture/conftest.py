@@ -36,18 +36,29 @@ def capture_cache(tmp_path_factory) -> Path:
 
 
 @pytest.fixture(scope="session")
-def mini_grid(grid, manifest, tmp_path_factory) -> Path:
+def grid_subset(grid, manifest):
+    """Make a GRID-layout directory of symlinks to some clips (the clips stay in ../shared):
+    ``grid_subset(root, ids, columns)`` writes ``root/video``, ``root/align`` and a
+    ``manifest.csv`` of the given manifest columns (``id`` first), and returns ``root``."""
+
+    def make(root: Path, ids, columns) -> Path:
+        (root / "video").mkdir()
+        (root / "align").mkdir()
+        for cid in ids:
+            (root / "video" / f"{cid}.mp4").symlink_to(grid / "video" / f"{cid}.mp4")
+            (root / "align" / f"{cid}.align").symlink_to(grid / "align" / f"{cid}.align")
+        with open(root / "manifest.csv", "w", newline="") as f:
+            w = csv.writer(f)
+            w.writerow(["id", *columns])
+            for cid in ids:
+                w.writerow([cid, *(manifest[cid][c] for c in columns)])
+        return root
+
+    return make
+
+
+@pytest.fixture(scope="session")
+def mini_grid(grid_subset, tmp_path_factory) -> Path:
     """A GRID-layout directory of symlinks to CLIPS (the clips themselves stay in ../shared)."""
-    root = tmp_path_factory.mktemp("mini-grid")
-    (root / "video").mkdir()
-    (root / "align").mkdir()
-    for cid in CLIPS:
-        (root / "video" / f"{cid}.mp4").symlink_to(grid / "video" / f"{cid}.mp4")
-        (root / "align" / f"{cid}.align").symlink_to(grid / "align" / f"{cid}.align")
-    with open(root / "manifest.csv", "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(["id", "transcript", "frames", "duration_s", "sha256"])
-        for cid in CLIPS:
-            r = manifest[cid]
-            w.writerow([cid, r["transcript"], r["frames"], r["duration_s"], r["sha256"]])
-    return root
+    return grid_subset(tmp_path_factory.mktemp("mini-grid"), CLIPS,
+                       ("transcript", "frames", "duration_s", "sha256"))

@@ -4,7 +4,6 @@ same clips ingested in the model's frame do; ``--frame`` writes them in that fra
 
 from __future__ import annotations
 
-import csv
 import json
 
 import numpy as np
@@ -29,23 +28,12 @@ def model():
 
 
 @pytest.fixture(scope="module")
-def heldout_grid(grid, manifest, tmp_path_factory, model):
+def heldout_grid(grid_subset, tmp_path_factory, model):
     """A GRID-layout folder of symlinks to 4 held-out clips (none trained the model)."""
     split = json.loads((BUILTIN_DIR / "grid-s1-split.json").read_text())
     ids = sorted(split["heldout"])[:4]
     assert not set(ids) & set(model.train_ids)
-    root = tmp_path_factory.mktemp("heldout-grid")
-    (root / "video").mkdir()
-    (root / "align").mkdir()
-    for cid in ids:
-        (root / "video" / f"{cid}.mp4").symlink_to(grid / "video" / f"{cid}.mp4")
-        (root / "align" / f"{cid}.align").symlink_to(grid / "align" / f"{cid}.align")
-    with open(root / "manifest.csv", "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(["id", "transcript", "sha256"])
-        for cid in ids:
-            w.writerow([cid, manifest[cid]["transcript"], manifest[cid]["sha256"]])
-    return root
+    return grid_subset(tmp_path_factory.mktemp("heldout-grid"), ids, ("transcript", "sha256"))
 
 
 @pytest.fixture(scope="module")
