@@ -39,16 +39,20 @@ DEGREE = 5
 N_COEF = DEGREE + 1
 N_SAMPLES = 21
 GRID = 11
+ADDITIVE_RIDGE = 10.0   # default ridge of ``fit_additive`` (pseudo-occurrences per effect)
 PAPER_LEVELS = ("triphone", "biphone", "phone")       # the paper's (4.3); every inventory has them
 CLASS_LEVELS = ("class-triphone", "right-biphone", "class-biphone", "class-right")   # phones only
 LEVELS = ("triphone", "class-triphone", "biphone", "right-biphone", "class-biphone", "class-right",
-          "phone")
+          "additive", "phone")
 # The level sequences synthesis may consult (``Params.contexts``), each in LEVELS's order.
 CONTEXTS: dict[str, tuple[str, ...]] = {
     "paper": PAPER_LEVELS,
     "classes": ("triphone", "class-triphone", "biphone", "class-biphone", "class-right", "phone"),
     "right": ("triphone", "biphone", "right-biphone", "phone"),
-    "classes+right": LEVELS,
+    "classes+right": tuple(lv for lv in LEVELS if lv != "additive"),
+    "additive": ("triphone", "additive", "phone"),
+    "biphone+additive": ("triphone", "biphone", "additive", "phone"),
+    "classes+additive": ("triphone", "class-triphone", "additive", "phone"),
 }
 
 
@@ -69,7 +73,8 @@ def context_keys(prev: str, ph: str, nxt: str) -> dict[str, str]:
     cp, cn = phone_class(prev), phone_class(nxt)
     return {"triphone": tri_key(prev, ph, nxt), "class-triphone": tri_key(cp, ph, cn),
             "biphone": bi_key(prev, ph), "right-biphone": right_key(ph, nxt),
-            "class-biphone": bi_key(cp, ph), "class-right": right_key(ph, cn), "phone": ph}
+            "class-biphone": bi_key(cp, ph), "class-right": right_key(ph, cn), "additive": ph,
+            "phone": ph}
 
 
 def neighbours(units: Sequence[str], edge: str) -> list[tuple[str, str, str]]:
@@ -226,6 +231,57 @@ class Level(_Keyed):
 
 
 @dataclass(frozen=True)
+class Additive:
+    """The additive (factorial) animeme of a phone in a context the corpus may never have had.
+
+    ``mu(tau | prev, ph, next) = a_ph(tau) + s_l(tau) P(prev) + s_r(tau) P(next) + l_{c(prev),ph}
+    + l_{prev,ph} + r_{ph,c(next)} + r_{ph,next}`` in quintic coefficients (per basis dimension):
+    the phone's intercept; the neighbours' flat mean poses ``P`` (the inventory's flat table) times
+    slopes shared by every phone (how far a phone's ends move toward its neighbours); and a
+    left- and a right-neighbour effect, each as the neighbour's articulatory class
+    (``phone_class``) and as the neighbour itself, per phone by one ridge regression over all its
+    occurrences (``fit_additive``), so an effect is learned from every occurrence with that
+    neighbour whatever the other one was. A neighbour never seen next to the phone contributes its
+    pose and its class's effect, an unseen class its pose only. ``V(tau)`` is the phone's residual
+    variance about the fit (times ``Params.additive_var`` at synthesis).
+
+    intercept : keyed by phone: count, ``a_ph`` coefficients, residual V on the grid.
+    left : keyed ``prev-ph`` and ``c(prev)-ph``: count, effect coefficients (var unused, zero).
+    right : keyed ``ph+next`` and ``ph+c(next)``, likewise.
+    slopes : rows ``left``, ``right``: ``s_l``, ``s_r`` (var unused); None: no pose term.
+    """
+
+    intercept: "Level"
+    left: "Level"
+    right: "Level"
+    slopes: "Level | None" = None      # rows "left", "right": neighbour-pose slopes s, (6, N) each
+
+    def predict(self, contexts: Sequence[tuple[str, str, str]], pose: "Flat | None" = None) -> "Level":
+        """A table with one row per ``(prev, ph, next)`` of ``contexts`` (ph in ``intercept``),
+        keyed by the triphone. ``pose``: the inventory's flat table, whose mean poses the
+        neighbour-pose slopes multiply (when the tables have them)."""
+        ix, lx, rx = self.intercept.index(), self.left.index(), self.right.index()
+        rows = [ix[ph] for _, ph, _ in contexts]
+        coef = np.array(self.intercept.coef[rows], dtype=np.float64)
+        if pose is not None and self.slopes is not None:
+            px = pose.index()
+            for n, (prev, ph, nxt) in enumerate(contexts):
+                for side, nb in enumerate((prev, nxt)):
+                    if nb in px:                 # every unit of a request is (``_check_units``)
+                        coef[n] += self.slopes.coef[side] * pose.mean[px[nb]]
+        for n, (prev, ph, nxt) in enumerate(contexts):
+            for table, index, keys in (
+                    (self.left, lx, (bi_key(prev, ph), bi_key(phone_class(prev), ph))),
+                    (self.right, rx, (right_key(ph, nxt), right_key(ph, phone_class(nxt))))):
+                for k in keys:
+                    r = index.get(k)
+                    if r is not None:
+                        coef[n] += table.coef[r]
+        return Level(tuple(tri_key(*c) for c in contexts), self.intercept.count[rows], coef,
+                     np.array(self.intercept.var[rows], dtype=np.float64))
+
+
+@dataclass(frozen=True)
 class Flat(_Keyed):
     keys: tuple[str, ...]
     count: np.ndarray       # (K,)
@@ -258,6 +314,7 @@ class Inventory:
     dur_count: np.ndarray   # (K,)
     keyposes: Mapping[str, KeyLevel] | None = None   # PAPER_LEVELS -> KeyLevel, bilabial units
     classes: Mapping[str, Level] | None = None       # CLASS_LEVELS -> Level (phones inventory)
+    additive: Additive | None = None                 # the additive level (phones inventory)
 
     @property
     def units(self) -> tuple[str, ...]:
@@ -268,6 +325,8 @@ class Inventory:
         """The context tables by level name (``LEVELS``; the class levels when built)."""
         out = {"triphone": self.triphone, "biphone": self.biphone, "phone": self.phone}
         out.update(self.classes or {})
+        if self.additive is not None:          # rows by phone; ``Additive.predict`` makes the target
+            out["additive"] = self.additive.intercept
         return out
 
 
@@ -301,7 +360,8 @@ def _level(keys: list[str], coef: np.ndarray) -> Level:
     return Level(tuple(names), count, mean, var)
 
 
-def build_inventory(occ: Occurrences, label_map: Callable[[str], str] | None = None) -> Inventory:
+def build_inventory(occ: Occurrences, label_map: Callable[[str], str] | None = None,
+                    additive_ridge: float = ADDITIVE_RIDGE) -> Inventory:
     """Context tables, flat and duration statistics, with labels mapped by ``label_map``.
 
     The class levels (``CLASS_LEVELS``) are built for the phones themselves (no
@@ -314,18 +374,90 @@ def build_inventory(occ: Occurrences, label_map: Callable[[str], str] | None = N
     keys = {"triphone": [tri_key(a, b, c) for a, b, c in zip(pv, ph, nx)],
             "biphone": [bi_key(a, b) for a, b in zip(pv, ph)], "phone": ph}
     levels = {lvl: _level(keys[lvl], occ.coef) for lvl in PAPER_LEVELS}
-    classes = None
+    classes = additive = None
     if label_map is None:
         every = [context_keys(a, b, c) for a, b, c in zip(pv, ph, nx)]
         classes = {lvl: _level([k[lvl] for k in every], occ.coef) for lvl in CLASS_LEVELS}
     names, groups = _group(ph)
     fcount = np.array([len(g) for g in groups], dtype=np.int64)
     flat = Flat(tuple(names), fcount, *_mean_var(occ.pose, groups))
+    if label_map is None:
+        additive = fit_additive(ph, pv, nx, occ.coef, additive_ridge, dict(zip(flat.keys, flat.mean)))
     dmean, dvar = _mean_var(occ.duration[:, None], groups)
     keyposes = _key_levels(occ, keys, ph) if occ.key_pose is not None else None
     return Inventory(**levels, flat=flat, dur_keys=tuple(names), dur_mean=dmean[:, 0],
                      dur_std=np.sqrt(dvar[:, 0]), dur_count=fcount, keyposes=keyposes,
-                     classes=classes)
+                     classes=classes, additive=additive)
+
+
+def fit_additive(phone: Sequence[str], prev: Sequence[str], nxt: Sequence[str], coef: np.ndarray,
+                 ridge: float = ADDITIVE_RIDGE, pose: Mapping[str, np.ndarray] | None = None) -> Additive:
+    """The ``Additive`` tables from occurrences (labels and (n, 6, N) quintic coefficients).
+
+    With ``pose`` (unit -> (N,) mean pose, the flat table), first the neighbour-pose slopes,
+    one pair for every phone (``_pose_slopes``): per dimension d and coefficient k, the
+    least squares of the occurrences' coefficients, centred per phone, on the left and the right
+    neighbour's pose in d, centred likewise. Then per phone, on what the slopes leave, the
+    least-squares fit by one-hot features (intercept; left neighbour's class, left neighbour;
+    right neighbour's class, right neighbour) with ``ridge`` times the identity added to the
+    normal equations of every feature but the intercept: ``(X^T X + ridge P) beta = X^T Y``,
+    P = diag(0, 1, ..., 1). The ridge splits a neighbour's effect between its class and itself
+    (more to the class when the neighbour is rare) and shrinks a rarely seen effect toward none.
+    The slopes carry what one-hot effects cannot: a neighbour never seen next to the phone
+    still moves its ends toward its own pose.
+    """
+    names, groups = _group(list(phone))
+    N = coef.shape[2]
+    out = {"intercept": ([], [], [], []), "left": ([], [], [], []), "right": ([], [], [], [])}
+    slopes = None
+    if pose is not None:
+        Pl, Pr = np.array([pose[u] for u in prev]), np.array([pose[u] for u in nxt])     # (n, N)
+        slopes = _pose_slopes(coef, Pl, Pr, groups)
+        coef = coef - slopes[0] * Pl[:, None] - slopes[1] * Pr[:, None]
+    for ph, g in zip(names, groups):
+        feats = [[("left", bi_key(phone_class(prev[i]), ph)), ("left", bi_key(prev[i], ph)),
+                  ("right", right_key(ph, phone_class(nxt[i]))), ("right", right_key(ph, nxt[i]))]
+                 for i in g]
+        cols = sorted({f for row in feats for f in row})
+        col = {f: j + 1 for j, f in enumerate(cols)}
+        X = np.zeros((len(g), len(cols) + 1))
+        X[:, 0] = 1.0
+        for r, row in enumerate(feats):
+            X[r, [col[f] for f in row]] = 1.0
+        A = X.T @ X
+        A[np.arange(1, A.shape[0]), np.arange(1, A.shape[0])] += ridge
+        beta = np.linalg.lstsq(A, X.T @ coef[g].reshape(len(g), -1), rcond=None)[0].reshape(-1, N_COEF, N)
+        resid = np.einsum("gk,nkd->ngd", _GRID_PHI, coef[g] - np.einsum("np,pkd->nkd", X, beta))
+        _append(out["intercept"], ph, len(g), beta[0], (resid ** 2).sum(axis=0) / max(len(g) - 1, 1))
+        counts = X[:, 1:].sum(axis=0)
+        for (side, key), j in col.items():
+            _append(out[side], key, int(counts[j - 1]), beta[j], np.zeros((GRID, N)))
+    tables = {side: Level(tuple(k), np.array(c, dtype=np.int64), np.array(m).reshape(-1, N_COEF, N),
+                          np.array(v).reshape(-1, GRID, N)) for side, (k, c, m, v) in out.items()}
+    if slopes is not None:
+        tables["slopes"] = Level(("left", "right"), np.full(2, len(phone), dtype=np.int64), slopes,
+                                 np.zeros((2, GRID, N)))
+    return Additive(**tables)
+
+
+def _pose_slopes(coef: np.ndarray, Pl: np.ndarray, Pr: np.ndarray, groups) -> np.ndarray:
+    """(2, 6, N) slopes ``s`` of ``coef[:, k, d] ~ a_ph[k, d] + s[0, k, d] Pl[:, d] +
+    s[1, k, d] Pr[:, d]`` by least squares over all occurrences (the phone intercepts ``a_ph``
+    removed by centring every variable within each phone's ``groups``)."""
+    Y, L, R = coef.copy(), Pl.copy(), Pr.copy()
+    for g in groups:
+        for x in (Y, L, R):
+            x[g] -= x[g].mean(axis=0)
+    Z = np.stack([L, R], axis=2)                                   # (n, N, 2)
+    G = np.einsum("ndi,ndj->dij", Z, Z)                            # (N, 2, 2) per dimension
+    G += 1e-9 * np.eye(2) * (np.trace(G, axis1=1, axis2=2)[:, None, None] + 1e-12)
+    rhs = np.einsum("ndi,nkd->dik", Z, Y)                          # (N, 2, 6)
+    return np.linalg.solve(G, rhs).transpose(1, 2, 0)              # (2, 6, N)
+
+
+def _append(acc: tuple[list, list, list, list], key: str, count: int, coef, var) -> None:
+    for lst, x in zip(acc, (key, count, coef, var)):
+        lst.append(x)
 
 
 def _key_levels(occ: Occurrences, keys: dict[str, list[str]], units: list[str]) -> dict | None:
@@ -386,4 +518,4 @@ def shrink_inventory(inv: Inventory, kappa: float) -> Inventory:
                    "right-biphone": _shrink_level(inv.classes["right-biphone"], inv.phone, left, kappa),
                    "class-right": _shrink_level(inv.classes["class-right"], inv.phone, left, kappa)}
     return Inventory(tri, bi, inv.phone, inv.flat, inv.dur_keys, inv.dur_mean, inv.dur_std,
-                     inv.dur_count, inv.keyposes, classes)
+                     inv.dur_count, inv.keyposes, classes, inv.additive)

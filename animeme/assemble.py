@@ -83,7 +83,7 @@ def assemble(prep: Prepared, params: Params | None = None, name: str = "model",
                               apertures=None if aperture is None else [aperture(W) for W in Ws],
                               closed_below=CLOSED_MM if prep.corpus.kind == "points" else np.inf)
     kappa = float(p.shrink)
-    inventories = {"phones": shrink_inventory(build_inventory(occ), kappa)}
+    inventories = {"phones": shrink_inventory(build_inventory(occ, additive_ridge=p.additive_ridge), kappa)}
     for inv_name, fn in (label_maps if label_maps is not None else _viseme_maps()).items():
         inventories[inv_name] = shrink_inventory(build_inventory(occ, fn), kappa)
     Wsub = np.concatenate([prep.W[i] for i in idx])

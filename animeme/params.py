@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 from types import MappingProxyType
 from typing import Any
 
-from animeme.animemes import CONTEXTS
+from animeme.animemes import ADDITIVE_RIDGE, CONTEXTS
 from animeme.errors import InvalidInput
 
 SOLVED_METHODS = ("cstv", "citv", "flat")     # the methods that use lambda (dominance does not)
@@ -46,6 +46,10 @@ class Params:
     closure_hold_s : the keypose target covers +- this around its time.
     contexts : the context levels cstv consults, a name of ``animeme.animemes.CONTEXTS``
         (paper: ``"paper"``, triphone -> biphone -> phone).
+    additive_ridge : ridge of the ``additive`` level's per-phone regression
+        (``animeme.animemes.fit_additive``; the build uses it, synthesis reads the tables).
+    additive_var : the ``additive`` level's residual V is multiplied by this (a target built
+        for a context never seen is less sure than its residual says; 1: as fitted).
     """
 
     lam: Mapping[str, float] = field(default_factory=_lams)
@@ -61,6 +65,8 @@ class Params:
     closure_weight: float = 0.0
     closure_hold_s: float = 0.02
     contexts: str = "paper"
+    additive_ridge: float = ADDITIVE_RIDGE
+    additive_var: float = 1.0
 
     def __post_init__(self) -> None:
         if self.contexts not in CONTEXTS:

@@ -38,7 +38,7 @@ banded solve (``bench/synthesis.py`` prints its share).
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import cached_property
 
 import numpy as np
@@ -172,6 +172,12 @@ def _choose(model: Model, phones, method: str, inventory: str):
             level, row = fallback(tables, context_keys(*ctx), min_count, levels)
             pick = seen[key] = (level, tables[level], row)
         picks.append(pick)
+    additive = [ctx for ctx, pick in seen.items() if pick[0] == "additive"]
+    if additive:                       # one table of this request's additive targets
+        table = inv.additive.predict(additive, inv.flat)
+        table = replace(table, var=table.var * float(model.params.additive_var))
+        rows = {ctx: ("additive", table, r) for r, ctx in enumerate(additive)}
+        picks = [rows.get(ctx, pick) for ctx, pick in zip(neighbours(names, silence_unit(inventory)), picks)]
     return picks
 
 

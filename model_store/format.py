@@ -15,6 +15,7 @@ Layout (format_version 1)::
     /inventories/NAME/durations/{keys,mean,std,count}      (K,) each
     /inventories/NAME/keyposes/{tri,bi,uni}/{keys,count,pose,var,tau}   bilabial closures
     /inventories/NAME/{ctri,rbi,cbi,crt}/{keys,count,coef,var}   optional: the class levels
+    /inventories/NAME/{add,addl,addr,adds}/{keys,count,coef,var}  optional: the additive level
     /frame/template      (K, 3) optional (points models): the face frame's neutral template, mm;
                          attrs: stable_points (S,) int, the points head alignment fits on
     /avatar/{speech,explained}   (C,) int8, (C,)  optional (weights models): the channels
@@ -25,7 +26,9 @@ The groups ``tri``, ``bi`` and ``uni`` hold the context levels ``triphone``, ``b
 (left) and ``phone`` (the phone alone) of ``animeme.animemes.LEVELS``; ``ctri``, ``rbi``, ``cbi``
 and ``crt`` its ``class-triphone``, ``right-biphone``, ``class-biphone`` and ``class-right`` (the phones inventory of
 a model built since they existed; a file without them loads with none, and its
-``params.contexts`` is ``"paper"``). ``params`` is ``Params.to_dict()`` (a key a file lacks reads
+``params.contexts`` is ``"paper"``). ``add``, ``addl``, ``addr`` and ``adds`` are the ``additive`` level's
+intercept (keyed by phone; var the residual V), left and right effects, and the neighbour-pose
+slopes (rows ``left``, ``right``) (``animeme.animemes.Additive``; var zero but the intercept's), written since issue 11's second part; a file without them loads with none. ``params`` is ``Params.to_dict()`` (a key a file lacks reads
 as its default). A file without ``/frame`` (older, or a weights model) loads with
 ``Model.frame`` None.
 
@@ -46,7 +49,7 @@ from types import MappingProxyType
 import h5py
 import numpy as np
 
-from animeme.animemes import CLASS_LEVELS, GRID, N_COEF, PAPER_LEVELS, Flat, Inventory, KeyLevel, Level
+from animeme.animemes import CLASS_LEVELS, Additive, GRID, N_COEF, PAPER_LEVELS, Flat, Inventory, KeyLevel, Level
 from animeme.avatar import AvatarLayer, BlinkStats
 from animeme.errors import CorpusError, InvalidInput, ModelFormatError
 from animeme.frame import check_frame
@@ -58,7 +61,10 @@ FORMAT_VERSION = 1
 _STR = h5py.string_dtype(encoding="utf-8")
 # On-disk group of each context level (format_version 1 spelled them short).
 _GROUP = {"triphone": "tri", "biphone": "bi", "phone": "uni",
-          "class-triphone": "ctri", "right-biphone": "rbi", "class-biphone": "cbi", "class-right": "crt"}
+          "class-triphone": "ctri", "right-biphone": "rbi", "class-biphone": "cbi", "class-right": "crt",
+          "additive": "add"}
+# ``Additive``'s tables (the slopes are optional within it)
+_ADDITIVE = {"intercept": "add", "left": "addl", "right": "addr", "slopes": "adds"}
 
 
 def _ro(a) -> np.ndarray:
@@ -101,7 +107,12 @@ def save_model(model: Model, path: str | os.PathLike) -> Path:
             for name, inv in model.inventories.items():
                 g = f.create_group(f"inventories/{name}")
                 for lvl, table in inv.levels.items():
-                    _write_level(g.create_group(_GROUP[lvl]), table)
+                    if lvl != "additive":
+                        _write_level(g.create_group(_GROUP[lvl]), table)
+                if inv.additive is not None:
+                    for part, grp in _ADDITIVE.items():
+                        if getattr(inv.additive, part) is not None:
+                            _write_level(g.create_group(grp), getattr(inv.additive, part))
                 fl = g.create_group("flat")
                 fl.create_dataset("keys", data=np.array(inv.flat.keys, dtype=object), dtype=_STR)
                 fl.create_dataset("count", data=inv.flat.count.astype(np.int32))
@@ -169,6 +180,10 @@ def _read_inventory(g: h5py.Group, N: int, where: str) -> Inventory:
     levels = {lv: _read_level(g[_GROUP[lv]], N, f"{where}/{_GROUP[lv]}") for lv in PAPER_LEVELS}
     classes = {lv: _read_level(g[_GROUP[lv]], N, f"{where}/{_GROUP[lv]}")
                for lv in CLASS_LEVELS if _GROUP[lv] in g} or None
+    additive = None
+    if "add" in g:
+        additive = Additive(**{part: _read_level(g[grp], N, f"{where}/{grp}")
+                               for part, grp in _ADDITIVE.items() if grp in g})
     fl = g["flat"]
     fkeys = _strs(fl["keys"])
     flat = Flat(fkeys, _ro(fl["count"][()]), _ro(fl["mean"][()].astype(np.float64)),
@@ -190,7 +205,7 @@ def _read_inventory(g: h5py.Group, N: int, where: str) -> Inventory:
             keyposes[lvl] = kl
     return Inventory(**levels, flat=flat, dur_keys=_strs(d["keys"]), dur_mean=_ro(d["mean"][()]),
                      dur_std=_ro(d["std"][()]), dur_count=_ro(d["count"][()]), keyposes=keyposes,
-                     classes=classes)
+                     classes=classes, additive=additive)
 
 
 def load_model(path: str | os.PathLike) -> Model:

@@ -29,7 +29,7 @@ def test_every_phone_has_one_class_and_the_keys_name_the_neighbours_classes() ->
     keys = context_keys("M", "AA", "SH")
     assert keys == {"triphone": "M-AA+SH", "class-triphone": "bilabial-AA+postalveolar",
                     "biphone": "M-AA", "right-biphone": "AA+SH", "class-biphone": "bilabial-AA",
-                    "class-right": "AA+postalveolar", "phone": "AA"}
+                    "class-right": "AA+postalveolar", "additive": "AA", "phone": "AA"}
     assert context_keys("B", "UW", "SIL")["class-triphone"] == "bilabial-UW+sil"
 
 
