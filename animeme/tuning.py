@@ -7,8 +7,10 @@ the squared weight error through the basis, ``(y - w*) G (y - w*)^T`` with ``G``
 mean squared point error over all points plus that over the lip points (``score_matrix``;
 the lips are what lip-sync is judged by); for a weight model the squared channel error. The audio-visual lead, the variance floor, the context
 shrinkage, the phone-length weight exponent, the minimum context count and the context
-levels consulted (``Params.contexts``: the paper's, or with the class levels) are chosen for
-cstv by coordinate descent (each with its best lambda), then the bilabial closure keypose
+levels consulted (``Params.contexts``: the paper's, or with the class or additive levels) and
+the additive level's ridge and variance factor are chosen for cstv by coordinate descent (each with its best
+lambda; the last three on a second validation, of words the fit part never had: ``word_split``,
+``GENERALISING``), then the bilabial closure keypose
 weight (``_tune_closure``), then each method's lambda at that
 setting, and the dominance baseline's (theta, c) likewise, so every baseline's own free
 constant is tuned on the same data as our method's. The final model
@@ -18,12 +20,14 @@ the search table is kept in ``model.meta["tuning"]``.
 
 from __future__ import annotations
 
+import hashlib
 from collections.abc import Sequence
 
 import numpy as np
 
 from animeme.animemes import CONTEXTS
 from animeme.assemble import Prepared, Progress, assemble
+from animeme.corpus import Corpus
 from animeme.evaluate import utterance_figures
 from animeme.model import Model
 from animeme.params import SOLVED_METHODS, Params
@@ -39,7 +43,16 @@ STAGES: tuple[tuple[str, tuple, bool], ...] = (
     ("d_power", (1.0, 0.5, 0.0), False),
     ("min_count", (2, 3, 5), False),
     ("contexts", tuple(CONTEXTS), False),
+    ("additive_ridge", (10.0, 3.0, 30.0, 100.0), True),
+    ("additive_var", (1.0, 2.0, 4.0, 8.0), False),
 )
+# Stages that decide how a context the fit part never had is animated. They are scored on the
+# validation of words the fit part never saw (``word_split``): on a random validation part
+# nearly every triphone is seen (GRID's grammar), so no generalisation could win there. A
+# candidate is eligible only if its error on the random validation part stays within
+# GENERALISE_SLACK of the stage's first candidate (seen contexts must not pay for it).
+GENERALISING = frozenset({"contexts", "additive_ridge", "additive_var"})
+GENERALISE_SLACK = 1.005
 # Bilabial closure keyposes (cstv): (closure_weight, closure_hold_s) candidates. The error
 # objective barely sees a closure, so this stage maximises the validation closure rate among
 # the candidates whose squared error is within CLOSURE_ERR_SLACK (2 %, i.e. ~1 % RMS) of the
@@ -54,6 +67,36 @@ def _split(n: int, val_share: float, seed: int) -> tuple[list[int], list[int]]:
     order = rng.permutation(n)
     n_val = max(1, int(round(n * val_share))) if n >= 4 else 0
     return sorted(order[n_val:].tolist()), sorted(order[:n_val].tolist())
+
+
+def _word_key(word: str) -> str:
+    return hashlib.sha1(word.encode("utf-8")).hexdigest()
+
+
+def word_split(corpus: Corpus, val_share: float) -> tuple[list[int], list[int], list[str]]:
+    """(fit, validation, words): the utterances holding any of ``words`` are the validation
+    part, the rest the fit part; unseen words inside a training corpus.
+
+    The words are taken in a fixed pseudo-random order (sha1 of the word, so no word is
+    preferred and the choice never looks at any data but the transcripts), each kept when the
+    utterances holding the words kept so far and it stay within ``val_share`` of the corpus.
+    Words are the transcript's whitespace-separated tokens, lower case. Empty lists when no
+    utterance has a transcript.
+    """
+    holders: dict[str, set[int]] = {}
+    for i, u in enumerate(corpus.utterances):
+        for w in set((u.transcript or "").lower().split()):
+            holders.setdefault(w, set()).add(i)
+    cap = int(round(val_share * len(corpus.utterances)))
+    held: set[int] = set()
+    words = []
+    for w in sorted(holders, key=_word_key):
+        if len(held | holders[w]) <= cap:
+            held |= holders[w]
+            words.append(w)
+    if not held:
+        return [], [], []
+    return [i for i in range(len(corpus.utterances)) if i not in held], sorted(held), sorted(words)
 
 
 def score_matrix(model: Model) -> np.ndarray:
@@ -113,24 +156,40 @@ def tune(prep: Prepared, lambdas=LAMBDAS, leads=LEADS, stages=STAGES,
     all_stages = (("av_lead_s", tuple(leads), True),) + tuple(stages)
     current = Params().replace(**{name: values[0] for name, values, _ in all_stages})
     base = assemble(prep, current, subset=fit, label_maps={})
-    best_err, best_lam = None, None
+    wfit, wval, words = word_split(prep.corpus, val_share)
+    table["word_validation"] = {"words": words, "val_utterances": len(wval), "fit_utterances": len(wfit)}
+    wbase = None                       # the word split's fit-part model at ``current``
+    best_lam = None
     n_steps = sum(len(v) for _, v, _ in all_stages)
     step = 0
     for name, values, rebuild in all_stages:
-        stage_best = None
+        generalise = name in GENERALISING and bool(wval)
+        if generalise and wbase is None:
+            wbase = assemble(prep, current, subset=wfit, label_maps={})
+        rows = []
         for v in values:
             trial = current.replace(**{name: v})
             m = assemble(prep, trial, subset=fit, label_maps={}) if rebuild else _with(base, **{name: v})
             scores = _scores(m, prep, val, "cstv", lambdas)
             k = int(np.argmin(scores))
-            table["search"].append({"param": name, "value": v, "lam": lambdas[k], "err": scores[k]})
-            if stage_best is None or scores[k] < stage_best[0]:
-                stage_best = (scores[k], v, lambdas[k], m)
+            row = {"param": name, "value": v, "lam": lambdas[k], "err": scores[k]}
+            wm = None
+            if generalise:
+                wm = assemble(prep, trial, subset=wfit, label_maps={}) if rebuild else _with(wbase, **{name: v})
+                wscores = _scores(wm, prep, wval, "cstv", lambdas)
+                row.update(word_lam=lambdas[int(np.argmin(wscores))], word_err=min(wscores))
+            table["search"].append(row)
+            rows.append((row, m, wm))
             step += 1
             note("tune", 0.1 + 0.6 * step / n_steps)
-        best_err, v, best_lam, m = stage_best
-        current = current.replace(**{name: v})
-        base = m
+        if generalise:
+            ok = [r for r in rows if r[0]["err"] <= GENERALISE_SLACK * rows[0][0]["err"]]
+            row, m, wm = min(ok, key=lambda r: r[0]["word_err"])
+        else:
+            row, m, wm = min(rows, key=lambda r: r[0]["err"])
+        wbase = wm                     # None after a stage scored on the random part only
+        current = current.replace(**{name: row["value"]})
+        base, best_lam = m, row["lam"]
     closure = _tune_closure(base, prep, val, best_lam)
     if closure:
         table["closure"] = closure["table"]

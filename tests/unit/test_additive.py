@@ -1,0 +1,135 @@
+"""The additive context level (issue 11): phone intercept + left- and right-neighbour effects,
+its storage, its use by synthesis, and the unseen-words validation inside the training part.
+
+Planted effects are recovered from occurrences built by hand; the expected trajectories are
+the planted sums, never values computed by the code under test.
+"""
+
+from __future__ import annotations
+
+import h5py
+import numpy as np
+import pytest
+
+from animeme.animemes import CONTEXTS, N_COEF, fit_additive
+from animeme.corpus import Corpus, Utterance
+from animeme.segments import Segment
+from animeme.synthesis import synthesize
+from animeme.tuning import word_split
+
+rng = np.random.default_rng(3)
+N = 2
+# planted: intercept of AA, effects of its left and right neighbours (coefficient space)
+A = rng.normal(size=(N_COEF, N))
+LEFT = {"B": rng.normal(size=(N_COEF, N)), "T": rng.normal(size=(N_COEF, N)),
+        "K": rng.normal(size=(N_COEF, N))}
+RIGHT = {"M": rng.normal(size=(N_COEF, N)), "S": rng.normal(size=(N_COEF, N)),
+         "G": rng.normal(size=(N_COEF, N))}
+# every left neighbour seen with two of the right ones; (K, M) never together
+PAIRS = [("B", "M"), ("B", "S"), ("T", "S"), ("T", "G"), ("K", "G"), ("K", "S"), ("B", "G")]
+
+
+def _occurrences(repeat: int = 3, noise: float = 0.0):
+    prev, nxt, coef = [], [], []
+    for a, c in PAIRS * repeat:
+        prev.append(a)
+        nxt.append(c)
+        coef.append(A + LEFT[a] + RIGHT[c] + noise * rng.normal(size=(N_COEF, N)))
+    return ["AA"] * len(prev), prev, nxt, np.array(coef)
+
+
+def test_an_unseen_pair_of_seen_neighbours_gets_the_sum_of_their_effects() -> None:
+    add = fit_additive(*_occurrences(), ridge=1e-9)
+    row = add.predict([("K", "AA", "M")])             # K-AA+M never occurred
+    np.testing.assert_allclose(row.coef[0], A + LEFT["K"] + RIGHT["M"], atol=1e-5)
+    assert row.keys == ("K-AA+M",) and row.count[0] == len(PAIRS) * 3
+    np.testing.assert_allclose(row.var[0], 0.0, atol=1e-12)     # the planted model is exact
+
+
+def test_a_neighbour_never_seen_borrows_its_class_and_a_new_class_adds_nothing() -> None:
+    add = fit_additive(*_occurrences(), ridge=1e-9)
+    # D (alveolar, like T) never preceded AA: it gets the class effect, which the ridge gives
+    # all of T's effect to be shared with T itself; so D's prediction lies between none and T's
+    d = add.predict([("D", "AA", "S")]).coef[0]
+    t = add.predict([("T", "AA", "S")]).coef[0]
+    np.testing.assert_allclose(t, A + LEFT["T"] + RIGHT["S"], atol=1e-5)
+    none = add.predict([("W", "AA", "S")]).coef[0]     # rounded: no left neighbour of that class
+    share = np.sum((d - none) * (t - none)) / np.sum((t - none) ** 2)
+    assert 0.2 < share < 0.8
+    np.testing.assert_allclose(add.predict([("SIL", "AA", "SIL")]).coef[0],
+                               add.intercept.coef[0], atol=1e-12)     # no effect at all: intercept
+
+
+def test_a_large_ridge_leaves_the_phone_mean() -> None:
+    ph, prev, nxt, coef = _occurrences(noise=0.1)
+    add = fit_additive(ph, prev, nxt, coef, ridge=1e9)
+    np.testing.assert_allclose(add.predict([("B", "AA", "M")]).coef[0], coef.mean(axis=0), atol=1e-5)
+
+
+def test_synthesis_names_the_additive_level_and_follows_its_target(synthetic_model) -> None:
+    inv = synthetic_model.inventories["phones"]
+    tri = inv.triphone.index()
+    units = [u for u in inv.units if u not in ("SIL", "SP")]
+    ctx = next((a, b, c) for a in units for b in units for c in units
+               if f"{a}-{b}+{c}" not in tri)
+    segs = [Segment(p, 0.5 * i, 0.5 * (i + 1)) for i, p in enumerate(ctx)]
+    p = synthetic_model.params.replace(lam={"cstv": 0.0}, closure_weight=0.0, av_lead_s=0.0,
+                                       contexts="additive")
+    m = synthetic_model.with_params(p)
+    r = synthesize(m, segs, fps=60)
+    assert r.segments[1]["context"] == "additive"
+    assert synthesize(m.with_params(p.replace(contexts="paper")), segs, fps=60).segments[1]["context"] != "additive"
+    # the target: intercept + the stored effects of the two neighbours (and of their classes)
+    from animeme.phones import phone_class
+    add = inv.additive
+    row = add.intercept.index()[ctx[1]]
+    coef = add.intercept.coef[row].copy()
+    fx = inv.flat.index()
+    coef += add.slopes.coef[0] * inv.flat.mean[fx[ctx[0]]]     # the neighbours' poses
+    coef += add.slopes.coef[1] * inv.flat.mean[fx[ctx[2]]]
+    for table, keys in ((add.left, (f"{ctx[0]}-{ctx[1]}", f"{phone_class(ctx[0])}-{ctx[1]}")),
+                        (add.right, (f"{ctx[1]}+{ctx[2]}", f"{ctx[1]}+{phone_class(ctx[2])}"))):
+        for k in keys:
+            if k in table.index():
+                coef += table.coef[table.index()[k]]
+    sel = np.flatnonzero((r.times > 0.55) & (r.times < 0.95))
+    tau = (r.times[sel] - 0.5) / 0.5
+    mu = np.stack([np.polynomial.polynomial.polyval(tau, coef[:, d]) for d in range(coef.shape[1])], axis=1)
+    np.testing.assert_allclose(r.weights[sel], np.clip(mu, m.lower, m.upper), atol=1e-6)
+
+
+def test_the_additive_tables_are_saved_and_a_file_without_them_loads(synthetic_model, tmp_path) -> None:
+    from model_store.format import load_model, save_model
+
+    m = synthetic_model.with_params(synthetic_model.params.replace(contexts="additive"))
+    back = load_model(save_model(m, tmp_path / "m.h5"))
+    for part in ("intercept", "left", "right", "slopes"):
+        a, b = getattr(m.inventories["phones"].additive, part), getattr(back.inventories["phones"].additive, part)
+        assert a.keys == b.keys and np.array_equal(a.count, b.count)
+        np.testing.assert_allclose(a.coef, b.coef, rtol=1e-6, atol=1e-6)
+    with h5py.File(tmp_path / "m.h5", "a") as f:
+        for grp in ("add", "addl", "addr", "adds"):
+            del f[f"inventories/phones/{grp}"]
+    old = load_model(tmp_path / "m.h5")
+    assert old.inventories["phones"].additive is None
+    segs = [Segment("B", 0.0, 0.2), Segment("AA", 0.2, 0.5)]
+    assert synthesize(old, segs).segments[1]["context"] in CONTEXTS["additive"]
+
+
+def _corpus(transcripts: list[str]) -> Corpus:
+    utts = [Utterance(f"u{i}", 25.0, np.zeros((3, 1)), [("SIL", 0.0, 0.1)], t) for i, t in enumerate(transcripts)]
+    return Corpus("weights", ["c"], utts)
+
+
+def test_word_split_holds_out_whole_words_within_the_share() -> None:
+    words = [f"w{k}" for k in range(12)]
+    transcripts = [f"common {words[i % 12]} {words[(i * 5) % 12]}" for i in range(60)]
+    fit, val, held = word_split(_corpus(transcripts), 0.2)
+    assert 0 < len(val) <= 12 and "common" not in held
+    assert sorted(fit + val) == list(range(60))
+    for i in val:
+        assert set(transcripts[i].split()) & set(held)
+    for i in fit:
+        assert not set(transcripts[i].split()) & set(held)
+    assert word_split(_corpus(transcripts), 0.2) == (fit, val, held)      # deterministic
+    assert word_split(_corpus(["a"] * 5), 0.2) == ([], [], [])             # no word fits the share
