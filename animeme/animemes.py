@@ -40,6 +40,7 @@ N_COEF = DEGREE + 1
 N_SAMPLES = 21
 GRID = 11
 ADDITIVE_RIDGE = 10.0   # default ridge of ``fit_additive`` (pseudo-occurrences per effect)
+POSE_RIDGE = 1e-3       # ``_pose_slopes``: share of the normal equations' diagonal added to it
 PAPER_LEVELS = ("triphone", "biphone", "phone")       # the paper's (4.3); every inventory has them
 CLASS_LEVELS = ("class-triphone", "right-biphone", "class-biphone", "class-right")   # phones only
 LEVELS = ("triphone", "class-triphone", "biphone", "right-biphone", "class-biphone", "class-right",
@@ -234,7 +235,7 @@ class Level(_Keyed):
 class Additive:
     """The additive (factorial) animeme of a phone in a context the corpus may never have had.
 
-    ``mu(tau | prev, ph, next) = a_ph(tau) + s_l(tau) P(prev) + s_r(tau) P(next) + l_{c(prev),ph}
+    ``mu(tau | prev, ph, next) = a_ph(tau) + S_l(tau) P(prev) + S_r(tau) P(next) + l_{c(prev),ph}
     + l_{prev,ph} + r_{ph,c(next)} + r_{ph,next}`` in quintic coefficients (per basis dimension):
     the phone's intercept; the neighbours' flat mean poses ``P`` (the inventory's flat table) times
     slopes shared by every phone (how far a phone's ends move toward its neighbours); and a
@@ -248,13 +249,15 @@ class Additive:
     intercept : keyed by phone: count, ``a_ph`` coefficients, residual V on the grid.
     left : keyed ``prev-ph`` and ``c(prev)-ph``: count, effect coefficients (var unused, zero).
     right : keyed ``ph+next`` and ``ph+c(next)``, likewise.
-    slopes : rows ``left``, ``right``: ``s_l``, ``s_r`` (var unused); None: no pose term.
+    slopes : rows ``left:j`` and ``right:j`` (j < N): the effect of the left (right) neighbour's
+        pose in dimension j on the coefficients of every dimension, ``S_l``, ``S_r`` (var unused);
+        None: no pose term.
     """
 
     intercept: "Level"
     left: "Level"
     right: "Level"
-    slopes: "Level | None" = None      # rows "left", "right": neighbour-pose slopes s, (6, N) each
+    slopes: "Level | None" = None      # rows "left:j", "right:j": neighbour-pose slopes, (6, N) each
 
     def predict(self, contexts: Sequence[tuple[str, str, str]], pose: "Flat | None" = None) -> "Level":
         """A table with one row per ``(prev, ph, next)`` of ``contexts`` (ph in ``intercept``),
@@ -264,11 +267,10 @@ class Additive:
         rows = [ix[ph] for _, ph, _ in contexts]
         coef = np.array(self.intercept.coef[rows], dtype=np.float64)
         if pose is not None and self.slopes is not None:
-            px = pose.index()
-            for n, (prev, ph, nxt) in enumerate(contexts):
-                for side, nb in enumerate((prev, nxt)):
-                    if nb in px:                 # every unit of a request is (``_check_units``)
-                        coef[n] += self.slopes.coef[side] * pose.mean[px[nb]]
+            px = pose.index()            # every unit of a request is in it (``_check_units``)
+            z = np.array([np.concatenate([pose.mean[px[prev]], pose.mean[px[nxt]]])
+                          for prev, _, nxt in contexts])                       # (L, 2N)
+            coef += np.einsum("lj,jkd->lkd", z, self.slopes.coef)
         for n, (prev, ph, nxt) in enumerate(contexts):
             for table, index, keys in (
                     (self.left, lx, (bi_key(prev, ph), bi_key(phone_class(prev), ph))),
@@ -395,9 +397,9 @@ def fit_additive(phone: Sequence[str], prev: Sequence[str], nxt: Sequence[str], 
     """The ``Additive`` tables from occurrences (labels and (n, 6, N) quintic coefficients).
 
     With ``pose`` (unit -> (N,) mean pose, the flat table), first the neighbour-pose slopes,
-    one pair for every phone (``_pose_slopes``): per dimension d and coefficient k, the
-    least squares of the occurrences' coefficients, centred per phone, on the left and the right
-    neighbour's pose in d, centred likewise. Then per phone, on what the slopes leave, the
+    shared by every phone (``_pose_slopes``): the least squares of the occurrences'
+    coefficients, centred per phone, on the left and the right neighbour's poses (all N
+    dimensions each), centred likewise. Then per phone, on what the slopes leave, the
     least-squares fit by one-hot features (intercept; left neighbour's class, left neighbour;
     right neighbour's class, right neighbour) with ``ridge`` times the identity added to the
     normal equations of every feature but the intercept: ``(X^T X + ridge P) beta = X^T Y``,
@@ -413,7 +415,7 @@ def fit_additive(phone: Sequence[str], prev: Sequence[str], nxt: Sequence[str], 
     if pose is not None:
         Pl, Pr = np.array([pose[u] for u in prev]), np.array([pose[u] for u in nxt])     # (n, N)
         slopes = _pose_slopes(coef, Pl, Pr, groups)
-        coef = coef - slopes[0] * Pl[:, None] - slopes[1] * Pr[:, None]
+        coef = coef - np.einsum("nj,jkd->nkd", np.hstack([Pl, Pr]), slopes)
     for ph, g in zip(names, groups):
         feats = [[("left", bi_key(phone_class(prev[i]), ph)), ("left", bi_key(prev[i], ph)),
                   ("right", right_key(ph, phone_class(nxt[i]))), ("right", right_key(ph, nxt[i]))]
@@ -435,24 +437,29 @@ def fit_additive(phone: Sequence[str], prev: Sequence[str], nxt: Sequence[str], 
     tables = {side: Level(tuple(k), np.array(c, dtype=np.int64), np.array(m).reshape(-1, N_COEF, N),
                           np.array(v).reshape(-1, GRID, N)) for side, (k, c, m, v) in out.items()}
     if slopes is not None:
-        tables["slopes"] = Level(("left", "right"), np.full(2, len(phone), dtype=np.int64), slopes,
-                                 np.zeros((2, GRID, N)))
+        keys = tuple(f"{side}:{j}" for side in ("left", "right") for j in range(N))
+        tables["slopes"] = Level(keys, np.full(2 * N, len(phone), dtype=np.int64), slopes,
+                                 np.zeros((2 * N, GRID, N)))
     return Additive(**tables)
 
 
 def _pose_slopes(coef: np.ndarray, Pl: np.ndarray, Pr: np.ndarray, groups) -> np.ndarray:
-    """(2, 6, N) slopes ``s`` of ``coef[:, k, d] ~ a_ph[k, d] + s[0, k, d] Pl[:, d] +
-    s[1, k, d] Pr[:, d]`` by least squares over all occurrences (the phone intercepts ``a_ph``
-    removed by centring every variable within each phone's ``groups``)."""
+    """(2N, 6, N) slopes ``S`` of ``coef[:, k, d] ~ a_ph[k, d] + sum_j S[j, k, d] z[:, j]`` with
+    ``z = [Pl, Pr]`` (the left then the right neighbour's pose, every dimension), by least
+    squares over all occurrences (the phone intercepts ``a_ph`` removed by centring every
+    variable within each phone's ``groups``); ``POSE_RIDGE`` times the diagonal of ``z^T z`` is
+    added to it (the poses' dimensions are few and well spread: a safeguard, not a prior), and
+    a tiny constant, so a dimension constant over the corpus gets slope 0."""
     Y, L, R = coef.copy(), Pl.copy(), Pr.copy()
     for g in groups:
         for x in (Y, L, R):
             x[g] -= x[g].mean(axis=0)
-    Z = np.stack([L, R], axis=2)                                   # (n, N, 2)
-    G = np.einsum("ndi,ndj->dij", Z, Z)                            # (N, 2, 2) per dimension
-    G += 1e-9 * np.eye(2) * (np.trace(G, axis1=1, axis2=2)[:, None, None] + 1e-12)
-    rhs = np.einsum("ndi,nkd->dik", Z, Y)                          # (N, 2, 6)
-    return np.linalg.solve(G, rhs).transpose(1, 2, 0)              # (2, 6, N)
+    Z = np.hstack([L, R])                                          # (n, 2N)
+    G = Z.T @ Z
+    d = np.diag_indices_from(G)
+    G[d] = G[d] * (1.0 + POSE_RIDGE) + 1e-9 * max(float(G[d].mean()), 1e-12)   # a constant channel: slope 0
+    S = np.linalg.solve(G, Z.T @ Y.reshape(len(Y), -1))            # (2N, 6N)
+    return S.reshape(Z.shape[1], N_COEF, -1)
 
 
 def _append(acc: tuple[list, list, list, list], key: str, count: int, coef, var) -> None:

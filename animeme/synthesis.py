@@ -19,7 +19,9 @@ Decisions the paper leaves open, fixed here:
 - **Context.** cstv takes, per phone, the triphone statistics when their count >= min_count,
   else the left biphone's, else the phone's (silence pads both edges); a model whose
   ``contexts`` is not ``"paper"`` consults the class levels of ``animeme.animemes.CONTEXTS``
-  in between (``class-triphone`` before the left biphone, ``class-biphone`` after it). citv takes the phone's,
+  in between (``class-triphone`` before the left biphone, ``class-biphone`` after it), or the
+  ``additive`` level, whose targets are built per request for the contexts that need them
+  (``animemes.Additive.predict``, V times ``additive_var``). citv takes the phone's,
   flat its constant mean/variance (Ezzat's MMM). ``dominance`` is a Cohen-Massaro blend of
   the flat targets (no solve). The level used is returned per phone.
 - **Beyond the paper** (each chosen on held-out data at build time, off when 0): sparse

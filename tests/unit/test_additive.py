@@ -11,7 +11,7 @@ import h5py
 import numpy as np
 import pytest
 
-from animeme.animemes import CONTEXTS, N_COEF, fit_additive
+from animeme.animemes import CONTEXTS, N_COEF, Flat, fit_additive
 from animeme.corpus import Corpus, Utterance
 from animeme.segments import Segment
 from animeme.synthesis import synthesize
@@ -66,6 +66,29 @@ def test_a_large_ridge_leaves_the_phone_mean() -> None:
     np.testing.assert_allclose(add.predict([("B", "AA", "M")]).coef[0], coef.mean(axis=0), atol=1e-5)
 
 
+def test_neighbour_pose_slopes_are_recovered_and_move_a_never_seen_neighbour() -> None:
+    """Plant ``coef = a_ph + S_l P(prev) + S_r P(next)`` over three phones and eight neighbours
+    (random poses); the slopes are shared, so a neighbour never seen next to a phone (but next
+    to another) still gets its pose's effect."""
+    units = [f"X{k}" for k in range(8)]
+    pose = {u: rng.normal(size=N) for u in units}
+    a = {ph: rng.normal(size=(N_COEF, N)) for ph in ("AA", "IY", "UW")}
+    S = rng.normal(size=(2 * N, N_COEF, N))
+    ph, prev, nxt, coef = [], [], [], []
+    for i in range(300):
+        p = ("AA", "IY", "UW")[i % 3]
+        left = units[rng.integers(0, 7) if p != "AA" else rng.integers(0, 4)]   # AA never after X4..X7
+        right = units[rng.integers(0, 8)]
+        z = np.concatenate([pose[left], pose[right]])
+        ph.append(p), prev.append(left), nxt.append(right)
+        coef.append(a[p] + np.einsum("j,jkd->kd", z, S))
+    add = fit_additive(ph, prev, nxt, np.array(coef), ridge=1e9, pose=pose)
+    flat = Flat(tuple(units), np.ones(8, dtype=np.int64), np.array([pose[u] for u in units]), np.zeros((8, N)))
+    got = add.predict([("X6", "AA", "X1")], flat).coef[0]
+    want = a["AA"] + np.einsum("j,jkd->kd", np.concatenate([pose["X6"], pose["X1"]]), S)
+    np.testing.assert_allclose(got, want, rtol=0, atol=0.02 * np.abs(want).max())
+
+
 def test_synthesis_names_the_additive_level_and_follows_its_target(synthetic_model) -> None:
     inv = synthetic_model.inventories["phones"]
     tri = inv.triphone.index()
@@ -85,8 +108,10 @@ def test_synthesis_names_the_additive_level_and_follows_its_target(synthetic_mod
     row = add.intercept.index()[ctx[1]]
     coef = add.intercept.coef[row].copy()
     fx = inv.flat.index()
-    coef += add.slopes.coef[0] * inv.flat.mean[fx[ctx[0]]]     # the neighbours' poses
-    coef += add.slopes.coef[1] * inv.flat.mean[fx[ctx[2]]]
+    sx = add.slopes.index()
+    for side, nb in (("left", ctx[0]), ("right", ctx[2])):           # the neighbours' poses
+        for j, p_j in enumerate(inv.flat.mean[fx[nb]]):
+            coef += add.slopes.coef[sx[f"{side}:{j}"]] * p_j
     for table, keys in ((add.left, (f"{ctx[0]}-{ctx[1]}", f"{phone_class(ctx[0])}-{ctx[1]}")),
                         (add.right, (f"{ctx[1]}+{ctx[2]}", f"{ctx[1]}+{phone_class(ctx[2])}"))):
         for k in keys:
@@ -133,3 +158,34 @@ def test_word_split_holds_out_whole_words_within_the_share() -> None:
         assert not set(transcripts[i].split()) & set(held)
     assert word_split(_corpus(transcripts), 0.2) == (fit, val, held)      # deterministic
     assert word_split(_corpus(["a"] * 5), 0.2) == ([], [], [])             # no word fits the share
+
+
+def test_additive_var_scales_the_variance_of_built_targets_only(synthetic_model) -> None:
+    """Eq. 2's data weight a = D / V: multiplying the additive level's V by 4 quarters a on
+    that phone's frames and leaves the others (no variance floor, no keypose)."""
+    from animeme.synthesis import _plan
+
+    inv = synthetic_model.inventories["phones"]
+    tri = inv.triphone.index()
+    units = [u for u in inv.units if u not in ("SIL", "SP")]
+    ctx = next((a, b, c) for a in units for b in units for c in units if f"{a}-{b}+{c}" not in tri)
+    segs = [Segment(p, 0.5 * i, 0.5 * (i + 1)) for i, p in enumerate(ctx)]
+    p = synthetic_model.params.replace(var_floor=0.0, closure_weight=0.0, av_lead_s=0.0, contexts="additive")
+    one = _plan(synthetic_model.with_params(p), segs, 60.0, "cstv", "phones", None)
+    four = _plan(synthetic_model.with_params(p.replace(additive_var=4.0)), segs, 60.0, "cstv", "phones", None)
+    assert [pk[0] for pk in one.picks][1] == "additive"
+    mid = (one.t > 0.52) & (one.t < 0.98)
+    np.testing.assert_allclose(four.a[mid], one.a[mid] / 4.0, rtol=1e-12)
+    np.testing.assert_allclose(four.b[mid], one.b[mid] / 4.0, rtol=1e-12)
+    for i, pk in enumerate(one.picks):             # a phone whose triphone was seen: unchanged
+        if pk[0] != "additive":
+            inside = (one.t > 0.5 * i + 0.02) & (one.t < 0.5 * (i + 1) - 0.02)
+            np.testing.assert_allclose(four.a[inside], one.a[inside], rtol=1e-12)
+
+
+def test_a_constant_pose_dimension_gets_no_slope() -> None:
+    """A weights corpus may have a channel that never moves: the slopes stay finite (0 there)."""
+    pose = {u: np.array([rng.normal(), 0.0]) for u in ("B", "T", "K", "M", "S", "G")}
+    add = fit_additive(*_occurrences(), ridge=1.0, pose=pose)
+    assert np.all(np.isfinite(add.slopes.coef))
+    np.testing.assert_allclose(add.slopes.coef[[1, 3]], 0.0, atol=1e-9)     # rows left:1, right:1
