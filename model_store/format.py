@@ -182,6 +182,9 @@ def _read_inventory(g: h5py.Group, N: int, where: str) -> Inventory:
                for lv in CLASS_LEVELS if _GROUP[lv] in g} or None
     additive = None
     if "add" in g:
+        missing = [grp for grp in ("addl", "addr") if grp not in g]
+        if missing:
+            raise ModelFormatError(f"{where}: the additive level's groups {missing} are missing")
         additive = Additive(**{part: _read_level(g[grp], N, f"{where}/{grp}")
                                for part, grp in _ADDITIVE.items() if grp in g})
     fl = g["flat"]

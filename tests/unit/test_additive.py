@@ -132,8 +132,14 @@ def test_the_additive_tables_are_saved_and_a_file_without_them_loads(synthetic_m
         a, b = getattr(m.inventories["phones"].additive, part), getattr(back.inventories["phones"].additive, part)
         assert a.keys == b.keys and np.array_equal(a.count, b.count)
         np.testing.assert_allclose(a.coef, b.coef, rtol=1e-6, atol=1e-6)
+    from animeme.errors import ModelFormatError
+
     with h5py.File(tmp_path / "m.h5", "a") as f:
-        for grp in ("add", "addl", "addr", "adds"):
+        del f["inventories/phones/addl"]
+    with pytest.raises(ModelFormatError, match="addl"):
+        load_model(tmp_path / "m.h5")
+    with h5py.File(tmp_path / "m.h5", "a") as f:
+        for grp in ("add", "addr", "adds"):
             del f[f"inventories/phones/{grp}"]
     old = load_model(tmp_path / "m.h5")
     assert old.inventories["phones"].additive is None
