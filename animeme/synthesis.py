@@ -19,7 +19,9 @@ Decisions the paper leaves open, fixed here:
 - **Context.** cstv takes, per phone, the triphone statistics when their count >= min_count,
   else the left biphone's, else the phone's (silence pads both edges); a model whose
   ``contexts`` is not ``"paper"`` consults the class levels of ``animeme.animemes.CONTEXTS``
-  in between (``class-triphone`` before the left biphone, ``class-biphone`` after it). citv takes the phone's,
+  in between (``class-triphone`` before the left biphone, ``class-biphone`` after it), or the
+  ``additive`` level, whose targets are built per request for the contexts that need them
+  (``animemes.Additive.predict``, V times ``additive_var``). citv takes the phone's,
   flat its constant mean/variance (Ezzat's MMM). ``dominance`` is a Cohen-Massaro blend of
   the flat targets (no solve). The level used is returned per phone.
 - **Beyond the paper** (each chosen on held-out data at build time, off when 0): sparse
@@ -38,7 +40,7 @@ banded solve (``bench/synthesis.py`` prints its share).
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import cached_property
 
 import numpy as np
@@ -172,6 +174,12 @@ def _choose(model: Model, phones, method: str, inventory: str):
             level, row = fallback(tables, context_keys(*ctx), min_count, levels)
             pick = seen[key] = (level, tables[level], row)
         picks.append(pick)
+    additive = [ctx for ctx, pick in seen.items() if pick[0] == "additive"]
+    if additive:                       # one table of this request's additive targets
+        table = inv.additive.predict(additive, inv.flat)
+        table = replace(table, var=table.var * float(model.params.additive_var))
+        rows = {ctx: ("additive", table, r) for r, ctx in enumerate(additive)}
+        picks = [rows.get(ctx, pick) for ctx, pick in zip(neighbours(names, silence_unit(inventory)), picks)]
     return picks
 
 
