@@ -117,19 +117,13 @@ def _child_env() -> dict[str, str]:
     return env
 
 
-def _die_with_parent() -> None:  # runs in the child before exec (Linux): no orphan workers
-    try:
-        import ctypes
-
-        ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
-    except OSError:
-        pass
-
-
 def start_workers(n: int) -> list[subprocess.Popen]:
-    """Start ``n`` ``animeme worker`` processes with this process's environment."""
+    """Start ``n`` ``animeme worker`` processes with this process's environment; each gets
+    the parent-death signal, so none outlives this process."""
+    from service.lifecycle import set_parent_death_signal
+
     cmd = [sys.executable, "-m", "animeme_cli.main", "worker"]
-    return [subprocess.Popen(cmd, env=_child_env(), preexec_fn=_die_with_parent)
+    return [subprocess.Popen(cmd, env=_child_env(), preexec_fn=set_parent_death_signal)
             for _ in range(n)]
 
 

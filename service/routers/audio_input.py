@@ -10,6 +10,7 @@ so removed, when the request ends, whether it succeeded or not.
 from __future__ import annotations
 
 import multiprocessing as mp
+import os
 import threading
 from concurrent.futures import ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
@@ -26,6 +27,7 @@ from starlette.types import Scope
 
 from animeme.errors import InvalidInput
 from service.errors import LimitExceeded
+from service.lifecycle import die_with_parent
 from service.schemas import SynthesisRequest
 
 if TYPE_CHECKING:
@@ -111,12 +113,14 @@ def _pool() -> ProcessPoolExecutor:
 
     pocketsphinx holds the GIL while it decodes (a 15 s line stalled this process's other
     threads for 1.3 s here), so the alignment runs in a process of its own and the event
-    loop keeps answering other requests meanwhile.
+    loop keeps answering other requests meanwhile. The process ends with this one, even when
+    this one is killed with SIGKILL (``service.lifecycle.die_with_parent``).
     """
     global _POOL
     with _POOL_LOCK:
         if _POOL is None:
-            _POOL = ProcessPoolExecutor(max_workers=1, mp_context=mp.get_context("spawn"))
+            _POOL = ProcessPoolExecutor(max_workers=1, mp_context=mp.get_context("spawn"),
+                                        initializer=die_with_parent, initargs=(os.getpid(),))
         return _POOL
 
 
