@@ -25,6 +25,7 @@ from animeme.evaluate import CLOSED_MM
 from animeme.frame import Frame, rest_face
 from animeme.model import Model, freeze
 from animeme.params import Params
+from animeme.rhubarb import RHUBARB_LABELS, occurrence_label, rhubarb_cues, unit
 from animeme.visemes import SCHEMES
 
 Progress = Callable[[str, float], None]
@@ -71,25 +72,37 @@ def assemble(prep: Prepared, params: Params | None = None, name: str = "model",
     """A model from the prepared corpus (all utterances, or the indices in ``subset``).
 
     ``label_maps``: extra inventories (name -> phone label map); default one
-    ``visemes:SCHEME`` inventory per scheme of ``animeme.visemes``.
+    ``visemes:SCHEME`` inventory per scheme of ``animeme.visemes``, the ``rhubarb`` one
+    learned from the corpus labelled by Rhubarb's rules (``animeme.rhubarb``).
     """
     p = params or Params()
     idx = range(len(prep.W)) if subset is None else list(subset)
     utts = [prep.corpus.utterances[i] for i in idx]
     Ws = [prep.W[i] for i in idx]
     aperture = aperture_fn(prep.corpus.kind, prep.corpus.channels, prep.corpus.meta, prep.basis)
-    occ = collect_occurrences(Ws, [u.fps for u in utts], [u.phones for u in utts],
-                              lead_s=p.av_lead_s,
-                              apertures=None if aperture is None else [aperture(W) for W in Ws],
-                              closed_below=CLOSED_MM if prep.corpus.kind == "points" else np.inf)
+
+    def occurrences(phones):
+        return collect_occurrences(Ws, [u.fps for u in utts], phones, lead_s=p.av_lead_s,
+                                   apertures=None if aperture is None else [aperture(W) for W in Ws],
+                                   closed_below=CLOSED_MM if prep.corpus.kind == "points" else np.inf)
+
+    occ = occurrences([u.phones for u in utts])
     kappa = float(p.shrink)
     inventories = {"phones": shrink_inventory(build_inventory(occ), kappa)}
     for inv_name, fn in (label_maps if label_maps is not None else _viseme_maps()).items():
         inventories[inv_name] = shrink_inventory(build_inventory(occ, fn), kappa)
+    if label_maps is None:
+        # Rhubarb cues are not relabelled phones (split diphthongs, closures before the
+        # plosive): its inventory is learned from the corpus labelled by Rhubarb's own rules.
+        cues = [[(occurrence_label(shape, src), s, e) for shape, s, e, src in rhubarb_cues(u.phones)]
+                for u in utts]
+        inventories["visemes:rhubarb"] = shrink_inventory(build_inventory(occurrences(cues), unit), kappa)
     Wsub = np.concatenate([prep.W[i] for i in idx])
     weight_var = np.maximum(Wsub.var(axis=0), 1e-12)
     m = dict(prep.corpus.meta)
     frame = _frame(prep.corpus, m.pop("frame", None))
+    if label_maps is None:
+        m["rhubarb_labels"] = RHUBARB_LABELS
     m.update(meta or {})
     m.setdefault("synthetic", prep.corpus.synthetic)
     m["fit_residual_rms"] = float(np.sqrt(np.mean(prep.residual ** 2)))
@@ -140,8 +153,10 @@ def aperture_fn(kind: str, channels, meta: dict, basis: Basis):
 
 
 def _viseme_maps() -> dict[str, Callable[[str], str]]:
-    """Phone -> viseme label maps of every scheme in ``animeme.visemes``."""
-    return {f"visemes:{name}": (lambda p, m=mapping: m.get(p, p)) for name, mapping in SCHEMES.items()}
+    """Phone -> viseme label maps of the schemes in ``animeme.visemes`` whose units are
+    relabelled phones (every one but ``rhubarb``, whose cues ``animeme.rhubarb`` makes)."""
+    return {f"visemes:{name}": (lambda p, m=mapping: m.get(p, p))
+            for name, mapping in SCHEMES.items() if name != "rhubarb"}
 
 
 def build_untuned(corpus: Corpus, n_basis: int | None = None, params: Params | None = None,

@@ -1,9 +1,11 @@
 """Recorded voice lines through the model: the held-out table, speed, and the validated choices.
 
     python bench/audio.py table [--heldout /work/data/grid-s1_heldout] [--video DIR]
-                                [--rhubarb DIR] [--model model_store/models/grid-s1.h5] [--limit N]
+                                [--rhubarb DIR] [--model model_store/models/grid-s1.h5 ...]
+                                [--rows all|rhubarb] [--limit N]
     python bench/audio.py speed [--clips 20]
     python bench/audio.py validate [--train /work/data/grid-s1_train] [--clips 40]
+                                   [--part all|confidence|rhubarb]
     python bench/audio.py batch [--url http://127.0.0.1:8000] [--lines 100]
 
 ``table``: for every utterance of a held-out corpus (captured truth), the animation from
@@ -59,7 +61,7 @@ def _score(model, u, segments, meta, inventory="phones"):
     return utterance_figures(model, u, Y, meta)
 
 
-def table(args) -> dict:
+def table(args, model_path: str) -> dict:
     from animeme.errors import AnimemeError
     from animeme.evaluate import _summarise
     from animeme_formats.audio import audio_to_segments
@@ -67,24 +69,26 @@ def table(args) -> dict:
     from model_store.corpus import load_corpus
     from model_store.format import load_model
 
-    model = load_model(args.model)
+    model = load_model(model_path)
     corpus = load_corpus(args.heldout, kind=model.kind)
+    rows = ROWS if args.rows == "all" else tuple(r for r in ROWS if r.startswith("Rhubarb"))
     seen = set(corpus.ids) & set(model.train_ids)
     if seen:
         raise SystemExit(f"{len(seen)} utterances of {args.heldout} trained the model")
     meta = {**dict(model.meta), **corpus.meta}
     utts = corpus.utterances[: args.limit] if args.limit else corpus.utterances
-    per = {r: [] for r in ROWS}
-    clos = {r: [] for r in ROWS}
-    secs = {r: 0.0 for r in ROWS}
-    refused = {r: [] for r in ROWS}
+    per = {r: [] for r in rows}
+    clos = {r: [] for r in rows}
+    secs = {r: 0.0 for r in rows}
+    refused = {r: [] for r in rows}
     audio_s = 0.0
-    audio_to_segments(Path(args.video) / f"{utts[0].id}.mp4", model, transcript=utts[0].transcript)  # warm
+    if args.rows == "all":  # warm the aligner
+        audio_to_segments(Path(args.video) / f"{utts[0].id}.mp4", model, transcript=utts[0].transcript)
     for k, u in enumerate(utts):
         data = (Path(args.video) / f"{u.id}.mp4").read_bytes()
         dur = u.n_frames / u.fps
         audio_s += dur
-        for row in ROWS:
+        for row in rows:
             t0 = time.perf_counter()
             inventory = "phones"
             if row == "corpus phones":
@@ -107,7 +111,7 @@ def table(args) -> dict:
         print(f"{k + 1}/{len(utts)} {u.id}", file=sys.stderr, end="\r")
     out = {"n_utterances": len(utts), "model": model.name, "audio_s": round(audio_s, 2),
            "rows": {}}
-    for row in ROWS:
+    for row in rows:
         s = _summarise(per[row], clos[row], model.kind)
         out["rows"][row] = {"gamma": s["gamma"], "lip_disp_error": s["lip_disp_error"],
                             "lve_mm": s["lve_mm"], "closure_rate": s["closure_rate"],
@@ -212,7 +216,11 @@ def main() -> None:
     t.add_argument("--heldout", default="/work/data/grid-s1_heldout")
     t.add_argument("--video", default=str(VIDEO))
     t.add_argument("--rhubarb", default=str(RHUBARB))
-    t.add_argument("--model", default=str(MODEL))
+    t.add_argument("--model", action="append", default=None,
+                   help="a model to score (repeat to compare models in one run; default the "
+                   "committed grid-s1.h5)")
+    t.add_argument("--rows", choices=("all", "rhubarb"), default="all",
+                   help="rhubarb: only the two Rhubarb rows (no audio decoding)")
     t.add_argument("--limit", type=int, default=None)
     s = sub.add_parser("speed")
     s.add_argument("--video", default=str(VIDEO))
@@ -223,8 +231,12 @@ def main() -> None:
     v.add_argument("--video", default=str(VIDEO))
     v.add_argument("--model", default=str(MODEL))
     v.add_argument("--clips", type=int, default=40)
-    v.add_argument("--part", choices=("all", "confidence"), default="all",
-                   help="confidence: only the threshold (fast)")
+    v.add_argument("--heldout", default="/work/data/grid-s1_heldout",
+                   help="for --part rhubarb-sim only (a diagnostic, no choice is made on it)")
+    v.add_argument("--rhubarb", default=str(RHUBARB))
+    v.add_argument("--part", choices=("all", "confidence", "rhubarb", "rhubarb-sim"), default="all",
+                   help="confidence: only the threshold (fast); rhubarb: the Rhubarb "
+                   "inventory and cue shift on the tuning's validation utterances")
     b = sub.add_parser("batch")
     b.add_argument("--url", default="http://127.0.0.1:8000")
     b.add_argument("--video", default=str(VIDEO))
@@ -233,9 +245,11 @@ def main() -> None:
     b.add_argument("--model-ref", default="default")
     args = p.parse_args()
     if args.cmd == "table":
-        res = table(args)
-        print(markdown(res))
-        print(json.dumps(res))
+        for path in args.model or [str(MODEL)]:
+            res = table(args, path)
+            print(f"model file {path}")
+            print(markdown(res))
+            print(json.dumps(res))
     elif args.cmd == "speed":
         res = speed(args)
         for mode, f in res.items():
@@ -245,8 +259,17 @@ def main() -> None:
     elif args.cmd == "batch":
         print(json.dumps(batch(args)))
     else:
-        from _audio_validate import validate
-        print(json.dumps(validate(args)))
+        from _audio_validate import simulated_vs_peer, validate, validate_rhubarb
+        if args.part == "rhubarb-sim":
+            print(json.dumps(simulated_vs_peer(args)))
+        elif args.part == "rhubarb":
+            res = validate_rhubarb(args)
+            for row, f in res["rows"].items():
+                print(f"{row}: gamma {f['gamma']:.3f} % lip disp {f['lip_disp_error']:.2f} % "
+                      f"LVE {f['lve_mm']:.3f} mm closure {100 * f['closure_rate']:.0f} %")
+            print(json.dumps(res))
+        else:
+            print(json.dumps(validate(args)))
 
 
 if __name__ == "__main__":
