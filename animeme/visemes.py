@@ -24,10 +24,13 @@ Sources and the choices they leave open:
 ``rhubarb``
     Rhubarb Lip Sync's mouth shapes A-H and X as its README describes them: A closed lips
     (P B M), B slightly open with clenched teeth (most consonants, "EE"), C open (EH, AE),
-    D wide open (AA), E slightly rounded (AO, ER), F puckered (UW, OW, W), G upper teeth on
+    D wide open (AA), E slightly rounded (AO, ER), F puckered (UW, W), G upper teeth on
     lower lip (F V), H tongue raised (long L), X idle (silence). Diphthongs take the shape of
-    their first, more open part (AW, AY -> D/C; OY -> E); R is rounded (E); HH and the
-    dentals take the neutral consonant shape B.
+    their first, 60 % part in Rhubarb's rules (EY, AY -> C; AW -> D, its long form; OW, OY ->
+    E); R is rounded (E, of its set B E F); HH and the dentals take the neutral consonant
+    shape B. The map gives the allowed labels and :func:`substitute`'s fallback; a model's
+    ``visemes:rhubarb`` inventory is learned from Rhubarb's own rules simulated on the corpus
+    (``animeme.rhubarb``), which split diphthongs and close the lips before a plosive.
 """
 
 from __future__ import annotations
@@ -61,8 +64,8 @@ RHUBARB: dict[str, str] = {
     "Z": "B", "ZH": "B",
     "AE": "C", "AH": "C", "AY": "C", "EH": "C", "EY": "C",
     "AA": "D", "AW": "D",
-    "AO": "E", "ER": "E", "OY": "E", "R": "E",
-    "OW": "F", "UH": "F", "UW": "F", "W": "F",
+    "AO": "E", "ER": "E", "OW": "E", "OY": "E", "R": "E",
+    "UH": "F", "UW": "F", "W": "F",
     "F": "G", "V": "G",
     "L": "H",
     "SIL": "X", "SP": "X",

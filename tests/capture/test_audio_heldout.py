@@ -1,6 +1,7 @@
 """Voice lines of held-out clips against their captured truth: the audio path with the script
-reproduces the corpus's own aligned phones' figures (within 0.1 mm LVE); without it, it
-loses less than Rhubarb Lip Sync's cues for the same clips do."""
+reproduces the corpus's own aligned phones' figures (within 0.1 mm LVE) and loses less than
+Rhubarb Lip Sync's cues made with the same script do; without it, it loses less than
+Rhubarb's cues made from the audio alone."""
 
 from __future__ import annotations
 
@@ -15,7 +16,7 @@ from animeme_cli.main import main
 
 pytestmark = pytest.mark.capture
 REPO = Path(__file__).resolve().parents[2]
-RHUBARB = REPO.parent / "shared" / "peers" / "rhubarb-1.14" / "grid-s1" / "dialog"
+RHUBARB = REPO.parent / "shared" / "peers" / "rhubarb-1.14" / "grid-s1"
 HELDOUT = json.loads((REPO / "model_store/models/grid-s1-split.json").read_text())["heldout"][:6]
 
 
@@ -57,15 +58,16 @@ def test_audio_with_transcript_equals_corpus_phones_on_held_out_clips(heldout_co
     from animeme_formats.timings import read_timings
     from tests.audio.conftest import wav
 
-    lve = {"corpus": [], "aligned": [], "recognized": [], "rhubarb": []}
+    lve = {"corpus": [], "aligned": [], "recognized": [], "rhubarb": [], "rhubarb-nodialog": []}
     for u in corpus.utterances:
         line = wav(decode_audio(grid / "video" / f"{u.id}.mp4"))     # the clip as a WAV line
-        cues, inventory = read_timings(RHUBARB / f"{u.id}.json", "rhubarb")
+        cues, inventory = read_timings(RHUBARB / "dialog" / f"{u.id}.json", "rhubarb")
+        blind, _ = read_timings(RHUBARB / "nodialog" / f"{u.id}.json", "rhubarb")
         for key, segs, inv in (
                 ("corpus", u.phones, "phones"),
                 ("aligned", audio_to_segments(line, model, transcript=u.transcript).segments, "phones"),
                 ("recognized", audio_to_segments(line, model).segments, "phones"),
-                ("rhubarb", cues, inventory)):
+                ("rhubarb", cues, inventory), ("rhubarb-nodialog", blind, inventory)):
             Y = synthesize(model, segs, fps=u.fps, n_frames=u.n_frames, inventory=inv).values
             lve[key].append(utterance_figures(model, u, Y, meta)[0]["lve_mm"])
     mean = {k: float(np.mean(v)) for k, v in lve.items()}
@@ -73,5 +75,8 @@ def test_audio_with_transcript_equals_corpus_phones_on_held_out_clips(heldout_co
     assert abs(mean["aligned"] - mean["corpus"]) < 0.1, lve
     # a small corpus's face frame is not the model's (its neutral template is made from these
     # clips only), so the figures are compared with each other, not with a fixed number:
-    # Rhubarb 1.14's cues for the same clips, with their dialog file, through the same model
-    assert mean["recognized"] < mean["rhubarb"], lve
+    # Rhubarb 1.14's cues for the same clips through the same model (whose Rhubarb inventory
+    # is learned from Rhubarb's rules): with the script against its dialog-file run, without
+    # against its audio-only run
+    assert mean["aligned"] < mean["rhubarb"], lve
+    assert mean["recognized"] < mean["rhubarb-nodialog"], lve
