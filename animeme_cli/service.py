@@ -231,6 +231,7 @@ def stop_workers(procs: list[subprocess.Popen], timeout: float = 10.0) -> None:
 def cmd_serve(args: argparse.Namespace) -> int:
     import uvicorn
 
+    from service.lifecycle import SERVE_PID_ENV
     from service.settings import get_settings
 
     from worker.tasks import install_outage_log_filter
@@ -258,6 +259,7 @@ def cmd_serve(args: argparse.Namespace) -> int:
         os.environ["ANIMEME_WORKER_STATUS_FILE"] = str(status)  # read by /readyz
         get_settings.cache_clear()
         supervisor = WorkerSupervisor(n, status).start()
+    os.environ[SERVE_PID_ENV] = str(os.getpid())  # uvicorn's worker processes end with this one
     try:
         uvicorn.run("service.app:app_factory", factory=True, host=args.host, port=args.port,
                     workers=args.api_workers or settings.api_workers,

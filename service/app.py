@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import contextlib
 import gc
+import os
 from pathlib import Path
 from typing import AsyncIterator
 
@@ -13,6 +14,7 @@ from fastapi.staticfiles import StaticFiles
 import animeme
 from service import errors
 from service.guard import HostOriginMiddleware
+from service.lifecycle import SERVE_PID_ENV, die_with_parent
 from service.metrics import MetricsMiddleware
 from service.routers import batch, health, jobs, models, synthesize
 from service.runtime import Runtime
@@ -70,7 +72,13 @@ def app_factory() -> FastAPI:
     of thousands of floats, and CPython's default generation-0 threshold (700) then runs a
     collection several times per request; the objects are not cyclic, so a higher
     threshold loses nothing and removes most collection pauses from the latency tail.
+
+    In one of several uvicorn worker processes (``animeme serve --api-workers N``) it ends the
+    process with ``animeme serve`` (``SERVE_PID_ENV``), even when that is killed with SIGKILL.
     """
+    serve_pid = os.environ.get(SERVE_PID_ENV)
+    if serve_pid and os.getppid() == int(serve_pid):
+        die_with_parent(int(serve_pid))
     app = create_app()
     gc.collect()
     gc.freeze()  # what was loaded at start (modules, the app) is never scanned again

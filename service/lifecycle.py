@@ -1,6 +1,7 @@
 """Child processes that die with their parent: no orphaned aligner or worker process.
 
-A process the API starts (the aligner pool's process, an embedded ``animeme worker``) must not
+A process the API starts (the aligner pool's process, an embedded ``animeme worker``, uvicorn's
+worker processes with ``--api-workers`` > 1) must not
 outlive the API process when that is killed with SIGKILL (no cleanup code runs then). On Linux
 the kernel sends the child a signal when its parent dies (``prctl(PR_SET_PDEATHSIG)``); as a
 fallback (another platform, or the signal not armed) a watchdog thread in the child exits when
@@ -18,6 +19,9 @@ import time
 
 PR_SET_PDEATHSIG = 1
 WATCH_INTERVAL_S = 0.5
+# ``animeme serve`` sets this to its pid: an API process whose parent it is (a uvicorn worker,
+# with ``--api-workers`` > 1) ends with it (``service.app.app_factory``).
+SERVE_PID_ENV = "ANIMEME_SERVE_PID"
 
 
 def set_parent_death_signal(sig: int = signal.SIGTERM) -> bool:

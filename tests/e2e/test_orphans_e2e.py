@@ -61,23 +61,33 @@ def _silent_wav() -> bytes:
     return buf.getvalue()
 
 
+def _descendants(pid: int) -> dict[int, str]:
+    out = {}
+    for child, cmd in _children(pid).items():
+        out[child] = cmd
+        out.update(_descendants(child))
+    return out
+
+
 @pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
-def test_aligner_process_dies_when_the_server_is_killed(tmp_path, builtin_dir) -> None:
+@pytest.mark.parametrize("api_workers", ["1", "2"])
+def test_aligner_process_dies_when_the_server_is_killed(tmp_path, builtin_dir, api_workers) -> None:
     stack = Stack(tmp_path / "var", builtin_dir, None)
     stack.data_dir.mkdir()
     try:
-        stack.start_server("--workers", "0")
+        stack.start_server("--workers", "0", "--api-workers", api_workers)
         with stack.client() as c:   # silence: decoded in the aligner process, refused there
             r = c.post("/v1/synthesize", files={"audio": ("line.wav", _silent_wav())})
         assert r.status_code == 422 and "SilentAudio" in r.text, r.text
-        server = stack.server.pid
-        aligners = [p for p, cmd in _children(server).items() if "spawn_main" in cmd]
-        assert len(aligners) == 1, _children(server)
+        tree = _descendants(stack.server.pid)    # with 2 API workers: uvicorn's, then theirs
+        aligners = [p for p, cmd in tree.items() if "spawn_main" in cmd]
+        assert aligners, tree
         stack.kill_server()                      # SIGKILL: no cleanup code runs in the server
-        assert _gone_within(aligners[0], 5.0), f"aligner {aligners[0]} outlived the server"
+        left = [p for p in tree if not _gone_within(p, 5.0)]
+        assert not left, f"{[tree[p] for p in left]} outlived the server"
     finally:
         stack.stop()
-        for pid in locals().get("aligners", []):
+        for pid in locals().get("tree", {}):
             if _alive(pid):
                 os.kill(pid, signal.SIGKILL)
 
