@@ -16,9 +16,9 @@ the forward pass choosing each set's shape closest to the previous (relaxed) sha
 backward vowel anticipation (at most 20 cs, while the basic shape stays), joining equal
 neighbours, and the pause shapes (< 12 cs: hold; <= 35 cs: relax; longer: X). Not simulated:
 Rhubarb's timing optimisation (its 7-8 cs minimum shape length), tween insertion (e.g. C
-between D and A) and the static-segment avoidance; they move cue edges by a few centiseconds
-and the timing shift chosen on validation (``bench/audio.py validate --part rhubarb``) takes
-what is left.
+between D and A) and the static-segment avoidance; they move cue edges by a few centiseconds.
+A shift of the cues (all, or the A cues only, -60..+60 ms) was tried on validation inside the
+training part (``bench/audio.py validate --part rhubarb``) and none beat the cues as given.
 
 Silence (``SIL``, ``SP``) is what Rhubarb sees as no phone: a gap with shape X.
 
