@@ -117,19 +117,13 @@ def _child_env() -> dict[str, str]:
     return env
 
 
-def _die_with_parent() -> None:  # runs in the child before exec (Linux): no orphan workers
-    try:
-        import ctypes
-
-        ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
-    except OSError:
-        pass
-
-
 def start_workers(n: int) -> list[subprocess.Popen]:
-    """Start ``n`` ``animeme worker`` processes with this process's environment."""
+    """Start ``n`` ``animeme worker`` processes with this process's environment; each gets
+    the parent-death signal, so none outlives this process."""
+    from service.lifecycle import set_parent_death_signal
+
     cmd = [sys.executable, "-m", "animeme_cli.main", "worker"]
-    return [subprocess.Popen(cmd, env=_child_env(), preexec_fn=_die_with_parent)
+    return [subprocess.Popen(cmd, env=_child_env(), preexec_fn=set_parent_death_signal)
             for _ in range(n)]
 
 
@@ -237,6 +231,7 @@ def stop_workers(procs: list[subprocess.Popen], timeout: float = 10.0) -> None:
 def cmd_serve(args: argparse.Namespace) -> int:
     import uvicorn
 
+    from service.lifecycle import SERVE_PID_ENV
     from service.settings import get_settings
 
     from worker.tasks import install_outage_log_filter
@@ -264,6 +259,7 @@ def cmd_serve(args: argparse.Namespace) -> int:
         os.environ["ANIMEME_WORKER_STATUS_FILE"] = str(status)  # read by /readyz
         get_settings.cache_clear()
         supervisor = WorkerSupervisor(n, status).start()
+    os.environ[SERVE_PID_ENV] = str(os.getpid())  # uvicorn's worker processes end with this one
     try:
         uvicorn.run("service.app:app_factory", factory=True, host=args.host, port=args.port,
                     workers=args.api_workers or settings.api_workers,
