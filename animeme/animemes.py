@@ -347,18 +347,34 @@ def _mean_var(x: np.ndarray, groups: list[np.ndarray]) -> tuple[np.ndarray, np.n
     return mean, var
 
 
-def _level(keys: list[str], coef: np.ndarray) -> Level:
-    names, groups = _group(keys)
-    K, N = len(names), coef.shape[2]
-    count = np.array([len(g) for g in groups], dtype=np.int64)
-    mean = np.empty((K, N_COEF, N))
-    var = np.zeros((K, GRID, N))
-    for k, g in enumerate(groups):
-        c = coef[g]
-        mean[k] = c.mean(axis=0)
-        if len(g) >= 2:
-            traj = np.einsum("gk,nkd->ngd", _GRID_PHI, c)       # (n, G, N) fitted trajectories
-            var[k] = traj.var(axis=0, ddof=1)
+def _grouped_mean_var(keys: list[str], *xs: np.ndarray):
+    """``_group`` + ``_mean_var`` without a Python loop over the keys (a level of a
+    900-utterance corpus has ~1000 of them, and a build assembles its tables ~20 times while
+    it tunes): the sorted distinct keys, their counts, then per array of ``xs`` (rows = the
+    keys' items) the per-key mean of its rows and their variance (ddof 1; 0 for one row)."""
+    names, inv = np.unique(np.asarray(keys, dtype=str), return_inverse=True)
+    order = np.argsort(inv, kind="stable")
+    count = np.bincount(inv, minlength=len(names))
+    starts = np.concatenate([[0], np.cumsum(count)[:-1]])
+    out = []
+    for x in xs:
+        shape = (-1,) + (1,) * (x.ndim - 1)
+        rows = x[order]
+        mean = np.add.reduceat(rows, starts, axis=0) / count.reshape(shape)
+        dev = rows - np.repeat(mean, count, axis=0)
+        ss = np.add.reduceat(dev * dev, starts, axis=0)
+        out.append((mean, np.where(count.reshape(shape) > 1,
+                                   ss / np.maximum(count - 1, 1).reshape(shape), 0.0)))
+    return [str(k) for k in names], count.astype(np.int64), out
+
+
+def _level(keys: list[str], coef: np.ndarray, traj: np.ndarray | None = None) -> Level:
+    """One context table: per key the mean quintic coefficients and the variance of the fitted
+    trajectories on the grid. ``traj``: the (n, G, N) fitted trajectories of ``coef`` when the
+    caller has them (the same for every level of an inventory)."""
+    if traj is None:
+        traj = np.einsum("gk,nkd->ngd", _GRID_PHI, coef)
+    names, count, ((mean, _), (_, var)) = _grouped_mean_var(keys, coef, traj)
     return Level(tuple(names), count, mean, var)
 
 
@@ -375,11 +391,12 @@ def build_inventory(occ: Occurrences, label_map: Callable[[str], str] | None = N
     nx = [m(p) for p in occ.next]
     keys = {"triphone": [tri_key(a, b, c) for a, b, c in zip(pv, ph, nx)],
             "biphone": [bi_key(a, b) for a, b in zip(pv, ph)], "phone": ph}
-    levels = {lvl: _level(keys[lvl], occ.coef) for lvl in PAPER_LEVELS}
+    traj = np.einsum("gk,nkd->ngd", _GRID_PHI, occ.coef)        # (n, G, N) fitted trajectories
+    levels = {lvl: _level(keys[lvl], occ.coef, traj) for lvl in PAPER_LEVELS}
     classes = additive = None
     if label_map is None:
         every = [context_keys(a, b, c) for a, b, c in zip(pv, ph, nx)]
-        classes = {lvl: _level([k[lvl] for k in every], occ.coef) for lvl in CLASS_LEVELS}
+        classes = {lvl: _level([k[lvl] for k in every], occ.coef, traj) for lvl in CLASS_LEVELS}
     names, groups = _group(ph)
     fcount = np.array([len(g) for g in groups], dtype=np.int64)
     flat = Flat(tuple(names), fcount, *_mean_var(occ.pose, groups))
