@@ -6,12 +6,11 @@ are assembled from the fit part and every candidate is scored on the validation 
 the squared weight error through the basis, ``(y - w*) G (y - w*)^T`` with ``G`` giving the
 mean squared point error over all points plus that over the lip points (``score_matrix``;
 the lips are what lip-sync is judged by); for a weight model the squared channel error. The audio-visual lead, the variance floor, the context
-shrinkage, the phone-length weight exponent, the minimum context count, the additive level's
-ridge and variance factor (scored with the additive level consulted, ``ADDITIVE_STAGES``) and
-the context levels consulted (``Params.contexts``: the paper's, or with the class or additive
-levels) are chosen for cstv by coordinate descent (each with its best lambda; the last three on
-a second validation, of words the fit part never had: the error summed over ``WORD_FOLDS`` folds
-of disjoint words, ``word_folds``, ``GENERALISING``), then the bilabial closure keypose
+shrinkage, the phone-length weight exponent, the minimum context count and the context
+levels consulted (``Params.contexts``: the paper's, or with the class or additive levels) and
+the additive level's ridge and variance factor are chosen for cstv by coordinate descent (each with its best
+lambda; the last three on a second validation, of words the fit part never had: the error summed
+over ``WORD_FOLDS`` folds of disjoint words, ``word_folds``, ``GENERALISING``), then the bilabial closure keypose
 weight (``_tune_closure``), then each method's lambda at that
 setting, and the dominance baseline's (theta, c) likewise, so every baseline's own free
 constant is tuned on the same data as our method's. The final model
@@ -43,15 +42,10 @@ STAGES: tuple[tuple[str, tuple, bool], ...] = (
     ("shrink", (0.0, 1.0, 3.0, 10.0), True),
     ("d_power", (1.0, 0.5, 0.0), False),
     ("min_count", (2, 3, 5), False),
+    ("contexts", tuple(CONTEXTS), False),
     ("additive_ridge", (10.0, 3.0, 30.0, 100.0), True),
     ("additive_var", (1.0, 2.0, 4.0, 8.0, 16.0, 32.0, 64.0, 128.0), False),
-    ("contexts", tuple(CONTEXTS), False),
 )
-# The additive level's own parameters are tuned before the contexts stage (which then compares
-# the additive level at its best with the others), with the level consulted: while the contexts
-# chosen so far lack it, these stages score ``contexts = ADDITIVE_PROBE``.
-ADDITIVE_STAGES = frozenset({"additive_ridge", "additive_var"})
-ADDITIVE_PROBE = "additive"
 # Stages that decide how a context the fit part never had is animated. They are scored on the
 # validation of words the fit part never saw (``word_split``): on a random validation part
 # nearly every triphone is seen (GRID's grammar), so no generalisation could win there. A
@@ -196,18 +190,15 @@ def tune(prep: Prepared, lambdas=LAMBDAS, leads=LEADS, stages=STAGES,
         if generalise and wbase is None:
             wbase = [assemble(prep, current, subset=f, label_maps={}) for f, _, _ in folds]
         rows = []
-        probe = {}
-        if name in ADDITIVE_STAGES and "additive" not in CONTEXTS[current.contexts]:
-            probe = {"contexts": ADDITIVE_PROBE}
         for v in values:
-            trial = current.replace(**{name: v}, **probe)
-            m = assemble(prep, trial, subset=fit, label_maps={}) if rebuild else _with(base, **{name: v}, **probe)
+            trial = current.replace(**{name: v})
+            m = assemble(prep, trial, subset=fit, label_maps={}) if rebuild else _with(base, **{name: v})
             scores = _scores(m, prep, val, "cstv", lambdas)
             k = int(np.argmin(scores))
             row = {"param": name, "value": v, "lam": lambdas[k], "err": scores[k]}
             wm = None
             if generalise:
-                wm = [assemble(prep, trial, subset=f, label_maps={}) if rebuild else _with(b, **{name: v}, **probe)
+                wm = [assemble(prep, trial, subset=f, label_maps={}) if rebuild else _with(b, **{name: v})
                       for (f, _, _), b in zip(folds, wbase)]
                 werr = [min(_scores(mf, prep, vf, "cstv", lambdas)) for mf, (_, vf, _) in zip(wm, folds)]
                 row.update(word_err=float(sum(werr)), word_fold_err=werr)

@@ -214,30 +214,3 @@ def test_a_constant_pose_dimension_gets_no_slope() -> None:
     add = fit_additive(*_occurrences(), ridge=1.0, pose=pose)
     assert np.all(np.isfinite(add.slopes.coef))
     np.testing.assert_allclose(add.slopes.coef[[1, 3]], 0.0, atol=1e-9)     # rows left:1, right:1
-
-
-def test_the_additive_stages_score_with_the_additive_level_consulted(monkeypatch, synthetic_train) -> None:
-    """The additive level's own parameters are tuned before the contexts stage: while the
-    contexts so far (``paper``) lack the level, a candidate scored with ``paper`` would not
-    see it at all (every candidate the same error), so these stages consult ``additive``."""
-    from animeme import tuning
-    from animeme.assemble import prepare
-
-    prep = prepare(synthetic_train.subset(synthetic_train.ids[:40]))
-    calls: list[tuple[float, str]] = []
-    real = tuning._scores
-
-    def spy(model, prep_, val, method, lams):
-        calls.append((model.params.additive_var, model.params.contexts))
-        return real(model, prep_, val, method, lams)
-
-    monkeypatch.setattr(tuning, "_scores", spy)
-    stages = (("additive_var", (3.0, 5.0), False), ("contexts", ("paper", "additive"), False))
-    params, table = tuning.tune(prep, lambdas=(0.1,), stages=stages, methods=("cstv",), word_folds_n=2)
-    n_var = 2 * (1 + len(table["word_validation"]))       # random part + each word fold
-    assert len(table["word_validation"]) == 2
-    calls = calls[1:]                                      # the audio-visual lead's one candidate
-    assert {c for _, c in calls[:n_var]} == {"additive"}
-    assert {v for v, _ in calls[:n_var]} == {3.0, 5.0}
-    assert [c for _, c in calls[n_var:2 * n_var]] == ["paper"] * 3 + ["additive"] * 3
-    assert params.contexts in ("paper", "additive") and params.additive_var in (3.0, 5.0)
