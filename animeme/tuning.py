@@ -9,8 +9,8 @@ the lips are what lip-sync is judged by); for a weight model the squared channel
 shrinkage, the phone-length weight exponent, the minimum context count and the context
 levels consulted (``Params.contexts``: the paper's, or with the class or additive levels) and
 the additive level's ridge and variance factor are chosen for cstv by coordinate descent (each with its best
-lambda; the last three on a second validation, of words the fit part never had: the error summed
-over ``WORD_FOLDS`` folds of disjoint words, ``word_folds``, ``GENERALISING``), then the bilabial closure keypose
+lambda; the last three on a second validation, of words the fit part never had: ``word_split``,
+``GENERALISING``), then the bilabial closure keypose
 weight (``_tune_closure``), then each method's lambda at that
 setting, and the dominance baseline's (theta, c) likewise, so every baseline's own free
 constant is tuned on the same data as our method's. The final model
@@ -44,7 +44,7 @@ STAGES: tuple[tuple[str, tuple, bool], ...] = (
     ("min_count", (2, 3, 5), False),
     ("contexts", tuple(CONTEXTS), False),
     ("additive_ridge", (10.0, 3.0, 30.0, 100.0), True),
-    ("additive_var", (1.0, 2.0, 4.0, 8.0, 16.0, 32.0, 64.0, 128.0), False),
+    ("additive_var", (1.0, 2.0, 4.0, 8.0), False),
 )
 # Stages that decide how a context the fit part never had is animated. They are scored on the
 # validation of words the fit part never saw (``word_split``): on a random validation part
@@ -52,10 +52,6 @@ STAGES: tuple[tuple[str, tuple, bool], ...] = (
 # candidate is eligible only if its error on the random validation part stays within
 # GENERALISE_SLACK of the stage's first candidate (seen contexts must not pay for it).
 GENERALISING = frozenset({"contexts", "additive_ridge", "additive_var"})
-# Word validations (``word_folds``, disjoint word sets) whose errors are summed for them: one
-# set of words is noisy (on GRID's unseen split one fold's unseen-triphone error is 14 % below
-# flat's, another's 4 % above).
-WORD_FOLDS = 3
 GENERALISE_SLACK = 1.005
 # Bilabial closure keyposes (cstv): (closure_weight, closure_hold_s) candidates. The error
 # objective barely sees a closure, so this stage maximises the validation closure rate among
@@ -85,40 +81,22 @@ def word_split(corpus: Corpus, val_share: float) -> tuple[list[int], list[int], 
     preferred and the choice never looks at any data but the transcripts), each kept when the
     utterances holding the words kept so far and it stay within ``val_share`` of the corpus.
     Words are the transcript's whitespace-separated tokens, lower case. Empty lists when no
-    utterance has a transcript. The first fold of ``word_folds``.
-    """
-    folds = word_folds(corpus, val_share, 1)
-    return folds[0] if folds else ([], [], [])
-
-
-def word_folds(corpus: Corpus, val_share: float, n_folds: int) -> list[tuple[list[int], list[int], list[str]]]:
-    """Up to ``n_folds`` word validations ``(fit, validation, words)`` with disjoint word sets.
-
-    Fold k takes, like ``word_split``, the words in sha1 order that no earlier fold took, each
-    kept while its fold's utterances stay within ``val_share`` of the corpus (an utterance may
-    be in several folds' validation parts: GRID's sentences hold six words). A fold holding no
-    utterance ends the list (so it may be shorter than ``n_folds``; empty without transcripts).
+    utterance has a transcript.
     """
     holders: dict[str, set[int]] = {}
     for i, u in enumerate(corpus.utterances):
         for w in set((u.transcript or "").lower().split()):
             holders.setdefault(w, set()).add(i)
     cap = int(round(val_share * len(corpus.utterances)))
-    order = sorted(holders, key=_word_key)
-    taken: set[str] = set()
-    folds = []
-    for _ in range(n_folds):
-        held: set[int] = set()
-        words = []
-        for w in order:
-            if w not in taken and len(held | holders[w]) <= cap:
-                held |= holders[w]
-                words.append(w)
-        if not held:
-            break
-        taken.update(words)
-        folds.append(([i for i in range(len(corpus.utterances)) if i not in held], sorted(held), sorted(words)))
-    return folds
+    held: set[int] = set()
+    words = []
+    for w in sorted(holders, key=_word_key):
+        if len(held | holders[w]) <= cap:
+            held |= holders[w]
+            words.append(w)
+    if not held:
+        return [], [], []
+    return [i for i in range(len(corpus.utterances)) if i not in held], sorted(held), sorted(words)
 
 
 def score_matrix(model: Model) -> np.ndarray:
@@ -163,7 +141,7 @@ def _with(model: Model, **params) -> Model:
 
 def tune(prep: Prepared, lambdas=LAMBDAS, leads=LEADS, stages=STAGES,
          val_share: float = 0.15, seed: int = 0, methods=SOLVED_METHODS,
-         progress: Progress | None = None, word_folds_n: int = WORD_FOLDS) -> tuple[Params | None, dict]:
+         progress: Progress | None = None) -> tuple[Params | None, dict]:
     """Chosen parameters and the search table, from held-out error within ``prep``.
 
     The paper's choices (shrink 0, d_power 1, min_count 2) are candidates like any other:
@@ -178,17 +156,16 @@ def tune(prep: Prepared, lambdas=LAMBDAS, leads=LEADS, stages=STAGES,
     all_stages = (("av_lead_s", tuple(leads), True),) + tuple(stages)
     current = Params().replace(**{name: values[0] for name, values, _ in all_stages})
     base = assemble(prep, current, subset=fit, label_maps={})
-    folds = word_folds(prep.corpus, val_share, word_folds_n)
-    table["word_validation"] = [{"words": w, "val_utterances": len(v), "fit_utterances": len(f)}
-                                for f, v, w in folds]
-    wbase = None                       # per fold, the fold's fit-part model at ``current``
+    wfit, wval, words = word_split(prep.corpus, val_share)
+    table["word_validation"] = {"words": words, "val_utterances": len(wval), "fit_utterances": len(wfit)}
+    wbase = None                       # the word split's fit-part model at ``current``
     best_lam = None
     n_steps = sum(len(v) for _, v, _ in all_stages)
     step = 0
     for name, values, rebuild in all_stages:
-        generalise = name in GENERALISING and bool(folds)
+        generalise = name in GENERALISING and bool(wval)
         if generalise and wbase is None:
-            wbase = [assemble(prep, current, subset=f, label_maps={}) for f, _, _ in folds]
+            wbase = assemble(prep, current, subset=wfit, label_maps={})
         rows = []
         for v in values:
             trial = current.replace(**{name: v})
@@ -198,10 +175,9 @@ def tune(prep: Prepared, lambdas=LAMBDAS, leads=LEADS, stages=STAGES,
             row = {"param": name, "value": v, "lam": lambdas[k], "err": scores[k]}
             wm = None
             if generalise:
-                wm = [assemble(prep, trial, subset=f, label_maps={}) if rebuild else _with(b, **{name: v})
-                      for (f, _, _), b in zip(folds, wbase)]
-                werr = [min(_scores(mf, prep, vf, "cstv", lambdas)) for mf, (_, vf, _) in zip(wm, folds)]
-                row.update(word_err=float(sum(werr)), word_fold_err=werr)
+                wm = assemble(prep, trial, subset=wfit, label_maps={}) if rebuild else _with(wbase, **{name: v})
+                wscores = _scores(wm, prep, wval, "cstv", lambdas)
+                row.update(word_lam=lambdas[int(np.argmin(wscores))], word_err=min(wscores))
             table["search"].append(row)
             rows.append((row, m, wm))
             step += 1

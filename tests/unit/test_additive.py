@@ -15,7 +15,7 @@ from animeme.animemes import CONTEXTS, N_COEF, Flat, fit_additive
 from animeme.corpus import Corpus, Utterance
 from animeme.segments import Segment
 from animeme.synthesis import synthesize
-from animeme.tuning import word_folds, word_split
+from animeme.tuning import word_split
 
 rng = np.random.default_rng(3)
 N = 2
@@ -164,25 +164,6 @@ def test_word_split_holds_out_whole_words_within_the_share() -> None:
         assert not set(transcripts[i].split()) & set(held)
     assert word_split(_corpus(transcripts), 0.2) == (fit, val, held)      # deterministic
     assert word_split(_corpus(["a"] * 5), 0.2) == ([], [], [])             # no word fits the share
-
-
-def test_word_folds_hold_out_disjoint_words_each_within_the_share() -> None:
-    words = [f"w{k}" for k in range(12)]
-    transcripts = [f"common {words[i % 12]} {words[(i * 5) % 12]}" for i in range(60)]
-    corpus = _corpus(transcripts)
-    folds = word_folds(corpus, 0.2, 3)
-    assert len(folds) == 3
-    assert folds[0] == word_split(corpus, 0.2)                             # the first fold
-    seen: set[str] = set()
-    for fit, val, held in folds:
-        assert held and not seen & set(held)                               # disjoint words
-        seen |= set(held)
-        assert 0 < len(val) <= 12 and sorted(fit + val) == list(range(60))
-        for i in val:
-            assert set(transcripts[i].split()) & set(held)
-        for i in fit:
-            assert not set(transcripts[i].split()) & set(held)
-    assert len(word_folds(_corpus(["a b"] * 2 + ["c"] * 8), 0.2, 3)) == 1  # a, b: one fold; c too common
 
 
 def test_additive_var_scales_the_variance_of_built_targets_only(synthetic_model) -> None:
