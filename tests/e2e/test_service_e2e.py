@@ -60,7 +60,7 @@ def test_model_upload_is_built_by_a_worker(redis_stack: Stack, tmp_path) -> None
 
 def test_worker_killed_mid_build_is_retried_by_another(redis_stack: Stack, redis_db,
                                                         tmp_path) -> None:
-    archive = _corpus_archive(tmp_path, 150, 6)  # a (tuned) build of a second or two
+    archive = _corpus_archive(tmp_path, 80, 6)  # a (tuned) build of a few seconds
     with redis_stack.client() as c:
         r = c.post("/v1/models", data={"name": "big"}, files={"file": ("c.tar.gz", archive)})
         assert r.status_code == 202, r.text
@@ -90,7 +90,7 @@ def test_worker_lost_with_no_attempts_left_fails_with_reason(tmp_path, builtin_d
         stack.start_server("--workers", "0")
         worker = stack.start_worker()
         with stack.client() as c:
-            archive = _corpus_archive(tmp_path, 150, 7)
+            archive = _corpus_archive(tmp_path, 80, 7)
             job_id = c.post("/v1/models", data={"name": "lost"},
                             files={"file": ("c.tar.gz", archive)}).json()["id"]
             wait_status(c, job_id, ("running", "succeeded", "failed"), interval=0.01)
