@@ -17,13 +17,14 @@ from animeme_cli.main import main
 pytestmark = pytest.mark.capture
 REPO = Path(__file__).resolve().parents[2]
 RHUBARB = REPO.parent / "shared" / "peers" / "rhubarb-1.14" / "grid-s1"
-HELDOUT = json.loads((REPO / "model_store/models/grid-s1-split.json").read_text())["heldout"][:6]
+# The first held-out clips by name: test_frame_ingest ingests the first four of them again,
+# from the session's tracking cache.
+HELDOUT = sorted(json.loads((REPO / "model_store/models/grid-s1-split.json").read_text())["heldout"])[:6]
 
 
 @pytest.fixture(scope="module")
-def heldout_corpus(grid, manifest, tmp_path_factory):
-    """Six held-out clips ingested (a tracking cache of their own: test_extract counts the
-    entries of the session's)."""
+def heldout_corpus(grid, manifest, tmp_path_factory, capture_cache):
+    """Six held-out clips ingested (tracked into the session's cache)."""
     src = tmp_path_factory.mktemp("heldout-src")
     (src / "video").mkdir()
     with open(src / "manifest.csv", "w", newline="") as f:
@@ -35,7 +36,7 @@ def heldout_corpus(grid, manifest, tmp_path_factory):
             w.writerow([cid, r["transcript"], r["frames"], r["duration_s"], r["sha256"]])
     out = tmp_path_factory.mktemp("heldout") / "c"
     mp = pytest.MonkeyPatch()
-    mp.setenv("ANIMEME_CACHE_DIR", str(tmp_path_factory.mktemp("heldout-cache")))
+    mp.setenv("ANIMEME_CACHE_DIR", str(capture_cache))
     try:
         assert main(["ingest-video", str(src), "-o", str(out), "--split", "none"]) == 0
     finally:

@@ -30,6 +30,8 @@ def test_ingest_without_bundle_stops_before_any_work(tmp_path, monkeypatch):
 @pytest.mark.capture
 def test_track_one_clip_then_hit_the_cache(grid, manifest, capture_cache):
     video = grid / "video" / "bbaf2n.mp4"
+    entries = capture_cache / "facelandmarker"
+    before = set(entries.glob("*.npz"))          # other tests' clips share the session cache
     track, cached = extract_clip(video, cache=capture_cache)
     assert not cached
     assert track.landmarks.shape == (75, 478, 3) and track.blendshapes.shape == (75, 52)
@@ -43,7 +45,7 @@ def test_track_one_clip_then_hit_the_cache(grid, manifest, capture_cache):
     jaw = track.blendshapes[:, track.blendshape_names.index("jawOpen")]
     assert jaw[20:55].max() > 0.2 > 0.06 > jaw[:8].max()
     # the cache is keyed by content: same file -> same entry, read back equal
-    files = list((capture_cache / "facelandmarker").glob("*.npz"))
+    files = set(entries.glob("*.npz")) - before
     assert [f.name.split(".")[0] for f in files] == [manifest["bbaf2n"]["sha256"]]
     again, cached = extract_clip(video, cache=capture_cache)
     assert cached
