@@ -25,12 +25,13 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from animeme.animemes import CONTEXTS
+from animeme.animemes import CONTEXTS, neighbours, tri_key
 from animeme.assemble import Prepared, Progress, assemble
 from animeme.corpus import Corpus
 from animeme.evaluate import utterance_figures
 from animeme.model import Model
 from animeme.params import SOLVED_METHODS, Params
+from animeme.phones import SIL
 from animeme.synthesis import synthesize, weights_for_lambdas
 
 LAMBDAS = tuple(float(x) for x in np.logspace(-4, 1, 11))
@@ -48,9 +49,12 @@ STAGES: tuple[tuple[str, tuple, bool], ...] = (
 )
 # Stages that decide how a context the fit part never had is animated. They are scored on the
 # validation of words the fit part never saw (``word_split``): on a random validation part
-# nearly every triphone is seen (GRID's grammar), so no generalisation could win there. A
-# candidate is eligible only if its error on the random validation part stays within
-# GENERALISE_SLACK of the stage's first candidate (seen contexts must not pay for it).
+# nearly every triphone is seen (GRID's grammar), so no generalisation could win there. There
+# they are scored by what they decide (``_unseen_score``): the mean per-frame largest lip-point
+# error over the frames of the phones whose triphone the word fit part never had, at the lambda
+# the candidate gets on the random part (the lambda the build will use). A candidate is eligible
+# only if its error on the random validation part stays within GENERALISE_SLACK of the stage's
+# first candidate (seen contexts must not pay for it).
 GENERALISING = frozenset({"contexts", "additive_ridge", "additive_var"})
 GENERALISE_SLACK = 1.005
 # Bilabial closure keyposes (cstv): (closure_weight, closure_hold_s) candidates. The error
@@ -134,6 +138,37 @@ def _score(model: Model, prep: Prepared, val: Sequence[int], method: str, lam=No
     return _scores(model, prep, val, method, [lam])[0]
 
 
+def _unseen_score(model: Model, prep: Prepared, val: Sequence[int], lam: float) -> float | None:
+    """cstv's mean per-frame error at ``lam`` over the frames of ``val`` owned by phones whose
+    triphone ``model``'s tables never had (any count): points models with lip points, the
+    largest lip-point error through the basis (``evaluate.frame_errors``' term without the
+    basis residual, which no candidate changes); otherwise the per-frame root of the
+    ``score_matrix`` error. None when ``val`` has no such frame."""
+    seen = model.inventories["phones"].triphone.index()
+    lips = model.meta.get("lip_points") if model.kind == "points" else None
+    Bl = model.B.reshape(model.n_basis, -1, 3)[:, lips] if lips else None
+    G = None if lips else score_matrix(model)
+    total, frames = 0.0, 0
+    for i in val:
+        u = prep.corpus.utterances[i]
+        t = np.arange(u.n_frames) / u.fps
+        mask = np.zeros(u.n_frames, dtype=bool)
+        for (_, s, e), ctx in zip(u.phones, neighbours([p[0] for p in u.phones], SIL)):
+            if tri_key(*ctx) not in seen:
+                mask |= (t >= s) & (t < e)
+        if not mask.any():
+            continue
+        W = weights_for_lambdas(model, u.phones, u.fps, "cstv", [lam], u.n_frames)[0]
+        d = (W - prep.W[i])[mask]
+        if Bl is not None:
+            err = np.linalg.norm(np.einsum("tn,npc->tpc", d, Bl), axis=2).max(axis=1)
+        else:
+            err = np.sqrt(np.maximum(np.einsum("tn,nm,tm->t", d, G, d), 0.0))
+        total += float(err.sum())
+        frames += int(mask.sum())
+    return total / frames if frames else None
+
+
 def _with(model: Model, **params) -> Model:
     """The same tables with other synthesis-only parameters."""
     return model.with_params(model.params.replace(**params))
@@ -176,15 +211,16 @@ def tune(prep: Prepared, lambdas=LAMBDAS, leads=LEADS, stages=STAGES,
             wm = None
             if generalise:
                 wm = assemble(prep, trial, subset=wfit, label_maps={}) if rebuild else _with(wbase, **{name: v})
-                wscores = _scores(wm, prep, wval, "cstv", lambdas)
-                row.update(word_lam=lambdas[int(np.argmin(wscores))], word_err=min(wscores))
+                row["word_unseen"] = _unseen_score(wm, prep, wval, row["lam"])
+                if row["word_unseen"] is None:       # no unseen triphone: every frame, squared
+                    row["word_unseen"] = _score(wm, prep, wval, "cstv", row["lam"])
             table["search"].append(row)
             rows.append((row, m, wm))
             step += 1
             note("tune", 0.1 + 0.6 * step / n_steps)
         if generalise:
             ok = [r for r in rows if r[0]["err"] <= GENERALISE_SLACK * rows[0][0]["err"]]
-            row, m, wm = min(ok, key=lambda r: r[0]["word_err"])
+            row, m, wm = min(ok, key=lambda r: r[0]["word_unseen"])
         else:
             row, m, wm = min(rows, key=lambda r: r[0]["err"])
         wbase = wm                     # None after a stage scored on the random part only

@@ -195,3 +195,47 @@ def test_a_constant_pose_dimension_gets_no_slope() -> None:
     add = fit_additive(*_occurrences(), ridge=1.0, pose=pose)
     assert np.all(np.isfinite(add.slopes.coef))
     np.testing.assert_allclose(add.slopes.coef[[1, 3]], 0.0, atol=1e-9)     # rows left:1, right:1
+
+
+def test_unseen_score_is_the_largest_lip_error_on_unseen_triphone_frames_only(synthetic_model) -> None:
+    """The generalising stages' word-validation score counts only the frames of phones whose
+    triphone the tables never had, as the largest lip-point error (the issue-11 target)."""
+    from types import SimpleNamespace
+
+    from animeme.synthesis import weights_for_lambdas
+    from animeme.tuning import _unseen_score
+
+    m = synthetic_model
+    inv = m.inventories["phones"]
+    tri = inv.triphone.index()
+    units = [u for u in inv.units if u not in ("SIL", "SP")]
+    ctx = next((a, b, c) for a in units for b in units for c in units if f"{a}-{b}+{c}" not in tri)
+    seen = next(k for k in tri if "SIL" not in k and "SP" not in k)          # a seen triphone
+    a, rest = seen.split("-")
+    b, c = rest.split("+")
+    phones = [("SIL", 0.0, 0.4), (a, 0.4, 0.6), (b, 0.6, 0.8), (c, 0.8, 1.0), ("SIL", 1.0, 1.2),
+              (ctx[0], 1.2, 1.4), (ctx[1], 1.4, 1.8), (ctx[2], 1.8, 2.0), ("SIL", 2.0, 2.4)]
+    fps, n = 25.0, 60
+    utt = SimpleNamespace(phones=phones, fps=fps, n_frames=n)
+    W = weights_for_lambdas(m, phones, fps, "cstv", [0.1], n)[0]
+    t = np.arange(n) / fps
+    own = (t >= 1.4) & (t < 1.8)                       # the unseen triphone's phone
+    unseen_tri = np.zeros(n, dtype=bool)
+    ph = ["SIL"] + [p for p, _, _ in phones] + ["SIL"]        # the edges see silence
+    for k, (_, s, e) in enumerate(phones):
+        if f"{ph[k]}-{ph[k + 1]}+{ph[k + 2]}" not in tri:
+            unseen_tri |= (t >= s) & (t < e)
+    assert own.any() and not unseen_tri[(t >= 0.6) & (t < 0.8)].any()
+    delta = np.zeros(m.n_basis)
+    delta[0] = 0.3
+    truth = W.copy()
+    truth[unseen_tri] += delta
+    truth[~unseen_tri] += 5.0 * rng.normal(size=(int((~unseen_tri).sum()), m.n_basis))   # ignored
+    prep = SimpleNamespace(corpus=SimpleNamespace(utterances=[utt]), W=[truth])
+    lips = m.meta["lip_points"]
+    B = m.B.reshape(m.n_basis, -1, 3)[:, lips]
+    expected = np.linalg.norm(np.einsum("n,npc->pc", delta, B), axis=1).max()
+    assert _unseen_score(m, prep, [0], 0.1) == pytest.approx(expected, rel=1e-9)
+    empty = SimpleNamespace(corpus=SimpleNamespace(utterances=[SimpleNamespace(phones=[], fps=fps, n_frames=n)]),
+                            W=[truth])
+    assert _unseen_score(m, empty, [0], 0.1) is None
