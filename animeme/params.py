@@ -50,6 +50,9 @@ class Params:
         (``animeme.animemes.fit_additive``; the build uses it, synthesis reads the tables).
     additive_var : the ``additive`` level's residual V is multiplied by this (a target built
         for a context never seen is less sure than its residual says; 1: as fitted).
+    additive_blend : the ``additive`` level's mean is ``w * built + (1 - w) * fallback`` with w
+        this and fallback the paper rule's target below the triphone (the left biphone if seen
+        ``min_count`` times, else the phone); 1: the built target alone (models before it).
     """
 
     lam: Mapping[str, float] = field(default_factory=_lams)
@@ -67,6 +70,7 @@ class Params:
     contexts: str = "paper"
     additive_ridge: float = ADDITIVE_RIDGE
     additive_var: float = 1.0
+    additive_blend: float = 1.0
 
     def __post_init__(self) -> None:
         if self.contexts not in CONTEXTS:

@@ -21,7 +21,8 @@ Decisions the paper leaves open, fixed here:
   ``contexts`` is not ``"paper"`` consults the class levels of ``animeme.animemes.CONTEXTS``
   in between (``class-triphone`` before the left biphone, ``class-biphone`` after it), or the
   ``additive`` level, whose targets are built per request for the contexts that need them
-  (``animemes.Additive.predict``, V times ``additive_var``). citv takes the phone's,
+  (``animemes.Additive.predict``, V times ``additive_var``, the mean moved toward the paper
+  rule's biphone/phone target by ``additive_blend``). citv takes the phone's,
   flat its constant mean/variance (Ezzat's MMM). ``dominance`` is a Cohen-Massaro blend of
   the flat targets (no solve). The level used is returned per phone.
 - **Beyond the paper** (each chosen on held-out data at build time, off when 0): sparse
@@ -177,7 +178,14 @@ def _choose(model: Model, phones, method: str, inventory: str):
     additive = [ctx for ctx, pick in seen.items() if pick[0] == "additive"]
     if additive:                       # one table of this request's additive targets
         table = inv.additive.predict(additive, inv.flat)
-        table = replace(table, var=table.var * float(model.params.additive_var))
+        w = float(model.params.additive_blend)
+        coef = table.coef
+        if w != 1.0:                   # toward the paper rule's target below the triphone
+            coef = coef.copy()
+            for r, ctx in enumerate(additive):
+                level, row = fallback(tables, context_keys(*ctx), min_count, ("biphone", "phone"))
+                coef[r] = w * coef[r] + (1.0 - w) * tables[level].coef[row]
+        table = replace(table, coef=coef, var=table.var * float(model.params.additive_var))
         rows = {ctx: ("additive", table, r) for r, ctx in enumerate(additive)}
         picks = [rows.get(ctx, pick) for ctx, pick in zip(neighbours(names, silence_unit(inventory)), picks)]
     return picks

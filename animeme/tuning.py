@@ -9,8 +9,9 @@ the lips are what lip-sync is judged by); for a weight model the squared channel
 shrinkage, the phone-length weight exponent, the minimum context count and the context
 levels consulted (``Params.contexts``: the paper's, or with the class or additive levels) and
 the additive level's ridge and variance factor are chosen for cstv by coordinate descent (each with its best
-lambda; the last three on a second validation, of words the fit part never had: ``word_split``,
-``GENERALISING``), then the bilabial closure keypose
+lambda; the additive level's ridge, blend and variance factor and then the contexts on a second
+validation, of words the fit part never had: ``word_folds``, ranked on each fold's unseen-triphone
+frames, ``GENERALISING``, ``_unseen_score``), then the bilabial closure keypose
 weight (``_tune_closure``), then each method's lambda at that
 setting, and the dominance baseline's (theta, c) likewise, so every baseline's own free
 constant is tuned on the same data as our method's. The final model
@@ -43,9 +44,10 @@ STAGES: tuple[tuple[str, tuple, bool], ...] = (
     ("shrink", (0.0, 1.0, 3.0, 10.0), True),
     ("d_power", (1.0, 0.5, 0.0), False),
     ("min_count", (2, 3, 5), False),
-    ("contexts", tuple(CONTEXTS), False),
     ("additive_ridge", (10.0, 3.0, 30.0, 100.0), True),
+    ("additive_blend", (1.0, 0.75, 0.5, 0.25), False),
     ("additive_var", (1.0, 2.0, 4.0, 8.0), False),
+    ("contexts", tuple(CONTEXTS), False),
 )
 # Stages that decide how a context the fit part never had is animated. They are scored on the
 # validation of words the fit part never saw (``word_split``): on a random validation part
@@ -55,8 +57,17 @@ STAGES: tuple[tuple[str, tuple, bool], ...] = (
 # the candidate gets on the random part (the lambda the build will use). A candidate is eligible
 # only if its error on the random validation part stays within GENERALISE_SLACK of the stage's
 # first candidate (seen contexts must not pay for it).
-GENERALISING = frozenset({"contexts", "additive_ridge", "additive_var"})
+GENERALISING = frozenset({"contexts", "additive_ridge", "additive_blend", "additive_var"})
 GENERALISE_SLACK = 1.005
+# The additive stages come before ``contexts`` and are scored with the additive level consulted
+# (``ADDITIVE_PROBE``), so the contexts stage compares the paper's rule with a tuned additive level.
+ADDITIVE_STAGES = frozenset({"additive_ridge", "additive_blend", "additive_var"})
+ADDITIVE_PROBE = "additive"
+# Word validations of disjoint word sets (``word_folds``). One set of words is noisy (on GRID's
+# unseen split one fold's unseen-triphone frames favour the additive level, two the paper's
+# rule), so a generalising candidate is ranked by the median over folds of its score relative
+# to the stage's first candidate on that fold (no fold dominates by its size or error scale).
+WORD_FOLDS = 3
 # Bilabial closure keyposes (cstv): (closure_weight, closure_hold_s) candidates. The error
 # objective barely sees a closure, so this stage maximises the validation closure rate among
 # the candidates whose squared error is within CLOSURE_ERR_SLACK (2 %, i.e. ~1 % RMS) of the
@@ -85,22 +96,40 @@ def word_split(corpus: Corpus, val_share: float) -> tuple[list[int], list[int], 
     preferred and the choice never looks at any data but the transcripts), each kept when the
     utterances holding the words kept so far and it stay within ``val_share`` of the corpus.
     Words are the transcript's whitespace-separated tokens, lower case. Empty lists when no
-    utterance has a transcript.
+    utterance has a transcript. The first fold of ``word_folds``.
+    """
+    folds = word_folds(corpus, val_share, 1)
+    return folds[0] if folds else ([], [], [])
+
+
+def word_folds(corpus: Corpus, val_share: float, n_folds: int) -> list[tuple[list[int], list[int], list[str]]]:
+    """Up to ``n_folds`` word validations ``(fit, validation, words)`` with disjoint word sets.
+
+    Fold k takes, like ``word_split``, the words in sha1 order that no earlier fold took, each
+    kept while its fold's utterances stay within ``val_share`` of the corpus (an utterance may
+    be in several folds' validation parts: GRID's sentences hold six words). A fold holding no
+    utterance ends the list (so it may be shorter than ``n_folds``; empty without transcripts).
     """
     holders: dict[str, set[int]] = {}
     for i, u in enumerate(corpus.utterances):
         for w in set((u.transcript or "").lower().split()):
             holders.setdefault(w, set()).add(i)
     cap = int(round(val_share * len(corpus.utterances)))
-    held: set[int] = set()
-    words = []
-    for w in sorted(holders, key=_word_key):
-        if len(held | holders[w]) <= cap:
-            held |= holders[w]
-            words.append(w)
-    if not held:
-        return [], [], []
-    return [i for i in range(len(corpus.utterances)) if i not in held], sorted(held), sorted(words)
+    order = sorted(holders, key=_word_key)
+    taken: set[str] = set()
+    folds = []
+    for _ in range(n_folds):
+        held: set[int] = set()
+        words = []
+        for w in order:
+            if w not in taken and len(held | holders[w]) <= cap:
+                held |= holders[w]
+                words.append(w)
+        if not held:
+            break
+        taken.update(words)
+        folds.append(([i for i in range(len(corpus.utterances)) if i not in held], sorted(held), sorted(words)))
+    return folds
 
 
 def score_matrix(model: Model) -> np.ndarray:
@@ -169,6 +198,19 @@ def _unseen_score(model: Model, prep: Prepared, val: Sequence[int], lam: float) 
     return total / frames if frames else None
 
 
+def _pick_generalising(rows: Sequence[dict]) -> int:
+    """Index of the chosen row of a generalising stage: among the rows whose random-part
+    ``err`` is within GENERALISE_SLACK of the first row's, the lowest median over folds of
+    ``word_unseen`` relative to the first row's on the same fold (ties: the lowest mean).
+    Adds ``word_rel`` (the median) and ``word_rel_mean`` to every row."""
+    first = np.asarray(rows[0]["word_unseen"], dtype=np.float64)
+    for r in rows:
+        rel = np.asarray(r["word_unseen"], dtype=np.float64) / first
+        r["word_rel"], r["word_rel_mean"] = float(np.median(rel)), float(np.mean(rel))
+    ok = [j for j, r in enumerate(rows) if r["err"] <= GENERALISE_SLACK * rows[0]["err"]]
+    return min(ok, key=lambda j: (rows[j]["word_rel"], rows[j]["word_rel_mean"]))
+
+
 def _with(model: Model, **params) -> Model:
     """The same tables with other synthesis-only parameters."""
     return model.with_params(model.params.replace(**params))
@@ -176,7 +218,7 @@ def _with(model: Model, **params) -> Model:
 
 def tune(prep: Prepared, lambdas=LAMBDAS, leads=LEADS, stages=STAGES,
          val_share: float = 0.15, seed: int = 0, methods=SOLVED_METHODS,
-         progress: Progress | None = None) -> tuple[Params | None, dict]:
+         progress: Progress | None = None, word_folds_n: int = WORD_FOLDS) -> tuple[Params | None, dict]:
     """Chosen parameters and the search table, from held-out error within ``prep``.
 
     The paper's choices (shrink 0, d_power 1, min_count 2) are candidates like any other:
@@ -191,36 +233,41 @@ def tune(prep: Prepared, lambdas=LAMBDAS, leads=LEADS, stages=STAGES,
     all_stages = (("av_lead_s", tuple(leads), True),) + tuple(stages)
     current = Params().replace(**{name: values[0] for name, values, _ in all_stages})
     base = assemble(prep, current, subset=fit, label_maps={})
-    wfit, wval, words = word_split(prep.corpus, val_share)
-    table["word_validation"] = {"words": words, "val_utterances": len(wval), "fit_utterances": len(wfit)}
-    wbase = None                       # the word split's fit-part model at ``current``
+    folds = word_folds(prep.corpus, val_share, word_folds_n)
+    table["word_validation"] = [{"words": w, "val_utterances": len(v), "fit_utterances": len(f)}
+                                for f, v, w in folds]
+    wbase = None                       # per fold, the fold's fit-part model at ``current``
     best_lam = None
     n_steps = sum(len(v) for _, v, _ in all_stages)
     step = 0
     for name, values, rebuild in all_stages:
-        generalise = name in GENERALISING and bool(wval)
+        generalise = name in GENERALISING and bool(folds)
+        probe = {"contexts": ADDITIVE_PROBE} if name in ADDITIVE_STAGES else {}
         if generalise and wbase is None:
-            wbase = assemble(prep, current, subset=wfit, label_maps={})
+            wbase = [assemble(prep, current, subset=f, label_maps={}) for f, _, _ in folds]
         rows = []
         for v in values:
             trial = current.replace(**{name: v})
             m = assemble(prep, trial, subset=fit, label_maps={}) if rebuild else _with(base, **{name: v})
-            scores = _scores(m, prep, val, "cstv", lambdas)
+            scores = _scores(_with(m, **probe) if probe else m, prep, val, "cstv", lambdas)
             k = int(np.argmin(scores))
             row = {"param": name, "value": v, "lam": lambdas[k], "err": scores[k]}
             wm = None
             if generalise:
-                wm = assemble(prep, trial, subset=wfit, label_maps={}) if rebuild else _with(wbase, **{name: v})
-                row["word_unseen"] = _unseen_score(wm, prep, wval, row["lam"])
-                if row["word_unseen"] is None:       # no unseen triphone: every frame, squared
-                    row["word_unseen"] = _score(wm, prep, wval, "cstv", row["lam"])
+                wm = [assemble(prep, trial, subset=f, label_maps={}) if rebuild else _with(b, **{name: v})
+                      for (f, _, _), b in zip(folds, wbase)]
+                per = []
+                for mf, (_, vf, _) in zip(wm, folds):
+                    mf = _with(mf, **probe) if probe else mf
+                    e = _unseen_score(mf, prep, vf, row["lam"])
+                    per.append(e if e is not None else _score(mf, prep, vf, "cstv", row["lam"]))
+                row["word_unseen"] = per       # per fold; no unseen triphone: every frame, squared
             table["search"].append(row)
             rows.append((row, m, wm))
             step += 1
             note("tune", 0.1 + 0.6 * step / n_steps)
         if generalise:
-            ok = [r for r in rows if r[0]["err"] <= GENERALISE_SLACK * rows[0][0]["err"]]
-            row, m, wm = min(ok, key=lambda r: r[0]["word_unseen"])
+            row, m, wm = rows[_pick_generalising([r[0] for r in rows])]
         else:
             row, m, wm = min(rows, key=lambda r: r[0]["err"])
         wbase = wm                     # None after a stage scored on the random part only

@@ -239,3 +239,46 @@ def test_unseen_score_is_the_largest_lip_error_on_unseen_triphone_frames_only(sy
     empty = SimpleNamespace(corpus=SimpleNamespace(utterances=[SimpleNamespace(phones=[], fps=fps, n_frames=n)]),
                             W=[truth])
     assert _unseen_score(m, empty, [0], 0.1) is None
+
+
+def test_a_generalising_choice_is_the_median_over_folds_not_the_sum() -> None:
+    """A candidate better on two folds of three wins though the third fold's loss is larger
+    than both gains; a candidate that costs the random part more than the slack never wins."""
+    from animeme.tuning import GENERALISE_SLACK, _pick_generalising
+
+    rows = [{"err": 1.0, "word_unseen": [2.0, 2.0, 2.0]},
+            {"err": 1.0, "word_unseen": [1.9, 1.9, 2.6]},      # sum 6.4 > 6.0, median 0.95
+            {"err": 1.0, "word_unseen": [2.1, 1.95, 1.95]}]    # median 0.975
+    assert _pick_generalising(rows) == 1
+    assert rows[1]["word_rel"] == pytest.approx(0.95)
+    rows[1]["err"] = GENERALISE_SLACK * 1.01                   # seen contexts pay for it
+    assert _pick_generalising(rows) == 2
+
+
+def test_additive_blend_moves_the_built_target_toward_the_paper_rule(synthetic_model) -> None:
+    """additive_blend w: the additive phone's target is w * built + (1 - w) * the paper rule's
+    (biphone/phone) target; w = 1 is the built target alone, and a stored model without the
+    parameter reads w = 1."""
+    from animeme.params import Params
+
+    inv = synthetic_model.inventories["phones"]
+    tri = inv.triphone.index()
+    units = [u for u in inv.units if u not in ("SIL", "SP")]
+    ctx = next((a, b, c) for a in units for b in units for c in units if f"{a}-{b}+{c}" not in tri)
+    segs = [Segment(p, 0.5 * i, 0.5 * (i + 1)) for i, p in enumerate(ctx)]
+    p = synthetic_model.params.replace(lam={"cstv": 0.0}, closure_weight=0.0, av_lead_s=0.0,
+                                       contexts="additive")
+    m = synthetic_model.with_params(p)
+    built = synthesize(m, segs, fps=60)
+    paper = synthesize(m.with_params(p.replace(contexts="paper")), segs, fps=60)
+    half = synthesize(m.with_params(p.replace(additive_blend=0.25)), segs, fps=60)
+    assert half.segments[1]["context"] == "additive"
+    sel = (built.times > 0.55) & (built.times < 0.95)
+    inside = lambda W: (W > m.lower + 1e-9) & (W < m.upper - 1e-9)          # noqa: E731
+    ok = sel[:, None] & inside(built.weights) & inside(paper.weights)
+    assert ok.sum() > 10 and np.abs(built.weights - paper.weights)[ok].max() > 1e-3
+    expected = 0.25 * built.weights + 0.75 * paper.weights
+    np.testing.assert_allclose(half.weights[ok], np.clip(expected, m.lower, m.upper)[ok], atol=1e-6)
+    d = p.to_dict()
+    d.pop("additive_blend")
+    assert Params.from_dict(d).additive_blend == 1.0
