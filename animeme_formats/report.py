@@ -118,7 +118,8 @@ def _choices(model: Model) -> list[str]:
         f"min context count {p.min_count}",
         f"- closure keypose weight {p.closure_weight} held +-{p.closure_hold_s} s (cstv only)",
         f"- context levels `contexts = {p.contexts}`"
-        + (f" (additive ridge {p.additive_ridge}, its variance x {p.additive_var})" if "additive" in p.contexts else ""),
+        + (f" (additive ridge {p.additive_ridge}, blend {p.additive_blend} with the paper rule's"
+           f" target, its variance x {p.additive_var})" if "additive" in p.contexts else ""),
         f"- dominance baseline: theta {p.dominance_theta}, c {p.dominance_c}",
         f"- training utterances {len(model.train_ids)}, frames {model.meta.get('train_frames')}, "
         f"basis fit residual RMS {model.meta.get('fit_residual_rms', float('nan')):.3f}",
