@@ -46,7 +46,7 @@ from functools import cached_property
 
 import numpy as np
 
-from animeme.animemes import CONTEXTS, GRID, N_COEF, context_keys, fallback, neighbours
+from animeme.animemes import CONTEXTS, GRID, N_COEF, PAPER_LEVELS, context_keys, fallback, neighbours
 from animeme.errors import InvalidInput
 from animeme.model import Model
 from animeme.params import FPS_MAX, LAM_MAX, METHODS
@@ -152,6 +152,16 @@ def _check_units(model: Model, phones: list[tuple[str, float, float]], inventory
     return out, subs
 
 
+def context_levels(model: Model, inventory: str) -> tuple[str, ...]:
+    """The levels cstv consults in ``inventory``, most specific first: the model's
+    ``Params.contexts``; the paper's (triphone, biphone, phone) for an inventory that lacks a
+    level of it (a viseme inventory has no class or additive tables: without this, a viseme
+    triphone the corpus never had would drop past its biphone to the bare unit)."""
+    levels = CONTEXTS[model.params.contexts]
+    tables = model.inventories[inventory].levels
+    return levels if all(lv in tables for lv in levels) else PAPER_LEVELS
+
+
 def _choose(model: Model, phones, method: str, inventory: str):
     """Per phone: (level name, table, row) by the context rule ``animemes.fallback``.
 
@@ -162,7 +172,7 @@ def _choose(model: Model, phones, method: str, inventory: str):
     if method in ("flat", "dominance"):
         ix = inv.flat.index()
         return [("flat", inv.flat, ix[p]) for p in names]
-    levels = CONTEXTS[model.params.contexts] if method == "cstv" else ("phone",)
+    levels = context_levels(model, inventory) if method == "cstv" else ("phone",)
     tables = inv.levels
     min_count = model.params.min_count
     by_context = method == "cstv"                               # citv reads the phone alone
@@ -205,7 +215,7 @@ def _keyposes(model: Model, phones, picks, inventory: str) -> list[tuple[int, ob
     has = kp["phone"].index() if "phone" in kp else None      # None: look every phone up
     edge = silence_unit(inventory)
     min_count = model.params.min_count
-    order = CONTEXTS[model.params.contexts]       # keyposes exist at the paper's levels only
+    order = context_levels(model, inventory)      # keyposes exist at the paper's levels only
     out = []
     for n, ph in enumerate(names):
         if has is not None and ph not in has:

@@ -121,3 +121,22 @@ def test_a_model_with_phone_map_rhubarb_tables_still_loads_and_animates_cues(tmp
     segs, inventory = read_timings(b"0.00\tX\n0.21\tA\n0.35\tC\n0.56\tE\n0.70\tB\n0.91\tX\n")
     Y = synthesize(model, segs, fps=30, inventory=inventory).values
     assert Y.shape[0] > 20 and np.isfinite(Y).all()
+
+
+def test_viseme_cues_keep_their_biphone_under_a_model_that_chose_the_additive_level(synthetic_model):
+    """A viseme inventory has no additive (or class) tables: under ``contexts = additive`` a
+    cue triple the corpus never had must still fall back to its biphone, not to the bare shape."""
+    from animeme.synthesis import synthesize
+
+    model = synthetic_model.with_params(synthetic_model.params.replace(contexts="additive"))
+    inv = model.inventories["visemes:rhubarb"]
+    tri, bi = set(inv.triphone.keys), inv.biphone
+    seen = [k for k, n in zip(bi.keys, bi.count) if n >= 2 and not k.startswith("X-")]
+    shapes = sorted(set(inv.phone.keys) - {"X"})
+    # a seen biphone (a, b) and a next shape c with "a-b+c" never seen
+    a, b, c = next((k.split("-")[0], k.split("-")[1], c) for k in seen for c in shapes
+                   if f"{k}+{c}" not in tri)
+    cues = [("X", 0.0, 0.2), (a, 0.2, 0.3), (b, 0.3, 0.45), (c, 0.45, 0.6), ("X", 0.6, 0.8)]
+    r = synthesize(model, cues, fps=60, inventory="visemes:rhubarb")
+    assert r.segments[2]["phoneme"] == b
+    assert r.segments[2]["context"] == "biphone"
