@@ -10,17 +10,7 @@ import tarfile
 
 from fastapi.testclient import TestClient
 
-from tests.api.conftest import wait_job
-
-
-def _tgz(members: list[tuple[str, bytes]]) -> bytes:
-    buf = io.BytesIO()
-    with tarfile.open(fileobj=buf, mode="w:gz") as tf:
-        for name, data in members:
-            info = tarfile.TarInfo(name)
-            info.size = len(data)
-            tf.addfile(info, io.BytesIO(data))
-    return buf.getvalue()
+from tests.api.conftest import file_member, tar_bytes, wait_job
 
 
 def _no_server_paths(text: str, settings) -> None:
@@ -32,7 +22,8 @@ def _no_server_paths(text: str, settings) -> None:
 def test_a_long_member_name_is_named_without_the_upload_path(client: TestClient, settings) -> None:
     long = "a" * 300 + "/corpus.json"
     r = client.post("/v1/models", data={"name": "spk"},
-                    files={"file": ("c.tgz", _tgz([(long, b"{}")]), "application/gzip")})
+                    files={"file": ("c.tgz", tar_bytes([file_member(long, b"{}")], gz=True),
+                                     "application/gzip")})
     assert r.status_code == 422, r.text
     msg = r.json()["error"]["message"]
     assert "cannot be unpacked: File name too long" in msg and "'aaaa" in msg
@@ -41,7 +32,8 @@ def test_a_long_member_name_is_named_without_the_upload_path(client: TestClient,
 
 def test_a_failed_build_names_paths_inside_the_archive(client: TestClient, settings) -> None:
     r = client.post("/v1/models", data={"name": "spk"},
-                    files={"file": ("c.tgz", _tgz([("speaker/corpus.json", b"{nope")]),
+                    files={"file": ("c.tgz",
+                                    tar_bytes([file_member("speaker/corpus.json", b"{nope")], gz=True),
                                     "application/gzip")})
     assert r.status_code == 202, r.text
     job = wait_job(client, r.json()["id"])
@@ -71,7 +63,8 @@ def test_archive_members_are_counted_before_anything_is_written(tmp_path, builti
     with zipfile.ZipFile(zbuf, "w") as zf:
         for i in range(51):
             zf.writestr(f"c/{i}.txt", b"")
-    archives = {"c.tgz": _tgz([(f"c/{i}.txt", b"") for i in range(51)]), "c.zip": zbuf.getvalue()}
+    archives = {"c.tgz": tar_bytes([file_member(f"c/{i}.txt", b"") for i in range(51)], gz=True),
+                "c.zip": zbuf.getvalue()}
     s = make_settings(tmp_path, builtin_dir, max_archive_members=50)
     with TestClient(create_app(s)) as c:
         for name, data in archives.items():
@@ -79,7 +72,7 @@ def test_archive_members_are_counted_before_anything_is_written(tmp_path, builti
             assert r.status_code == 413, r.text
             assert r.json()["error"]["limit"] == "max_archive_members"
         assert written == []
-        ok = _tgz([(f"c/{i}.txt", b"") for i in range(50)])  # at the limit: unpacked
+        ok = tar_bytes([file_member(f"c/{i}.txt", b"") for i in range(50)], gz=True)  # at the limit: unpacked
         r = c.post("/v1/models", data={"name": "spk"}, files={"file": ("c.tgz", ok)})
         assert r.status_code == 422 and len(written) == 50  # (no corpus.json in it)
 

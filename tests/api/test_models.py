@@ -13,7 +13,8 @@ import pytest
 from fastapi.testclient import TestClient
 
 from service.app import create_app
-from tests.api.conftest import make_settings, phonemes, tar_gz, wait_job, zip_bytes
+from tests.api.conftest import (file_member, make_settings, phonemes, tar_bytes, tar_gz, wait_job,
+                                zip_bytes)
 
 
 def upload(c: TestClient, data: bytes, name: str = "spk", filename: str = "corpus.tar.gz",
@@ -102,20 +103,6 @@ def test_failed_build_leaves_models_and_default_untouched(client: TestClient, tm
     assert snapshot(settings.models_path) == before
 
 
-def _tar(members: list[tuple[tarfile.TarInfo, bytes | None]]) -> bytes:
-    buf = io.BytesIO()
-    with tarfile.open(fileobj=buf, mode="w") as tf:
-        for info, data in members:
-            tf.addfile(info, io.BytesIO(data) if data is not None else None)
-    return buf.getvalue()
-
-
-def _file(name: str, data: bytes = b"x") -> tuple[tarfile.TarInfo, bytes]:
-    info = tarfile.TarInfo(name)
-    info.size = len(data)
-    return info, data
-
-
 def _link(name: str, target: str, kind: bytes = tarfile.SYMTYPE) -> tuple[tarfile.TarInfo, None]:
     info = tarfile.TarInfo(name)
     info.type, info.linkname = kind, target
@@ -140,11 +127,11 @@ def _zip_symlink() -> bytes:
 
 
 MALICIOUS = {
-    "traversal-tar": (_tar([_file("speaker/corpus.json"), _file("../../evil.txt")]), 422,
-                      "outside the archive"),
-    "absolute-tar": (_tar([_file("/tmp/animeme-evil.txt")]), 422, "outside the archive"),
-    "symlink-tar": (_tar([_link("speaker/corpus.json", "/etc/passwd")]), 422, "link"),
-    "hardlink-tar": (_tar([_link("speaker/x", "/etc/passwd", tarfile.LNKTYPE)]), 422, "link"),
+    "traversal-tar": (tar_bytes([file_member("speaker/corpus.json"), file_member("../../evil.txt")]),
+                      422, "outside the archive"),
+    "absolute-tar": (tar_bytes([file_member("/tmp/animeme-evil.txt")]), 422, "outside the archive"),
+    "symlink-tar": (tar_bytes([_link("speaker/corpus.json", "/etc/passwd")]), 422, "link"),
+    "hardlink-tar": (tar_bytes([_link("speaker/x", "/etc/passwd", tarfile.LNKTYPE)]), 422, "link"),
     "traversal-zip": (_zip({"corpus.json": b"{}", "../evil.txt": b"x"}), 422, "outside"),
     "symlink-zip": (_zip_symlink(), 422, "link"),
     "zip-bomb": (_zip({"corpus.json": b"{}", "big.npy": b"\0" * (20 * 2**20)}), 413,
@@ -152,7 +139,7 @@ MALICIOUS = {
     "not-an-archive": (b"hello, I am a text file" * 30, 415, "zip, tar"),
     "truncated-zip": (_zip({"corpus.json": b"{" * 5000})[:-30], 422, "damaged or truncated"),
     "no-corpus": (_zip({"readme.txt": b"hi"}), 422, "corpus.json"),
-    "empty": (_tar([]), 415, "accepted"),
+    "empty": (tar_bytes([]), 415, "accepted"),
 }
 
 
