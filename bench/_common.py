@@ -12,6 +12,26 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 import numpy as np  # noqa: E402
 
 
+def wait_ready(proc, url: str, log: Path, path: str = "/readyz", timeout_s: float = 90.0) -> None:
+    """Poll ``url + path`` until it answers 200; RuntimeError with the end of the server's
+    ``log`` if ``proc`` exits first or ``timeout_s`` passes."""
+    import time
+
+    import httpx
+
+    deadline = time.monotonic() + timeout_s
+    while True:
+        try:
+            if httpx.get(url + path, timeout=3).status_code == 200:
+                return
+        except httpx.HTTPError:
+            pass
+        if proc.poll() is not None or time.monotonic() > deadline:
+            tail = log.read_text(errors="replace")[-3000:] if log.exists() else ""
+            raise RuntimeError(f"server did not start (see {log}):\n{tail}")
+        time.sleep(0.2)
+
+
 def load_or_build_model(ref: str | None):
     """The named model, else the default model, else a SYNTHETIC one built here."""
     from animeme.errors import AnimemeError

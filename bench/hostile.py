@@ -26,6 +26,7 @@ import zipfile
 from pathlib import Path
 
 import httpx
+from _common import wait_ready  # noqa: E402  (bench/ is this script's folder)
 
 LONG_TEXT = ("The quick brown fox jumps over the lazy dog while seven wizards quietly hex a "
              "jovial bard. " * 60)[:5000]
@@ -53,16 +54,7 @@ class Server:
         self.proc = subprocess.Popen(
             [str(checkout / ".venv/bin/python"), "-m", "animeme_cli.main", "serve", "--port",
              str(self.port)], env=e, cwd=checkout, stdout=self.log, stderr=subprocess.STDOUT)
-        deadline = time.monotonic() + 90
-        while True:
-            try:
-                if httpx.get(self.url + "/healthz", timeout=2).status_code == 200:
-                    break
-            except httpx.HTTPError:
-                pass
-            if self.proc.poll() is not None or time.monotonic() > deadline:
-                raise RuntimeError(f"server did not start; see {data / 'serve.log'}")
-            time.sleep(0.2)
+        wait_ready(self.proc, self.url, data / "serve.log", "/healthz")
         time.sleep(1.0)  # let the warm-up (models, eSpeak) finish
 
     def stop(self) -> None:

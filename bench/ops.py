@@ -28,6 +28,7 @@ import time
 from pathlib import Path
 
 import httpx
+from _common import wait_ready  # noqa: E402  (bench/ is this script's folder)
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from bench.service import free_port, utterance  # noqa: E402
@@ -58,16 +59,8 @@ def serve(env: Env, data: Path, *extra: str, **kw: str) -> tuple[subprocess.Pope
     port = free_port()
     p = env.spawn(["serve", "--port", str(port), *extra], data, "serve", **kw)
     url = f"http://127.0.0.1:{port}"
-    deadline = time.monotonic() + 90
-    while True:
-        try:
-            if httpx.get(url + "/readyz", timeout=3).status_code == 200:
-                return p, url
-        except httpx.HTTPError:
-            pass
-        if p.poll() is not None or time.monotonic() > deadline:
-            raise RuntimeError((data / "serve.log").read_text()[-3000:])
-        time.sleep(0.2)
+    wait_ready(p, url, data / "serve.log")
+    return p, url
 
 
 def stop(*procs: subprocess.Popen | None) -> None:

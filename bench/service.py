@@ -35,6 +35,7 @@ import time
 from pathlib import Path
 
 import httpx
+from _common import wait_ready  # noqa: E402  (bench/ is this script's folder)
 
 REPO = Path(__file__).resolve().parents[1]
 REDIS_BENCH_URL = "redis://127.0.0.1:6379/8"
@@ -123,16 +124,7 @@ class Server:
         self.proc = subprocess.Popen(cmd, env=env, stdout=self.log, stderr=subprocess.STDOUT,
                                      cwd=data_dir)
         self.url = f"http://127.0.0.1:{self.port}"
-        deadline = time.monotonic() + 60
-        while True:
-            try:
-                if httpx.get(self.url + "/readyz", timeout=2).status_code == 200:
-                    break
-            except httpx.HTTPError:
-                pass
-            if self.proc.poll() is not None or time.monotonic() > deadline:
-                raise RuntimeError(f"server did not start; see {data_dir / 'serve.log'}")
-            time.sleep(0.2)
+        wait_ready(self.proc, self.url, data_dir / "serve.log", timeout_s=60)
 
     def stop(self) -> None:
         self.proc.send_signal(signal.SIGINT)
