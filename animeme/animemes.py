@@ -244,7 +244,8 @@ class Additive:
     occurrences (``fit_additive``), so an effect is learned from every occurrence with that
     neighbour whatever the other one was. A neighbour never seen next to the phone contributes its
     pose and its class's effect, an unseen class its pose only. ``V(tau)`` is the phone's residual
-    variance about the fit (times ``Params.additive_var`` at synthesis).
+    variance about the fit, each occurrence left out with its triphone (times
+    ``Params.additive_var`` at synthesis).
 
     intercept : keyed by phone: count, ``a_ph`` coefficients, residual V on the grid.
     left : keyed ``prev-ph`` and ``c(prev)-ph``: count, effect coefficients (var unused, zero).
@@ -423,7 +424,11 @@ def fit_additive(phone: Sequence[str], prev: Sequence[str], nxt: Sequence[str], 
     P = diag(0, 1, ..., 1). The ridge splits a neighbour's effect between its class and itself
     (more to the class when the neighbour is rare) and shrinks a rarely seen effect toward none.
     The slopes carry what one-hot effects cannot: a neighbour never seen next to the phone
-    still moves its ends toward its own pose.
+    still moves its ends toward its own pose. The intercept's V is the phone's residual
+    variance about the fit *left out by triphone* (``_left_out``: each occurrence predicted by
+    the fit without its own triphone's occurrences), since the built target stands for
+    contexts the corpus never had (issue 11e: on the three word folds of the unseen split's
+    training part, unseen-triphone frames 2.310/2.316/2.607 -> 2.301/2.300/2.594 mm).
     """
     names, groups = _group(list(phone))
     N = coef.shape[2]
@@ -445,8 +450,12 @@ def fit_additive(phone: Sequence[str], prev: Sequence[str], nxt: Sequence[str], 
             X[r, [col[f] for f in row]] = 1.0
         A = X.T @ X
         A[np.arange(1, A.shape[0]), np.arange(1, A.shape[0])] += ridge
-        beta = np.linalg.lstsq(A, X.T @ coef[g].reshape(len(g), -1), rcond=None)[0].reshape(-1, N_COEF, N)
-        resid = np.einsum("gk,nkd->ngd", _GRID_PHI, coef[g] - np.einsum("np,pkd->nkd", X, beta))
+        Y = coef[g].reshape(len(g), -1)
+        beta = np.linalg.lstsq(A, X.T @ Y, rcond=None)[0]
+        tri = [tri_key(prev[i], ph, nxt[i]) for i in g]
+        resid = np.einsum("gk,nkd->ngd", _GRID_PHI,
+                          (Y - _left_out(X, Y, beta, A, tri)).reshape(len(g), N_COEF, N))
+        beta = beta.reshape(-1, N_COEF, N)
         _append(out["intercept"], ph, len(g), beta[0], (resid ** 2).sum(axis=0) / max(len(g) - 1, 1))
         counts = X[:, 1:].sum(axis=0)
         for (side, key), j in col.items():
@@ -458,6 +467,31 @@ def fit_additive(phone: Sequence[str], prev: Sequence[str], nxt: Sequence[str], 
         tables["slopes"] = Level(keys, np.full(2 * N, len(phone), dtype=np.int64), slopes,
                                  np.zeros((2 * N, GRID, N)))
     return Additive(**tables)
+
+
+def _left_out(X: np.ndarray, Y: np.ndarray, beta: np.ndarray, A: np.ndarray,
+              keys: Sequence[str]) -> np.ndarray:
+    """(n, D) each row's prediction by the ridge fit ``beta = A^-1 X^T Y`` refitted without
+    the rows of its own key (its triphone: the rows of one key share one feature row ``x``).
+
+    Closed form (Sherman-Morrison): without the n_k rows of sum ``s`` the fit predicts
+    ``(x beta - h s) / (1 - n_k h)`` at ``x``, ``h = x A^-1 x``. Where that is undefined (a key
+    that holds all the rows' evidence for a direction of ``A``: ``1 - n_k h`` ~ 0) the
+    in-sample prediction stands. So a phone's built-target variance is what its unseen
+    contexts leave, not its seen ones' scatter (which the fit has absorbed)."""
+    fitted = X @ beta
+    out = fitted.copy()
+    Ainv = np.linalg.pinv(A)
+    rows: dict[str, list[int]] = {}
+    for r, k in enumerate(keys):
+        rows.setdefault(k, []).append(r)
+    for rr in rows.values():
+        x = X[rr[0]]
+        h = float(x @ Ainv @ x)
+        den = 1.0 - len(rr) * h
+        if den > 1e-6:
+            out[rr] = (fitted[rr[0]] - h * Y[rr].sum(axis=0)) / den
+    return out
 
 
 def _pose_slopes(coef: np.ndarray, Pl: np.ndarray, Pr: np.ndarray, groups) -> np.ndarray:
