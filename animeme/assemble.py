@@ -9,6 +9,7 @@ from (prepare, tune, assemble) is ``animeme.build.build``.
 
 from __future__ import annotations
 
+import dataclasses
 import datetime as _dt
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -16,7 +17,8 @@ from types import MappingProxyType
 
 import numpy as np
 
-from animeme.animemes import build_inventory, collect_occurrences, shrink_inventory
+from animeme.animemes import (Occurrences, build_inventory, collect_occurrences, fit_additive,
+                              shrink_inventory)
 from animeme.avatar import AvatarLayer
 from animeme.basis import Basis, fit_weights, identity_basis, select_basis
 from animeme.corpus import Corpus
@@ -78,13 +80,9 @@ def assemble(prep: Prepared, params: Params | None = None, name: str = "model",
     p = params or Params()
     idx = range(len(prep.W)) if subset is None else list(subset)
     utts = [prep.corpus.utterances[i] for i in idx]
-    Ws = [prep.W[i] for i in idx]
-    aperture = aperture_fn(prep.corpus.kind, prep.corpus.channels, prep.corpus.meta, prep.basis)
 
     def occurrences(phones):
-        return collect_occurrences(Ws, [u.fps for u in utts], phones, lead_s=p.av_lead_s,
-                                   apertures=None if aperture is None else [aperture(W) for W in Ws],
-                                   closed_below=CLOSED_MM if prep.corpus.kind == "points" else np.inf)
+        return _occurrences(prep, idx, p.av_lead_s, phones)
 
     occ = occurrences([u.phones for u in utts])
     kappa = float(p.shrink)
@@ -121,6 +119,32 @@ def assemble(prep: Prepared, params: Params | None = None, name: str = "model",
         avatar=prep.avatar,
     )
     return freeze(model)
+
+
+def _occurrences(prep: Prepared, idx: Sequence[int], lead_s: float, phones=None) -> Occurrences:
+    """The occurrences of the utterances ``idx`` of ``prep`` cut ``lead_s`` early, labelled by
+    ``phones`` (per utterance; default their own phones), with the closure keyposes."""
+    utts = [prep.corpus.utterances[i] for i in idx]
+    Ws = [prep.W[i] for i in idx]
+    aperture = aperture_fn(prep.corpus.kind, prep.corpus.channels, prep.corpus.meta, prep.basis)
+    return collect_occurrences(Ws, [u.fps for u in utts],
+                               [u.phones for u in utts] if phones is None else phones, lead_s=lead_s,
+                               apertures=None if aperture is None else [aperture(W) for W in Ws],
+                               closed_below=CLOSED_MM if prep.corpus.kind == "points" else np.inf)
+
+
+def refit_additive(prep: Prepared, model: Model, subset: Sequence[int] | None = None) -> Model:
+    """``model``, assembled from ``subset`` of ``prep``, with its phones inventory's additive
+    level fitted again at its own ``params.additive_ridge``: what ``assemble`` gives with those
+    parameters, without rebuilding the tables the ridge does not change (the tuning's
+    ``additive_ridge`` stage tries four ridges on four fit parts)."""
+    idx = range(len(prep.W)) if subset is None else list(subset)
+    occ = _occurrences(prep, idx, model.params.av_lead_s)
+    inv = model.inventories["phones"]
+    additive = fit_additive(occ.phone, occ.prev, occ.next, occ.coef, model.params.additive_ridge,
+                            dict(zip(inv.flat.keys, inv.flat.mean)))
+    inventories = {**model.inventories, "phones": dataclasses.replace(inv, additive=additive)}
+    return dataclasses.replace(model, inventories=MappingProxyType(inventories))
 
 
 def _frame(corpus: Corpus, meta: dict | None) -> Frame | None:
