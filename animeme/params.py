@@ -23,6 +23,7 @@ FPS_MAX = 1000.0                              # output frame rates synthesis acc
 # Largest lambda synthesis accepts: 3 decades above the tuning grid's top (10), 6 below where
 # the banded Cholesky first failed on the shipped models (1e10 at 240 fps; 1e305 overflowed).
 LAM_MAX = 1e4
+MISSING_CONTEXTS = ("stand-in", "skip")       # ``Params.missing_context``
 
 
 def _lams(value: float = 1.0) -> Mapping[str, float]:
@@ -53,6 +54,13 @@ class Params:
     additive_blend : the ``additive`` level's mean is ``w * built + (1 - w) * fallback`` with w
         this and fallback the paper rule's target below the triphone (the left biphone if seen
         ``min_count`` times, else the phone); 1: the built target alone (models before it).
+    missing_var : a phone the model has no data for is animated by its stand-in
+        (``animeme.visemes.substitute``); when the stand-in does not look alike
+        (``visemes.looks_alike``: Y by IY, HH by AH, ER by R) cstv multiplies the stand-in's V
+        by this over the phone, so its neighbours shape it (1: the stand-in as it is, models
+        before it).
+    missing_context : such a phone is its neighbours' context as its stand-in (``"stand-in"``,
+        models before it) or as nothing (``"skip"``: they see each other across it).
     """
 
     lam: Mapping[str, float] = field(default_factory=_lams)
@@ -71,8 +79,13 @@ class Params:
     additive_ridge: float = ADDITIVE_RIDGE
     additive_var: float = 1.0
     additive_blend: float = 1.0
+    missing_var: float = 1.0
+    missing_context: str = "stand-in"
 
     def __post_init__(self) -> None:
+        if self.missing_context not in MISSING_CONTEXTS:
+            raise InvalidInput(f"`missing_context` must be one of {', '.join(MISSING_CONTEXTS)}; "
+                               f"got {self.missing_context!r}")
         if self.contexts not in CONTEXTS:
             raise InvalidInput(f"`contexts` must be one of {', '.join(CONTEXTS)}; got {self.contexts!r}")
         lam = {**_lams(), **{m: float(v) for m, v in dict(self.lam).items()}}  # missing: default

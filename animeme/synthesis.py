@@ -25,6 +25,11 @@ Decisions the paper leaves open, fixed here:
   rule's biphone/phone target by ``additive_blend``). citv takes the phone's,
   flat its constant mean/variance (Ezzat's MMM). ``dominance`` is a Cohen-Massaro blend of
   the flat targets (no solve). The level used is returned per phone.
+- **Missing phones.** A phone the model has no data for is animated by its stand-in
+  (``visemes.substitute``, reported per phone as ``substituted``); when the stand-in does not
+  look alike (``visemes.looks_alike``), cstv multiplies its V by ``missing_var`` there, so the
+  neighbours' animemes shape the phone through the smoothness term, and with
+  ``missing_context = "skip"`` the neighbours take each other as context across it.
 - **Beyond the paper** (each chosen on held-out data at build time, off when 0): sparse
   contexts shrunk toward their parent level (``shrink``, applied to the stored tables), and
   for cstv a **bilabial closure keypose**: the mean pose at the tightest lip closure of the
@@ -40,6 +45,8 @@ banded solve (``bench/synthesis.py`` prints its share).
 
 from __future__ import annotations
 
+import bisect
+
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 from functools import cached_property
@@ -53,7 +60,7 @@ from animeme.params import FPS_MAX, LAM_MAX, METHODS
 from animeme.phones import SIL
 from animeme.segments import Segment
 from animeme.solver import smooth_solve
-from animeme.visemes import SCHEMES, substitute
+from animeme.visemes import SCHEMES, looks_alike, substitute
 
 TAU0_S = 0.1
 
@@ -162,13 +169,34 @@ def context_levels(model: Model, inventory: str) -> tuple[str, ...]:
     return levels if all(lv in tables for lv in levels) else PAPER_LEVELS
 
 
-def _choose(model: Model, phones, method: str, inventory: str):
+def _contexts(model: Model, phones, subs: dict, method: str, inventory: str) -> list[tuple[str, str, str]]:
+    """``(prev, unit, next)`` per phone (silence pads both ends). With cstv and
+    ``missing_context = "skip"``, a phone standing in for one it does not look like (the
+    phones ``_missing_scale`` lets the neighbours shape) is no one's context: its neighbours
+    see each other across it."""
+    names = [p[0] for p in phones]
+    edge = silence_unit(inventory)
+    out = neighbours(names, edge)
+    skip = ({i for i, (asked, used) in subs.items() if not looks_alike(asked, used)}
+            if method == "cstv" and model.params.missing_context == "skip" else ())
+    if not skip:
+        return out
+    keep = [i for i in range(len(names)) if i not in skip]
+    for i in range(len(names)):
+        k, j = bisect.bisect_left(keep, i), bisect.bisect_right(keep, i)   # kept: [..k) < i < [j..
+        out[i] = (names[keep[k - 1]] if k > 0 else edge, names[i], names[keep[j]] if j < len(keep) else edge)
+    return out
+
+
+def _choose(model: Model, phones, method: str, inventory: str, contexts=None):
     """Per phone: (level name, table, row) by the context rule ``animemes.fallback``.
 
-    Each distinct context (the phone alone for citv) is looked up once.
+    ``contexts``: per phone (prev, unit, next) (``_contexts``; default its neighbours). Each
+    distinct context (the phone alone for citv) is looked up once.
     """
     inv = model.inventories[inventory]
     names = [p[0] for p in phones]
+    ctxs = contexts if contexts is not None else neighbours(names, silence_unit(inventory))
     if method in ("flat", "dominance"):
         ix = inv.flat.index()
         return [("flat", inv.flat, ix[p]) for p in names]
@@ -178,7 +206,7 @@ def _choose(model: Model, phones, method: str, inventory: str):
     by_context = method == "cstv"                               # citv reads the phone alone
     seen: dict = {}
     picks = []
-    for ctx in neighbours(names, silence_unit(inventory)):
+    for ctx in ctxs:
         key = ctx if by_context else ctx[1]
         pick = seen.get(key)
         if pick is None:
@@ -197,13 +225,13 @@ def _choose(model: Model, phones, method: str, inventory: str):
                 coef[r] = w * coef[r] + (1.0 - w) * tables[level].coef[row]
         table = replace(table, coef=coef, var=table.var * float(model.params.additive_var))
         rows = {ctx: ("additive", table, r) for r, ctx in enumerate(additive)}
-        picks = [rows.get(ctx, pick) for ctx, pick in zip(neighbours(names, silence_unit(inventory)), picks)]
+        picks = [rows.get(ctx, pick) for ctx, pick in zip(ctxs, picks)]
     return picks
 
 
-def _keyposes(model: Model, phones, picks, inventory: str) -> list[tuple[int, object, int]]:
+def _keyposes(model: Model, phones, picks, inventory: str, contexts=None) -> list[tuple[int, object, int]]:
     """(phone index, KeyLevel, row) of the closure keypose of every bilabial phone, by the
-    same context rule, starting at the level its animeme came from.
+    same context rule (``contexts``: ``_contexts``; default the neighbours), starting at the level its animeme came from.
 
     Only units with a phone-level keypose are looked up: every keypose level groups the same
     bilabial occurrences (``animemes._key_levels``), so no other unit has one at any level.
@@ -212,22 +240,21 @@ def _keyposes(model: Model, phones, picks, inventory: str) -> list[tuple[int, ob
     if not kp:
         return []
     names = [p[0] for p in phones]
+    contexts = contexts if contexts is not None else neighbours(names, silence_unit(inventory))
     has = kp["phone"].index() if "phone" in kp else None      # None: look every phone up
-    edge = silence_unit(inventory)
     min_count = model.params.min_count
     order = context_levels(model, inventory)      # keyposes exist at the paper's levels only
     out = []
     for n, ph in enumerate(names):
         if has is not None and ph not in has:
             continue
-        ctx = (names[n - 1] if n else edge, ph, names[n + 1] if n + 1 < len(names) else edge)
-        found = fallback(kp, context_keys(*ctx), min_count, order[order.index(picks[n][0]):])
+        found = fallback(kp, context_keys(*contexts[n]), min_count, order[order.index(picks[n][0]):])
         if found is not None:
             out.append((n, kp[found[0]], found[1]))
     return out
 
 
-def _targets(model: Model, phones, picks, t: np.ndarray, lead: float, keys=()):
+def _targets(model: Model, phones, picks, t: np.ndarray, lead: float, keys=(), v_scale=None):
     """Per grid frame: a = sum D/V and b = sum D mu/V, (J, N) each.
 
     These are the data terms of Eq. 2's normal equations, ``(diag(a) + lam K) y = b``: D is
@@ -244,6 +271,7 @@ def _targets(model: Model, phones, picks, t: np.ndarray, lead: float, keys=()):
     t : (J,) grid frame times, evenly spaced from 0.
     lead : audio-visual lead (s): phone windows move this much earlier.
     keys : (phone index, KeyLevel, row) closure keyposes, from ``_keyposes``.
+    v_scale : (L,) factor on each phone's (floored) V, or None (``_missing_scale``).
 
     Returns
     -------
@@ -269,6 +297,8 @@ def _targets(model: Model, phones, picks, t: np.ndarray, lead: float, keys=()):
     mu, V = _eval_stats(model, picks, pi, ti)                        # (J + E, N) each
     floor = model.params.var_floor * model.weight_var
     np.maximum(V, floor, out=V)
+    if v_scale is not None:
+        V *= v_scale[pi][:, None]
     # per (phone, tau) pair: ab[:, 0] = D / V (its part of a), ab[:, 1] = D mu / V (of b)
     ab = np.empty((pi.size, 2, mu.shape[1]))
     np.divide(Dphone[pi][:, None], V, out=ab[:, 0])
@@ -422,16 +452,30 @@ def _plan(model: Model, segments: Sequence, fps: float, method: str, inventory: 
     J = max(2, int(np.ceil(max(duration, t_out[-1]) * rate - 1e-9)) + 1)
     t = np.arange(J) / rate
     lead = float(model.params.av_lead_s)
-    picks = _choose(model, phones, method, inventory)
+    contexts = _contexts(model, phones, subs, method, inventory)
+    picks = _choose(model, phones, method, inventory, contexts)
     plan = _Plan(phones, subs, picks, t, t_out, _resampler(t, t_out), rate, float(duration))
     if method == "dominance":
         plan.y = _dominance(model, phones, picks, t_out, lead)
     else:
         # the keyposes only matter when they carry weight
-        keys = (_keyposes(model, phones, picks, inventory)
+        keys = (_keyposes(model, phones, picks, inventory, contexts)
                 if method == "cstv" and model.params.closure_weight > 0 else [])
-        plan.a, plan.b = _targets(model, phones, picks, t, lead, keys)
+        plan.a, plan.b = _targets(model, phones, picks, t, lead, keys,
+                                  _missing_scale(model, subs, len(phones)) if method == "cstv" else None)
     return plan
+
+
+def _missing_scale(model: Model, subs: dict, n: int) -> np.ndarray | None:
+    """(n,) factor on each phone's V: ``Params.missing_var`` for a phone whose stand-in does not
+    look alike (``visemes.looks_alike``), else 1; None when no phone needs one."""
+    k = float(model.params.missing_var)
+    near = [i for i, (asked, used) in subs.items() if not looks_alike(asked, used)]
+    if k == 1.0 or not near:
+        return None
+    scale = np.ones(n)
+    scale[near] = k
+    return scale
 
 
 def _check_lam(lam) -> None:

@@ -11,7 +11,10 @@ levels consulted (``Params.contexts``: the paper's, or with the class or additiv
 the additive level's ridge and variance factor are chosen for cstv by coordinate descent (each with its best
 lambda; the additive level's ridge, blend and variance factor and then the contexts on a second
 validation, of words the fit part never had: ``word_folds``, ranked on each fold's unseen-triphone
-frames, ``GENERALISING``, ``_unseen_score``), then the bilabial closure keypose
+frames, ``GENERALISING``, ``_unseen_score``; the additive ridge by refitting that level alone,
+``assemble.refit_additive``), then how a phone the model lacks is animated (``missing_var``,
+``missing_context``) on a third, of phones the fit part never had: ``phone_folds``,
+``MISSING_STAGES``), then the bilabial closure keypose
 weight (``_tune_closure``), then each method's lambda at that
 setting, and the dominance baseline's (theta, c) likewise, so every baseline's own free
 constant is tuned on the same data as our method's. The final model
@@ -27,27 +30,32 @@ from collections.abc import Sequence
 import numpy as np
 
 from animeme.animemes import CONTEXTS, neighbours, tri_key
-from animeme.assemble import Prepared, Progress, assemble
+from animeme.assemble import Prepared, Progress, assemble, refit_additive
 from animeme.corpus import Corpus
 from animeme.evaluate import utterance_figures
 from animeme.model import Model
-from animeme.params import SOLVED_METHODS, Params
-from animeme.phones import SIL
+from animeme.params import MISSING_CONTEXTS, SOLVED_METHODS, Params
+from animeme.phones import SIL, SP
 from animeme.synthesis import synthesize, weights_for_lambdas
+from animeme.visemes import looks_alike, substitute
 
 LAMBDAS = tuple(float(x) for x in np.logspace(-4, 1, 11))
 LEADS = (0.0,)
 # Coordinate descent, in this order, each stage at the best values found so far. Parameters
-# marked True change the tables (the model is re-assembled); the others only the synthesis.
-STAGES: tuple[tuple[str, tuple, bool], ...] = (
+# marked True change the tables (the model is re-assembled), ADDITIVE_REFIT only the additive
+# level (``assemble.refit_additive``); the others only the synthesis.
+ADDITIVE_REFIT = "additive"
+STAGES: tuple[tuple[str, tuple, bool | str], ...] = (
     ("var_floor", (0.005, 0.02, 0.08), False),
     ("shrink", (0.0, 1.0, 3.0, 10.0), True),
     ("d_power", (1.0, 0.5, 0.0), False),
     ("min_count", (2, 3, 5), False),
-    ("additive_ridge", (10.0, 3.0, 30.0, 100.0), True),
+    ("additive_ridge", (10.0, 3.0, 30.0, 100.0), ADDITIVE_REFIT),
     ("additive_blend", (1.0, 0.75, 0.5, 0.25), False),
     ("additive_var", (1.0, 2.0, 4.0, 8.0), False),
     ("contexts", tuple(CONTEXTS), False),
+    ("missing_var", (1.0, 16.0, 256.0, 4096.0), False),
+    ("missing_context", MISSING_CONTEXTS, False),
 )
 # Stages that decide how a context the fit part never had is animated. They are scored on the
 # validation of words the fit part never saw (``word_split``): on a random validation part
@@ -68,6 +76,12 @@ ADDITIVE_PROBE = "additive"
 # rule), so a generalising candidate is ranked by the median over folds of its score relative
 # to the stage's first candidate on that fold (no fold dominates by its size or error scale).
 WORD_FOLDS = 3
+# The stages that decide how a phone the model has no data for is animated (``missing_var``,
+# ``missing_context``) are scored likewise on phone validations (``phone_folds``): the
+# utterances holding a phone whose stand-in in the rest does not look alike are the validation
+# part, the rest the fit part.
+MISSING_STAGES = frozenset({"missing_var", "missing_context"})
+PHONE_FOLDS = 4
 # Bilabial closure keyposes (cstv): (closure_weight, closure_hold_s) candidates. The error
 # objective barely sees a closure, so this stage maximises the validation closure rate among
 # the candidates whose squared error is within CLOSURE_ERR_SLACK (2 %, i.e. ~1 % RMS) of the
@@ -129,6 +143,36 @@ def word_folds(corpus: Corpus, val_share: float, n_folds: int) -> list[tuple[lis
             break
         taken.update(words)
         folds.append(([i for i in range(len(corpus.utterances)) if i not in held], sorted(held), sorted(words)))
+    return folds
+
+
+def phone_folds(corpus: Corpus, val_share: float, n_folds: int) -> list[tuple[list[int], list[int], list[str]]]:
+    """Up to ``n_folds`` validations of a phone the fit part never had ``(fit, validation, [phone])``.
+
+    A phone qualifies when the utterances holding it stay within ``val_share`` of the corpus
+    and its stand-in among the phones of the other utterances (``visemes.substitute``) does not
+    look alike (``visemes.looks_alike``: those stand in as they are, nothing to choose); the
+    phones are taken in sha1 order (as ``word_folds``' words). The utterances holding it are
+    the validation part, the rest the fit part: there the phone is missing as Y, HH or ER are
+    from GRID's corpus on free text.
+    """
+    holders: dict[str, set[int]] = {}
+    for i, u in enumerate(corpus.utterances):
+        for p, _, _ in u.phones:
+            holders.setdefault(p, set()).add(i)
+    cap = int(round(val_share * len(corpus.utterances)))
+    folds = []
+    for p in sorted(holders, key=_word_key):
+        if len(folds) >= n_folds:
+            break
+        held = holders[p]
+        if p in (SIL, SP) or len(held) > cap:
+            continue
+        rest = {q for q, h in holders.items() if h - held}
+        used = substitute(p, rest)
+        if used is None or looks_alike(p, used):
+            continue
+        folds.append(([i for i in range(len(corpus.utterances)) if i not in held], sorted(held), [p]))
     return folds
 
 
@@ -198,17 +242,17 @@ def _unseen_score(model: Model, prep: Prepared, val: Sequence[int], lam: float) 
     return total / frames if frames else None
 
 
-def _pick_generalising(rows: Sequence[dict]) -> int:
+def _pick_generalising(rows: Sequence[dict], key: str = "word") -> int:
     """Index of the chosen row of a generalising stage: among the rows whose random-part
     ``err`` is within GENERALISE_SLACK of the first row's, the lowest median over folds of
-    ``word_unseen`` relative to the first row's on the same fold (ties: the lowest mean).
-    Adds ``word_rel`` (the median) and ``word_rel_mean`` to every row."""
-    first = np.asarray(rows[0]["word_unseen"], dtype=np.float64)
+    ``{key}_unseen`` relative to the first row's on the same fold (ties: the lowest mean).
+    Adds ``{key}_rel`` (the median) and ``{key}_rel_mean`` to every row."""
+    first = np.asarray(rows[0][f"{key}_unseen"], dtype=np.float64)
     for r in rows:
-        rel = np.asarray(r["word_unseen"], dtype=np.float64) / first
-        r["word_rel"], r["word_rel_mean"] = float(np.median(rel)), float(np.mean(rel))
+        rel = np.asarray(r[f"{key}_unseen"], dtype=np.float64) / first
+        r[f"{key}_rel"], r[f"{key}_rel_mean"] = float(np.median(rel)), float(np.mean(rel))
     ok = [j for j, r in enumerate(rows) if r["err"] <= GENERALISE_SLACK * rows[0]["err"]]
-    return min(ok, key=lambda j: (rows[j]["word_rel"], rows[j]["word_rel_mean"]))
+    return min(ok, key=lambda j: (rows[j][f"{key}_rel"], rows[j][f"{key}_rel_mean"]))
 
 
 def _with(model: Model, **params) -> Model:
@@ -236,41 +280,57 @@ def tune(prep: Prepared, lambdas=LAMBDAS, leads=LEADS, stages=STAGES,
     folds = word_folds(prep.corpus, val_share, word_folds_n)
     table["word_validation"] = [{"words": w, "val_utterances": len(v), "fit_utterances": len(f)}
                                 for f, v, w in folds]
-    wbase = None                       # per fold, the fold's fit-part model at ``current``
+    pfolds = phone_folds(prep.corpus, val_share, PHONE_FOLDS)
+    table["phone_validation"] = [{"phones": w, "val_utterances": len(v), "fit_utterances": len(f)}
+                                 for f, v, w in pfolds]
+
+    def remake(model: Model, trial: Params, subset, how) -> Model:
+        """``model`` (at ``current``, fit on ``subset``) at ``trial``, rebuilt as a stage needs."""
+        if how is True:
+            return assemble(prep, trial, subset=subset, label_maps={})
+        if how == ADDITIVE_REFIT:
+            return refit_additive(prep, model.with_params(trial), subset)
+        return model.with_params(trial)
+
+    wbase = None                       # per word fold, the fold's fit-part model at ``current``
     best_lam = None
     n_steps = sum(len(v) for _, v, _ in all_stages)
     step = 0
     for name, values, rebuild in all_stages:
-        generalise = name in GENERALISING and bool(folds)
+        # the folds a stage is ranked on: words (GENERALISING), phones (MISSING_STAGES) or none
+        key = ("word" if name in GENERALISING and folds else
+               "phone" if name in MISSING_STAGES and pfolds else None)
+        sfolds = folds if key == "word" else pfolds
         probe = {"contexts": ADDITIVE_PROBE} if name in ADDITIVE_STAGES else {}
-        if generalise and wbase is None:
+        if key == "word" and wbase is None:
             wbase = [assemble(prep, current, subset=f, label_maps={}) for f, _, _ in folds]
+        fbase = (wbase if key == "word" else
+                 [assemble(prep, current, subset=f, label_maps={}) for f, _, _ in pfolds] if key else None)
         rows = []
         for v in values:
             trial = current.replace(**{name: v})
-            m = assemble(prep, trial, subset=fit, label_maps={}) if rebuild else _with(base, **{name: v})
+            m = remake(base, trial, fit, rebuild)
             scores = _scores(_with(m, **probe) if probe else m, prep, val, "cstv", lambdas)
             k = int(np.argmin(scores))
             row = {"param": name, "value": v, "lam": lambdas[k], "err": scores[k]}
             wm = None
-            if generalise:
-                wm = [assemble(prep, trial, subset=f, label_maps={}) if rebuild else _with(b, **{name: v})
-                      for (f, _, _), b in zip(folds, wbase)]
+            if key:
+                wm = [remake(b, trial, f, rebuild) for (f, _, _), b in zip(sfolds, fbase)]
                 per = []
-                for mf, (_, vf, _) in zip(wm, folds):
+                for mf, (_, vf, _) in zip(wm, sfolds):
                     mf = _with(mf, **probe) if probe else mf
                     e = _unseen_score(mf, prep, vf, row["lam"])
                     per.append(e if e is not None else _score(mf, prep, vf, "cstv", row["lam"]))
-                row["word_unseen"] = per       # per fold; no unseen triphone: every frame, squared
+                row[f"{key}_unseen"] = per     # per fold; no unseen triphone: every frame, squared
             table["search"].append(row)
             rows.append((row, m, wm))
             step += 1
             note("tune", 0.1 + 0.6 * step / n_steps)
-        if generalise:
-            row, m, wm = rows[_pick_generalising([r[0] for r in rows])]
+        if key:
+            row, m, wm = rows[_pick_generalising([r[0] for r in rows], key)]
         else:
             row, m, wm = min(rows, key=lambda r: r[0]["err"])
-        wbase = wm                     # None after a stage scored on the random part only
+        wbase = wm if key == "word" else None   # None after a stage not scored on the word folds
         current = current.replace(**{name: row["value"]})
         base, best_lam = m, row["lam"]
     closure = _tune_closure(base, prep, val, best_lam)

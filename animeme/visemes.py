@@ -145,6 +145,19 @@ NEAREST: dict[str, tuple[str, ...]] = {
 }
 
 
+# Phones that look alike (same place of articulation; they differ in voicing or nasality, which
+# the face does not show). A stand-in from the same group animates a missing phone as it is; any
+# other stand-in (a vowel for a vowel, IY for the glide Y, AH for HH) is only near, and cstv then
+# lets the neighbours shape the phone (``Params.missing_var``).
+LOOK_ALIKE: tuple[frozenset[str], ...] = tuple(frozenset(g.split()) for g in (
+    "P B M", "F V", "TH DH", "T D N", "S Z", "CH JH SH ZH", "K G NG", "SIL SP"))
+
+
+def looks_alike(phone: str, stand_in: str) -> bool:
+    """Whether ``stand_in`` shows on the face as ``phone`` does (one group of LOOK_ALIKE)."""
+    return phone == stand_in or any(phone in g and stand_in in g for g in LOOK_ALIKE)
+
+
 def substitute(phone: str, available) -> str | None:
     """The phone to use for ``phone`` given the units a model has data for (``available``).
 

@@ -120,6 +120,8 @@ def _choices(model: Model) -> list[str]:
         f"- context levels `contexts = {p.contexts}`"
         + (f" (additive ridge {p.additive_ridge}, blend {p.additive_blend} with the paper rule's"
            f" target, its variance x {p.additive_var})" if "additive" in p.contexts else ""),
+        f"- a phone the corpus lacks, with a stand-in that does not look alike: variance x "
+        f"{p.missing_var:g} (cstv), its neighbours' context `{p.missing_context}`",
         f"- dominance baseline: theta {p.dominance_theta}, c {p.dominance_c}",
         f"- training utterances {len(model.train_ids)}, frames {model.meta.get('train_frames')}, "
         f"basis fit residual RMS {model.meta.get('fit_residual_rms', float('nan')):.3f}",
@@ -240,9 +242,10 @@ UNSEEN_TARGETS = {"bare_phone_share": 0.20, "unseen_vs_flat": 0.15}
 
 def context_systems(model: Model) -> dict[str, tuple[Model, str]]:
     """The systems the unseen-words report compares: the model's cstv (its chosen
-    ``contexts``), the same tables read by the paper's rule (triphone -> biphone -> phone),
-    and the baselines."""
-    paper = model.with_params(model.params.replace(contexts="paper"))
+    ``contexts`` and missing-phone rule), the same tables read by the paper's rule (triphone ->
+    biphone -> phone, a missing phone animated by its stand-in as it is: the rule before issue
+    11), and the baselines."""
+    paper = model.with_params(model.params.replace(contexts="paper", missing_var=1.0, missing_context="stand-in"))
     return {"cstv": (model, "cstv"), PAPER_LABEL: (paper, "cstv"), "citv": (model, "citv"),
             "flat": (model, "flat"), "dominance": (model, "dominance")}
 
@@ -279,9 +282,11 @@ def contexts_section(unseen: dict, split: dict, model: Model, free: dict, free_m
              + f"), the model `{model.name}` is built from "
              f"the other {len(model.train_ids)} (tuned on its own validation part, never on these). "
              "The proxy for free text that can be scored against captured truth. "
-             f"`cstv` reads the context levels the build chose (`contexts = {chosen}`), "
-             f"`{PAPER_LABEL}` the same tables by the paper's rule (triphone -> biphone -> phone: "
-             "the rule before issue 11).", ""]
+             f"`cstv` reads the context levels the build chose (`contexts = {chosen}`) and its rule "
+             f"for phones the corpus lacks (`missing_var = {model.params.missing_var:g}`, "
+             f"`missing_context = {model.params.missing_context}`), "
+             f"`{PAPER_LABEL}` the same tables by the paper's rule (triphone -> biphone -> phone, a "
+             "missing phone as its stand-in: the rule before issue 11).", ""]
     lines += ["| system | gamma % | disp % | lip disp % | LVE mm | closure (< 1.5 mm) |", "|---|---|---|---|---|---|"]
     for k, f in sys_.items():
         lines.append(f"| {k} | {_fmt(f['gamma'])} | {_fmt(f['disp_error'], digits=1)} | "
