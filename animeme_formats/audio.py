@@ -49,7 +49,8 @@ class AudioResult:
     confidence : alignment confidence in (0, 1] (aligned path; see ``animeme_audio.align``)
     transcript : the normalised words that were aligned
     oov : words pocketsphinx's dictionary lacked (read by the text path's pronunciations)
-    substitutions : phone -> the phone used instead, for phones the model has no data for
+    substitutions : phone -> the phone synthesis animates it by, for phones the model has no data
+        for (the segments keep the phone asked; ``animeme_formats.text._fit_to_model``)
     """
 
     segments: list

@@ -62,8 +62,9 @@ class TextResult:
     oov : words the dictionary did not know (read by letter-to-sound rules; cmudict path only)
     words : (word, start_s, end_s) for each spoken word (captions, karaoke)
     sample_rate : Hz of ``wav_bytes`` (None without audio)
-    substitutions : phone -> the phone used instead, for phones the model has no data for
-        (``animeme.visemes.substitute``: visually nearest first)
+    substitutions : phone -> the phone synthesis animates it by, for phones the model has no
+        data for (``animeme.visemes.substitute``: visually nearest first; the segments keep
+        the phone asked)
     """
 
     segments: list
@@ -128,19 +129,21 @@ def text_to_segments(text: str, model: Any = None, *, engine: str = "auto",
 
 
 def _fit_to_model(result: TextResult, model: Any) -> TextResult:
-    """Replace phones the model has no data for by their visually nearest available phone."""
+    """``result`` with the phones the model has no data for named in ``substitutions``, each
+    with its visually nearest available phone. The segments keep the phones asked: synthesis
+    stands them in itself (``animeme.synthesis``), reports each per phone as ``substituted``
+    and, where the stand-in does not look alike, lets the neighbours shape it
+    (``Params.missing_var``, ``missing_context``), which it could not see if the text path had
+    replaced them already."""
     units = set(getattr(model, "phones", None) or ())
     if not units:
         return result
     subs: dict[str, str] = {}
-    segments = []
     for seg in result.segments:
         use = substitute(seg.phoneme, units)
         if use is not None and use != seg.phoneme:
             subs[seg.phoneme] = use
-            seg = dataclasses.replace(seg, phoneme=use)
-        segments.append(seg)
-    return dataclasses.replace(result, segments=segments, substitutions=subs) if subs else result
+    return dataclasses.replace(result, substitutions=subs) if subs else result
 
 
 def _espeak_path(tokens: list[str], voice: str, rate: int) -> TextResult:

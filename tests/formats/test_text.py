@@ -208,8 +208,10 @@ def test_phones_the_model_lacks_are_substituted(points_model):
 
     r = text_to_segments("She would hear her singing", GridLike(), engine="cmudict")
     labels = {s.phoneme for s in r.segments}
-    assert labels <= set(GridLike.phones)
+    # the timings keep the phones asked (synthesis stands them in and says so per phone)
+    assert {"SH", "NG", "HH", "ER"} <= labels
     assert r.substitutions["SH"] == "CH" and r.substitutions["NG"] == "N"
+    assert set(r.substitutions) == labels - set(GridLike.phones)
     assert r.summary()["substitutions"] == r.substitutions
     assert dc.is_dataclass(r)
 

@@ -174,3 +174,22 @@ def test_refit_additive_is_what_assemble_gives_at_that_ridge(synthetic_train) ->
         np.testing.assert_allclose(b.var, a.var, rtol=1e-12, atol=1e-14)
     assert not np.allclose(old.inventories["phones"].additive.left.coef, refit.inventories["phones"].additive.left.coef)
     assert refit.inventories["phones"].triphone is old.inventories["phones"].triphone
+
+
+def test_the_text_path_leaves_a_missing_phone_to_synthesis_which_lets_the_neighbours_shape_it(no_y_model) -> None:
+    """Text with a Y for a model without one: the timings keep Y (naming IY as its stand-in),
+    so synthesis reports it per phone and missing_var changes the curves over its frames; had
+    the text path put IY in already, synthesis could not tell and missing_var would do nothing."""
+    from animeme.synthesis import synthesize
+    from animeme_formats.text import text_to_segments
+
+    res = text_to_segments("you", no_y_model, engine="cmudict")
+    assert res.substitutions == {"Y": "IY"} and "Y" in [s.phoneme for s in res.segments]
+    p = no_y_model.params.replace(closure_weight=0.0)
+    one, huge = (synthesize(no_y_model.with_params(p.replace(missing_var=k)), res.segments, fps=60.0)
+                 for k in (1.0, 4096.0))
+    y = next(s for s in one.segments if s["phoneme"] == "Y")
+    assert y["substituted"] == "IY"
+    t = np.arange(len(one.weights)) / 60.0
+    inside = (t >= y["start"]) & (t < y["end"])
+    assert np.abs(huge.weights[inside] - one.weights[inside]).max() > 1e-3 * np.abs(one.weights).max()
