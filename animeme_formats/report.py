@@ -18,6 +18,7 @@ from animeme.model import Model
 from animeme.basis import fit_weights
 from animeme.evaluate import evaluate_model, in_model_frame, model_basis
 from animeme.synthesis import METHODS, synthesize
+from animeme.visemes import looks_alike
 
 PAPER = {"cstv": "1.15-1.53", "citv": "2.53-2.91", "flat": "6.24-6.96"}
 PROTOTYPE = {  # METHOD.md's calibration table (a throwaway prototype on these clips)
@@ -240,6 +241,16 @@ PAPER_LABEL = "cstv, paper contexts"
 UNSEEN_TARGETS = {"bare_phone_share": 0.20, "unseen_vs_flat": 0.15}
 
 
+def _shaped(model: Model, substituted: dict) -> str:
+    """What cstv does further with the stand-ins that do not look alike (``Params.missing_var``)."""
+    near = [a for a, b in substituted.items() if not looks_alike(a, b)]
+    if not near or model.params.missing_var == 1.0:
+        return ""
+    return (f"; {', '.join(near)} (a stand-in that does not look alike) are shaped by their "
+            f"neighbours under cstv (the stand-in's variance x {model.params.missing_var:g}, "
+            f"neighbours' context `{model.params.missing_context}`)")
+
+
 def context_systems(model: Model) -> dict[str, tuple[Model, str]]:
     """The systems the unseen-words report compares: the model's cstv (its chosen
     ``contexts`` and missing-phone rule), the same tables read by the paper's rule (triphone ->
@@ -313,7 +324,8 @@ def contexts_section(unseen: dict, split: dict, model: Model, free: dict, free_m
               f"{free['chosen']['phones']} phones without pauses; `text -> timings -> synthesis` on the "
               f"{free['chosen']['path']} path) with model `{free_model.name}` (`contexts = "
               f"{free_model.params.contexts}`) and the same tables by the paper's rule. Phones the "
-              f"corpus lacks stand in as: {', '.join(f'{a} -> {b}' for a, b in free['chosen']['substituted'].items()) or 'none'}.", ""]
+              f"corpus lacks stand in as: {', '.join(f'{a} -> {b}' for a, b in free['chosen']['substituted'].items()) or 'none'}"
+              + _shaped(free_model, free["chosen"]["substituted"]) + ".", ""]
     lines += _level_rows({"cstv": free["chosen"]["levels"], PAPER_LABEL: free["paper"]["levels"]},
                          ["cstv", PAPER_LABEL])
     if standard:
@@ -342,8 +354,8 @@ def contexts_section(unseen: dict, split: dict, model: Model, free: dict, free_m
     g = unseen["groups"].get(UNSEEN)
     if g:
         below = 1 - g["error"]["cstv"] / g["error"]["flat"]
-        lines.append(f"| unseen triphones: largest lip error >= 15 % below flat | {g['error']['cstv']:.2f} vs "
-                     f"{g['error']['flat']:.2f} mm ({100 * below:.0f} % below) | "
+        lines.append(f"| unseen triphones: largest lip error >= 15 % below flat | {g['error']['cstv']:.3f} vs "
+                     f"{g['error']['flat']:.3f} mm ({100 * below:.1f} % below) | "
                      f"{'yes' if below >= UNSEEN_TARGETS['unseen_vs_flat'] else 'no'} |")
     if standard:
         st = standard["systems"]

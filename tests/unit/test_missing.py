@@ -193,3 +193,12 @@ def test_the_text_path_leaves_a_missing_phone_to_synthesis_which_lets_the_neighb
     t = np.arange(len(one.weights)) / 60.0
     inside = (t >= y["start"]) & (t < y["end"])
     assert np.abs(huge.weights[inside] - one.weights[inside]).max() > 1e-3 * np.abs(one.weights).max()
+
+
+def test_the_free_text_report_names_the_stand_ins_the_neighbours_shape(no_y_model) -> None:
+    from animeme_formats.report import _shaped
+
+    subs = {"ER": "R", "SH": "CH", "NG": "N"}
+    text = _shaped(no_y_model.with_params(no_y_model.params.replace(missing_var=4096.0)), subs)
+    assert text.startswith("; ER, NG (") and "SH" not in text and "x 4096" in text
+    assert _shaped(no_y_model, subs) == ""          # missing_var 1: the stand-ins as they are
