@@ -231,7 +231,8 @@ def _choose(model: Model, phones, method: str, inventory: str, contexts=None):
 
 def _keyposes(model: Model, phones, picks, inventory: str, contexts=None) -> list[tuple[int, object, int]]:
     """(phone index, KeyLevel, row) of the closure keypose of every bilabial phone, by the
-    same context rule (``contexts``: ``_contexts``; default the neighbours), starting at the level its animeme came from.
+    same context rule (``contexts``: ``_contexts``; default the neighbours), starting at the
+    level its animeme came from.
 
     Only units with a phone-level keypose are looked up: every keypose level groups the same
     bilabial occurrences (``animemes._key_levels``), so no other unit has one at any level.

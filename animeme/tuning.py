@@ -292,7 +292,9 @@ def tune(prep: Prepared, lambdas=LAMBDAS, leads=LEADS, stages=STAGES,
             return refit_additive(prep, model.with_params(trial), subset)
         return model.with_params(trial)
 
-    wbase = None                       # per word fold, the fold's fit-part model at ``current``
+    # per fold of the last stage's kind ("word" or "phone"), the fold's fit-part model at
+    # ``current``: a stage of the same kind starts from them, any other stage makes them stale
+    fbases: dict[str, list[Model]] = {}
     best_lam = None
     n_steps = sum(len(v) for _, v, _ in all_stages)
     step = 0
@@ -302,10 +304,8 @@ def tune(prep: Prepared, lambdas=LAMBDAS, leads=LEADS, stages=STAGES,
                "phone" if name in MISSING_STAGES and pfolds else None)
         sfolds = folds if key == "word" else pfolds
         probe = {"contexts": ADDITIVE_PROBE} if name in ADDITIVE_STAGES else {}
-        if key == "word" and wbase is None:
-            wbase = [assemble(prep, current, subset=f, label_maps={}) for f, _, _ in folds]
-        fbase = (wbase if key == "word" else
-                 [assemble(prep, current, subset=f, label_maps={}) for f, _, _ in pfolds] if key else None)
+        if key and key not in fbases:
+            fbases = {key: [assemble(prep, current, subset=f, label_maps={}) for f, _, _ in sfolds]}
         rows = []
         for v in values:
             trial = current.replace(**{name: v})
@@ -315,7 +315,7 @@ def tune(prep: Prepared, lambdas=LAMBDAS, leads=LEADS, stages=STAGES,
             row = {"param": name, "value": v, "lam": lambdas[k], "err": scores[k]}
             wm = None
             if key:
-                wm = [remake(b, trial, f, rebuild) for (f, _, _), b in zip(sfolds, fbase)]
+                wm = [remake(b, trial, f, rebuild) for (f, _, _), b in zip(sfolds, fbases[key])]
                 per = []
                 for mf, (_, vf, _) in zip(wm, sfolds):
                     mf = _with(mf, **probe) if probe else mf
@@ -330,7 +330,7 @@ def tune(prep: Prepared, lambdas=LAMBDAS, leads=LEADS, stages=STAGES,
             row, m, wm = rows[_pick_generalising([r[0] for r in rows], key)]
         else:
             row, m, wm = min(rows, key=lambda r: r[0]["err"])
-        wbase = wm if key == "word" else None   # None after a stage not scored on the word folds
+        fbases = {key: wm} if key else {}
         current = current.replace(**{name: row["value"]})
         base, best_lam = m, row["lam"]
     closure = _tune_closure(base, prep, val, best_lam)
