@@ -177,8 +177,7 @@ def _contexts(model: Model, phones, subs: dict, method: str, inventory: str) -> 
     names = [p[0] for p in phones]
     edge = silence_unit(inventory)
     out = neighbours(names, edge)
-    skip = ({i for i, (asked, used) in subs.items() if not looks_alike(asked, used)}
-            if method == "cstv" and model.params.missing_context == "skip" else ())
+    skip = set(_near(subs)) if method == "cstv" and model.params.missing_context == "skip" else ()
     if not skip:
         return out
     keep = [i for i in range(len(names)) if i not in skip]
@@ -467,11 +466,17 @@ def _plan(model: Model, segments: Sequence, fps: float, method: str, inventory: 
     return plan
 
 
+def _near(subs: dict) -> list[int]:
+    """Positions of ``subs`` ({position: (asked, used)}) whose stand-in does not look alike
+    (``visemes.looks_alike``): the phones the missing-phone rule lets the neighbours shape."""
+    return [i for i, (asked, used) in subs.items() if not looks_alike(asked, used)]
+
+
 def _missing_scale(model: Model, subs: dict, n: int) -> np.ndarray | None:
     """(n,) factor on each phone's V: ``Params.missing_var`` for a phone whose stand-in does not
     look alike (``visemes.looks_alike``), else 1; None when no phone needs one."""
     k = float(model.params.missing_var)
-    near = [i for i, (asked, used) in subs.items() if not looks_alike(asked, used)]
+    near = _near(subs)
     if k == 1.0 or not near:
         return None
     scale = np.ones(n)
