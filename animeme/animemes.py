@@ -33,13 +33,16 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from animeme.phones import BILABIALS, phone_class
+from animeme.phones import BILABIALS, SIL, phone_class
 
 DEGREE = 5
 N_COEF = DEGREE + 1
 N_SAMPLES = 21
 GRID = 11
 ADDITIVE_RIDGE = 10.0   # default ridge of ``fit_additive`` (pseudo-occurrences per effect)
+# the neighbour-pose slopes' rows ``side:j``: the left and the right neighbour, then (models
+# since issue 11f) the phones beyond them
+SLOPE_SIDES = ("left", "right", "left2", "right2")
 POSE_RIDGE = 1e-3       # ``_pose_slopes``: share of the normal equations' diagonal added to it
 PAPER_LEVELS = ("triphone", "biphone", "phone")       # the paper's (4.3); every inventory has them
 CLASS_LEVELS = ("class-triphone", "right-biphone", "class-biphone", "class-right")   # phones only
@@ -120,6 +123,8 @@ class Occurrences:
     utt: np.ndarray         # (n,) index of the utterance each came from
     key_pose: np.ndarray | None = None   # (n, N) pose at the bilabial closure (NaN elsewhere)
     key_tau: np.ndarray | None = None    # (n,) its normalised time within the phone
+    prev2: list[str] | None = None       # the phone before ``prev`` (SIL beyond the edge)
+    next2: list[str] | None = None       # the phone after ``next``
 
 
 def sample_trajectory(W: np.ndarray, fps: float, phones: Sequence[tuple[str, float, float]],
@@ -186,6 +191,7 @@ def collect_occurrences(weights: Sequence[np.ndarray], fps: Sequence[float],
     With ``apertures`` (per utterance (T,) lip openings), bilabial closure keyposes too.
     """
     labels, prevs, nexts, coefs, poses, durs, utt = [], [], [], [], [], [], []
+    prevs2, nexts2 = [], []
     kposes, ktaus = [], []
     for u, (W, f, ph) in enumerate(zip(weights, fps, phones)):
         S = sample_trajectory(W, f, ph, lead_s)
@@ -199,12 +205,14 @@ def collect_occurrences(weights: Sequence[np.ndarray], fps: Sequence[float],
         labels += names
         prevs += ["SIL"] + names[:-1]
         nexts += names[1:] + ["SIL"]
+        prevs2 += (["SIL", "SIL"] + names)[:len(names)]
+        nexts2 += (names[2:] + ["SIL", "SIL"])[:len(names)]
         durs.append([p[2] - p[1] for p in ph])
         utt.append(np.full(len(ph), u))
     return Occurrences(labels, prevs, nexts, np.concatenate(coefs), np.concatenate(poses),
                        np.concatenate(durs).astype(np.float64), np.concatenate(utt),
                        np.concatenate(kposes) if kposes else None,
-                       np.concatenate(ktaus) if ktaus else None)
+                       np.concatenate(ktaus) if ktaus else None, prevs2, nexts2)
 
 
 class _Keyed:
@@ -235,10 +243,14 @@ class Level(_Keyed):
 class Additive:
     """The additive (factorial) animeme of a phone in a context the corpus may never have had.
 
-    ``mu(tau | prev, ph, next) = a_ph(tau) + S_l(tau) P(prev) + S_r(tau) P(next) + l_{c(prev),ph}
-    + l_{prev,ph} + r_{ph,c(next)} + r_{ph,next}`` in quintic coefficients (per basis dimension):
-    the phone's intercept; the neighbours' flat mean poses ``P`` (the inventory's flat table) times
-    slopes shared by every phone (how far a phone's ends move toward its neighbours); and a
+    ``mu(tau | prev, ph, next) = a_ph(tau) + S_l(tau) P(prev) + S_r(tau) P(next) + S_l2(tau)
+    P(prev2) + S_r2(tau) P(next2) + l_{c(prev),ph} + l_{prev,ph} + r_{ph,c(next)} + r_{ph,next}``
+    in quintic coefficients (per basis dimension): the phone's intercept; the neighbours' flat
+    mean poses ``P`` (the inventory's flat table) times slopes shared by every phone (how far a
+    phone's ends move toward its neighbours), and likewise the poses of the phones beyond them,
+    ``prev2`` before ``prev`` and ``next2`` after ``next`` (coarticulation reaches past one
+    phone: anticipatory rounding, a jaw that opens for the vowel after next; tables since issue
+    11f, older ones have the neighbours' slopes only); and a
     left- and a right-neighbour effect, each as the neighbour's articulatory class
     (``phone_class``) and as the neighbour itself, per phone by one ridge regression over all its
     occurrences (``fit_additive``), so an effect is learned from every occurrence with that
@@ -251,8 +263,9 @@ class Additive:
     left : keyed ``prev-ph`` and ``c(prev)-ph``: count, effect coefficients (var unused, zero).
     right : keyed ``ph+next`` and ``ph+c(next)``, likewise.
     slopes : rows ``left:j`` and ``right:j`` (j < N): the effect of the left (right) neighbour's
-        pose in dimension j on the coefficients of every dimension, ``S_l``, ``S_r`` (var unused);
-        None: no pose term.
+        pose in dimension j on the coefficients of every dimension, ``S_l``, ``S_r``; then (since
+        issue 11f) rows ``left2:j`` and ``right2:j``, ``S_l2``, ``S_r2`` (``SLOPE_SIDES``; var
+        unused); None: no pose term.
     """
 
     intercept: "Level"
@@ -260,17 +273,23 @@ class Additive:
     right: "Level"
     slopes: "Level | None" = None      # rows "left:j", "right:j": neighbour-pose slopes, (6, N) each
 
-    def predict(self, contexts: Sequence[tuple[str, str, str]], pose: "Flat | None" = None) -> "Level":
+    def predict(self, contexts: Sequence[tuple[str, str, str]], pose: "Flat | None" = None,
+                outer: Sequence[tuple[str, str]] | None = None) -> "Level":
         """A table with one row per ``(prev, ph, next)`` of ``contexts`` (ph in ``intercept``),
         keyed by the triphone. ``pose``: the inventory's flat table, whose mean poses the
-        neighbour-pose slopes multiply (when the tables have them)."""
+        neighbour-pose slopes multiply (when the tables have them). ``outer``: per context the
+        phones beyond its neighbours ``(prev2, next2)``, which the slopes of a model that has
+        them (rows ``left2:j``, ``right2:j``) need (None: silence beyond)."""
         ix, lx, rx = self.intercept.index(), self.left.index(), self.right.index()
         rows = [ix[ph] for _, ph, _ in contexts]
         coef = np.array(self.intercept.coef[rows], dtype=np.float64)
         if pose is not None and self.slopes is not None:
             px = pose.index()            # every unit of a request is in it (``_check_units``)
-            z = np.array([np.concatenate([pose.mean[px[prev]], pose.mean[px[nxt]]])
-                          for prev, _, nxt in contexts])                       # (L, 2N)
+            N = pose.mean.shape[1]
+            beyond = outer if outer is not None else [(SIL, SIL)] * len(contexts)
+            units = [(prev, nxt, p2, n2) for (prev, _, nxt), (p2, n2) in zip(contexts, beyond)]
+            k = len(self.slopes.keys) // N                         # 2 or 4 sides
+            z = np.array([np.concatenate([pose.mean[px[u]] for u in us[:k]]) for us in units])
             coef += np.einsum("lj,jkd->lkd", z, self.slopes.coef)
         for n, (prev, ph, nxt) in enumerate(contexts):
             for table, index, keys in (
@@ -402,7 +421,7 @@ def build_inventory(occ: Occurrences, label_map: Callable[[str], str] | None = N
     fcount = np.array([len(g) for g in groups], dtype=np.int64)
     flat = Flat(tuple(names), fcount, *_mean_var(occ.pose, groups))
     if label_map is None:
-        additive = fit_additive(ph, pv, nx, occ.coef, additive_ridge, dict(zip(flat.keys, flat.mean)))
+        additive = additive_from(occ, additive_ridge, dict(zip(flat.keys, flat.mean)))
     dmean, dvar = _mean_var(occ.duration[:, None], groups)
     keyposes = _key_levels(occ, keys, ph) if occ.key_pose is not None else None
     return Inventory(**levels, flat=flat, dur_keys=tuple(names), dur_mean=dmean[:, 0],
@@ -410,14 +429,25 @@ def build_inventory(occ: Occurrences, label_map: Callable[[str], str] | None = N
                      classes=classes, additive=additive)
 
 
+def additive_from(occ: Occurrences, ridge: float = ADDITIVE_RIDGE,
+                  pose: Mapping[str, np.ndarray] | None = None) -> Additive:
+    """``fit_additive`` on a set of phone occurrences, with the phones beyond the neighbours in
+    the pose slopes when ``occ`` has them."""
+    outer = (occ.prev2, occ.next2) if occ.prev2 is not None else None
+    return fit_additive(occ.phone, occ.prev, occ.next, occ.coef, ridge, pose, outer=outer)
+
+
 def fit_additive(phone: Sequence[str], prev: Sequence[str], nxt: Sequence[str], coef: np.ndarray,
-                 ridge: float = ADDITIVE_RIDGE, pose: Mapping[str, np.ndarray] | None = None) -> Additive:
+                 ridge: float = ADDITIVE_RIDGE, pose: Mapping[str, np.ndarray] | None = None,
+                 duration: np.ndarray | None = None,
+                 outer: tuple[Sequence[str], Sequence[str]] | None = None) -> Additive:
     """The ``Additive`` tables from occurrences (labels and (n, 6, N) quintic coefficients).
 
     With ``pose`` (unit -> (N,) mean pose, the flat table), first the neighbour-pose slopes,
     shared by every phone (``_pose_slopes``): the least squares of the occurrences'
     coefficients, centred per phone, on the left and the right neighbour's poses (all N
-    dimensions each), centred likewise. Then per phone, on what the slopes leave, the
+    dimensions each), and with ``outer`` ((prev2, next2) per occurrence) those of the phones
+    beyond them, centred likewise. Then per phone, on what the slopes leave, the
     least-squares fit by one-hot features (intercept; left neighbour's class, left neighbour;
     right neighbour's class, right neighbour) with ``ridge`` times the identity added to the
     normal equations of every feature but the intercept: ``(X^T X + ridge P) beta = X^T Y``,
@@ -429,15 +459,31 @@ def fit_additive(phone: Sequence[str], prev: Sequence[str], nxt: Sequence[str], 
     the fit without its own triphone's occurrences), since the built target stands for
     contexts the corpus never had (issue 11e: on the three word folds of the unseen split's
     training part, unseen-triphone frames 2.310/2.316/2.607 -> 2.301/2.300/2.594 mm).
+
+    ``duration`` (seconds per occurrence): every sum above (slopes, ridge fit, left-out V) weighs
+    each occurrence by its duration over its phone's mean duration, so the fit minimises the
+    error per frame, as lip-sync is judged (and tuning scores), not per occurrence, in which a
+    two-frame phone whose resampled trajectory is mostly interpolation counts as much as a long
+    vowel. Issue 11f, on the same three word folds (the build's other parameters fixed):
+    2.306/2.302/2.567 mm, with the outer slopes 2.299/2.270/2.512, with both
+    2.289/2.267/2.509 (the random validation part's error +0.02 %).
     """
     names, groups = _group(list(phone))
     N = coef.shape[2]
+    wt = np.ones(len(phone))
+    if duration is not None:               # each occurrence weighs its length, a phone's mean 1
+        d = np.asarray(duration, dtype=np.float64)
+        for g in groups:
+            m = float(d[g].mean())
+            if m > 0:
+                wt[g] = d[g] / m
     out = {"intercept": ([], [], [], []), "left": ([], [], [], []), "right": ([], [], [], [])}
     slopes = None
     if pose is not None:
-        Pl, Pr = np.array([pose[u] for u in prev]), np.array([pose[u] for u in nxt])     # (n, N)
-        slopes = _pose_slopes(coef, Pl, Pr, groups)
-        coef = coef - np.einsum("nj,jkd->nkd", np.hstack([Pl, Pr]), slopes)
+        sides = [prev, nxt] + (list(outer) if outer is not None else [])
+        Z = np.hstack([np.array([pose[u] for u in side]) for side in sides])      # (n, 2N or 4N)
+        slopes = _pose_slopes(coef, Z, groups, wt)
+        coef = coef - np.einsum("nj,jkd->nkd", Z, slopes)
     for ph, g in zip(names, groups):
         feats = [[("left", bi_key(phone_class(prev[i]), ph)), ("left", bi_key(prev[i], ph)),
                   ("right", right_key(ph, phone_class(nxt[i]))), ("right", right_key(ph, nxt[i]))]
@@ -448,39 +494,43 @@ def fit_additive(phone: Sequence[str], prev: Sequence[str], nxt: Sequence[str], 
         X[:, 0] = 1.0
         for r, row in enumerate(feats):
             X[r, [col[f] for f in row]] = 1.0
-        A = X.T @ X
+        w = wt[g]
+        A = X.T @ (w[:, None] * X)
         A[np.arange(1, A.shape[0]), np.arange(1, A.shape[0])] += ridge
         Y = coef[g].reshape(len(g), -1)
-        beta = np.linalg.lstsq(A, X.T @ Y, rcond=None)[0]
+        beta = np.linalg.lstsq(A, X.T @ (w[:, None] * Y), rcond=None)[0]
         tri = [tri_key(prev[i], ph, nxt[i]) for i in g]
         resid = np.einsum("gk,nkd->ngd", _GRID_PHI,
-                          (Y - _left_out(X, Y, beta, A, tri)).reshape(len(g), N_COEF, N))
+                          (Y - _left_out(X, Y, beta, A, tri, w)).reshape(len(g), N_COEF, N))
         beta = beta.reshape(-1, N_COEF, N)
-        _append(out["intercept"], ph, len(g), beta[0], (resid ** 2).sum(axis=0) / max(len(g) - 1, 1))
+        var = np.einsum("n,ngd->gd", w, resid ** 2) / w.sum() * len(g) / max(len(g) - 1, 1)
+        _append(out["intercept"], ph, len(g), beta[0], var)
         counts = X[:, 1:].sum(axis=0)
         for (side, key), j in col.items():
             _append(out[side], key, int(counts[j - 1]), beta[j], np.zeros((GRID, N)))
     tables = {side: Level(tuple(k), np.array(c, dtype=np.int64), np.array(m).reshape(-1, N_COEF, N),
                           np.array(v).reshape(-1, GRID, N)) for side, (k, c, m, v) in out.items()}
     if slopes is not None:
-        keys = tuple(f"{side}:{j}" for side in ("left", "right") for j in range(N))
-        tables["slopes"] = Level(keys, np.full(2 * N, len(phone), dtype=np.int64), slopes,
-                                 np.zeros((2 * N, GRID, N)))
+        keys = tuple(f"{side}:{j}" for side in SLOPE_SIDES[:len(slopes) // N] for j in range(N))
+        tables["slopes"] = Level(keys, np.full(len(keys), len(phone), dtype=np.int64), slopes,
+                                 np.zeros((len(keys), GRID, N)))
     return Additive(**tables)
 
 
 def _left_out(X: np.ndarray, Y: np.ndarray, beta: np.ndarray, A: np.ndarray,
-              keys: Sequence[str]) -> np.ndarray:
-    """(n, D) each row's prediction by the ridge fit ``beta = A^-1 X^T Y`` refitted without
-    the rows of its own key (its triphone: the rows of one key share one feature row ``x``).
+              keys: Sequence[str], w: np.ndarray | None = None) -> np.ndarray:
+    """(n, D) each row's prediction by the ridge fit ``beta = A^-1 X^T W Y`` refitted without
+    the rows of its own key (its triphone: the rows of one key share one feature row ``x``);
+    ``w``: the rows' weights (W = diag(w); None: 1).
 
-    Closed form (Sherman-Morrison): without the n_k rows of sum ``s`` the fit predicts
-    ``(x beta - h s) / (1 - n_k h)`` at ``x``, ``h = x A^-1 x``. Where that is undefined (a key
+    Closed form (Sherman-Morrison): without the rows of weight sum ``n_k`` and weighted sum ``s``
+    the fit predicts ``(x beta - h s) / (1 - n_k h)`` at ``x``, ``h = x A^-1 x``. Where that is undefined (a key
     that holds all the rows' evidence for a direction of ``A``: ``1 - n_k h`` ~ 0) the
     in-sample prediction stands. So a phone's built-target variance is what its unseen
     contexts leave, not its seen ones' scatter (which the fit has absorbed)."""
     fitted = X @ beta
     out = fitted.copy()
+    w = np.ones(len(X)) if w is None else w
     Ainv = np.linalg.pinv(A)
     rows: dict[str, list[int]] = {}
     for r, k in enumerate(keys):
@@ -488,28 +538,31 @@ def _left_out(X: np.ndarray, Y: np.ndarray, beta: np.ndarray, A: np.ndarray,
     for rr in rows.values():
         x = X[rr[0]]
         h = float(x @ Ainv @ x)
-        den = 1.0 - len(rr) * h
+        den = 1.0 - float(w[rr].sum()) * h
         if den > 1e-6:
-            out[rr] = (fitted[rr[0]] - h * Y[rr].sum(axis=0)) / den
+            out[rr] = (fitted[rr[0]] - h * (w[rr, None] * Y[rr]).sum(axis=0)) / den
     return out
 
 
-def _pose_slopes(coef: np.ndarray, Pl: np.ndarray, Pr: np.ndarray, groups) -> np.ndarray:
-    """(2N, 6, N) slopes ``S`` of ``coef[:, k, d] ~ a_ph[k, d] + sum_j S[j, k, d] z[:, j]`` with
-    ``z = [Pl, Pr]`` (the left then the right neighbour's pose, every dimension), by least
-    squares over all occurrences (the phone intercepts ``a_ph`` removed by centring every
-    variable within each phone's ``groups``); ``POSE_RIDGE`` times the diagonal of ``z^T z`` is
+def _pose_slopes(coef: np.ndarray, Z: np.ndarray, groups, w=None) -> np.ndarray:
+    """(J, 6, N) slopes ``S`` of ``coef[:, k, d] ~ a_ph[k, d] + sum_j S[j, k, d] z[:, j]`` with
+    ``z`` the rows of ``Z`` (n, J: the poses of the sides of ``SLOPE_SIDES``, every dimension,
+    side after side),
+    by least squares over all occurrences weighted by ``w`` (None: 1; the phone intercepts
+    ``a_ph`` removed by centring every variable within each phone's ``groups``, weighted
+    likewise); ``POSE_RIDGE`` times the diagonal of ``z^T z`` is
     added to it (the poses' dimensions are few and well spread: a safeguard, not a prior), and
     a tiny constant, so a dimension constant over the corpus gets slope 0."""
-    Y, L, R = coef.copy(), Pl.copy(), Pr.copy()
+    Y, Z = coef.copy(), Z.copy()
+    w = np.ones(len(Y)) if w is None else w
     for g in groups:
-        for x in (Y, L, R):
-            x[g] -= x[g].mean(axis=0)
-    Z = np.hstack([L, R])                                          # (n, 2N)
-    G = Z.T @ Z
+        for x in (Y, Z):
+            x[g] -= np.tensordot(w[g], x[g], axes=1) / w[g].sum()
+    Zw = w[:, None] * Z
+    G = Zw.T @ Z
     d = np.diag_indices_from(G)
     G[d] = G[d] * (1.0 + POSE_RIDGE) + 1e-9 * max(float(G[d].mean()), 1e-12)   # a constant channel: slope 0
-    S = np.linalg.solve(G, Z.T @ Y.reshape(len(Y), -1))            # (2N, 6N)
+    S = np.linalg.solve(G, Zw.T @ Y.reshape(len(Y), -1))           # (2N, 6N)
     return S.reshape(Z.shape[1], N_COEF, -1)
 
 

@@ -17,7 +17,7 @@ from types import MappingProxyType
 
 import numpy as np
 
-from animeme.animemes import (Occurrences, build_inventory, collect_occurrences, fit_additive,
+from animeme.animemes import (Occurrences, additive_from, build_inventory, collect_occurrences,
                               shrink_inventory)
 from animeme.avatar import AvatarLayer
 from animeme.basis import Basis, fit_weights, identity_basis, select_basis
@@ -141,8 +141,7 @@ def refit_additive(prep: Prepared, model: Model, subset: Sequence[int] | None = 
     idx = range(len(prep.W)) if subset is None else list(subset)
     occ = _occurrences(prep, idx, model.params.av_lead_s)
     inv = model.inventories["phones"]
-    additive = fit_additive(occ.phone, occ.prev, occ.next, occ.coef, model.params.additive_ridge,
-                            dict(zip(inv.flat.keys, inv.flat.mean)))
+    additive = additive_from(occ, model.params.additive_ridge, dict(zip(inv.flat.keys, inv.flat.mean)))
     inventories = {**model.inventories, "phones": dataclasses.replace(inv, additive=additive)}
     return dataclasses.replace(model, inventories=MappingProxyType(inventories))
 

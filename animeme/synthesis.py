@@ -21,7 +21,8 @@ Decisions the paper leaves open, fixed here:
   ``contexts`` is not ``"paper"`` consults the class levels of ``animeme.animemes.CONTEXTS``
   in between (``class-triphone`` before the left biphone, ``class-biphone`` after it), or the
   ``additive`` level, whose targets are built per request for the contexts that need them
-  (``animemes.Additive.predict``, V times ``additive_var``, the mean moved toward the paper
+  (``animemes.Additive.predict``, from the phone's neighbours and the phones beyond them,
+  V times ``additive_var``, the mean moved toward the paper
   rule's biphone/phone target by ``additive_blend``). citv takes the phone's,
   flat its constant mean/variance (Ezzat's MMM). ``dominance`` is a Cohen-Massaro blend of
   the flat targets (no solve). The level used is returned per phone.
@@ -169,29 +170,34 @@ def context_levels(model: Model, inventory: str) -> tuple[str, ...]:
     return levels if all(lv in tables for lv in levels) else PAPER_LEVELS
 
 
-def _contexts(model: Model, phones, subs: dict, method: str, inventory: str) -> list[tuple[str, str, str]]:
-    """``(prev, unit, next)`` per phone (silence pads both ends). With cstv and
-    ``missing_context = "skip"``, a phone standing in for one it does not look like (the
+def _contexts(model: Model, phones, subs: dict, method: str,
+              inventory: str) -> tuple[list[tuple[str, str, str]], list[tuple[str, str]]]:
+    """``(prev, unit, next)`` per phone (silence pads both ends), and the phones beyond those
+    neighbours ``(prev2, next2)`` (the additive level's outer pose slopes read them). With cstv
+    and ``missing_context = "skip"``, a phone standing in for one it does not look like (the
     phones ``_missing_scale`` lets the neighbours shape) is no one's context: its neighbours
     see each other across it."""
     names = [p[0] for p in phones]
     edge = silence_unit(inventory)
-    out = neighbours(names, edge)
     skip = set(_near(subs)) if method == "cstv" and model.params.missing_context == "skip" else ()
-    if not skip:
-        return out
     keep = [i for i in range(len(names)) if i not in skip]
+    ctx, outer = [], []
     for i in range(len(names)):
         k, j = bisect.bisect_left(keep, i), bisect.bisect_right(keep, i)   # kept: [..k) < i < [j..
-        out[i] = (names[keep[k - 1]] if k > 0 else edge, names[i], names[keep[j]] if j < len(keep) else edge)
-    return out
+        side = [keep[k - 2] if k > 1 else None, keep[k - 1] if k > 0 else None,
+                keep[j] if j < len(keep) else None, keep[j + 1] if j + 1 < len(keep) else None]
+        p2, p1, n1, n2 = (edge if q is None else names[q] for q in side)
+        ctx.append((p1, names[i], n1))
+        outer.append((p2, n2))
+    return ctx, outer
 
 
-def _choose(model: Model, phones, method: str, inventory: str, contexts=None):
+def _choose(model: Model, phones, method: str, inventory: str, contexts=None, outer=None):
     """Per phone: (level name, table, row) by the context rule ``animemes.fallback``.
 
-    ``contexts``: per phone (prev, unit, next) (``_contexts``; default its neighbours). Each
-    distinct context (the phone alone for citv) is looked up once.
+    ``contexts``: per phone (prev, unit, next) (``_contexts``; default its neighbours), and
+    ``outer`` the phones beyond them (``_contexts``; default silence), which only an additive
+    target reads. Each distinct context (the phone alone for citv) is looked up once.
     """
     inv = model.inventories[inventory]
     names = [p[0] for p in phones]
@@ -212,19 +218,21 @@ def _choose(model: Model, phones, method: str, inventory: str, contexts=None):
             level, row = fallback(tables, context_keys(*ctx), min_count, levels)
             pick = seen[key] = (level, tables[level], row)
         picks.append(pick)
-    additive = [ctx for ctx, pick in seen.items() if pick[0] == "additive"]
-    if additive:                       # one table of this request's additive targets
-        table = inv.additive.predict(additive, inv.flat)
+    add = [n for n, pick in enumerate(picks) if pick[0] == "additive"]
+    if add:                            # one table of this request's additive targets
+        beyond = outer if outer is not None else [(SIL, SIL)] * len(ctxs)
+        rows = {k: r for r, k in enumerate(dict.fromkeys((ctxs[n], beyond[n]) for n in add))}
+        table = inv.additive.predict([c for c, _ in rows], inv.flat, [o for _, o in rows])
         w = float(model.params.additive_blend)
         coef = table.coef
         if w != 1.0:                   # toward the paper rule's target below the triphone
             coef = coef.copy()
-            for r, ctx in enumerate(additive):
+            for (ctx, _), r in rows.items():
                 level, row = fallback(tables, context_keys(*ctx), min_count, ("biphone", "phone"))
                 coef[r] = w * coef[r] + (1.0 - w) * tables[level].coef[row]
         table = replace(table, coef=coef, var=table.var * float(model.params.additive_var))
-        rows = {ctx: ("additive", table, r) for r, ctx in enumerate(additive)}
-        picks = [rows.get(ctx, pick) for ctx, pick in zip(ctxs, picks)]
+        for n in add:
+            picks[n] = ("additive", table, rows[(ctxs[n], beyond[n])])
     return picks
 
 
@@ -452,8 +460,8 @@ def _plan(model: Model, segments: Sequence, fps: float, method: str, inventory: 
     J = max(2, int(np.ceil(max(duration, t_out[-1]) * rate - 1e-9)) + 1)
     t = np.arange(J) / rate
     lead = float(model.params.av_lead_s)
-    contexts = _contexts(model, phones, subs, method, inventory)
-    picks = _choose(model, phones, method, inventory, contexts)
+    contexts, outer = _contexts(model, phones, subs, method, inventory)
+    picks = _choose(model, phones, method, inventory, contexts, outer)
     plan = _Plan(phones, subs, picks, t, t_out, _resampler(t, t_out), rate, float(duration))
     if method == "dominance":
         plan.y = _dominance(model, phones, picks, t_out, lead)

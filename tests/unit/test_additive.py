@@ -89,19 +89,63 @@ def test_neighbour_pose_slopes_are_recovered_and_move_a_never_seen_neighbour() -
     np.testing.assert_allclose(got, want, rtol=0, atol=0.02 * np.abs(want).max())
 
 
+def test_the_phones_beyond_the_neighbours_get_slopes_of_their_own() -> None:
+    """Plant ``coef = a_ph + S [P(prev), P(next), P(prev2), P(next2)]``: with the outer phones
+    the fit recovers all four slopes and predicts a new five-phone context; without them (the
+    tables before issue 11f) the slopes have the two neighbours' rows only and ``predict``
+    reads no outer phone."""
+    units = [f"X{k}" for k in range(8)]
+    pose = {u: rng.normal(size=N) for u in units}
+    a = {ph: rng.normal(size=(N_COEF, N)) for ph in ("AA", "IY", "UW")}
+    S = rng.normal(size=(4 * N, N_COEF, N))
+    ph, sides, coef = [], ([], [], [], []), []
+    for i in range(400):
+        p = ("AA", "IY", "UW")[i % 3]
+        ctx = [units[k] for k in rng.integers(0, 8, size=4)]        # prev, next, prev2, next2
+        for lst, u in zip(sides, ctx):
+            lst.append(u)
+        ph.append(p)
+        coef.append(a[p] + np.einsum("j,jkd->kd", np.concatenate([pose[u] for u in ctx]), S))
+    prev, nxt, prev2, next2 = sides
+    add = fit_additive(ph, prev, nxt, np.array(coef), ridge=1e9, pose=pose, outer=(prev2, next2))
+    assert add.slopes.keys[-1] == f"right2:{N - 1}" and len(add.slopes.keys) == 4 * N
+    flat = Flat(tuple(units), np.ones(8, dtype=np.int64), np.array([pose[u] for u in units]), np.zeros((8, N)))
+    got = add.predict([("X6", "AA", "X1")], flat, [("X3", "X7")]).coef[0]
+    want = a["AA"] + np.einsum("j,jkd->kd", np.concatenate([pose[u] for u in ("X6", "X1", "X3", "X7")]), S)
+    np.testing.assert_allclose(got, want, rtol=0, atol=0.005 * np.abs(want).max())   # POSE_RIDGE's bias
+    old = fit_additive(ph, prev, nxt, np.array(coef), ridge=1e9, pose=pose)
+    assert len(old.slopes.keys) == 2 * N
+    np.testing.assert_array_equal(old.predict([("X6", "AA", "X1")], flat, [("X3", "X7")]).coef,
+                                  old.predict([("X6", "AA", "X1")], flat, [("X0", "X2")]).coef)
+
+
+def test_each_occurrence_weighs_its_duration() -> None:
+    """A phone's intercept (a huge ridge: no neighbour effect) is its occurrences' mean weighted
+    by their durations, and the left-out V the duration-weighted squared deviation."""
+    ph, prev, nxt, coef = _occurrences(noise=1.0)
+    dur = rng.uniform(0.03, 0.3, size=len(ph))
+    add = fit_additive(ph, prev, nxt, coef, ridge=1e12, duration=dur)
+    want = np.einsum("n,nkd->kd", dur, coef) / dur.sum()
+    np.testing.assert_allclose(add.intercept.coef[0], want, atol=1e-6)
+    assert not np.allclose(add.intercept.coef[0], coef.mean(axis=0), atol=1e-3)
+    np.testing.assert_allclose(fit_additive(ph, prev, nxt, coef, ridge=1e12).intercept.coef[0],
+                               coef.mean(axis=0), atol=1e-6)
+
+
 def test_synthesis_names_the_additive_level_and_follows_its_target(synthetic_model) -> None:
     inv = synthetic_model.inventories["phones"]
     tri = inv.triphone.index()
     units = [u for u in inv.units if u not in ("SIL", "SP")]
     ctx = next((a, b, c) for a in units for b in units for c in units
                if f"{a}-{b}+{c}" not in tri)
-    segs = [Segment(p, 0.5 * i, 0.5 * (i + 1)) for i, p in enumerate(ctx)]
+    outer = (units[0], units[1])                   # the phones beyond the neighbours
+    segs = [Segment(p, 0.5 * i, 0.5 * (i + 1)) for i, p in enumerate((outer[0],) + ctx + (outer[1],))]
     p = synthetic_model.params.replace(lam={"cstv": 0.0}, closure_weight=0.0, av_lead_s=0.0,
                                        contexts="additive")
     m = synthetic_model.with_params(p)
     r = synthesize(m, segs, fps=60)
-    assert r.segments[1]["context"] == "additive"
-    assert synthesize(m.with_params(p.replace(contexts="paper")), segs, fps=60).segments[1]["context"] != "additive"
+    assert r.segments[2]["context"] == "additive"
+    assert synthesize(m.with_params(p.replace(contexts="paper")), segs, fps=60).segments[2]["context"] != "additive"
     # the target: intercept + the stored effects of the two neighbours (and of their classes)
     from animeme.phones import phone_class
     add = inv.additive
@@ -109,7 +153,8 @@ def test_synthesis_names_the_additive_level_and_follows_its_target(synthetic_mod
     coef = add.intercept.coef[row].copy()
     fx = inv.flat.index()
     sx = add.slopes.index()
-    for side, nb in (("left", ctx[0]), ("right", ctx[2])):           # the neighbours' poses
+    # the neighbours' poses, and those of the phones beyond them
+    for side, nb in (("left", ctx[0]), ("right", ctx[2]), ("left2", outer[0]), ("right2", outer[1])):
         for j, p_j in enumerate(inv.flat.mean[fx[nb]]):
             coef += add.slopes.coef[sx[f"{side}:{j}"]] * p_j
     for table, keys in ((add.left, (f"{ctx[0]}-{ctx[1]}", f"{phone_class(ctx[0])}-{ctx[1]}")),
@@ -117,8 +162,8 @@ def test_synthesis_names_the_additive_level_and_follows_its_target(synthetic_mod
         for k in keys:
             if k in table.index():
                 coef += table.coef[table.index()[k]]
-    sel = np.flatnonzero((r.times > 0.55) & (r.times < 0.95))
-    tau = (r.times[sel] - 0.5) / 0.5
+    sel = np.flatnonzero((r.times > 1.05) & (r.times < 1.45))
+    tau = (r.times[sel] - 1.0) / 0.5
     mu = np.stack([np.polynomial.polynomial.polyval(tau, coef[:, d]) for d in range(coef.shape[1])], axis=1)
     np.testing.assert_allclose(r.weights[sel], np.clip(mu, m.lower, m.upper), atol=1e-6)
 
@@ -265,7 +310,8 @@ def test_additive_blend_moves_the_built_target_toward_the_paper_rule(synthetic_m
     tri = inv.triphone.index()
     units = [u for u in inv.units if u not in ("SIL", "SP")]
     ctx = next((a, b, c) for a in units for b in units for c in units if f"{a}-{b}+{c}" not in tri)
-    segs = [Segment(p, 0.5 * i, 0.5 * (i + 1)) for i, p in enumerate(ctx)]
+    outer = (units[0], units[1])                   # the phones beyond the neighbours
+    segs = [Segment(p, 0.5 * i, 0.5 * (i + 1)) for i, p in enumerate((outer[0],) + ctx + (outer[1],))]
     p = synthetic_model.params.replace(lam={"cstv": 0.0}, closure_weight=0.0, av_lead_s=0.0,
                                        contexts="additive")
     m = synthetic_model.with_params(p)
