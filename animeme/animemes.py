@@ -431,10 +431,10 @@ def build_inventory(occ: Occurrences, label_map: Callable[[str], str] | None = N
 
 def additive_from(occ: Occurrences, ridge: float = ADDITIVE_RIDGE,
                   pose: Mapping[str, np.ndarray] | None = None) -> Additive:
-    """``fit_additive`` on a set of phone occurrences, with the phones beyond the neighbours in
-    the pose slopes when ``occ`` has them."""
+    """``fit_additive`` on a set of phone occurrences: each weighted by its duration, and the
+    phones beyond the neighbours in the pose slopes when ``occ`` has them."""
     outer = (occ.prev2, occ.next2) if occ.prev2 is not None else None
-    return fit_additive(occ.phone, occ.prev, occ.next, occ.coef, ridge, pose, outer=outer)
+    return fit_additive(occ.phone, occ.prev, occ.next, occ.coef, ridge, pose, occ.duration, outer)
 
 
 def fit_additive(phone: Sequence[str], prev: Sequence[str], nxt: Sequence[str], coef: np.ndarray,

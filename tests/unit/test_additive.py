@@ -328,3 +328,24 @@ def test_additive_blend_moves_the_built_target_toward_the_paper_rule(synthetic_m
     d = p.to_dict()
     d.pop("additive_blend")
     assert Params.from_dict(d).additive_blend == 1.0
+
+
+def test_the_build_weighs_occurrences_by_duration_and_reads_the_outer_phones(synthetic_train) -> None:
+    """``additive_from`` (what ``assemble`` and the tuning's refit call) is ``fit_additive``
+    with the occurrences' durations and their phones beyond the neighbours."""
+    from animeme.animemes import additive_from, collect_occurrences
+
+    utts = synthetic_train.utterances[:40]
+    rng_w = np.random.default_rng(0)
+    W = [rng_w.normal(size=(u.n_frames, 3)) for u in utts]
+    occ = collect_occurrences(W, [u.fps for u in utts], [u.phones for u in utts])
+    names = [p[0] for p in utts[0].phones]
+    assert occ.prev2[:3] == ["SIL", "SIL", names[0]] and occ.next2[:2] == names[2:4]
+    pose = {u: rng_w.normal(size=3) for u in set(occ.phone) | {"SIL"}}
+    got = additive_from(occ, 10.0, pose)
+    plain = fit_additive(occ.phone, occ.prev, occ.next, occ.coef, 10.0, pose, outer=(occ.prev2, occ.next2))
+    want = fit_additive(occ.phone, occ.prev, occ.next, occ.coef, 10.0, pose, np.array(occ.duration),
+                        (occ.prev2, occ.next2))
+    np.testing.assert_array_equal(got.intercept.coef, want.intercept.coef)
+    np.testing.assert_array_equal(got.slopes.coef, want.slopes.coef)
+    assert not np.allclose(got.intercept.coef, plain.intercept.coef)
