@@ -287,9 +287,10 @@ class Additive:
             px = pose.index()            # every unit of a request is in it (``_check_units``)
             N = pose.mean.shape[1]
             beyond = outer if outer is not None else [(SIL, SIL)] * len(contexts)
-            units = [(prev, nxt, p2, n2) for (prev, _, nxt), (p2, n2) in zip(contexts, beyond)]
             k = len(self.slopes.keys) // N                         # 2 or 4 sides
-            z = np.array([np.concatenate([pose.mean[px[u]] for u in us[:k]]) for us in units])
+            at = np.array([[px[u] for u in (prev, nxt, p2, n2)[:k]]
+                           for (prev, _, nxt), (p2, n2) in zip(contexts, beyond)], dtype=np.intp)
+            z = pose.mean[at].reshape(len(contexts), k * N)                 # (L, kN) side after side
             coef += np.einsum("lj,jkd->lkd", z, self.slopes.coef)
         for n, (prev, ph, nxt) in enumerate(contexts):
             for table, index, keys in (

@@ -46,7 +46,6 @@ banded solve (``bench/synthesis.py`` prints its share).
 
 from __future__ import annotations
 
-import bisect
 
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
@@ -181,14 +180,12 @@ def _contexts(model: Model, phones, subs: dict, method: str,
     edge = silence_unit(inventory)
     skip = set(_near(subs)) if method == "cstv" and model.params.missing_context == "skip" else ()
     keep = [i for i in range(len(names)) if i not in skip]
-    ctx, outer = [], []
-    for i in range(len(names)):
-        k, j = bisect.bisect_left(keep, i), bisect.bisect_right(keep, i)   # kept: [..k) < i < [j..
-        side = [keep[k - 2] if k > 1 else None, keep[k - 1] if k > 0 else None,
-                keep[j] if j < len(keep) else None, keep[j + 1] if j + 1 < len(keep) else None]
-        p2, p1, n1, n2 = (edge if q is None else names[q] for q in side)
-        ctx.append((p1, names[i], n1))
-        outer.append((p2, n2))
+    pad = [edge, edge] + [names[i] for i in keep] + [edge, edge]
+    at = np.arange(len(names))
+    before = np.searchsorted(keep, at, side="left").tolist()     # kept phones before i
+    after = np.searchsorted(keep, at, side="right").tolist()     # index in keep of the first after i
+    ctx = [(pad[k + 1], ph, pad[j + 2]) for ph, k, j in zip(names, before, after)]
+    outer = [(pad[k], pad[j + 3]) for k, j in zip(before, after)]
     return ctx, outer
 
 
