@@ -40,9 +40,12 @@ N_COEF = DEGREE + 1
 N_SAMPLES = 21
 GRID = 11
 ADDITIVE_RIDGE = 10.0   # default ridge of ``fit_additive`` (pseudo-occurrences per effect)
+# How many phones beyond each neighbour the additive level's pose slopes read (issue 11f):
+# ``prev2 .. prev{1+OUTER_DEPTH}`` before the left neighbour, ``next2 ..`` after the right one.
+OUTER_DEPTH = 2
 # the neighbour-pose slopes' rows ``side:j``: the left and the right neighbour, then (models
-# since issue 11f) the phones beyond them
-SLOPE_SIDES = ("left", "right", "left2", "right2")
+# since issue 11f) the phones beyond them, nearest first (a model has a prefix of these)
+SLOPE_SIDES = ("left", "right") + tuple(f"{side}{d}" for d in range(2, 6) for side in ("left", "right"))
 POSE_RIDGE = 1e-3       # ``_pose_slopes``: share of the normal equations' diagonal added to it
 PAPER_LEVELS = ("triphone", "biphone", "phone")       # the paper's (4.3); every inventory has them
 CLASS_LEVELS = ("class-triphone", "right-biphone", "class-biphone", "class-right")   # phones only
@@ -123,8 +126,9 @@ class Occurrences:
     utt: np.ndarray         # (n,) index of the utterance each came from
     key_pose: np.ndarray | None = None   # (n, N) pose at the bilabial closure (NaN elsewhere)
     key_tau: np.ndarray | None = None    # (n,) its normalised time within the phone
-    prev2: list[str] | None = None       # the phone before ``prev`` (SIL beyond the edge)
-    next2: list[str] | None = None       # the phone after ``next``
+    # the phones beyond the neighbours, one list per side of ``SLOPE_SIDES[2:]`` (prev2, next2,
+    # prev3, ...; SIL beyond the edge), ``OUTER_DEPTH`` each way
+    beyond: tuple[list[str], ...] | None = None
 
 
 def sample_trajectory(W: np.ndarray, fps: float, phones: Sequence[tuple[str, float, float]],
@@ -191,7 +195,7 @@ def collect_occurrences(weights: Sequence[np.ndarray], fps: Sequence[float],
     With ``apertures`` (per utterance (T,) lip openings), bilabial closure keyposes too.
     """
     labels, prevs, nexts, coefs, poses, durs, utt = [], [], [], [], [], [], []
-    prevs2, nexts2 = [], []
+    beyond: list[list[str]] = [[] for _ in range(2 * OUTER_DEPTH)]
     kposes, ktaus = [], []
     for u, (W, f, ph) in enumerate(zip(weights, fps, phones)):
         S = sample_trajectory(W, f, ph, lead_s)
@@ -205,14 +209,15 @@ def collect_occurrences(weights: Sequence[np.ndarray], fps: Sequence[float],
         labels += names
         prevs += ["SIL"] + names[:-1]
         nexts += names[1:] + ["SIL"]
-        prevs2 += (["SIL", "SIL"] + names)[:len(names)]
-        nexts2 += (names[2:] + ["SIL", "SIL"])[:len(names)]
+        for d in range(2, 2 + OUTER_DEPTH):
+            beyond[2 * d - 4] += (["SIL"] * d + names)[:len(names)]
+            beyond[2 * d - 3] += (names[d:] + ["SIL"] * d)[:len(names)]
         durs.append([p[2] - p[1] for p in ph])
         utt.append(np.full(len(ph), u))
     return Occurrences(labels, prevs, nexts, np.concatenate(coefs), np.concatenate(poses),
                        np.concatenate(durs).astype(np.float64), np.concatenate(utt),
                        np.concatenate(kposes) if kposes else None,
-                       np.concatenate(ktaus) if ktaus else None, prevs2, nexts2)
+                       np.concatenate(ktaus) if ktaus else None, tuple(beyond))
 
 
 class _Keyed:
@@ -243,12 +248,13 @@ class Level(_Keyed):
 class Additive:
     """The additive (factorial) animeme of a phone in a context the corpus may never have had.
 
-    ``mu(tau | prev, ph, next) = a_ph(tau) + S_l(tau) P(prev) + S_r(tau) P(next) + S_l2(tau)
-    P(prev2) + S_r2(tau) P(next2) + l_{c(prev),ph} + l_{prev,ph} + r_{ph,c(next)} + r_{ph,next}``
+    ``mu(tau | prev, ph, next) = a_ph(tau) + S_l(tau) P(prev) + S_r(tau) P(next) + sum_d (S_ld(tau)
+    P(prev_d) + S_rd(tau) P(next_d)) + l_{c(prev),ph} + l_{prev,ph} + r_{ph,c(next)} + r_{ph,next}``
     in quintic coefficients (per basis dimension): the phone's intercept; the neighbours' flat
     mean poses ``P`` (the inventory's flat table) times slopes shared by every phone (how far a
     phone's ends move toward its neighbours), and likewise the poses of the phones beyond them,
-    ``prev2`` before ``prev`` and ``next2`` after ``next`` (coarticulation reaches past one
+    ``prev_d`` d phones before and ``next_d`` d phones after (d = 2 .. 1 + ``OUTER_DEPTH``;
+    coarticulation reaches past one
     phone: anticipatory rounding, a jaw that opens for the vowel after next; tables since issue
     11f, older ones have the neighbours' slopes only); and a
     left- and a right-neighbour effect, each as the neighbour's articulatory class
@@ -264,7 +270,7 @@ class Additive:
     right : keyed ``ph+next`` and ``ph+c(next)``, likewise.
     slopes : rows ``left:j`` and ``right:j`` (j < N): the effect of the left (right) neighbour's
         pose in dimension j on the coefficients of every dimension, ``S_l``, ``S_r``; then (since
-        issue 11f) rows ``left2:j`` and ``right2:j``, ``S_l2``, ``S_r2`` (``SLOPE_SIDES``; var
+        issue 11f) rows ``left2:j``, ``right2:j``, ``left3:j``, ... (``SLOPE_SIDES``; var
         unused); None: no pose term.
     """
 
@@ -274,22 +280,22 @@ class Additive:
     slopes: "Level | None" = None      # rows "left:j", "right:j": neighbour-pose slopes, (6, N) each
 
     def predict(self, contexts: Sequence[tuple[str, str, str]], pose: "Flat | None" = None,
-                outer: Sequence[tuple[str, str]] | None = None) -> "Level":
+                outer: Sequence[tuple[str, ...]] | None = None) -> "Level":
         """A table with one row per ``(prev, ph, next)`` of ``contexts`` (ph in ``intercept``),
         keyed by the triphone. ``pose``: the inventory's flat table, whose mean poses the
         neighbour-pose slopes multiply (when the tables have them). ``outer``: per context the
-        phones beyond its neighbours ``(prev2, next2)``, which the slopes of a model that has
-        them (rows ``left2:j``, ``right2:j``) need (None: silence beyond)."""
+        phones beyond its neighbours in ``SLOPE_SIDES[2:]``'s order ``(prev2, next2, prev3,
+        ...)``, as many as the slopes of the model have sides (None: silence beyond)."""
         ix, lx, rx = self.intercept.index(), self.left.index(), self.right.index()
         rows = [ix[ph] for _, ph, _ in contexts]
         coef = np.array(self.intercept.coef[rows], dtype=np.float64)
         if pose is not None and self.slopes is not None:
             px = pose.index()            # every unit of a request is in it (``_check_units``)
             N = pose.mean.shape[1]
-            beyond = outer if outer is not None else [(SIL, SIL)] * len(contexts)
-            k = len(self.slopes.keys) // N                         # 2 or 4 sides
-            at = np.array([[px[u] for u in (prev, nxt, p2, n2)[:k]]
-                           for (prev, _, nxt), (p2, n2) in zip(contexts, beyond)], dtype=np.intp)
+            k = len(self.slopes.keys) // N                         # sides: 2, 4, 6, ...
+            beyond = outer if outer is not None else [(SIL,) * (k - 2)] * len(contexts)
+            at = np.array([[px[u] for u in (prev, nxt) + tuple(far[:k - 2])]
+                           for (prev, _, nxt), far in zip(contexts, beyond)], dtype=np.intp)
             z = pose.mean[at].reshape(len(contexts), k * N)                 # (L, kN) side after side
             coef += np.einsum("lj,jkd->lkd", z, self.slopes.coef)
         for n, (prev, ph, nxt) in enumerate(contexts):
@@ -434,21 +440,20 @@ def additive_from(occ: Occurrences, ridge: float = ADDITIVE_RIDGE,
                   pose: Mapping[str, np.ndarray] | None = None) -> Additive:
     """``fit_additive`` on a set of phone occurrences: each weighted by its duration, and the
     phones beyond the neighbours in the pose slopes when ``occ`` has them."""
-    outer = (occ.prev2, occ.next2) if occ.prev2 is not None else None
-    return fit_additive(occ.phone, occ.prev, occ.next, occ.coef, ridge, pose, occ.duration, outer)
+    return fit_additive(occ.phone, occ.prev, occ.next, occ.coef, ridge, pose, occ.duration, occ.beyond)
 
 
 def fit_additive(phone: Sequence[str], prev: Sequence[str], nxt: Sequence[str], coef: np.ndarray,
                  ridge: float = ADDITIVE_RIDGE, pose: Mapping[str, np.ndarray] | None = None,
                  duration: np.ndarray | None = None,
-                 outer: tuple[Sequence[str], Sequence[str]] | None = None) -> Additive:
+                 outer: Sequence[Sequence[str]] | None = None) -> Additive:
     """The ``Additive`` tables from occurrences (labels and (n, 6, N) quintic coefficients).
 
     With ``pose`` (unit -> (N,) mean pose, the flat table), first the neighbour-pose slopes,
     shared by every phone (``_pose_slopes``): the least squares of the occurrences'
     coefficients, centred per phone, on the left and the right neighbour's poses (all N
-    dimensions each), and with ``outer`` ((prev2, next2) per occurrence) those of the phones
-    beyond them, centred likewise. Then per phone, on what the slopes leave, the
+    dimensions each), and with ``outer`` (one sequence per side of ``SLOPE_SIDES[2:]``, prev2,
+    next2, ...: per occurrence that phone) those of the phones beyond them, centred likewise. Then per phone, on what the slopes leave, the
     least-squares fit by one-hot features (intercept; left neighbour's class, left neighbour;
     right neighbour's class, right neighbour) with ``ridge`` times the identity added to the
     normal equations of every feature but the intercept: ``(X^T X + ridge P) beta = X^T Y``,
@@ -466,8 +471,9 @@ def fit_additive(phone: Sequence[str], prev: Sequence[str], nxt: Sequence[str], 
     error per frame, as lip-sync is judged (and tuning scores), not per occurrence, in which a
     two-frame phone whose resampled trajectory is mostly interpolation counts as much as a long
     vowel. Issue 11f, on the same three word folds (the build's other parameters fixed):
-    2.306/2.302/2.567 mm, with the outer slopes 2.299/2.270/2.512, with both
-    2.289/2.267/2.509 (the random validation part's error +0.02 %).
+    2.306/2.302/2.567 mm, with the durations 2.293/2.297/2.562, with them and the slopes of the
+    phone beyond each neighbour 2.289/2.267/2.509; the depth ``OUTER_DEPTH`` likewise
+    (docs/method.md).
     """
     names, groups = _group(list(phone))
     N = coef.shape[2]

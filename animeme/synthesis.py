@@ -53,7 +53,8 @@ from functools import cached_property
 
 import numpy as np
 
-from animeme.animemes import CONTEXTS, GRID, N_COEF, PAPER_LEVELS, context_keys, fallback, neighbours
+from animeme.animemes import (CONTEXTS, GRID, N_COEF, OUTER_DEPTH, PAPER_LEVELS, context_keys, fallback,
+                              neighbours)
 from animeme.errors import InvalidInput
 from animeme.model import Model
 from animeme.params import FPS_MAX, LAM_MAX, METHODS
@@ -172,7 +173,8 @@ def context_levels(model: Model, inventory: str) -> tuple[str, ...]:
 def _contexts(model: Model, phones, subs: dict, method: str,
               inventory: str) -> tuple[list[tuple[str, str, str]], list[tuple[str, str]]]:
     """``(prev, unit, next)`` per phone (silence pads both ends), and the phones beyond those
-    neighbours ``(prev2, next2)`` (the additive level's outer pose slopes read them). With cstv
+    neighbours ``(prev2, next2, prev3, ...)``, ``animemes.OUTER_DEPTH`` each way (the additive
+    level's outer pose slopes read them). With cstv
     and ``missing_context = "skip"``, a phone standing in for one it does not look like (the
     phones ``_missing_scale`` lets the neighbours shape) is no one's context: its neighbours
     see each other across it."""
@@ -180,12 +182,14 @@ def _contexts(model: Model, phones, subs: dict, method: str,
     edge = silence_unit(inventory)
     skip = set(_near(subs)) if method == "cstv" and model.params.missing_context == "skip" else ()
     keep = [i for i in range(len(names)) if i not in skip]
-    pad = [edge, edge] + [names[i] for i in keep] + [edge, edge]
+    D = OUTER_DEPTH
+    pad = [edge] * (D + 1) + [names[i] for i in keep] + [edge] * (D + 1)   # kept m at m + D + 1
     at = np.arange(len(names))
     before = np.searchsorted(keep, at, side="left").tolist()     # kept phones before i
     after = np.searchsorted(keep, at, side="right").tolist()     # index in keep of the first after i
-    ctx = [(pad[k + 1], ph, pad[j + 2]) for ph, k, j in zip(names, before, after)]
-    outer = [(pad[k], pad[j + 3]) for k, j in zip(before, after)]
+    ctx = [(pad[k + D], ph, pad[j + D + 1]) for ph, k, j in zip(names, before, after)]
+    outer = [tuple(q for d in range(2, D + 2) for q in (pad[k - d + D + 1], pad[j + d + D]))
+             for k, j in zip(before, after)]
     return ctx, outer
 
 
@@ -217,7 +221,7 @@ def _choose(model: Model, phones, method: str, inventory: str, contexts=None, ou
         picks.append(pick)
     add = [n for n, pick in enumerate(picks) if pick[0] == "additive"]
     if add:                            # one table of this request's additive targets
-        beyond = outer if outer is not None else [(SIL, SIL)] * len(ctxs)
+        beyond = outer if outer is not None else [(SIL,) * (2 * OUTER_DEPTH)] * len(ctxs)
         rows = {k: r for r, k in enumerate(dict.fromkeys((ctxs[n], beyond[n]) for n in add))}
         table = inv.additive.predict([c for c, _ in rows], inv.flat, [o for _, o in rows])
         w = float(model.params.additive_blend)

@@ -154,7 +154,8 @@ def test_synthesis_names_the_additive_level_and_follows_its_target(synthetic_mod
     fx = inv.flat.index()
     sx = add.slopes.index()
     # the neighbours' poses, and those of the phones beyond them
-    for side, nb in (("left", ctx[0]), ("right", ctx[2]), ("left2", outer[0]), ("right2", outer[1])):
+    for side, nb in (("left", ctx[0]), ("right", ctx[2]), ("left2", outer[0]), ("right2", outer[1]),
+                     ("left3", "SIL"), ("right3", "SIL")):      # three beyond: the edges' silence
         for j, p_j in enumerate(inv.flat.mean[fx[nb]]):
             coef += add.slopes.coef[sx[f"{side}:{j}"]] * p_j
     for table, keys in ((add.left, (f"{ctx[0]}-{ctx[1]}", f"{phone_class(ctx[0])}-{ctx[1]}")),
@@ -340,12 +341,15 @@ def test_the_build_weighs_occurrences_by_duration_and_reads_the_outer_phones(syn
     W = [rng_w.normal(size=(u.n_frames, 3)) for u in utts]
     occ = collect_occurrences(W, [u.fps for u in utts], [u.phones for u in utts])
     names = [p[0] for p in utts[0].phones]
-    assert occ.prev2[:3] == ["SIL", "SIL", names[0]] and occ.next2[:2] == names[2:4]
+    prev2, next2, prev3, next3 = occ.beyond                     # OUTER_DEPTH 2
+    assert prev2[:3] == ["SIL", "SIL", names[0]] and next2[:2] == names[2:4]
+    assert prev3[:4] == ["SIL", "SIL", "SIL", names[0]] and next3[:2] == names[3:5]
     pose = {u: rng_w.normal(size=3) for u in set(occ.phone) | {"SIL"}}
     got = additive_from(occ, 10.0, pose)
-    plain = fit_additive(occ.phone, occ.prev, occ.next, occ.coef, 10.0, pose, outer=(occ.prev2, occ.next2))
+    plain = fit_additive(occ.phone, occ.prev, occ.next, occ.coef, 10.0, pose, outer=occ.beyond)
     want = fit_additive(occ.phone, occ.prev, occ.next, occ.coef, 10.0, pose, np.array(occ.duration),
-                        (occ.prev2, occ.next2))
+                        occ.beyond)
     np.testing.assert_array_equal(got.intercept.coef, want.intercept.coef)
     np.testing.assert_array_equal(got.slopes.coef, want.slopes.coef)
+    assert len(got.slopes.keys) == 6 * 3 and got.slopes.keys[-1] == "right3:2"
     assert not np.allclose(got.intercept.coef, plain.intercept.coef)

@@ -64,15 +64,18 @@ def _ctx(names, subs, missing_context="skip", method="cstv"):
 
 
 def test_the_phones_beyond_the_neighbours_follow_the_same_chain() -> None:
-    """``_contexts``' second list: per phone the phone before its left neighbour and after its
-    right one (silence beyond the edges); a skipped stand-in is in no one's."""
+    """``_contexts``' second list: per phone the phones beyond its neighbours, (prev2, next2,
+    prev3, next3) (``OUTER_DEPTH`` 2; silence beyond the edges); a skipped stand-in is in no
+    one's."""
     class M:
         params = Params(missing_context="skip")
     phones = [(p, 0.1 * i, 0.1 * (i + 1)) for i, p in enumerate(["K", "IY", "UW", "S", "T"])]
     assert _contexts(M, phones, {}, "cstv", "phones")[1] == [
-        ("SIL", "UW"), ("SIL", "S"), ("K", "T"), ("IY", "SIL"), ("UW", "SIL")]
+        ("SIL", "UW", "SIL", "S"), ("SIL", "S", "SIL", "T"), ("K", "T", "SIL", "SIL"),
+        ("IY", "SIL", "K", "SIL"), ("UW", "SIL", "IY", "SIL")]
     assert _contexts(M, phones, {1: ("Y", "IY")}, "cstv", "phones")[1] == [
-        ("SIL", "S"), ("SIL", "S"), ("SIL", "T"), ("K", "SIL"), ("UW", "SIL")]
+        ("SIL", "S", "SIL", "T"), ("SIL", "S", "SIL", "T"), ("SIL", "T", "SIL", "SIL"),
+        ("K", "SIL", "SIL", "SIL"), ("UW", "SIL", "K", "SIL")]
 
 
 def test_a_skipped_stand_in_is_no_ones_context_but_keeps_its_own() -> None:
