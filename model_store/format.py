@@ -28,7 +28,7 @@ and ``crt`` its ``class-triphone``, ``right-biphone``, ``class-biphone`` and ``c
 a model built since they existed; a file without them loads with none, and its
 ``params.contexts`` is ``"paper"``). ``add``, ``addl``, ``addr`` and ``adds`` are the ``additive`` level's
 intercept (keyed by phone; var the residual V), left and right effects, and the neighbour-pose
-slopes (rows ``left``, ``right``, and since issue 11f ``left2``, ``right2``: the phones beyond the
+slopes (rows ``left``, ``right``, and since issue 11f ``left2``, ``right2``, ``left3``, ``right3``: the phones beyond the
 neighbours; a file with the first two only predicts without them) (``animeme.animemes.Additive``; var zero but the intercept's), written since issue 11's second part; a file without them loads with none. ``params`` is ``Params.to_dict()`` (a key a file lacks reads
 as its default). A file without ``/frame`` (older, or a weights model) loads with
 ``Model.frame`` None.
