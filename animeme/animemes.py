@@ -254,9 +254,8 @@ class Additive:
     mean poses ``P`` (the inventory's flat table) times slopes shared by every phone (how far a
     phone's ends move toward its neighbours), and likewise the poses of the phones beyond them,
     ``prev_d`` d phones before and ``next_d`` d phones after (d = 2 .. 1 + ``OUTER_DEPTH``;
-    coarticulation reaches past one
-    phone: anticipatory rounding, a jaw that opens for the vowel after next; tables since issue
-    11f, older ones have the neighbours' slopes only); and a
+    coarticulation reaches past one phone: anticipatory rounding, a jaw that opens for the
+    vowel after next; tables since issue 11f, older ones have the neighbours' slopes only); and a
     left- and a right-neighbour effect, each as the neighbour's articulatory class
     (``phone_class``) and as the neighbour itself, per phone by one ridge regression over all its
     occurrences (``fit_additive``), so an effect is learned from every occurrence with that
@@ -277,7 +276,7 @@ class Additive:
     intercept: "Level"
     left: "Level"
     right: "Level"
-    slopes: "Level | None" = None      # rows "left:j", "right:j": neighbour-pose slopes, (6, N) each
+    slopes: "Level | None" = None      # rows "left:j", "right:j", "left2:j", ...: pose slopes, (6, N) each
 
     def predict(self, contexts: Sequence[tuple[str, str, str]], pose: "Flat | None" = None,
                 outer: Sequence[tuple[str, ...]] | None = None) -> "Level":
@@ -453,8 +452,8 @@ def fit_additive(phone: Sequence[str], prev: Sequence[str], nxt: Sequence[str], 
     shared by every phone (``_pose_slopes``): the least squares of the occurrences'
     coefficients, centred per phone, on the left and the right neighbour's poses (all N
     dimensions each), and with ``outer`` (one sequence per side of ``SLOPE_SIDES[2:]``, prev2,
-    next2, ...: per occurrence that phone) those of the phones beyond them, centred likewise. Then per phone, on what the slopes leave, the
-    least-squares fit by one-hot features (intercept; left neighbour's class, left neighbour;
+    next2, ...: per occurrence that phone) those of the phones beyond them, centred likewise.
+    Then per phone, on what the slopes leave, the least-squares fit by one-hot features (intercept; left neighbour's class, left neighbour;
     right neighbour's class, right neighbour) with ``ridge`` times the identity added to the
     normal equations of every feature but the intercept: ``(X^T X + ridge P) beta = X^T Y``,
     P = diag(0, 1, ..., 1). The ridge splits a neighbour's effect between its class and itself
@@ -488,7 +487,7 @@ def fit_additive(phone: Sequence[str], prev: Sequence[str], nxt: Sequence[str], 
     slopes = None
     if pose is not None:
         sides = [prev, nxt] + (list(outer) if outer is not None else [])
-        Z = np.hstack([np.array([pose[u] for u in side]) for side in sides])      # (n, 2N or 4N)
+        Z = np.hstack([np.array([pose[u] for u in side]) for side in sides])      # (n, sides x N)
         slopes = _pose_slopes(coef, Z, groups, wt)
         coef = coef - np.einsum("nj,jkd->nkd", Z, slopes)
     for ph, g in zip(names, groups):
@@ -530,11 +529,11 @@ def _left_out(X: np.ndarray, Y: np.ndarray, beta: np.ndarray, A: np.ndarray,
     the rows of its own key (its triphone: the rows of one key share one feature row ``x``);
     ``w``: the rows' weights (W = diag(w); None: 1).
 
-    Closed form (Sherman-Morrison): without the rows of weight sum ``n_k`` and weighted sum ``s``
-    the fit predicts ``(x beta - h s) / (1 - n_k h)`` at ``x``, ``h = x A^-1 x``. Where that is undefined (a key
-    that holds all the rows' evidence for a direction of ``A``: ``1 - n_k h`` ~ 0) the
-    in-sample prediction stands. So a phone's built-target variance is what its unseen
-    contexts leave, not its seen ones' scatter (which the fit has absorbed)."""
+    Closed form (Sherman-Morrison): without the rows of weight sum ``n_k`` and weighted sum
+    ``s`` the fit predicts ``(x beta - h s) / (1 - n_k h)`` at ``x``, ``h = x A^-1 x``. Where
+    that is undefined (a key that holds all the rows' evidence for a direction of ``A``:
+    ``1 - n_k h`` ~ 0) the in-sample prediction stands. So a phone's built-target variance is
+    what its unseen contexts leave, not its seen ones' scatter (which the fit has absorbed)."""
     fitted = X @ beta
     out = fitted.copy()
     w = np.ones(len(X)) if w is None else w
@@ -554,12 +553,11 @@ def _left_out(X: np.ndarray, Y: np.ndarray, beta: np.ndarray, A: np.ndarray,
 def _pose_slopes(coef: np.ndarray, Z: np.ndarray, groups, w=None) -> np.ndarray:
     """(J, 6, N) slopes ``S`` of ``coef[:, k, d] ~ a_ph[k, d] + sum_j S[j, k, d] z[:, j]`` with
     ``z`` the rows of ``Z`` (n, J: the poses of the sides of ``SLOPE_SIDES``, every dimension,
-    side after side),
-    by least squares over all occurrences weighted by ``w`` (None: 1; the phone intercepts
-    ``a_ph`` removed by centring every variable within each phone's ``groups``, weighted
-    likewise); ``POSE_RIDGE`` times the diagonal of ``z^T z`` is
-    added to it (the poses' dimensions are few and well spread: a safeguard, not a prior), and
-    a tiny constant, so a dimension constant over the corpus gets slope 0."""
+    side after side), by least squares over all occurrences weighted by ``w`` (None: 1; the
+    phone intercepts ``a_ph`` removed by centring every variable within each phone's
+    ``groups``, weighted likewise); ``POSE_RIDGE`` times the diagonal of ``z^T z`` is added to
+    it (the poses' dimensions are few and well spread: a safeguard, not a prior), and a tiny
+    constant, so a dimension constant over the corpus gets slope 0."""
     Y, Z = coef.copy(), Z.copy()
     w = np.ones(len(Y)) if w is None else w
     for g in groups:
@@ -569,7 +567,7 @@ def _pose_slopes(coef: np.ndarray, Z: np.ndarray, groups, w=None) -> np.ndarray:
     G = Zw.T @ Z
     d = np.diag_indices_from(G)
     G[d] = G[d] * (1.0 + POSE_RIDGE) + 1e-9 * max(float(G[d].mean()), 1e-12)   # a constant channel: slope 0
-    S = np.linalg.solve(G, Zw.T @ Y.reshape(len(Y), -1))           # (2N, 6N)
+    S = np.linalg.solve(G, Zw.T @ Y.reshape(len(Y), -1))           # (J, 6N)
     return S.reshape(Z.shape[1], N_COEF, -1)
 
 

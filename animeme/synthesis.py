@@ -46,7 +46,6 @@ banded solve (``bench/synthesis.py`` prints its share).
 
 from __future__ import annotations
 
-
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 from functools import cached_property
@@ -171,13 +170,12 @@ def context_levels(model: Model, inventory: str) -> tuple[str, ...]:
 
 
 def _contexts(model: Model, phones, subs: dict, method: str,
-              inventory: str) -> tuple[list[tuple[str, str, str]], list[tuple[str, str]]]:
+              inventory: str) -> tuple[list[tuple[str, str, str]], list[tuple[str, ...]]]:
     """``(prev, unit, next)`` per phone (silence pads both ends), and the phones beyond those
     neighbours ``(prev2, next2, prev3, ...)``, ``animemes.OUTER_DEPTH`` each way (the additive
-    level's outer pose slopes read them). With cstv
-    and ``missing_context = "skip"``, a phone standing in for one it does not look like (the
-    phones ``_missing_scale`` lets the neighbours shape) is no one's context: its neighbours
-    see each other across it."""
+    level's outer pose slopes read them). With cstv and ``missing_context = "skip"``, a phone
+    standing in for one it does not look like (the phones ``_missing_scale`` lets the
+    neighbours shape) is no one's context: its neighbours see each other across it."""
     names = [p[0] for p in phones]
     edge = silence_unit(inventory)
     skip = set(_near(subs)) if method == "cstv" and model.params.missing_context == "skip" else ()
@@ -221,9 +219,10 @@ def _choose(model: Model, phones, method: str, inventory: str, contexts=None, ou
         picks.append(pick)
     add = [n for n, pick in enumerate(picks) if pick[0] == "additive"]
     if add:                            # one table of this request's additive targets
-        beyond = outer if outer is not None else [(SIL,) * (2 * OUTER_DEPTH)] * len(ctxs)
-        rows = {k: r for r, k in enumerate(dict.fromkeys((ctxs[n], beyond[n]) for n in add))}
-        table = inv.additive.predict([c for c, _ in rows], inv.flat, [o for _, o in rows])
+        keys = [(ctxs[n], None if outer is None else outer[n]) for n in add]
+        rows = {k: r for r, k in enumerate(dict.fromkeys(keys))}
+        table = inv.additive.predict([c for c, _ in rows], inv.flat,
+                                     None if outer is None else [o for _, o in rows])
         w = float(model.params.additive_blend)
         coef = table.coef
         if w != 1.0:                   # toward the paper rule's target below the triphone
@@ -232,8 +231,8 @@ def _choose(model: Model, phones, method: str, inventory: str, contexts=None, ou
                 level, row = fallback(tables, context_keys(*ctx), min_count, ("biphone", "phone"))
                 coef[r] = w * coef[r] + (1.0 - w) * tables[level].coef[row]
         table = replace(table, coef=coef, var=table.var * float(model.params.additive_var))
-        for n in add:
-            picks[n] = ("additive", table, rows[(ctxs[n], beyond[n])])
+        for n, k in zip(add, keys):
+            picks[n] = ("additive", table, rows[k])
     return picks
 
 
