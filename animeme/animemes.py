@@ -33,20 +33,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from animeme.phones import BILABIALS, SIL, phone_class
+from animeme.additive import ADDITIVE_RIDGE, OUTER_DEPTH, Additive, additive_from
+from animeme.keyposes import KeyLevel, _key_levels, closure_keyposes
+from animeme.phones import phone_class
+from animeme.tables import (N_SAMPLES, Occurrences, _GRID_PHI, Flat, Level, _Keyed, _group, _level, _mean_var,
+                            bi_key, powers, right_key, tri_key)
 
-DEGREE = 5
-N_COEF = DEGREE + 1
-N_SAMPLES = 21
-GRID = 11
-ADDITIVE_RIDGE = 10.0   # default ridge of ``fit_additive`` (pseudo-occurrences per effect)
-# How many phones beyond each neighbour the additive level's pose slopes read (issue 11f):
-# ``prev2 .. prev{1+OUTER_DEPTH}`` before the left neighbour, ``next2 ..`` after the right one.
-OUTER_DEPTH = 2
-# the neighbour-pose slopes' rows ``side:j``: the left and the right neighbour, then (models
-# since issue 11f) the phones beyond them, nearest first (a model has a prefix of these)
-SLOPE_SIDES = ("left", "right") + tuple(f"{side}{d}" for d in range(2, 6) for side in ("left", "right"))
-POSE_RIDGE = 1e-3       # ``_pose_slopes``: share of the normal equations' diagonal added to it
 PAPER_LEVELS = ("triphone", "biphone", "phone")       # the paper's (4.3); every inventory has them
 CLASS_LEVELS = ("class-triphone", "right-biphone", "class-biphone", "class-right")   # phones only
 LEVELS = ("triphone", "class-triphone", "biphone", "right-biphone", "class-biphone", "class-right",
@@ -62,17 +54,6 @@ CONTEXTS: dict[str, tuple[str, ...]] = {
     "classes+additive": ("triphone", "class-triphone", "additive", "phone"),
 }
 
-
-def tri_key(prev: str, ph: str, nxt: str) -> str:
-    return f"{prev}-{ph}+{nxt}"
-
-
-def bi_key(prev: str, ph: str) -> str:
-    return f"{prev}-{ph}"
-
-
-def right_key(ph: str, nxt: str) -> str:
-    return f"{ph}+{nxt}"
 
 
 def context_keys(prev: str, ph: str, nxt: str) -> dict[str, str]:
@@ -102,33 +83,8 @@ def fallback(tables: Mapping[str, "_Keyed"], keys: Mapping[str, str], min_count:
     return None
 
 
-def powers(tau: np.ndarray) -> np.ndarray:
-    """(len(tau), 6) monomial design matrix ``tau^0..tau^5``."""
-    return np.asarray(tau, dtype=np.float64)[:, None] ** np.arange(N_COEF)
-
-
 _TAU = np.linspace(0.0, 1.0, N_SAMPLES)
 _PINV = np.linalg.pinv(powers(_TAU))          # (6, M): least-squares quintic fit
-_GRID_TAU = np.linspace(0.0, 1.0, GRID)
-_GRID_PHI = powers(_GRID_TAU)                 # (G, 6)
-
-
-@dataclass
-class Occurrences:
-    """All phone occurrences of a set of utterances, in basis-weight space."""
-
-    phone: list[str]
-    prev: list[str]
-    next: list[str]
-    coef: np.ndarray        # (n, 6, N) quintic coefficients
-    pose: np.ndarray        # (n, N) mean pose over the occurrence (flat statistics)
-    duration: np.ndarray    # (n,) seconds
-    utt: np.ndarray         # (n,) index of the utterance each came from
-    key_pose: np.ndarray | None = None   # (n, N) pose at the bilabial closure (NaN elsewhere)
-    key_tau: np.ndarray | None = None    # (n,) its normalised time within the phone
-    # the phones beyond the neighbours, one list per side of ``SLOPE_SIDES[2:]`` (prev2, next2,
-    # prev3, ...; SIL beyond the edge), ``OUTER_DEPTH`` each way
-    beyond: tuple[list[str], ...] | None = None
 
 
 def sample_trajectory(W: np.ndarray, fps: float, phones: Sequence[tuple[str, float, float]],
@@ -154,35 +110,6 @@ def fit_quintics(samples: np.ndarray) -> np.ndarray:
     """(n, M, N) samples -> (n, 6, N) least-squares quintic coefficients."""
     return np.einsum("km,nmd->nkd", _PINV, samples)
 
-
-KEY_WINDOW_S = 0.04    # the closure is looked for this far beyond each side of the phone
-
-
-def closure_keyposes(W: np.ndarray, fps: float, phones, aperture: np.ndarray,
-                     lead_s: float = 0.0, closed_below: float = np.inf) -> tuple[np.ndarray, np.ndarray]:
-    """Pose and normalised time of the tightest lip closure of every bilabial occurrence.
-
-    ``aperture`` : (T,) lip opening per frame (e.g. the inner-lip gap). Averaging trajectories
-    whose closures are not simultaneous fills the closure in; the keypose keeps it. An
-    occurrence whose lips never get below ``closed_below`` (a tracking miss or a reduced
-    closure) gives no keypose (NaN): the target is what a closure looks like.
-    """
-    n, N = len(phones), W.shape[1]
-    pose, tau = np.full((n, N), np.nan), np.full(n, np.nan)
-    t = np.arange(W.shape[0]) / fps
-    for k, (p, s, e) in enumerate(phones):
-        if p not in BILABIALS:
-            continue
-        s, e = s - lead_s, e - lead_s
-        sel = np.flatnonzero((t >= s - KEY_WINDOW_S) & (t <= e + KEY_WINDOW_S))
-        if sel.size == 0:
-            sel = np.array([int(np.clip(round(0.5 * (s + e) * fps), 0, W.shape[0] - 1))])
-        f = sel[np.argmin(aperture[sel])]
-        if aperture[f] >= closed_below:
-            continue
-        pose[k] = W[f]
-        tau[k] = (t[f] - s) / (e - s) if e > s else 0.5
-    return pose, tau
 
 
 def collect_occurrences(weights: Sequence[np.ndarray], fps: Sequence[float],
@@ -220,114 +147,6 @@ def collect_occurrences(weights: Sequence[np.ndarray], fps: Sequence[float],
                        np.concatenate(ktaus) if ktaus else None, tuple(beyond))
 
 
-class _Keyed:
-    """A table of rows named by ``keys``."""
-
-    keys: tuple[str, ...]
-
-    def index(self) -> dict[str, int]:
-        """Key -> row (built once per table; the table is immutable)."""
-        ix = self.__dict__.get("_ix")
-        if ix is None:
-            ix = {k: i for i, k in enumerate(self.keys)}
-            object.__setattr__(self, "_ix", ix)
-        return ix
-
-
-@dataclass(frozen=True)
-class Level(_Keyed):
-    """One context level: keys, counts, mean coefficients and V on the grid."""
-
-    keys: tuple[str, ...]
-    count: np.ndarray       # (K,)
-    coef: np.ndarray        # (K, 6, N)
-    var: np.ndarray         # (K, G, N)
-
-
-@dataclass(frozen=True)
-class Additive:
-    """The additive (factorial) animeme of a phone in a context the corpus may never have had.
-
-    ``mu(tau | prev, ph, next) = a_ph(tau) + S_l(tau) P(prev) + S_r(tau) P(next) + sum_d (S_ld(tau)
-    P(prev_d) + S_rd(tau) P(next_d)) + l_{c(prev),ph} + l_{prev,ph} + r_{ph,c(next)} + r_{ph,next}``
-    in quintic coefficients (per basis dimension): the phone's intercept; the neighbours' flat
-    mean poses ``P`` (the inventory's flat table) times slopes shared by every phone (how far a
-    phone's ends move toward its neighbours), and likewise the poses of the phones beyond them,
-    ``prev_d`` d phones before and ``next_d`` d phones after (d = 2 .. 1 + ``OUTER_DEPTH``;
-    coarticulation reaches past one phone: anticipatory rounding, a jaw that opens for the
-    vowel after next; tables since issue 11f, older ones have the neighbours' slopes only); and a
-    left- and a right-neighbour effect, each as the neighbour's articulatory class
-    (``phone_class``) and as the neighbour itself, per phone by one ridge regression over all its
-    occurrences (``fit_additive``), so an effect is learned from every occurrence with that
-    neighbour whatever the other one was. A neighbour never seen next to the phone contributes its
-    pose and its class's effect, an unseen class its pose only. ``V(tau)`` is the phone's residual
-    variance about the fit, each occurrence left out with its triphone (times
-    ``Params.additive_var`` at synthesis).
-
-    intercept : keyed by phone: count, ``a_ph`` coefficients, residual V on the grid.
-    left : keyed ``prev-ph`` and ``c(prev)-ph``: count, effect coefficients (var unused, zero).
-    right : keyed ``ph+next`` and ``ph+c(next)``, likewise.
-    slopes : rows ``left:j`` and ``right:j`` (j < N): the effect of the left (right) neighbour's
-        pose in dimension j on the coefficients of every dimension, ``S_l``, ``S_r``; then (since
-        issue 11f) rows ``left2:j``, ``right2:j``, ``left3:j``, ... (``SLOPE_SIDES``; var
-        unused); None: no pose term.
-    """
-
-    intercept: "Level"
-    left: "Level"
-    right: "Level"
-    slopes: "Level | None" = None      # rows "left:j", "right:j", "left2:j", ...: pose slopes, (6, N) each
-
-    def predict(self, contexts: Sequence[tuple[str, str, str]], pose: "Flat | None" = None,
-                outer: Sequence[tuple[str, ...]] | None = None) -> "Level":
-        """A table with one row per ``(prev, ph, next)`` of ``contexts`` (ph in ``intercept``),
-        keyed by the triphone. ``pose``: the inventory's flat table, whose mean poses the
-        neighbour-pose slopes multiply (when the tables have them). ``outer``: per context the
-        phones beyond its neighbours in ``SLOPE_SIDES[2:]``'s order ``(prev2, next2, prev3,
-        ...)``, as many as the slopes of the model have sides (None: silence beyond)."""
-        ix, lx, rx = self.intercept.index(), self.left.index(), self.right.index()
-        rows = [ix[ph] for _, ph, _ in contexts]
-        coef = np.array(self.intercept.coef[rows], dtype=np.float64)
-        if pose is not None and self.slopes is not None:
-            px = pose.index()            # every unit of a request is in it (``_check_units``)
-            N = pose.mean.shape[1]
-            k = len(self.slopes.keys) // N                         # sides: 2, 4, 6, ...
-            beyond = outer if outer is not None else [(SIL,) * (k - 2)] * len(contexts)
-            at = np.array([[px[u] for u in (prev, nxt) + tuple(far[:k - 2])]
-                           for (prev, _, nxt), far in zip(contexts, beyond)], dtype=np.intp)
-            z = pose.mean[at].reshape(len(contexts), k * N)                 # (L, kN) side after side
-            coef += np.einsum("lj,jkd->lkd", z, self.slopes.coef)
-        for n, (prev, ph, nxt) in enumerate(contexts):
-            for table, index, keys in (
-                    (self.left, lx, (bi_key(prev, ph), bi_key(phone_class(prev), ph))),
-                    (self.right, rx, (right_key(ph, nxt), right_key(ph, phone_class(nxt))))):
-                for k in keys:
-                    r = index.get(k)
-                    if r is not None:
-                        coef[n] += table.coef[r]
-        return Level(tuple(tri_key(*c) for c in contexts), self.intercept.count[rows], coef,
-                     np.array(self.intercept.var[rows], dtype=np.float64))
-
-
-@dataclass(frozen=True)
-class Flat(_Keyed):
-    keys: tuple[str, ...]
-    count: np.ndarray       # (K,)
-    mean: np.ndarray        # (K, N)
-    var: np.ndarray         # (K, N)
-
-
-@dataclass(frozen=True)
-class KeyLevel(_Keyed):
-    """Closure keyposes of one context level: keys, counts, mean pose, its variance, tau."""
-
-    keys: tuple[str, ...]
-    count: np.ndarray       # (K,)
-    pose: np.ndarray        # (K, N)
-    var: np.ndarray         # (K, N)
-    tau: np.ndarray         # (K,)
-
-
 @dataclass(frozen=True)
 class Inventory:
     """The statistics of one unit inventory (phones, or the visemes of one scheme)."""
@@ -358,50 +177,6 @@ class Inventory:
         return out
 
 
-def _group(keys: list[str]) -> tuple[list[str], list[np.ndarray]]:
-    order: dict[str, list[int]] = {}
-    for i, k in enumerate(keys):
-        order.setdefault(k, []).append(i)
-    names = sorted(order)
-    return names, [np.asarray(order[k]) for k in names]
-
-
-def _mean_var(x: np.ndarray, groups: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
-    """Per group the mean of the rows of ``x`` and their variance (ddof 1; 0 for one row)."""
-    mean = np.stack([x[g].mean(axis=0) for g in groups])
-    var = np.stack([x[g].var(axis=0, ddof=1) if len(g) > 1 else np.zeros(x.shape[1:]) for g in groups])
-    return mean, var
-
-
-def _grouped_mean_var(keys: list[str], *xs: np.ndarray):
-    """``_group`` + ``_mean_var`` without a Python loop over the keys (a level of a
-    900-utterance corpus has ~1000 of them, and a build assembles its tables ~20 times while
-    it tunes): the sorted distinct keys, their counts, then per array of ``xs`` (rows = the
-    keys' items) the per-key mean of its rows and their variance (ddof 1; 0 for one row)."""
-    names, inv = np.unique(np.asarray(keys, dtype=str), return_inverse=True)
-    order = np.argsort(inv, kind="stable")
-    count = np.bincount(inv, minlength=len(names))
-    starts = np.concatenate([[0], np.cumsum(count)[:-1]])
-    out = []
-    for x in xs:
-        shape = (-1,) + (1,) * (x.ndim - 1)
-        rows = x[order]
-        mean = np.add.reduceat(rows, starts, axis=0) / count.reshape(shape)
-        dev = rows - np.repeat(mean, count, axis=0)
-        ss = np.add.reduceat(dev * dev, starts, axis=0)
-        out.append((mean, np.where(count.reshape(shape) > 1,
-                                   ss / np.maximum(count - 1, 1).reshape(shape), 0.0)))
-    return [str(k) for k in names], count.astype(np.int64), out
-
-
-def _level(keys: list[str], coef: np.ndarray, traj: np.ndarray | None = None) -> Level:
-    """One context table: per key the mean quintic coefficients and the variance of the fitted
-    trajectories on the grid. ``traj``: the (n, G, N) fitted trajectories of ``coef`` when the
-    caller has them (the same for every level of an inventory)."""
-    if traj is None:
-        traj = np.einsum("gk,nkd->ngd", _GRID_PHI, coef)
-    names, count, ((mean, _), (_, var)) = _grouped_mean_var(keys, coef, traj)
-    return Level(tuple(names), count, mean, var)
 
 
 def build_inventory(occ: Occurrences, label_map: Callable[[str], str] | None = None,
@@ -434,164 +209,6 @@ def build_inventory(occ: Occurrences, label_map: Callable[[str], str] | None = N
                      dur_std=np.sqrt(dvar[:, 0]), dur_count=fcount, keyposes=keyposes,
                      classes=classes, additive=additive)
 
-
-def additive_from(occ: Occurrences, ridge: float = ADDITIVE_RIDGE,
-                  pose: Mapping[str, np.ndarray] | None = None) -> Additive:
-    """``fit_additive`` on a set of phone occurrences: each weighted by its duration, and the
-    phones beyond the neighbours in the pose slopes when ``occ`` has them."""
-    return fit_additive(occ.phone, occ.prev, occ.next, occ.coef, ridge, pose, occ.duration, occ.beyond)
-
-
-def fit_additive(phone: Sequence[str], prev: Sequence[str], nxt: Sequence[str], coef: np.ndarray,
-                 ridge: float = ADDITIVE_RIDGE, pose: Mapping[str, np.ndarray] | None = None,
-                 duration: np.ndarray | None = None,
-                 outer: Sequence[Sequence[str]] | None = None) -> Additive:
-    """The ``Additive`` tables from occurrences (labels and (n, 6, N) quintic coefficients).
-
-    With ``pose`` (unit -> (N,) mean pose, the flat table), first the neighbour-pose slopes,
-    shared by every phone (``_pose_slopes``): the least squares of the occurrences'
-    coefficients, centred per phone, on the left and the right neighbour's poses (all N
-    dimensions each), and with ``outer`` (one sequence per side of ``SLOPE_SIDES[2:]``, prev2,
-    next2, ...: per occurrence that phone) those of the phones beyond them, centred likewise.
-    Then per phone, on what the slopes leave, the least-squares fit by one-hot features (intercept; left neighbour's class, left neighbour;
-    right neighbour's class, right neighbour) with ``ridge`` times the identity added to the
-    normal equations of every feature but the intercept: ``(X^T X + ridge P) beta = X^T Y``,
-    P = diag(0, 1, ..., 1). The ridge splits a neighbour's effect between its class and itself
-    (more to the class when the neighbour is rare) and shrinks a rarely seen effect toward none.
-    The slopes carry what one-hot effects cannot: a neighbour never seen next to the phone
-    still moves its ends toward its own pose. The intercept's V is the phone's residual
-    variance about the fit *left out by triphone* (``_left_out``: each occurrence predicted by
-    the fit without its own triphone's occurrences), since the built target stands for
-    contexts the corpus never had (issue 11e: on the three word folds of the unseen split's
-    training part, unseen-triphone frames 2.310/2.316/2.607 -> 2.301/2.300/2.594 mm).
-
-    ``duration`` (seconds per occurrence): every sum above (slopes, ridge fit, left-out V) weighs
-    each occurrence by its duration over its phone's mean duration, so the fit minimises the
-    error per frame, as lip-sync is judged (and tuning scores), not per occurrence, in which a
-    two-frame phone whose resampled trajectory is mostly interpolation counts as much as a long
-    vowel. Issue 11f, on the same three word folds (the build's other parameters fixed):
-    2.306/2.302/2.567 mm, with the durations 2.293/2.297/2.562, with them and the slopes of the
-    phone beyond each neighbour 2.289/2.267/2.509; the depth ``OUTER_DEPTH`` likewise
-    (docs/method.md).
-    """
-    names, groups = _group(list(phone))
-    N = coef.shape[2]
-    wt = np.ones(len(phone))
-    if duration is not None:               # each occurrence weighs its length, a phone's mean 1
-        d = np.asarray(duration, dtype=np.float64)
-        for g in groups:
-            m = float(d[g].mean())
-            if m > 0:
-                wt[g] = d[g] / m
-    out = {"intercept": ([], [], [], []), "left": ([], [], [], []), "right": ([], [], [], [])}
-    slopes = None
-    if pose is not None:
-        sides = [prev, nxt] + (list(outer) if outer is not None else [])
-        Z = np.hstack([np.array([pose[u] for u in side]) for side in sides])      # (n, sides x N)
-        slopes = _pose_slopes(coef, Z, groups, wt)
-        coef = coef - np.einsum("nj,jkd->nkd", Z, slopes)
-    for ph, g in zip(names, groups):
-        feats = [[("left", bi_key(phone_class(prev[i]), ph)), ("left", bi_key(prev[i], ph)),
-                  ("right", right_key(ph, phone_class(nxt[i]))), ("right", right_key(ph, nxt[i]))]
-                 for i in g]
-        cols = sorted({f for row in feats for f in row})
-        col = {f: j + 1 for j, f in enumerate(cols)}
-        X = np.zeros((len(g), len(cols) + 1))
-        X[:, 0] = 1.0
-        for r, row in enumerate(feats):
-            X[r, [col[f] for f in row]] = 1.0
-        w = wt[g]
-        A = X.T @ (w[:, None] * X)
-        A[np.arange(1, A.shape[0]), np.arange(1, A.shape[0])] += ridge
-        Y = coef[g].reshape(len(g), -1)
-        beta = np.linalg.lstsq(A, X.T @ (w[:, None] * Y), rcond=None)[0]
-        tri = [tri_key(prev[i], ph, nxt[i]) for i in g]
-        resid = np.einsum("gk,nkd->ngd", _GRID_PHI,
-                          (Y - _left_out(X, Y, beta, A, tri, w)).reshape(len(g), N_COEF, N))
-        beta = beta.reshape(-1, N_COEF, N)
-        var = np.einsum("n,ngd->gd", w, resid ** 2) / w.sum() * len(g) / max(len(g) - 1, 1)
-        _append(out["intercept"], ph, len(g), beta[0], var)
-        counts = X[:, 1:].sum(axis=0)
-        for (side, key), j in col.items():
-            _append(out[side], key, int(counts[j - 1]), beta[j], np.zeros((GRID, N)))
-    tables = {side: Level(tuple(k), np.array(c, dtype=np.int64), np.array(m).reshape(-1, N_COEF, N),
-                          np.array(v).reshape(-1, GRID, N)) for side, (k, c, m, v) in out.items()}
-    if slopes is not None:
-        keys = tuple(f"{side}:{j}" for side in SLOPE_SIDES[:len(slopes) // N] for j in range(N))
-        tables["slopes"] = Level(keys, np.full(len(keys), len(phone), dtype=np.int64), slopes,
-                                 np.zeros((len(keys), GRID, N)))
-    return Additive(**tables)
-
-
-def _left_out(X: np.ndarray, Y: np.ndarray, beta: np.ndarray, A: np.ndarray,
-              keys: Sequence[str], w: np.ndarray | None = None) -> np.ndarray:
-    """(n, D) each row's prediction by the ridge fit ``beta = A^-1 X^T W Y`` refitted without
-    the rows of its own key (its triphone: the rows of one key share one feature row ``x``);
-    ``w``: the rows' weights (W = diag(w); None: 1).
-
-    Closed form (Sherman-Morrison): without the rows of weight sum ``n_k`` and weighted sum
-    ``s`` the fit predicts ``(x beta - h s) / (1 - n_k h)`` at ``x``, ``h = x A^-1 x``. Where
-    that is undefined (a key that holds all the rows' evidence for a direction of ``A``:
-    ``1 - n_k h`` ~ 0) the in-sample prediction stands. So a phone's built-target variance is
-    what its unseen contexts leave, not its seen ones' scatter (which the fit has absorbed)."""
-    fitted = X @ beta
-    out = fitted.copy()
-    w = np.ones(len(X)) if w is None else w
-    Ainv = np.linalg.pinv(A)
-    rows: dict[str, list[int]] = {}
-    for r, k in enumerate(keys):
-        rows.setdefault(k, []).append(r)
-    for rr in rows.values():
-        x = X[rr[0]]
-        h = float(x @ Ainv @ x)
-        den = 1.0 - float(w[rr].sum()) * h
-        if den > 1e-6:
-            out[rr] = (fitted[rr[0]] - h * (w[rr, None] * Y[rr]).sum(axis=0)) / den
-    return out
-
-
-def _pose_slopes(coef: np.ndarray, Z: np.ndarray, groups, w=None) -> np.ndarray:
-    """(J, 6, N) slopes ``S`` of ``coef[:, k, d] ~ a_ph[k, d] + sum_j S[j, k, d] z[:, j]`` with
-    ``z`` the rows of ``Z`` (n, J: the poses of the sides of ``SLOPE_SIDES``, every dimension,
-    side after side), by least squares over all occurrences weighted by ``w`` (None: 1; the
-    phone intercepts ``a_ph`` removed by centring every variable within each phone's
-    ``groups``, weighted likewise); ``POSE_RIDGE`` times the diagonal of ``z^T z`` is added to
-    it (the poses' dimensions are few and well spread: a safeguard, not a prior), and a tiny
-    constant, so a dimension constant over the corpus gets slope 0."""
-    Y, Z = coef.copy(), Z.copy()
-    w = np.ones(len(Y)) if w is None else w
-    for g in groups:
-        for x in (Y, Z):
-            x[g] -= np.tensordot(w[g], x[g], axes=1) / w[g].sum()
-    Zw = w[:, None] * Z
-    G = Zw.T @ Z
-    d = np.diag_indices_from(G)
-    G[d] = G[d] * (1.0 + POSE_RIDGE) + 1e-9 * max(float(G[d].mean()), 1e-12)   # a constant channel: slope 0
-    S = np.linalg.solve(G, Zw.T @ Y.reshape(len(Y), -1))           # (J, 6N)
-    return S.reshape(Z.shape[1], N_COEF, -1)
-
-
-def _append(acc: tuple[list, list, list, list], key: str, count: int, coef, var) -> None:
-    for lst, x in zip(acc, (key, count, coef, var)):
-        lst.append(x)
-
-
-def _key_levels(occ: Occurrences, keys: dict[str, list[str]], units: list[str]) -> dict | None:
-    """Keypose tables for the units all of whose occurrences are bilabial phones (averaging
-    the occurrences that have a keypose)."""
-    other = {u for u, p in zip(units, occ.phone) if p not in BILABIALS}
-    has = ~np.isnan(occ.key_tau)
-    sel = [i for i, u in enumerate(units) if u not in other and has[i]]
-    if not sel:
-        return None
-    out = {}
-    for level, lk in keys.items():
-        names, groups = _group([lk[i] for i in sel])
-        idx = [np.asarray(sel)[g] for g in groups]
-        out[level] = KeyLevel(tuple(names), np.array([len(g) for g in idx], dtype=np.int64),
-                              *_mean_var(occ.key_pose, idx),
-                              np.array([occ.key_tau[g].mean() for g in idx]))
-    return out
 
 
 def _shrink_level(child: Level, parent: Level, parent_key, kappa: float) -> Level:
@@ -635,3 +252,4 @@ def shrink_inventory(inv: Inventory, kappa: float) -> Inventory:
                    "class-right": _shrink_level(inv.classes["class-right"], inv.phone, left, kappa)}
     return Inventory(tri, bi, inv.phone, inv.flat, inv.dur_keys, inv.dur_mean, inv.dur_std,
                      inv.dur_count, inv.keyposes, classes, inv.additive)
+

@@ -17,8 +17,9 @@ from types import MappingProxyType
 
 import numpy as np
 
-from animeme.animemes import (Occurrences, additive_from, build_inventory, collect_occurrences,
-                              shrink_inventory)
+from animeme.additive import additive_from
+from animeme.animemes import build_inventory, collect_occurrences, shrink_inventory
+from animeme.tables import Occurrences
 from animeme.avatar import AvatarLayer
 from animeme.basis import Basis, fit_weights, identity_basis, select_basis
 from animeme.corpus import Corpus

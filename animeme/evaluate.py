@@ -36,7 +36,8 @@ import numpy as np
 
 from animeme.avatar import speech_mask
 from animeme.errors import InvalidInput
-from animeme.animemes import neighbours, tri_key
+from animeme.animemes import neighbours
+from animeme.tables import tri_key
 from animeme.phones import BILABIALS, SIL
 from animeme.basis import Basis, fit_weights
 from animeme.corpus import Corpus, Utterance

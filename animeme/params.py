@@ -14,7 +14,8 @@ from dataclasses import dataclass, field
 from types import MappingProxyType
 from typing import Any
 
-from animeme.animemes import ADDITIVE_RIDGE, CONTEXTS
+from animeme.additive import ADDITIVE_RIDGE
+from animeme.animemes import CONTEXTS
 from animeme.errors import InvalidInput
 
 SOLVED_METHODS = ("cstv", "citv", "flat")     # the methods that use lambda (dominance does not)

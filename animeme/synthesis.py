@@ -52,8 +52,9 @@ from functools import cached_property
 
 import numpy as np
 
-from animeme.animemes import (CONTEXTS, GRID, N_COEF, OUTER_DEPTH, PAPER_LEVELS, context_keys, fallback,
-                              neighbours)
+from animeme.additive import OUTER_DEPTH
+from animeme.animemes import context_keys, CONTEXTS, fallback, neighbours, PAPER_LEVELS
+from animeme.tables import GRID, N_COEF
 from animeme.errors import InvalidInput
 from animeme.model import Model
 from animeme.params import FPS_MAX, LAM_MAX, METHODS

@@ -29,7 +29,8 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from animeme.animemes import CONTEXTS, neighbours, tri_key
+from animeme.animemes import CONTEXTS, neighbours
+from animeme.tables import tri_key
 from animeme.assemble import Prepared, Progress, assemble, refit_additive
 from animeme.corpus import Corpus
 from animeme.evaluate import utterance_figures

@@ -82,7 +82,8 @@ def bench_load_10k() -> dict:
     """Save and load a model whose phone inventory has 10,000 triphones."""
     from types import MappingProxyType
     from dataclasses import replace
-    from animeme.animemes import GRID, N_COEF, Inventory, Level
+    from animeme.animemes import Inventory
+    from animeme.tables import GRID, Level, N_COEF
     from model_store.format import load_model, save_model
     from model_store.synthetic import synthetic_corpus
     from animeme.assemble import build_untuned

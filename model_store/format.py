@@ -50,7 +50,10 @@ from types import MappingProxyType
 import h5py
 import numpy as np
 
-from animeme.animemes import CLASS_LEVELS, Additive, GRID, N_COEF, PAPER_LEVELS, Flat, Inventory, KeyLevel, Level
+from animeme.additive import Additive
+from animeme.animemes import CLASS_LEVELS, Inventory, PAPER_LEVELS
+from animeme.keyposes import KeyLevel
+from animeme.tables import Flat, GRID, Level, N_COEF
 from animeme.avatar import AvatarLayer, BlinkStats
 from animeme.errors import CorpusError, InvalidInput, ModelFormatError
 from animeme.frame import check_frame

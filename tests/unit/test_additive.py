@@ -11,7 +11,9 @@ import h5py
 import numpy as np
 import pytest
 
-from animeme.animemes import CONTEXTS, N_COEF, Flat, fit_additive
+from animeme.additive import fit_additive
+from animeme.animemes import CONTEXTS
+from animeme.tables import Flat, N_COEF
 from animeme.corpus import Corpus, Utterance
 from animeme.segments import Segment
 from animeme.synthesis import synthesize
@@ -334,7 +336,8 @@ def test_additive_blend_moves_the_built_target_toward_the_paper_rule(synthetic_m
 def test_the_build_weighs_occurrences_by_duration_and_reads_the_outer_phones(synthetic_train) -> None:
     """``additive_from`` (what ``assemble`` and the tuning's refit call) is ``fit_additive``
     with the occurrences' durations and their phones beyond the neighbours."""
-    from animeme.animemes import additive_from, collect_occurrences
+    from animeme.additive import additive_from
+    from animeme.animemes import collect_occurrences
 
     utts = synthetic_train.utterances[:40]
     rng_w = np.random.default_rng(0)

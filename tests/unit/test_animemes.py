@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from animeme.animemes import (N_SAMPLES, build_inventory, collect_occurrences, fit_quintics,
-                                  powers, sample_trajectory)
+from animeme.animemes import build_inventory, collect_occurrences, fit_quintics, sample_trajectory
+from animeme.tables import N_SAMPLES, powers
 
 
 def test_planted_quintic_recovered_at_high_rate():
@@ -68,7 +68,8 @@ def test_label_map_groups_visemes():
 
 
 def test_shrinkage_pulls_sparse_contexts_to_their_parent():
-    from animeme.animemes import Level, shrink_inventory
+    from animeme.animemes import shrink_inventory
+    from animeme.tables import Level
     phones = [[("SIL", 0, .2), ("B", .2, .3), ("AA", .3, .5), ("SIL", .5, .7)]] * 2 + \
              [[("SIL", 0, .2), ("M", .2, .3), ("AA", .3, .5), ("SIL", .5, .7)]] * 4
     rng = np.random.default_rng(1)
@@ -89,7 +90,7 @@ def test_shrinkage_pulls_sparse_contexts_to_their_parent():
 
 
 def test_closure_keypose_is_the_tightest_frame_near_the_bilabial():
-    from animeme.animemes import closure_keyposes
+    from animeme.keyposes import closure_keyposes
     W = np.arange(20.0)[:, None] * np.array([[1.0, -1.0]])
     aperture = np.full(20, 5.0)
     aperture[9] = 0.2                                            # closure at frame 9 = 0.09 s

@@ -12,7 +12,8 @@ from types import MappingProxyType
 import numpy as np
 import pytest
 
-from animeme.animemes import GRID, N_COEF, PAPER_LEVELS, Level, fallback
+from animeme.animemes import fallback, PAPER_LEVELS
+from animeme.tables import GRID, Level, N_COEF
 from animeme.segments import Segment
 from animeme.synthesis import synthesize
 

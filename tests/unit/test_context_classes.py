@@ -16,7 +16,7 @@ import h5py
 import numpy as np
 import pytest
 
-from animeme.animemes import CLASS_LEVELS, CONTEXTS, LEVELS, context_keys, fallback
+from animeme.animemes import CLASS_LEVELS, context_keys, CONTEXTS, fallback, LEVELS
 from animeme.errors import InvalidInput
 from animeme.params import Params
 from animeme.phones import PHONE_CLASS, PHONES
@@ -101,7 +101,7 @@ def test_synthesis_uses_the_class_triphone_where_the_triphone_is_unseen(syntheti
 
 
 def test_fallback_reaches_the_class_levels_only_when_asked() -> None:
-    from animeme.animemes import GRID, N_COEF, Level
+    from animeme.tables import GRID, Level, N_COEF
 
     def level(keys, counts):
         return Level(tuple(keys), np.array(counts), np.zeros((len(keys), N_COEF, 1)), np.zeros((len(keys), GRID, 1)))

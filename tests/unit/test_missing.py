@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from animeme.animemes import _left_out
+from animeme.additive import _left_out
 from animeme.corpus import Corpus, Utterance
 from animeme.errors import InvalidInput
 from animeme.params import Params

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from animeme.errors import InvalidInput
-from animeme.animemes import bi_key, tri_key
+from animeme.tables import bi_key, tri_key
 from animeme.segments import Segment, parse_phonemes
 from animeme.solver import normal_matrix
 from animeme.synthesis import METHODS, TAU0_S, _choose, _keyposes, _targets, _tile, synthesize
