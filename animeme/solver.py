@@ -7,7 +7,8 @@ For each basis dimension ``d`` independently (METHOD.md, Synthesis)::
 whose normal equations are ``(diag(a) + lam_d K) y = b`` with ``K = (Delta^k)^T Delta^k``
 (symmetric positive semi-definite, bandwidth k) and ``b_t = sum D_t mu_t / V_t``. All N
 dimensions are stacked into one block-diagonal banded system (no coupling between blocks)
-and solved with one banded Cholesky, ``scipy.linalg.solveh_banded``: cost O(N T k^2).
+and solved with one banded Cholesky (LAPACK ``pbsv``, what ``scipy.linalg.solveh_banded``
+calls): cost O(N T k^2).
 """
 
 from __future__ import annotations
@@ -15,7 +16,7 @@ from __future__ import annotations
 from functools import lru_cache
 
 import numpy as np
-from scipy.linalg import LinAlgError, solveh_banded
+from scipy.linalg import get_lapack_funcs
 from scipy.special import comb
 
 from animeme.errors import SolverError
@@ -59,21 +60,43 @@ def smooth_solve(a: np.ndarray, b: np.ndarray, lam: np.ndarray, k: int = 2) -> n
     y : (J, N)
     """
     J, N = a.shape
+    ab = bands(a, lam, k)
+    return pbsv(ab, np.ascontiguousarray(b.T).reshape(-1)).reshape(N, J).T
+
+
+def bands(a: np.ndarray, lam: np.ndarray, k: int = 2) -> np.ndarray:
+    """(k+1, N J) upper bands of the stacked block-diagonal system ``diag(a) + lam_d K``
+    (``solveh_banded``'s upper form: ``ab[k - m, col] = A[col - m, col]``)."""
+    J, N = a.shape
     kb = _k_bands(J, k)
-    ab = np.zeros((k + 1, N, J))
+    ab = np.empty((k + 1, N, J))
     for m in range(1, k + 1):
-        # upper form: ab[k - m, col] = A[col - m, col]; the first m columns of each block
-        # stay 0, so the stacked blocks do not couple.
-        ab[k - m, :, m:] = lam[:, None] * kb[m, None, : J - m]
+        # the first m columns of each block stay 0, so the stacked blocks do not couple
+        ab[k - m, :, :m] = 0.0
+        np.multiply(lam[:, None], kb[m, None, : J - m], out=ab[k - m, :, m:])
     # a ridge of 1e-12 of the largest data weight keeps the system definite when fewer than
     # k frames carry data (it moves the solution by ~1e-12 relative otherwise)
-    ab[k] = a.T + lam[:, None] * kb[0][None, :] + 1e-12 * (a.max(axis=0)[:, None] + 1e-300)
-    try:
-        y = solveh_banded(ab.reshape(k + 1, N * J), b.T.reshape(-1), overwrite_ab=True,
-                          overwrite_b=True, check_finite=False)
-    except LinAlgError as exc:
-        raise SolverError(f"banded Cholesky failed ({exc}); the data weights are degenerate") from exc
-    return y.reshape(N, J).T
+    np.multiply(lam[:, None], kb[0][None, :], out=ab[k])
+    ab[k] += a.T
+    ab[k] += 1e-12 * (a.max(axis=0)[:, None] + 1e-300)
+    return ab.reshape(k + 1, N * J)
+
+
+_PBSV = get_lapack_funcs(("pbsv",), (np.zeros((3, 2)),))[0]
+
+
+def pbsv(ab: np.ndarray, rhs: np.ndarray) -> np.ndarray:
+    """The banded Cholesky solve of ``ab`` (upper form, float64, C order) for ``rhs``: what
+    ``scipy.linalg.solveh_banded(ab, rhs, overwrite_ab=True, overwrite_b=True,
+    check_finite=False)`` computes, without its per-call checks and look-ups (the inputs are
+    built here, validated once at the boundary); overwrites both."""
+    _, x, info = _PBSV(ab, rhs, lower=0, overwrite_ab=1, overwrite_b=1)
+    if info > 0:
+        raise SolverError(f"banded Cholesky failed ({info}th leading minor not positive "
+                          f"definite); the data weights are degenerate")
+    if info < 0:
+        raise SolverError(f"banded Cholesky: illegal value in argument {-info}")
+    return x
 
 
 def normal_matrix(a: np.ndarray, lam: float, k: int = 2) -> np.ndarray:

@@ -47,21 +47,19 @@ banded solve (``bench/synthesis.py`` prints its share).
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from functools import cached_property
 
 import numpy as np
 
-from animeme.additive import OUTER_DEPTH
-from animeme.animemes import context_keys, CONTEXTS, fallback, neighbours, PAPER_LEVELS
-from animeme.tables import GRID, N_COEF
+from animeme.choice import Choice, choose, silence_unit
 from animeme.errors import InvalidInput
 from animeme.model import Model
 from animeme.params import FPS_MAX, LAM_MAX, METHODS
-from animeme.phones import SIL
 from animeme.segments import Segment
 from animeme.solver import smooth_solve
-from animeme.visemes import SCHEMES, looks_alike, substitute
+from animeme.targets import dominance, targets
+from animeme.visemes import substitute
 
 TAU0_S = 0.1
 
@@ -73,7 +71,8 @@ class Synthesis:
     times: np.ndarray                 # (T,) seconds
     weights: np.ndarray               # (T, N) basis weights
     model: Model = field(repr=False)  # decodes ``values`` on first use
-    segments: list[dict]              # {"phoneme", "start", "end", "context"}
+    phones: list[tuple[str, float, float]]   # (unit, start, end) as solved (the tiling)
+    levels: list[str]                 # per phone, the context level that answered
     method: str
     fps: float
     duration: float
@@ -83,6 +82,7 @@ class Synthesis:
     extras: dict = field(default_factory=dict)
     channels: tuple[str, ...] = ()    # names of ``values``' columns (default: the model's)
     driven: np.ndarray | None = field(default=None, repr=False)   # (T, C') from animeme.drive
+    subs: dict = field(default_factory=dict)   # {position: (asked, used)}: stand-ins
 
     def __post_init__(self) -> None:
         if not self.channels:
@@ -95,13 +95,16 @@ class Synthesis:
         ``animeme.drive.drive``, the avatar's curves (``channels`` names their columns)."""
         return self.model.decode(self.weights) if self.driven is None else self.driven
 
-
-def silence_unit(inventory: str) -> str:
-    """The unit that stands for silence in ``inventory`` (``SIL``, or a scheme's label)."""
-    if inventory == "phones":
-        return SIL
-    scheme = SCHEMES.get(inventory.split(":", 1)[-1])
-    return scheme[SIL] if scheme else SIL
+    @cached_property
+    def segments(self) -> list[dict]:
+        """Per phone ``{"phoneme", "start", "end", "context"}`` (times to 6 decimals), and
+        ``"substituted"`` with the stand-in where the model had no data for the phone asked
+        (built on first use: tuning, evaluation and a GLB never read them)."""
+        segs = [{"phoneme": p, "start": round(s, 6), "end": round(e, 6), "context": lv}
+                for (p, s, e), lv in zip(self.phones, self.levels)]
+        for i, (asked, used) in self.subs.items():   # say what was asked and what stood in for it
+            segs[i]["phoneme"], segs[i]["substituted"] = asked, used
+        return segs
 
 
 def _tile(segments: Sequence, inventory: str) -> list[tuple[str, float, float]]:
@@ -160,249 +163,6 @@ def _check_units(model: Model, phones: list[tuple[str, float, float]], inventory
     return out, subs
 
 
-def context_levels(model: Model, inventory: str) -> tuple[str, ...]:
-    """The levels cstv consults in ``inventory``, most specific first: the model's
-    ``Params.contexts``; the paper's (triphone, biphone, phone) for an inventory that lacks a
-    level of it (a viseme inventory has no class or additive tables: without this, a viseme
-    triphone the corpus never had would drop past its biphone to the bare unit)."""
-    levels = CONTEXTS[model.params.contexts]
-    tables = model.inventories[inventory].levels
-    return levels if all(lv in tables for lv in levels) else PAPER_LEVELS
-
-
-def _contexts(model: Model, phones, subs: dict, method: str,
-              inventory: str) -> tuple[list[tuple[str, str, str]], list[tuple[str, ...]]]:
-    """``(prev, unit, next)`` per phone (silence pads both ends), and the phones beyond those
-    neighbours ``(prev2, next2, prev3, ...)``, ``animemes.OUTER_DEPTH`` each way (the additive
-    level's outer pose slopes read them). With cstv and ``missing_context = "skip"``, a phone
-    standing in for one it does not look like (the phones ``_missing_scale`` lets the
-    neighbours shape) is no one's context: its neighbours see each other across it."""
-    names = [p[0] for p in phones]
-    edge = silence_unit(inventory)
-    skip = set(_near(subs)) if method == "cstv" and model.params.missing_context == "skip" else ()
-    keep = [i for i in range(len(names)) if i not in skip]
-    D = OUTER_DEPTH
-    pad = [edge] * (D + 1) + [names[i] for i in keep] + [edge] * (D + 1)   # kept m at m + D + 1
-    at = np.arange(len(names))
-    before = np.searchsorted(keep, at, side="left").tolist()     # kept phones before i
-    after = np.searchsorted(keep, at, side="right").tolist()     # index in keep of the first after i
-    ctx = [(pad[k + D], ph, pad[j + D + 1]) for ph, k, j in zip(names, before, after)]
-    outer = [tuple(q for d in range(2, D + 2) for q in (pad[k - d + D + 1], pad[j + d + D]))
-             for k, j in zip(before, after)]
-    return ctx, outer
-
-
-def _choose(model: Model, phones, method: str, inventory: str, contexts=None, outer=None):
-    """Per phone: (level name, table, row) by the context rule ``animemes.fallback``.
-
-    ``contexts``: per phone (prev, unit, next) (``_contexts``; default its neighbours), and
-    ``outer`` the phones beyond them (``_contexts``; default silence), which only an additive
-    target reads. Each distinct context (the phone alone for citv) is looked up once.
-    """
-    inv = model.inventories[inventory]
-    names = [p[0] for p in phones]
-    ctxs = contexts if contexts is not None else neighbours(names, silence_unit(inventory))
-    if method in ("flat", "dominance"):
-        ix = inv.flat.index()
-        return [("flat", inv.flat, ix[p]) for p in names]
-    levels = context_levels(model, inventory) if method == "cstv" else ("phone",)
-    tables = inv.levels
-    min_count = model.params.min_count
-    by_context = method == "cstv"                               # citv reads the phone alone
-    seen: dict = {}
-    picks = []
-    for ctx in ctxs:
-        key = ctx if by_context else ctx[1]
-        pick = seen.get(key)
-        if pick is None:
-            level, row = fallback(tables, context_keys(*ctx), min_count, levels)
-            pick = seen[key] = (level, tables[level], row)
-        picks.append(pick)
-    add = [n for n, pick in enumerate(picks) if pick[0] == "additive"]
-    if add:                            # one table of this request's additive targets
-        keys = [(ctxs[n], None if outer is None else outer[n]) for n in add]
-        rows = {k: r for r, k in enumerate(dict.fromkeys(keys))}
-        table = inv.additive.predict([c for c, _ in rows], inv.flat,
-                                     None if outer is None else [o for _, o in rows])
-        w = float(model.params.additive_blend)
-        coef = table.coef
-        if w != 1.0:                   # toward the paper rule's target below the triphone
-            coef = coef.copy()
-            for (ctx, _), r in rows.items():
-                level, row = fallback(tables, context_keys(*ctx), min_count, ("biphone", "phone"))
-                coef[r] = w * coef[r] + (1.0 - w) * tables[level].coef[row]
-        table = replace(table, coef=coef, var=table.var * float(model.params.additive_var))
-        for n, k in zip(add, keys):
-            picks[n] = ("additive", table, rows[k])
-    return picks
-
-
-def _keyposes(model: Model, phones, picks, inventory: str, contexts=None) -> list[tuple[int, object, int]]:
-    """(phone index, KeyLevel, row) of the closure keypose of every bilabial phone, by the
-    same context rule (``contexts``: ``_contexts``; default the neighbours), starting at the
-    level its animeme came from.
-
-    Only units with a phone-level keypose are looked up: every keypose level groups the same
-    bilabial occurrences (``animemes._key_levels``), so no other unit has one at any level.
-    """
-    kp = model.inventories[inventory].keyposes
-    if not kp:
-        return []
-    names = [p[0] for p in phones]
-    contexts = contexts if contexts is not None else neighbours(names, silence_unit(inventory))
-    has = kp["phone"].index() if "phone" in kp else None      # None: look every phone up
-    min_count = model.params.min_count
-    order = context_levels(model, inventory)      # keyposes exist at the paper's levels only
-    out = []
-    for n, ph in enumerate(names):
-        if has is not None and ph not in has:
-            continue
-        found = fallback(kp, context_keys(*contexts[n]), min_count, order[order.index(picks[n][0]):])
-        if found is not None:
-            out.append((n, kp[found[0]], found[1]))
-    return out
-
-
-def _targets(model: Model, phones, picks, t: np.ndarray, lead: float, keys=(), v_scale=None):
-    """Per grid frame: a = sum D/V and b = sum D mu/V, (J, N) each.
-
-    These are the data terms of Eq. 2's normal equations, ``(diag(a) + lam K) y = b``: D is
-    the phone-length weight ``n_i^-d_power`` of a frame of phone i (n_i frames), mu and V the
-    animeme's mean and (floored) variance at the frame's normalised time tau in its phone.
-    ``keys`` (from ``_keyposes``) add each bilabial's closure pose at its own time, weighted
-    ``closure_weight`` times the phone's per-frame weight.
-
-    Parameters
-    ----------
-    model : the model (its parameters and weight variance).
-    phones : (unit, start, end) per phone, tiling the utterance (``_tile``).
-    picks : per phone (level, table, row), from ``_choose``.
-    t : (J,) grid frame times, evenly spaced from 0.
-    lead : audio-visual lead (s): phone windows move this much earlier.
-    keys : (phone index, KeyLevel, row) closure keyposes, from ``_keyposes``.
-    v_scale : (L,) factor on each phone's (floored) V, or None (``_missing_scale``).
-
-    Returns
-    -------
-    a, b : (J, N) arrays.
-    """
-    s = np.array([p[1] for p in phones]) - lead
-    e = np.array([p[2] for p in phones]) - lead
-    L, J = len(phones), t.shape[0]
-    i = np.searchsorted(e, t, side="right")                         # owning phone per frame
-    np.minimum(i, L - 1, out=i)
-    dur = e - s
-    di = dur[i]
-    with np.errstate(divide="ignore", invalid="ignore"):             # zero-length phones: tau 0.5
-        tau = np.where(di > 0, np.clip((t - s[i]) / di, 0.0, 1.0), 0.5)
-    n = np.bincount(i, minlength=L)
-    empty = np.flatnonzero(n == 0)
-    # (phone, tau) pairs: frames 0..J-1, then each phone that owns no grid frame at tau 0.5
-    pi, ti = i, tau
-    if empty.size:
-        pi, ti = np.concatenate([i, empty]), np.concatenate([tau, np.full(empty.size, 0.5)])
-    n[empty] = 1
-    Dphone = n.astype(np.float64) ** -float(model.params.d_power)   # D per frame of phone i
-    mu, V = _eval_stats(model, picks, pi, ti)                        # (J + E, N) each
-    floor = model.params.var_floor * model.weight_var
-    np.maximum(V, floor, out=V)
-    if v_scale is not None:
-        V *= v_scale[pi][:, None]
-    # per (phone, tau) pair: ab[:, 0] = D / V (its part of a), ab[:, 1] = D mu / V (of b)
-    ab = np.empty((pi.size, 2, mu.shape[1]))
-    np.divide(Dphone[pi][:, None], V, out=ab[:, 0])
-    np.multiply(ab[:, 0], mu, out=ab[:, 1])
-    frames = ab.reshape(pi.size, -1)                  # (J + E, 2N): row j holds a_j and b_j
-    rate = 1.0 / (t[1] - t[0]) if J > 1 else 1.0
-    if empty.size:
-        # phones that own no grid frame add their tau=0.5 target to the nearest frame
-        near = np.clip(np.rint((0.5 * (s[empty] + e[empty]) - t[0]) * rate).astype(int), 0, J - 1)
-        np.add.at(frames, near, frames[J:].copy())
-    cw = float(model.params.closure_weight)
-    if keys and cw > 0:
-        ph = np.array([k[0] for k in keys])
-        pose = np.array([k[1].pose[k[2]] for k in keys])           # (K, N) closure poses
-        kvar = np.maximum(np.array([k[1].var[k[2]] for k in keys]), floor)
-        tk = s[ph] + np.array([k[1].tau[k[2]] for k in keys]) * dur[ph]
-        # hold the closure over +-closure_hold_s (a bilabial closure lasts tens of ms, and a
-        # one-frame target could fall between output frames): H frames of D / (V H) each
-        h = int(round(float(model.params.closure_hold_s) * rate))
-        offs = np.arange(-h, h + 1)
-        fk = np.clip(np.rint((tk - t[0]) * rate).astype(int)[:, None] + offs, 0, J - 1)   # (K, H)
-        wk = cw * Dphone[ph][:, None] / kvar / offs.size
-        np.add.at(frames, fk.ravel(), np.repeat(np.hstack([wk, wk * pose]), offs.size, axis=0))
-    return ab[:J, 0], ab[:J, 1]
-
-
-def _gather(picks, *attrs: str) -> list[np.ndarray]:
-    """Stack each of ``attrs`` over the picks' rows, one fancy index per table (not per pick).
-
-    ``picks`` are (level, table, row) tuples; returns float64 arrays (len(picks), ...).
-    """
-    groups: dict[int, tuple[object, list[int], list[int]]] = {}
-    for n, (_, table, row) in enumerate(picks):
-        g = groups.get(id(table))
-        if g is None:
-            g = groups[id(table)] = (table, [], [])
-        g[1].append(n)
-        g[2].append(row)
-    if len(groups) == 1:
-        ((table, _, rows),) = groups.values()
-        return [np.asarray(getattr(table, a)[rows], dtype=np.float64) for a in attrs]
-    out = [np.empty((len(picks),) + getattr(picks[0][1], a).shape[1:]) for a in attrs]
-    for table, where, rows in groups.values():
-        where, rows = np.array(where), np.array(rows)
-        for o, a in zip(out, attrs):
-            o[where] = getattr(table, a)[rows]
-    return out
-
-
-def _eval_stats(model: Model, picks, pi: np.ndarray, ti: np.ndarray):
-    """mu and V, (len(pi), N) each, of phone ``pi[j]``'s statistics at tau ``ti[j]``.
-
-    mu(tau) is the animeme's mean quintic (4.2), ``sum_k coef_k tau^k`` by Horner's rule;
-    V(tau) is linear between its G grid points. Flat statistics are constant in tau.
-    """
-    if all(p[0] == "flat" for p in picks):
-        mean, var = _gather(picks, "mean", "var")                   # (L, N) each
-        return np.take(mean, pi, axis=0), np.take(var, pi, axis=0)
-    coef, grid = _gather(picks, "coef", "var")                      # (L, 6, N), (L, G, N)
-    tau = ti[:, None]
-    mu = np.take(coef[:, N_COEF - 1], pi, axis=0)
-    for k in range(N_COEF - 2, -1, -1):
-        mu *= tau
-        mu += np.take(coef[:, k], pi, axis=0)
-    g = ti * (GRID - 1)
-    g0 = np.minimum(np.floor(g).astype(int), GRID - 2)              # grid interval of tau
-    f = (g - g0)[:, None]
-    grid = grid.reshape(-1, grid.shape[2])                          # row l G + g: V(tau_g) of l
-    r = pi * GRID + g0
-    V = np.take(grid, r, axis=0)
-    V *= 1 - f
-    V += np.take(grid, r + 1, axis=0) * f
-    return mu, V
-
-
-def _dominance(model: Model, phones, picks, t: np.ndarray, lead: float) -> np.ndarray:
-    """Cohen-Massaro: y(t) = sum_i g_i(t) T_i / sum_i g_i(t), g_i = exp(-theta (|t-c_i|/w_i)^c)
-    (the dominance functions; ``g``, as ``D`` is the phone-length weight)."""
-    theta = float(model.params.dominance_theta)
-    c = float(model.params.dominance_c)
-    (T,) = _gather(picks, "mean")                                   # (L, N) flat targets
-    s = np.array([p[1] for p in phones]) - lead
-    e = np.array([p[2] for p in phones]) - lead
-    centre, half = 0.5 * (s + e), np.maximum(0.5 * (e - s), 0.01)
-    out = np.empty((t.size, T.shape[1]))
-    for a in range(0, t.size, 2048):                                # bounded memory
-        tt = t[a:a + 2048]
-        dist = np.abs(tt[None, :] - centre[:, None]) / half[:, None]
-        log_g = -theta * dist ** c
-        log_g -= log_g.max(axis=0, keepdims=True)
-        g = np.exp(log_g)
-        out[a:a + 2048] = (g.T @ T) / g.sum(axis=0)[:, None]
-    return out
-
-
 def _resampler(t_in: np.ndarray, t_out: np.ndarray):
     """``resample(y)``: (T_out, N) linear interpolation of ``y`` (on the even grid ``t_in``)
     at ``t_out``, its indices computed once (tuning resamples the same grid per lambda).
@@ -432,7 +192,7 @@ class _Plan:
 
     phones: list[tuple[str, float, float]]
     subs: dict
-    picks: list
+    choice: Choice
     t: np.ndarray                     # (J,) solve grid
     t_out: np.ndarray                 # (T,) output frame times
     resample: object                  # solve grid -> output frames (``_resampler``)
@@ -461,36 +221,13 @@ def _plan(model: Model, segments: Sequence, fps: float, method: str, inventory: 
     J = max(2, int(np.ceil(max(duration, t_out[-1]) * rate - 1e-9)) + 1)
     t = np.arange(J) / rate
     lead = float(model.params.av_lead_s)
-    contexts, outer = _contexts(model, phones, subs, method, inventory)
-    picks = _choose(model, phones, method, inventory, contexts, outer)
-    plan = _Plan(phones, subs, picks, t, t_out, _resampler(t, t_out), rate, float(duration))
+    choice = choose(model, phones, subs, method, inventory)
+    plan = _Plan(phones, subs, choice, t, t_out, _resampler(t, t_out), rate, float(duration))
     if method == "dominance":
-        plan.y = _dominance(model, phones, picks, t_out, lead)
+        plan.y = dominance(model, phones, choice, t_out, lead)
     else:
-        # the keyposes only matter when they carry weight
-        keys = (_keyposes(model, phones, picks, inventory, contexts)
-                if method == "cstv" and model.params.closure_weight > 0 else [])
-        plan.a, plan.b = _targets(model, phones, picks, t, lead, keys,
-                                  _missing_scale(model, subs, len(phones)) if method == "cstv" else None)
+        plan.a, plan.b = targets(model, phones, choice, t, lead)
     return plan
-
-
-def _near(subs: dict) -> list[int]:
-    """Positions of ``subs`` ({position: (asked, used)}) whose stand-in does not look alike
-    (``visemes.looks_alike``): the phones the missing-phone rule lets the neighbours shape."""
-    return [i for i, (asked, used) in subs.items() if not looks_alike(asked, used)]
-
-
-def _missing_scale(model: Model, subs: dict, n: int) -> np.ndarray | None:
-    """(n,) factor on each phone's V: ``Params.missing_var`` for a phone whose stand-in does not
-    look alike (``visemes.looks_alike``), else 1; None when no phone needs one."""
-    k = float(model.params.missing_var)
-    near = _near(subs)
-    if k == 1.0 or not near:
-        return None
-    scale = np.ones(n)
-    scale[near] = k
-    return scale
 
 
 def _check_lam(lam) -> None:
@@ -545,12 +282,8 @@ def synthesize(model: Model, segments: Sequence, fps: float = 60.0, method: str 
     plan = _plan(model, segments, fps, method, inventory, n_frames)
     y, used_lam = _solve(model, plan, method, lam)
     W, clipped = _clip(model, y)
-    segs = [{"phoneme": p, "start": round(s, 6), "end": round(e, 6), "context": pk[0]}
-            for (p, s, e), pk in zip(plan.phones, plan.picks)]
-    for i, (asked, used) in plan.subs.items():   # say what was asked and what stood in for it
-        segs[i]["phoneme"], segs[i]["substituted"] = asked, used
-    return Synthesis(plan.t_out, W, model, segs, method, float(fps), plan.duration,
-                     inventory, clipped, used_lam)
+    return Synthesis(plan.t_out, W, model, plan.phones, plan.choice.levels, method, float(fps),
+                     plan.duration, inventory, clipped, used_lam, subs=plan.subs)
 
 
 def weights_for_lambdas(model: Model, segments: Sequence, fps: float, method: str,

@@ -7,11 +7,11 @@ synthesis to basis weights, which is what a GLB carries) with --json, else a tab
 model, the 60 s / 10 s cost ratio and the time to decode the weights to channel values (a
 landmark model has ~1400 channels; `Synthesis.values` decodes on first use) go to stderr.
 
-Also to stderr, for cstv at 10 s: the median time of ``synthesize`` against the median time
-of the bare ``scipy.linalg.solveh_banded`` call it makes (the same banded system, captured
-from ``animeme.solver.smooth_solve``, timed alone in the same run) and of the
-whole ``smooth_solve`` (which also builds the bands), with their ratios: what synthesis
-costs beyond the one banded Cholesky it needs.
+Also to stderr, for cstv at 1, 10 and 60 s: the median time of ``synthesize`` against the
+median time of a bare ``scipy.linalg.solveh_banded`` call on the banded system it solves (the
+same system, captured from ``animeme.solver``, timed alone in the same run) and of the whole
+``smooth_solve`` (which also builds the bands), with their ratios: what synthesis costs beyond
+the one banded Cholesky it needs.
 """
 
 from __future__ import annotations
@@ -26,32 +26,35 @@ from _common import load_or_build_model, random_utterance
 
 
 def solve_share(model, phones, fps: float, repeat: int) -> dict[str, float]:
-    """Median ms of ``synthesize(cstv)``, of its ``smooth_solve`` and of the bare
-    ``solveh_banded`` call inside that, on the same system, timed in alternating blocks.
+    """Median ms of ``synthesize(cstv)``, of its ``smooth_solve`` and of a bare
+    ``scipy.linalg.solveh_banded`` call on the same banded system, timed in alternating blocks.
 
     The system is captured from one synthesis: ``smooth_solve``'s arguments and the exact
-    ``(ab, b, **kw)`` it hands ``solveh_banded``.
+    ``(ab, rhs)`` it hands LAPACK (``animeme.solver.pbsv``, what ``solveh_banded`` calls).
     """
+    from scipy.linalg import solveh_banded
+
     import animeme.solver as solver
     import animeme.synthesis as synthesis
 
     seen: dict = {}
-    real_banded, real_smooth = solver.solveh_banded, solver.smooth_solve
+    real_pbsv, real_smooth = solver.pbsv, solver.smooth_solve
 
-    def record_banded(ab, b, **kw):
-        seen["banded"] = (ab.copy(), b.copy(), kw)
-        return real_banded(ab, b, **kw)
+    def record_pbsv(ab, rhs):
+        seen["banded"] = (ab.copy(), rhs.copy())
+        return real_pbsv(ab, rhs)
 
     def record_smooth(a, b, lam, k=2):
         seen["smooth"] = (a.copy(), b.copy(), lam.copy(), k)
         return real_smooth(a, b, lam, k)
 
-    solver.solveh_banded, synthesis.smooth_solve = record_banded, record_smooth
+    solver.pbsv, synthesis.smooth_solve = record_pbsv, record_smooth
     try:
         synthesis.synthesize(model, phones, fps=fps, method="cstv")
     finally:
-        solver.solveh_banded, synthesis.smooth_solve = real_banded, real_smooth
-    (ab, rhs, kw), (a, b, lam, k) = seen["banded"], seen["smooth"]
+        solver.pbsv, synthesis.smooth_solve = real_pbsv, real_smooth
+    (ab, rhs), (a, b, lam, k) = seen["banded"], seen["smooth"]
+    kw = dict(overwrite_ab=True, overwrite_b=True, check_finite=False)
     times: dict[str, list[float]] = {"synthesize": [], "smooth_solve": [], "solveh_banded": []}
     for _ in range(5):                  # alternating blocks: warm caches, drift shared by all
         for _ in range(max(1, repeat // 5)):
@@ -59,14 +62,13 @@ def solve_share(model, phones, fps: float, repeat: int) -> dict[str, float]:
             synthesis.synthesize(model, phones, fps=fps, method="cstv")
             times["synthesize"].append(time.perf_counter() - t0)
         for _ in range(max(1, repeat // 5)):
-            b_in = b.copy()                              # smooth_solve may solve in place
             t0 = time.perf_counter()
-            real_smooth(a, b_in, lam, k)
+            real_smooth(a, b, lam, k)
             times["smooth_solve"].append(time.perf_counter() - t0)
         for _ in range(max(1, repeat // 5)):
             ab_in, rhs_in = ab.copy(), rhs.copy()        # solveh_banded overwrites its inputs
             t0 = time.perf_counter()
-            real_banded(ab_in, rhs_in, **kw)
+            solveh_banded(ab_in, rhs_in, **kw)
             times["solveh_banded"].append(time.perf_counter() - t0)
     return {name: statistics.median(v) * 1e3 for name, v in times.items()}
 
@@ -105,13 +107,14 @@ def main() -> int:
     print(f"model {model.name} ({model.kind}, basis {model.n_basis}, {len(model.channels)} channels), "
           f"{args.fps:g} fps; cstv 60 s / 10 s = {out['cstv']['60'] / out['cstv']['10']:.2f}x; "
           f"decoding weights to channel values adds (ms) {decoded}", file=sys.stderr)
-    ten = random_utterance(model, 10, seed=10)                  # the 10 s utterance above
-    share = solve_share(model, ten, args.fps, max(args.repeat, 100))
-    bare = share["solveh_banded"]
-    print(f"cstv 10 s, {args.fps:g} fps (median ms): synthesize {share['synthesize']:.3f}, "
-          f"its smooth_solve {share['smooth_solve']:.3f}, bare solveh_banded {bare:.3f}; "
-          f"synthesize / solveh_banded = {share['synthesize'] / bare:.2f}x, "
-          f"smooth_solve / solveh_banded = {share['smooth_solve'] / bare:.2f}x", file=sys.stderr)
+    for sec in (1, 10, 60):                                     # the utterances above
+        utt = random_utterance(model, sec, seed=sec)
+        share = solve_share(model, utt, args.fps, max(args.repeat, 100) if sec < 60 else args.repeat)
+        bare = share["solveh_banded"]
+        print(f"cstv {sec} s, {args.fps:g} fps (median ms): synthesize {share['synthesize']:.3f}, "
+              f"its smooth_solve {share['smooth_solve']:.3f}, bare solveh_banded {bare:.3f}; "
+              f"synthesize / solveh_banded = {share['synthesize'] / bare:.2f}x, "
+              f"smooth_solve / solveh_banded = {share['smooth_solve'] / bare:.2f}x", file=sys.stderr)
     if args.json:
         print(json.dumps(out))
     else:

@@ -227,12 +227,12 @@ def test_additive_var_scales_the_variance_of_built_targets_only(synthetic_model)
     p = synthetic_model.params.replace(var_floor=0.0, closure_weight=0.0, av_lead_s=0.0, contexts="additive")
     one = _plan(synthetic_model.with_params(p), segs, 60.0, "cstv", "phones", None)
     four = _plan(synthetic_model.with_params(p.replace(additive_var=4.0)), segs, 60.0, "cstv", "phones", None)
-    assert [pk[0] for pk in one.picks][1] == "additive"
+    assert one.choice.levels[1] == "additive"
     mid = (one.t > 0.52) & (one.t < 0.98)
     np.testing.assert_allclose(four.a[mid], one.a[mid] / 4.0, rtol=1e-12)
     np.testing.assert_allclose(four.b[mid], one.b[mid] / 4.0, rtol=1e-12)
-    for i, pk in enumerate(one.picks):             # a phone whose triphone was seen: unchanged
-        if pk[0] != "additive":
+    for i, level in enumerate(one.choice.levels):  # a phone whose triphone was seen: unchanged
+        if level != "additive":
             inside = (one.t > 0.5 * i + 0.02) & (one.t < 0.5 * (i + 1) - 0.02)
             np.testing.assert_allclose(four.a[inside], one.a[inside], rtol=1e-12)
 

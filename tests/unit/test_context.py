@@ -110,9 +110,17 @@ def test_synthesis_uses_the_triphone_values_then_falls_to_the_biphone(synthetic_
 def test_keyposes_follow_the_same_rule(synthetic_model) -> None:
     """A bilabial's closure keypose comes from the level its animeme used, or a coarser one
     when that level's keypose row is too sparse."""
-    from animeme.synthesis import _choose, _keyposes, _tile
+    from animeme.choice import choose
+    from animeme.synthesis import _tile
+
+    def closure_of(model, phones, n):
+        """The keypose (pose, tau) cstv's choice gives phone ``n``."""
+        ph, pose, _, tau = choose(model, phones, {}, "cstv", "phones").keys
+        (j,) = np.flatnonzero(ph == n)
+        return pose[j], tau[j]
 
     m = synthetic_model
+    m = m.with_params(m.params.replace(closure_weight=1.0))
     inv = m.inventories["phones"]
     kp = inv.keyposes
     assert kp is not None and set(kp) == set(PAPER_LEVELS)
@@ -121,19 +129,20 @@ def test_keyposes_follow_the_same_rule(synthetic_model) -> None:
     a, rest = key.split("-")
     b, c = rest.split("+")
     phones = _tile([Segment(a, 0, .2), Segment(b, .2, .3), Segment(c, .3, .5)], "phones")
-    picks = _choose(m, phones, "cstv", "phones")
-    assert picks[1][0] == "triphone"
-    (n, table, row), = [k for k in _keyposes(m, phones, picks, "phones") if k[0] == 1]
-    assert table is kp["triphone"] and table.keys[row] == key
+    assert choose(m, phones, {}, "cstv", "phones").levels[1] == "triphone"
+    row = kp["triphone"].index()[key]
+    pose, tau = closure_of(m, phones, 1)
+    np.testing.assert_array_equal(pose, kp["triphone"].pose[row])
+    assert tau == kp["triphone"].tau[row]
     # a keypose triphone seen once: the biphone's keypose (or the phone's) stands in
     count = kp["triphone"].count.copy()
     count[row] = 1
     thin = dict(kp, triphone=dataclasses.replace(kp["triphone"], count=count))
     m1 = dataclasses.replace(m, inventories=MappingProxyType(
         {"phones": dataclasses.replace(inv, keyposes=thin)}))
-    (n, table, row1), = [k for k in _keyposes(m1, phones, picks, "phones") if k[0] == 1]
+    pose1, _ = closure_of(m1, phones, 1)
     bi_row = kp["biphone"].index().get(f"{a}-{b}")
     if bi_row is not None and kp["biphone"].count[bi_row] >= 2:
-        assert table is kp["biphone"] and row1 == bi_row
+        np.testing.assert_array_equal(pose1, kp["biphone"].pose[bi_row])
     else:
-        assert table is kp["phone"] and table.keys[row1] == b
+        np.testing.assert_array_equal(pose1, kp["phone"].pose[kp["phone"].index()[b]])

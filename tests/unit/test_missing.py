@@ -17,7 +17,8 @@ from animeme.corpus import Corpus, Utterance
 from animeme.errors import InvalidInput
 from animeme.params import Params
 from animeme.segments import Segment
-from animeme.synthesis import _contexts, _missing_scale, _plan
+from animeme.choice import missing_scale, request_contexts
+from animeme.synthesis import _plan
 from animeme.tuning import phone_folds
 from animeme.visemes import looks_alike
 
@@ -56,29 +57,32 @@ def test_look_alikes_are_same_place_phones_and_nothing_else() -> None:
         assert not looks_alike(a, b)
 
 
-def _ctx(names, subs, missing_context="skip", method="cstv"):
-    class M:                                               # only the parameters are read
-        params = Params(missing_context=missing_context)
-    phones = [(p, 0.1 * i, 0.1 * (i + 1)) for i, p in enumerate(names)]
-    return _contexts(M, phones, subs, method, "phones")[0]
+def _spelled(model, names, subs, missing_context="skip", method="cstv"):
+    m = model.with_params(model.params.replace(missing_context=missing_context))
+    c, ctx = request_contexts(m, names, subs, method, "phones")
+    return c.spell(ctx)
 
 
-def test_the_phones_beyond_the_neighbours_follow_the_same_chain() -> None:
+@pytest.fixture()
+def _ctx(synthetic_model):
+    return lambda names, subs, missing_context="skip", method="cstv": _spelled(
+        synthetic_model, names, subs, missing_context, method)[0]
+
+
+def test_the_phones_beyond_the_neighbours_follow_the_same_chain(synthetic_model) -> None:
     """``_contexts``' second list: per phone the phones beyond its neighbours, (prev2, next2,
     prev3, next3) (``OUTER_DEPTH`` 2; silence beyond the edges); a skipped stand-in is in no
     one's."""
-    class M:
-        params = Params(missing_context="skip")
-    phones = [(p, 0.1 * i, 0.1 * (i + 1)) for i, p in enumerate(["K", "IY", "UW", "S", "T"])]
-    assert _contexts(M, phones, {}, "cstv", "phones")[1] == [
+    names = ["K", "IY", "UW", "S", "T"]
+    assert _spelled(synthetic_model, names, {})[1] == [
         ("SIL", "UW", "SIL", "S"), ("SIL", "S", "SIL", "T"), ("K", "T", "SIL", "SIL"),
         ("IY", "SIL", "K", "SIL"), ("UW", "SIL", "IY", "SIL")]
-    assert _contexts(M, phones, {1: ("Y", "IY")}, "cstv", "phones")[1] == [
+    assert _spelled(synthetic_model, names, {1: ("Y", "IY")})[1] == [
         ("SIL", "S", "SIL", "T"), ("SIL", "S", "SIL", "T"), ("SIL", "T", "SIL", "SIL"),
         ("K", "SIL", "SIL", "SIL"), ("UW", "SIL", "K", "SIL")]
 
 
-def test_a_skipped_stand_in_is_no_ones_context_but_keeps_its_own() -> None:
+def test_a_skipped_stand_in_is_no_ones_context_but_keeps_its_own(_ctx) -> None:
     names = ["K", "IY", "UW", "S"]                         # Y asked, IY stands in
     subs = {1: ("Y", "IY")}
     assert _ctx(names, subs) == [("SIL", "K", "UW"), ("K", "IY", "UW"), ("K", "UW", "S"), ("UW", "S", "SIL")]
@@ -118,7 +122,7 @@ def test_missing_var_scales_the_data_weight_of_a_phone_without_a_look_alike_only
         np.testing.assert_allclose(eight.a[mid], one.a[mid] / factor, rtol=1e-12)
         np.testing.assert_allclose(eight.b[mid], one.b[mid] / factor, rtol=1e-12)
         np.testing.assert_allclose(eight.a[rest], one.a[rest], rtol=1e-12)
-    assert _missing_scale(synthetic_model.with_params(p.replace(missing_var=8.0)), {0: ("ZH", "SH")}, 2) is None
+    assert missing_scale(synthetic_model.with_params(p.replace(missing_var=8.0)), {0: ("ZH", "SH")}, 2) is None
 
 
 def test_a_huge_missing_var_leaves_the_phone_to_the_smoothness_term(no_y_model) -> None:

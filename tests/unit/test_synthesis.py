@@ -7,7 +7,9 @@ from animeme.errors import InvalidInput
 from animeme.tables import bi_key, tri_key
 from animeme.segments import Segment, parse_phonemes
 from animeme.solver import normal_matrix
-from animeme.synthesis import METHODS, TAU0_S, _choose, _keyposes, _targets, _tile, synthesize
+from animeme.choice import choose
+from animeme.synthesis import METHODS, TAU0_S, _tile, synthesize
+from animeme.targets import targets
 
 
 def _seq(phones, dur=0.08):
@@ -48,11 +50,9 @@ def test_gaps_become_silence_and_edges_pad():
 def test_solution_satisfies_its_normal_equations(synthetic_model, method):
     m = synthetic_model
     phones = _tile(_seq(["B", "IY", "M", "AA", "P"], 0.07), "phones")
-    picks = _choose(m, phones, method, "phones")
     rate = 100.0
     t = np.arange(int(np.ceil(phones[-1][2] * rate)) + 1) / rate
-    keys = _keyposes(m, phones, picks, "phones") if method == "cstv" else []
-    a, b = _targets(m, phones, picks, t, 0.0, keys)
+    a, b = targets(m, phones, choose(m, phones, {}, method, "phones"), t, 0.0)
     r = synthesize(m, phones, fps=rate, method=method, n_frames=t.size)
     lam_d = m.lam[method] * (TAU0_S * rate) ** 3 / m.weight_var
     inside = np.all((r.weights > m.lower + 1e-9) & (r.weights < m.upper - 1e-9), axis=0)

@@ -1,0 +1,156 @@
+"""Which statistics each phone of a request gets: the context choice of synthesis.
+
+Per phone: the level of the model's context sequence that answers first (``animeme.levels``,
+compiled once per inventory: one vectorised lookup per level for the whole request), its mean
+coefficients and V, and for cstv the two contributions beyond the animeme targets:
+
+- **closure keyposes** (``Params.closure_weight``): each bilabial's closure pose by the same rule,
+  starting at the level its animeme came from (``keyposes``);
+- **missing phones** (``Params.missing_var``, ``missing_context``): a phone the model has no data
+  for is animated by its stand-in (``visemes.substitute``); when the stand-in does not look alike
+  (``visemes.looks_alike``) its V is multiplied by ``missing_var`` (``missing_scale``), and with
+  ``missing_context = "skip"`` it is no one's context.
+
+citv reads the phone level alone, flat and dominance the flat (Ezzat) table.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from animeme.animemes import CONTEXTS, PAPER_LEVELS
+from animeme.levels import KEY_SLOTS, CompiledInventory, Contexts, compiled, encode
+from animeme.model import Model
+from animeme.phones import SIL
+from animeme.visemes import SCHEMES, looks_alike
+
+# The contributions to cstv's targets beyond the animemes: the Params fields each reads and the
+# tuning stages it declares (``animeme.tuning``; the closure stage is its own search).
+CONTRIBUTIONS = {
+    "missing": {"params": ("missing_var", "missing_context"),
+                "stages": (("missing_var", (1.0, 16.0, 256.0, 4096.0), False),
+                           ("missing_context", ("stand-in", "skip"), False))},
+    "closure": {"params": ("closure_weight", "closure_hold_s"), "stages": ()},
+}
+
+
+def silence_unit(inventory: str) -> str:
+    """The unit that stands for silence in ``inventory`` (``SIL``, or a scheme's label)."""
+    if inventory == "phones":
+        return SIL
+    scheme = SCHEMES.get(inventory.split(":", 1)[-1])
+    return scheme[SIL] if scheme else SIL
+
+
+def context_levels(model: Model, inventory: str) -> tuple[str, ...]:
+    """The levels cstv consults in ``inventory``, most specific first: the model's
+    ``Params.contexts``; the paper's (triphone, biphone, phone) for an inventory that lacks a
+    level of it (a viseme inventory has no class or additive tables: without this, a viseme
+    triphone the corpus never had would drop past its biphone to the bare unit)."""
+    levels = CONTEXTS[model.params.contexts]
+    tables = model.inventories[inventory].levels
+    return levels if all(lv in tables for lv in levels) else PAPER_LEVELS
+
+
+def near(subs: dict) -> list[int]:
+    """Positions of ``subs`` ({position: (asked, used)}) whose stand-in does not look alike
+    (``visemes.looks_alike``): the phones the missing-phone rule lets the neighbours shape."""
+    return [i for i, (asked, used) in subs.items() if not looks_alike(asked, used)]
+
+
+def missing_scale(model: Model, subs: dict, n: int) -> np.ndarray | None:
+    """(n,) factor on each phone's V: ``Params.missing_var`` for a phone whose stand-in does not
+    look alike (``visemes.looks_alike``), else 1; None when no phone needs one."""
+    k = float(model.params.missing_var)
+    where = near(subs)
+    if k == 1.0 or not where:
+        return None
+    scale = np.ones(n)
+    scale[where] = k
+    return scale
+
+
+@dataclass
+class Choice:
+    """The statistics of every phone of a request.
+
+    levels : per phone the level name that answered (``"flat"`` for flat and dominance).
+    coef, var : (L, 6, N) mean coefficients and (L, G, N) V (animeme methods), or (L, N) mean
+        pose and its variance (``flat``: flat and dominance).
+    keys : the closure keyposes ``(phone index (K,), pose (K, N), var (K, N), tau (K,))`` or None.
+    v_scale : (L,) factor on each phone's V (missing phones), or None.
+    """
+
+    levels: list[str]
+    coef: np.ndarray
+    var: np.ndarray
+    flat: bool = False
+    keys: tuple | None = None
+    v_scale: np.ndarray | None = None
+
+
+def request_contexts(model: Model, names, subs: dict, method: str, inventory: str) -> tuple[CompiledInventory, Contexts]:
+    """The compiled inventory and the request's contexts (the missing-phone skip applied)."""
+    c = compiled(model.inventories[inventory], silence_unit(inventory))
+    skip = near(subs) if method == "cstv" and model.params.missing_context == "skip" else ()
+    return c, c.contexts(names, skip)
+
+
+def choose(model: Model, phones, subs: dict, method: str, inventory: str) -> Choice:
+    """Every phone's statistics by the context rule (``phones``: (unit, start, end), every unit in
+    the inventory; ``subs``: the stand-ins, {position: (asked, used)})."""
+    names = [p[0] for p in phones]
+    c, ctx = request_contexts(model, names, subs, method, inventory)
+    if method in ("flat", "dominance"):
+        r = c.flat_rows[ctx.ph]
+        return Choice(["flat"] * len(names), c.flat.mean[r], c.flat.var[r], flat=True)
+    levels = context_levels(model, inventory) if method == "cstv" else ("phone",)
+    min_count = model.params.min_count
+    which, rows = c.choose(ctx, levels, min_count)
+    coef, var = c.stats(ctx, levels, which, rows, model)
+    out = Choice([levels[i] for i in which.tolist()], coef, var)
+    if method == "cstv":
+        if model.params.closure_weight > 0:
+            out.keys = keyposes(c, ctx, levels, which, min_count)
+        out.v_scale = missing_scale(model, subs, len(names))
+    return out
+
+
+def keyposes(c: CompiledInventory, ctx: Contexts, levels, which: np.ndarray, min_count: int):
+    """The closure keypose of every bilabial phone, by the same rule: the first keypose level
+    found among ``levels`` from the one its animeme came from (``which``) on (keyposes exist at
+    the paper's levels only; every keypose level groups the same bilabial occurrences, so a unit
+    without a phone-level keypose has none). Returns (phone index, pose, var, tau) or None."""
+    if not c.keyposes:
+        return None
+    L = ctx.ph.size
+    rows = np.full(L, -1, dtype=np.intp)
+    table_of = np.full(L, -1, dtype=np.intp)
+    names = [lv for lv in levels if lv in c.keyposes]
+    open_ = np.ones(L, dtype=bool)
+    if "phone" in c.keyposes:
+        open_ &= c.keyposes["phone"][0].find(ctx.ph) >= 0
+    for lv in names:
+        table, kl = c.keyposes[lv]
+        start_ok = which <= levels.index(lv)
+        r = table.find(encode([ctx.slot(s) for s in KEY_SLOTS[lv]], c.sym.size))
+        ok = r >= 0
+        if lv != "phone":
+            ok &= kl.count[np.maximum(r, 0)] >= min_count
+        hit = open_ & start_ok & ok
+        rows[hit], table_of[hit] = r[hit], names.index(lv)
+        open_ &= ~hit
+    ph = np.flatnonzero(table_of >= 0)
+    if ph.size == 0:
+        return None
+    N = c.flat.mean.shape[1]
+    pose, var, tau = np.empty((ph.size, N)), np.empty((ph.size, N)), np.empty(ph.size)
+    for j, lv in enumerate(names):
+        sel = table_of[ph] == j
+        kl = c.keyposes[lv][1]
+        r = rows[ph[sel]]
+        pose[sel], var[sel], tau[sel] = kl.pose[r], kl.var[r], kl.tau[r]
+    return ph, pose, var, tau
+

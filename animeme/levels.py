@@ -1,0 +1,395 @@
+"""Context levels as objects: what each fits, stores, compiles and answers (paper 4.3, extended).
+
+A level names a phone's statistics by some of its context (the phone, its neighbours, their
+articulatory classes). Each level is one object of ``LEVEL_OBJECTS`` that declares
+
+- ``slots``: the context positions its keys spell, in key order (``prev``, ``ph``, ``next``,
+  or ``cprev``/``cnext`` for a neighbour's class, ``animeme.phones.phone_class``);
+- ``groups``: its HDF5 groups (``model_store.format`` writes and reads what levels declare);
+- ``params`` and ``stages``: the ``Params`` fields it reads and the tuning stages it adds
+  (``animeme.tuning`` runs the stages the levels and contributions declare);
+
+and it fits its tables from the occurrences (``fit``), compiles them into integer-indexed arrays
+(``compile``) and, for arrays of context ids, returns a found-mask and the rows (``find``) and
+the targets (``targets``). Compiling happens once per inventory (``compiled``): every unit,
+neighbour and class becomes a symbol id, every key an integer code ``sum_k id_k S^(n-1-k)``
+over its slots, and a table's codes are sorted, so a request's lookups are one
+``np.searchsorted`` per level for all its phones, not a string key per phone.
+
+The rule is the paper's (``animeme.animemes.fallback``, kept as the reference the compiled
+lookup is tested against): the first level of a model's sequence (``Params.contexts``) whose row
+has ``count >= min_count``; the ``phone`` level needs only to exist.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from animeme.additive import ADDITIVE_RIDGE, OUTER_DEPTH, Additive, additive_from
+from animeme.phones import phone_class
+from animeme.tables import Flat, Level, _level, tri_key
+
+_SPLIT = re.compile(r"[-+]")
+
+
+@dataclass(frozen=True)
+class Table:
+    """A keyed table compiled: sorted integer codes and, per code, the row it names."""
+
+    codes: np.ndarray       # (K,) int64, sorted
+    rows: np.ndarray        # (K,) intp, row of each code in the table
+    count: np.ndarray       # (K_rows,) the table's counts (by row)
+
+    def find(self, q: np.ndarray) -> np.ndarray:
+        """(L,) row of each code of ``q`` (-1 where the table has none)."""
+        if self.codes.size == 0:
+            return np.full(q.shape, -1, dtype=np.intp)
+        pos = np.searchsorted(self.codes, q)
+        np.minimum(pos, self.codes.size - 1, out=pos)
+        return np.where(self.codes[pos] == q, self.rows[pos], -1)
+
+
+@dataclass
+class Symbols:
+    """Symbol ids of one inventory's units, classes and key tokens; ``cls[i]`` is the id of
+    symbol i's class (``phone_class``)."""
+
+    ids: dict[str, int] = field(default_factory=dict)
+    cls: np.ndarray | None = None
+
+    def add(self, token: str) -> int:
+        i = self.ids.get(token)
+        if i is None:
+            i = self.ids[token] = len(self.ids)
+        return i
+
+    def seal(self) -> "Symbols":
+        """Add every symbol's class, then fix ``cls``."""
+        for t in list(self.ids):
+            self.add(phone_class(t))
+        self.cls = np.array([self.ids[phone_class(t)] for t in self.ids], dtype=np.int64)
+        return self
+
+    @property
+    def size(self) -> int:
+        return len(self.ids)
+
+
+@dataclass(frozen=True)
+class Contexts:
+    """A request's contexts as symbol ids: (L,) each; ``outer`` (L, 2 OUTER_DEPTH) the phones
+    beyond the neighbours, ``prev2, next2, prev3, next3`` (``animeme.additive.SLOPE_SIDES``)."""
+
+    ph: np.ndarray
+    prev: np.ndarray
+    next: np.ndarray
+    outer: np.ndarray
+    cls: np.ndarray         # (S,) class id of each symbol
+
+    def slot(self, name: str) -> np.ndarray:
+        if name == "cprev":
+            return self.cls[self.prev]
+        if name == "cnext":
+            return self.cls[self.next]
+        return getattr(self, name)
+
+
+def encode(cols, S: int) -> np.ndarray:
+    """Integer codes ``sum_k cols[k] S^(n-1-k)`` of columns of symbol ids (S symbols)."""
+    out = np.asarray(cols[0], dtype=np.int64).copy()
+    for c in cols[1:]:
+        out *= S
+        out += c
+    return out
+
+
+def compile_keys(keys, count, slots: tuple[str, ...], sym: Symbols) -> Table:
+    """A table's string keys (``tables.tri_key``'s spelling) as a sorted code ``Table``."""
+    parts = [_SPLIT.split(k) for k in keys]
+    if any(len(p) != len(slots) for p in parts):
+        bad = next(k for k, p in zip(keys, parts) if len(p) != len(slots))
+        raise ValueError(f"context key {bad!r} does not spell the slots {slots}")
+    ids = np.array([[sym.ids[t] for t in p] for p in parts], dtype=np.int64).reshape(-1, len(slots))
+    codes = encode(ids.T, sym.size)
+    order = np.argsort(codes, kind="stable")
+    return Table(codes[order], order.astype(np.intp), np.asarray(count))
+
+
+@dataclass(frozen=True)
+class ContextLevel:
+    """A level whose rows are keyed by ``slots`` of the context (``Level`` tables)."""
+
+    name: str
+    group: str                       # HDF5 group
+    slots: tuple[str, ...]
+    phones_only: bool = False        # built for the phones inventory only (class names)
+    params: tuple[str, ...] = ()
+    stages: tuple = ()
+
+    @property
+    def groups(self) -> dict[str, str]:
+        return {"table": self.group}
+
+    def key(self, prev: str, ph: str, nxt: str) -> str:
+        """The string key of ``ph`` between ``prev`` and ``nxt`` (the reference spelling)."""
+        v = {"prev": prev, "ph": ph, "next": nxt, "cprev": phone_class(prev), "cnext": phone_class(nxt)}
+        if len(self.slots) == 3:
+            return tri_key(*(v[s] for s in self.slots))
+        if len(self.slots) == 1:
+            return v[self.slots[0]]
+        a, b = (v[s] for s in self.slots)
+        return f"{a}-{b}" if self.slots[1] == "ph" else f"{a}+{b}"
+
+    def fit(self, ph, pv, nx, coef: np.ndarray, traj: np.ndarray, **_) -> Level:
+        """The table from occurrence labels (phone, previous, next) and (n, 6, N) coefficients
+        (``traj``: their (n, G, N) trajectories on the grid)."""
+        return _level([self.key(a, b, c) for a, b, c in zip(pv, ph, nx)], coef, traj)
+
+    def table(self, inv) -> Level | None:
+        return inv.levels.get(self.name)
+
+    def tokens(self, inv) -> list[str]:
+        t = self.table(inv)
+        return [] if t is None else [s for k in t.keys for s in _SPLIT.split(k)]
+
+    def compile(self, inv, sym: Symbols):
+        t = self.table(inv)
+        return None if t is None else (compile_keys(t.keys, t.count, self.slots, sym), t)
+
+    def find(self, compiled, ctx: Contexts, min_count: int) -> np.ndarray:
+        """(L,) rows of the contexts ``ctx`` whose row has count >= min_count (the phone level:
+        any count), -1 elsewhere."""
+        table, _ = compiled
+        rows = table.find(encode([ctx.slot(s) for s in self.slots], _size(ctx)))
+        if self.name != "phone":
+            hit = rows >= 0
+            rows[hit & (table.count[np.maximum(rows, 0)] < min_count)] = -1
+        return rows
+
+    def targets(self, compiled, ctx: Contexts, sel: np.ndarray, rows: np.ndarray, model, inv_c):
+        """(n, 6, N) mean coefficients and (n, G, N) V of the phones ``sel`` at ``rows``."""
+        _, t = compiled
+        return t.coef[rows], t.var[rows]
+
+
+def _size(ctx: Contexts) -> int:
+    return ctx.cls.size
+
+
+@dataclass(frozen=True)
+class AdditiveLevel(ContextLevel):
+    """The additive level (``animeme.additive.Additive``): found where the phone's intercept has
+    ``min_count`` occurrences; its target is built for the context from the phone's intercept, the
+    pose slopes on the neighbours' and the farther phones' flat poses, and the neighbours' effects
+    (as themselves and as their class); V the intercept's residual V times ``additive_var``; the
+    mean moved toward the paper rule's biphone/phone target by ``additive_blend``."""
+
+    @property
+    def groups(self) -> dict[str, str]:
+        return {"intercept": "add", "left": "addl", "right": "addr", "slopes": "adds"}
+
+    def fit(self, ph, pv, nx, coef, traj, occ=None, ridge: float = ADDITIVE_RIDGE, flat: Flat | None = None):
+        return additive_from(occ, ridge, dict(zip(flat.keys, flat.mean)))
+
+    def table(self, inv) -> Additive | None:
+        return inv.additive
+
+    def tokens(self, inv) -> list[str]:
+        a = inv.additive
+        if a is None:
+            return []
+        return [s for t in (a.intercept, a.left, a.right) for k in t.keys for s in _SPLIT.split(k)]
+
+    def compile(self, inv, sym: Symbols):
+        a = inv.additive
+        if a is None:
+            return None
+        left = compile_keys(a.left.keys, a.left.count, ("prev", "ph"), sym)
+        right = compile_keys(a.right.keys, a.right.count, ("ph", "next"), sym)
+        inter = compile_keys(a.intercept.keys, a.intercept.count, ("ph",), sym)
+        slopes = None
+        if a.slopes is not None:                # per side, every flat pose times its slopes
+            N = a.intercept.coef.shape[2]
+            k = len(a.slopes.keys) // N
+            P = inv.flat.mean                                                  # (F, N)
+            slopes = np.stack([P @ a.slopes.coef[j * N:(j + 1) * N].reshape(N, -1) for j in range(k)])
+        return _AdditiveCompiled(inter, left, right, slopes, a)
+
+    def find(self, compiled, ctx: Contexts, min_count: int) -> np.ndarray:
+        rows = compiled.intercept.find(ctx.ph)
+        hit = rows >= 0
+        rows[hit & (compiled.intercept.count[np.maximum(rows, 0)] < min_count)] = -1
+        return rows
+
+    def targets(self, compiled, ctx: Contexts, sel, rows, model, inv_c):
+        a = compiled.tables
+        coef = np.asarray(a.intercept.coef[rows], dtype=np.float64)           # (n, 6, N)
+        n, _, N = coef.shape
+        if compiled.slopes is not None and inv_c.flat_rows is not None:
+            P = compiled.slopes                                                # (k, F, 6N)
+            k = P.shape[0]
+            sides = [ctx.prev[sel], ctx.next[sel]] + [ctx.outer[sel, j] for j in range(k - 2)]
+            at = inv_c.flat_rows[np.stack(sides)]                             # (k, n) flat rows
+            coef += P[np.arange(k)[:, None], at].sum(axis=0).reshape(n, -1, N)
+        S_ = _size(ctx)
+        ph, pv, nx = ctx.ph[sel], ctx.prev[sel], ctx.next[sel]
+        cls = ctx.cls
+        for table, src, q in ((compiled.left, a.left, encode([pv, ph], S_)),
+                              (compiled.left, a.left, encode([cls[pv], ph], S_)),
+                              (compiled.right, a.right, encode([ph, nx], S_)),
+                              (compiled.right, a.right, encode([ph, cls[nx]], S_))):
+            r = table.find(q)
+            hit = np.flatnonzero(r >= 0)
+            coef[hit] += src.coef[r[hit]]
+        var = np.asarray(a.intercept.var[rows], dtype=np.float64) * float(model.params.additive_var)
+        w = float(model.params.additive_blend)
+        if w != 1.0:                        # toward the paper rule's target below the triphone
+            fb_coef, _ = inv_c.first_hit(ctx, ("biphone", "phone"), model.params.min_count, sel)
+            coef = w * coef + (1.0 - w) * fb_coef
+        return coef, var
+
+
+@dataclass(frozen=True)
+class _AdditiveCompiled:
+    intercept: Table
+    left: Table
+    right: Table
+    slopes: np.ndarray | None       # (k, F, 6N): side j's slopes times every flat pose
+    tables: Additive
+
+
+_SHRINK = ("shrink", (0.0, 1.0, 3.0, 10.0), True)
+_MIN_COUNT = ("min_count", (2, 3, 5), False)
+LEVEL_OBJECTS: dict[str, ContextLevel] = {lv.name: lv for lv in (
+    ContextLevel("triphone", "tri", ("prev", "ph", "next"), params=("shrink", "min_count")),
+    ContextLevel("class-triphone", "ctri", ("cprev", "ph", "cnext"), phones_only=True),
+    ContextLevel("biphone", "bi", ("prev", "ph"), params=("shrink", "min_count")),
+    ContextLevel("right-biphone", "rbi", ("ph", "next"), phones_only=True),
+    ContextLevel("class-biphone", "cbi", ("cprev", "ph"), phones_only=True),
+    ContextLevel("class-right", "crt", ("ph", "cnext"), phones_only=True),
+    AdditiveLevel("additive", "add", ("ph",), phones_only=True,
+                  params=("additive_ridge", "additive_blend", "additive_var"),
+                  stages=(("additive_ridge", (10.0, 3.0, 30.0, 100.0), "additive"),
+                          ("additive_blend", (1.0, 0.75, 0.5, 0.25), False),
+                          ("additive_var", (1.0, 2.0, 4.0, 8.0), False))),
+    ContextLevel("phone", "uni", ("ph",), params=("shrink", "min_count"), stages=(_SHRINK, _MIN_COUNT)),
+)}
+
+
+@dataclass
+class CompiledInventory:
+    """One inventory's levels compiled for one edge (silence) unit: symbol ids, each level's
+    code table, the flat rows by symbol, the keypose tables."""
+
+    sym: Symbols
+    edge: int
+    levels: dict[str, object]
+    flat: Flat
+    flat_rows: np.ndarray               # (S,) row of each symbol in the flat table, -1 if none
+    keyposes: dict[str, tuple[Table, object]]
+
+    def ids(self, names) -> np.ndarray:
+        ids = self.sym.ids
+        return np.fromiter((ids[n] for n in names), dtype=np.int64, count=len(names))
+
+    def contexts(self, names, skip=()) -> Contexts:
+        """``(prev, unit, next)`` and the phones beyond (``OUTER_DEPTH`` each way) of every unit of
+        ``names`` (inventory units), the edge unit padding both ends; the positions in ``skip``
+        are no one's context (their neighbours see each other across them)."""
+        ph = self.ids(names)
+        L, D = len(names), OUTER_DEPTH
+        keep = np.setdiff1d(np.arange(L), np.asarray(list(skip), dtype=np.int64)) if skip else np.arange(L)
+        pad = np.concatenate([np.full(D + 1, self.edge), ph[keep], np.full(D + 1, self.edge)])
+        at = np.arange(L)
+        k = np.searchsorted(keep, at, side="left") + D          # pad index of the previous kept
+        j = np.searchsorted(keep, at, side="right") + D + 1     # pad index of the next kept
+        outer = np.empty((L, 2 * D), dtype=np.int64)
+        for d in range(2, D + 2):
+            outer[:, 2 * d - 4] = pad[k - d + 1]
+            outer[:, 2 * d - 3] = pad[j + d - 1]
+        return Contexts(ph, pad[k], pad[j], outer, self.sym.cls)
+
+    def spell(self, ctx: Contexts) -> tuple[list[tuple[str, str, str]], list[tuple[str, ...]]]:
+        """The contexts by name: per phone ``(prev, unit, next)`` and the phones beyond
+        ``(prev2, next2, prev3, next3)`` (for tests and reports; synthesis reads the ids)."""
+        name = list(self.sym.ids)
+        tri = [(name[a], name[b], name[c]) for a, b, c in zip(ctx.prev.tolist(), ctx.ph.tolist(), ctx.next.tolist())]
+        return tri, [tuple(name[i] for i in row) for row in ctx.outer.tolist()]
+
+    def first_hit(self, ctx: Contexts, levels, min_count: int, sel=None, model=None):
+        """Coefficients and V of the first of ``levels`` found for each context (``sel``: only
+        those phones; the additive level's targets need ``model``)."""
+        sub = ctx if sel is None else Contexts(ctx.ph[sel], ctx.prev[sel], ctx.next[sel],
+                                               ctx.outer[sel], ctx.cls)
+        which, rows = self.choose(sub, levels, min_count)
+        return self.stats(sub, levels, which, rows, model)
+
+    def choose(self, ctx: Contexts, levels, min_count: int) -> tuple[np.ndarray, np.ndarray]:
+        """(L,) index into ``levels`` of each context's first level found, and its row there
+        (every unit is in the phone level, which closes every sequence)."""
+        L = ctx.ph.size
+        which = np.full(L, -1, dtype=np.intp)
+        rows = np.full(L, -1, dtype=np.intp)
+        open_ = np.ones(L, dtype=bool)
+        for i, name in enumerate(levels):
+            r = LEVEL_OBJECTS[name].find(self.levels[name], ctx, min_count)
+            hit = open_ & (r >= 0)
+            which[hit], rows[hit] = i, r[hit]
+            open_ &= ~hit
+            if not open_.any():
+                break
+        if open_.any():
+            raise ValueError("a unit is in none of the levels")       # _check_units prevents it
+        return which, rows
+
+    def stats(self, ctx: Contexts, levels, which, rows, model):
+        """(L, 6, N) coefficients and (L, G, N) V of each context at its chosen level."""
+        out = None
+        for i, name in enumerate(levels):
+            sel = np.flatnonzero(which == i)
+            if sel.size == 0:
+                continue
+            coef, var = LEVEL_OBJECTS[name].targets(self.levels[name], ctx, sel, rows[sel], model, self)
+            if out is None:
+                if sel.size == which.size:
+                    return np.asarray(coef, dtype=np.float64), np.asarray(var, dtype=np.float64)
+                out = (np.empty((which.size,) + coef.shape[1:]), np.empty((which.size,) + var.shape[1:]))
+            out[0][sel], out[1][sel] = coef, var
+        return out
+
+
+KEY_SLOTS = {"triphone": ("prev", "ph", "next"), "biphone": ("prev", "ph"), "phone": ("ph",)}
+
+
+def compiled(inv, edge: str) -> CompiledInventory:
+    """``inv`` compiled for the edge unit ``edge`` (built once per inventory and edge; the
+    inventory is immutable)."""
+    cache = inv.__dict__.setdefault("_compiled", {})
+    c = cache.get(edge)
+    if c is None:
+        c = cache[edge] = _compile(inv, edge)
+    return c
+
+
+def _compile(inv, edge: str) -> CompiledInventory:
+    sym = Symbols()
+    for t in (edge, *inv.units, *inv.flat.keys):
+        sym.add(t)
+    for lv in LEVEL_OBJECTS.values():
+        for t in lv.tokens(inv):
+            sym.add(t)
+    for kl in (inv.keyposes or {}).values():
+        for k in kl.keys:
+            for t in _SPLIT.split(k):
+                sym.add(t)
+    sym.seal()
+    levels = {name: lv.compile(inv, sym) for name, lv in LEVEL_OBJECTS.items()}
+    levels = {k: v for k, v in levels.items() if v is not None}
+    flat_rows = np.full(sym.size, -1, dtype=np.intp)
+    flat_rows[[sym.ids[k] for k in inv.flat.keys]] = np.arange(len(inv.flat.keys))
+    keyposes = {lv: (compile_keys(kl.keys, kl.count, KEY_SLOTS[lv], sym), kl)
+                for lv, kl in (inv.keyposes or {}).items()}
+    return CompiledInventory(sym, sym.ids[edge], levels, inv.flat, flat_rows, keyposes)
