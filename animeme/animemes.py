@@ -33,8 +33,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from animeme.additive import ADDITIVE_RIDGE, OUTER_DEPTH, Additive, additive_from
+from animeme.additive import ADDITIVE_RIDGE, OUTER_DEPTH, Additive
 from animeme.keyposes import KeyLevel, _key_levels, closure_keyposes
+from animeme.levels import LEVEL_OBJECTS
 from animeme.phones import phone_class
 from animeme.tables import (N_SAMPLES, Occurrences, _GRID_PHI, Flat, Level, _Keyed, _group, _level, _mean_var,
                             bi_key, powers, right_key, tri_key)
@@ -179,36 +180,40 @@ class Inventory:
 
 
 
+# The levels beyond the paper's a build fits for the phones inventory unless asked for more: the
+# additive level, the one held-out validation chose on GRID (both shipped models; the class
+# levels of issue 11 were never chosen, so they are fitted only for a ``Params.contexts`` that
+# names them, and a file that has them still loads and synthesises with them).
+FITTED = ("additive",)
+
+
 def build_inventory(occ: Occurrences, label_map: Callable[[str], str] | None = None,
-                    additive_ridge: float = ADDITIVE_RIDGE) -> Inventory:
+                    additive_ridge: float = ADDITIVE_RIDGE, levels: Sequence[str] = FITTED) -> Inventory:
     """Context tables, flat and duration statistics, with labels mapped by ``label_map``.
 
-    The class levels (``CLASS_LEVELS``) are built for the phones themselves (no
-    ``label_map``): a viseme label has no articulatory class of its own.
+    Every inventory gets the paper's levels; the phones inventory (no ``label_map``: a viseme
+    label has no articulatory class of its own) also the ``levels`` named (class levels,
+    ``additive``), each fitted by its level object (``animeme.levels.LEVEL_OBJECTS``).
     """
     m = label_map or (lambda p: p)
     ph = [m(p) for p in occ.phone]
     pv = [m(p) for p in occ.prev]
     nx = [m(p) for p in occ.next]
-    keys = {"triphone": [tri_key(a, b, c) for a, b, c in zip(pv, ph, nx)],
-            "biphone": [bi_key(a, b) for a, b in zip(pv, ph)], "phone": ph}
     traj = np.einsum("gk,nkd->ngd", _GRID_PHI, occ.coef)        # (n, G, N) fitted trajectories
-    levels = {lvl: _level(keys[lvl], occ.coef, traj) for lvl in PAPER_LEVELS}
-    classes = additive = None
-    if label_map is None:
-        every = [context_keys(a, b, c) for a, b, c in zip(pv, ph, nx)]
-        classes = {lvl: _level([k[lvl] for k in every], occ.coef, traj) for lvl in CLASS_LEVELS}
+    keys = {lvl: LEVEL_OBJECTS[lvl].keys_of(ph, pv, nx) for lvl in PAPER_LEVELS}
+    tables = {lvl: _level(keys[lvl], occ.coef, traj) for lvl in PAPER_LEVELS}
+    extra = [lv for lv in LEVELS if lv in levels] if label_map is None else []
+    classes = {lv: _level(LEVEL_OBJECTS[lv].keys_of(ph, pv, nx), occ.coef, traj)
+               for lv in extra if lv in CLASS_LEVELS} or None
     names, groups = _group(ph)
     fcount = np.array([len(g) for g in groups], dtype=np.int64)
     flat = Flat(tuple(names), fcount, *_mean_var(occ.pose, groups))
-    if label_map is None:
-        additive = additive_from(occ, additive_ridge, dict(zip(flat.keys, flat.mean)))
+    additive = LEVEL_OBJECTS["additive"].fit_additive(occ, flat, additive_ridge) if "additive" in extra else None
     dmean, dvar = _mean_var(occ.duration[:, None], groups)
     keyposes = _key_levels(occ, keys, ph) if occ.key_pose is not None else None
-    return Inventory(**levels, flat=flat, dur_keys=tuple(names), dur_mean=dmean[:, 0],
+    return Inventory(**tables, flat=flat, dur_keys=tuple(names), dur_mean=dmean[:, 0],
                      dur_std=np.sqrt(dvar[:, 0]), dur_count=fcount, keyposes=keyposes,
                      classes=classes, additive=additive)
-
 
 
 def _shrink_level(child: Level, parent: Level, parent_key, kappa: float) -> Level:

@@ -17,14 +17,14 @@ from types import MappingProxyType
 
 import numpy as np
 
-from animeme.additive import additive_from
-from animeme.animemes import build_inventory, collect_occurrences, shrink_inventory
+from animeme.animemes import CONTEXTS, FITTED, build_inventory, collect_occurrences, shrink_inventory
 from animeme.tables import Occurrences
 from animeme.avatar import AvatarLayer
 from animeme.basis import Basis, fit_weights, identity_basis, select_basis
 from animeme.corpus import Corpus
 from animeme.errors import InvalidInput
 from animeme.evaluate import CLOSED_MM
+from animeme.levels import LEVEL_OBJECTS
 from animeme.frame import Frame, rest_face
 from animeme.model import Model, freeze
 from animeme.params import Params
@@ -87,7 +87,9 @@ def assemble(prep: Prepared, params: Params | None = None, name: str = "model",
 
     occ = occurrences([u.phones for u in utts])
     kappa = float(p.shrink)
-    inventories = {"phones": shrink_inventory(build_inventory(occ, additive_ridge=p.additive_ridge), kappa)}
+    levels = FITTED + CONTEXTS[p.contexts]            # what validation kept, and what p names
+    inventories = {"phones": shrink_inventory(build_inventory(occ, additive_ridge=p.additive_ridge,
+                                                              levels=levels), kappa)}
     for inv_name, fn in (label_maps if label_maps is not None else _viseme_maps()).items():
         inventories[inv_name] = shrink_inventory(build_inventory(occ, fn), kappa)
     if label_maps is None:
@@ -134,17 +136,18 @@ def _occurrences(prep: Prepared, idx: Sequence[int], lead_s: float, phones=None)
                                closed_below=CLOSED_MM if prep.corpus.kind == "points" else np.inf)
 
 
-def refit_additive(prep: Prepared, model: Model, subset: Sequence[int] | None = None) -> Model:
+def refit_additive(prep: Prepared, model: Model, ridge: float, subset: Sequence[int] | None = None) -> Model:
     """``model``, assembled from ``subset`` of ``prep``, with its phones inventory's additive
-    level fitted again at its own ``params.additive_ridge``: what ``assemble`` gives with those
-    parameters, without rebuilding the tables the ridge does not change (the tuning's
-    ``additive_ridge`` stage tries four ridges on four fit parts)."""
+    level fitted again at ``ridge`` (and its params saying so): what ``assemble`` gives with
+    that ``additive_ridge``, without rebuilding the tables the ridge does not change (the
+    tuning's ``additive_ridge`` stage tries four ridges on four fit parts)."""
     idx = range(len(prep.W)) if subset is None else list(subset)
     occ = _occurrences(prep, idx, model.params.av_lead_s)
     inv = model.inventories["phones"]
-    additive = additive_from(occ, model.params.additive_ridge, dict(zip(inv.flat.keys, inv.flat.mean)))
+    additive = LEVEL_OBJECTS["additive"].fit_additive(occ, inv.flat, ridge)
     inventories = {**model.inventories, "phones": dataclasses.replace(inv, additive=additive)}
-    return dataclasses.replace(model, inventories=MappingProxyType(inventories))
+    return dataclasses.replace(model, inventories=MappingProxyType(inventories),
+                               params=model.params.replace(additive_ridge=ridge))
 
 
 def _frame(corpus: Corpus, meta: dict | None) -> Frame | None:

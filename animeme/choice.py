@@ -23,6 +23,7 @@ import numpy as np
 from animeme.animemes import CONTEXTS, PAPER_LEVELS
 from animeme.levels import KEY_SLOTS, CompiledInventory, Contexts, compiled, encode
 from animeme.model import Model
+from animeme.params import MISSING_CONTEXTS
 from animeme.phones import SIL
 from animeme.visemes import SCHEMES, looks_alike
 
@@ -31,7 +32,7 @@ from animeme.visemes import SCHEMES, looks_alike
 CONTRIBUTIONS = {
     "missing": {"params": ("missing_var", "missing_context"),
                 "stages": (("missing_var", (1.0, 16.0, 256.0, 4096.0), False),
-                           ("missing_context", ("stand-in", "skip"), False))},
+                           ("missing_context", MISSING_CONTEXTS, False))},
     "closure": {"params": ("closure_weight", "closure_hold_s"), "stages": ()},
 }
 

@@ -143,10 +143,14 @@ class ContextLevel:
         a, b = (v[s] for s in self.slots)
         return f"{a}-{b}" if self.slots[1] == "ph" else f"{a}+{b}"
 
-    def fit(self, ph, pv, nx, coef: np.ndarray, traj: np.ndarray, **_) -> Level:
+    def keys_of(self, ph, pv, nx) -> list[str]:
+        """The key of every occurrence (labels: phone, previous, next)."""
+        return [self.key(a, b, c) for a, b, c in zip(pv, ph, nx)]
+
+    def fit(self, ph, pv, nx, coef: np.ndarray, traj: np.ndarray) -> Level:
         """The table from occurrence labels (phone, previous, next) and (n, 6, N) coefficients
         (``traj``: their (n, G, N) trajectories on the grid)."""
-        return _level([self.key(a, b, c) for a, b, c in zip(pv, ph, nx)], coef, traj)
+        return _level(self.keys_of(ph, pv, nx), coef, traj)
 
     def table(self, inv) -> Level | None:
         return inv.levels.get(self.name)
@@ -191,7 +195,9 @@ class AdditiveLevel(ContextLevel):
     def groups(self) -> dict[str, str]:
         return {"intercept": "add", "left": "addl", "right": "addr", "slopes": "adds"}
 
-    def fit(self, ph, pv, nx, coef, traj, occ=None, ridge: float = ADDITIVE_RIDGE, flat: Flat | None = None):
+    def fit_additive(self, occ, flat: Flat, ridge: float = ADDITIVE_RIDGE) -> Additive:
+        """The tables from the occurrences (``additive.additive_from``), the flat poses under
+        the slopes."""
         return additive_from(occ, ridge, dict(zip(flat.keys, flat.mean)))
 
     def table(self, inv) -> Additive | None:
@@ -264,7 +270,8 @@ class _AdditiveCompiled:
 _SHRINK = ("shrink", (0.0, 1.0, 3.0, 10.0), True)
 _MIN_COUNT = ("min_count", (2, 3, 5), False)
 LEVEL_OBJECTS: dict[str, ContextLevel] = {lv.name: lv for lv in (
-    ContextLevel("triphone", "tri", ("prev", "ph", "next"), params=("shrink", "min_count")),
+    ContextLevel("triphone", "tri", ("prev", "ph", "next"), params=("shrink", "min_count"),
+                 stages=(_SHRINK, _MIN_COUNT)),
     ContextLevel("class-triphone", "ctri", ("cprev", "ph", "cnext"), phones_only=True),
     ContextLevel("biphone", "bi", ("prev", "ph"), params=("shrink", "min_count")),
     ContextLevel("right-biphone", "rbi", ("ph", "next"), phones_only=True),
@@ -275,7 +282,7 @@ LEVEL_OBJECTS: dict[str, ContextLevel] = {lv.name: lv for lv in (
                   stages=(("additive_ridge", (10.0, 3.0, 30.0, 100.0), "additive"),
                           ("additive_blend", (1.0, 0.75, 0.5, 0.25), False),
                           ("additive_var", (1.0, 2.0, 4.0, 8.0), False))),
-    ContextLevel("phone", "uni", ("ph",), params=("shrink", "min_count"), stages=(_SHRINK, _MIN_COUNT)),
+    ContextLevel("phone", "uni", ("ph",), params=("shrink", "min_count")),
 )}
 
 

@@ -20,7 +20,8 @@ import numpy as np
 from animeme.animemes import Inventory
 from animeme.frame import Frame
 from animeme.avatar import AvatarLayer
-from animeme.params import Params
+from animeme.errors import InvalidInput
+from animeme.params import TABLE_FIELDS, Params, SynthesisParams
 
 
 @dataclass(frozen=True)
@@ -79,8 +80,18 @@ class Model:
             np.clip(X, 0.0, 1.0, out=X)
         return X
 
-    def with_params(self, params: Params) -> "Model":
-        """The same tables with other parameters (synthesis-only changes: tuning, overrides)."""
+    def with_params(self, params: Params | SynthesisParams) -> "Model":
+        """The same tables with other synthesis parameters (tuning, overrides, reports).
+
+        ``params``: a ``SynthesisParams``, or a ``Params`` whose table parameters are this
+        model's (the tables were fitted with those: another value needs ``animeme.assemble``).
+        """
+        if isinstance(params, SynthesisParams):
+            params = Params(self.params.tables, params)
+        elif params.tables != self.params.tables:
+            changed = [f for f in TABLE_FIELDS if getattr(params, f) != getattr(self.params, f)]
+            raise InvalidInput(f"`params`: {', '.join(changed)} shape the tables of model {self.name!r}; "
+                               f"assemble the model again to change them")
         return replace(self, params=params)
 
     def info(self) -> dict:

@@ -1,9 +1,13 @@
-"""The model's synthesis parameters: one typed, frozen object with its defaults written once.
+"""A model's parameters: typed, frozen objects with their defaults written once.
 
 Every parameter that held-out tuning chooses (METHOD.md step 7 and the extensions of
-docs/method.md) is a field here; a built model stores the chosen ones (``Model.params``) and
-the HDF5 file keeps them as JSON (``to_dict`` / ``from_dict``; a file written before a field
-existed reads that field's default, which is the value that file's synthesis used).
+docs/method.md) is a field of one of two types: ``TableParams`` shape the tables the build
+fits (a model made with other ones has other tables: ``animeme.assemble`` again), and
+``SynthesisParams`` only shape synthesis from the same tables (``Model.with_params`` changes
+these and refuses the others). ``Params`` holds one of each, reads either's fields by name
+(``params.lam``, ``params.shrink``) and is what a model stores (``Model.params``); the HDF5
+file keeps it as one flat JSON object (``to_dict`` / ``from_dict``; a file written before a
+field existed reads that field's default, which is the value that file's synthesis used).
 """
 
 from __future__ import annotations
@@ -31,25 +35,40 @@ def _lams(value: float = 1.0) -> Mapping[str, float]:
     return MappingProxyType({m: float(value) for m in SOLVED_METHODS})
 
 
+TABLE_FIELDS = ("av_lead_s", "shrink", "additive_ridge")
+
+
 @dataclass(frozen=True)
-class Params:
-    """Synthesis parameters of one model.
+class TableParams:
+    """Parameters that shape the tables (the build fits with them).
+
+    av_lead_s : lips lead the sound by this much (s): the occurrences are cut this much early
+        (synthesis moves the phone windows likewise).
+    shrink : pseudo-occurrences pulling sparse contexts toward their parent level (paper: 0).
+    additive_ridge : ridge of the ``additive`` level's per-phone regression
+        (``animeme.additive.fit_additive``).
+    """
+
+    av_lead_s: float = 0.0
+    shrink: float = 0.0
+    additive_ridge: float = ADDITIVE_RIDGE
+
+
+@dataclass(frozen=True)
+class SynthesisParams:
+    """Parameters that shape synthesis from a model's tables.
 
     lam : smoothness weight per solved method (Eq. 2's lambda, scaled as in ``synthesis``).
     var_floor : ``V_t >= var_floor * weight_var_d``.
-    av_lead_s : lips lead the sound by this much (s); the build cut the occurrences with it.
     dominance_theta, dominance_c : the Cohen-Massaro baseline's constants.
     solve_rate : internal synthesis grid (Hz).
     diff_order : k of the ``Delta^k`` smoothness term.
     min_count : a context level is used when its count >= min_count (paper: 2).
-    shrink : pseudo-occurrences pulling sparse contexts toward their parent level (paper: 0).
     d_power : ``D_t = n_i^-d_power`` for the n_i frames of phone i (paper: 1).
     closure_weight : weight of the bilabial closure keypose target (paper: 0, none).
     closure_hold_s : the keypose target covers +- this around its time.
     contexts : the context levels cstv consults, a name of ``animeme.animemes.CONTEXTS``
         (paper: ``"paper"``, triphone -> biphone -> phone).
-    additive_ridge : ridge of the ``additive`` level's per-phone regression
-        (``animeme.animemes.fit_additive``; the build uses it, synthesis reads the tables).
     additive_var : the ``additive`` level's residual V is multiplied by this (a target built
         for a context never seen is less sure than its residual says; 1: as fitted).
     additive_blend : the ``additive`` level's mean is ``w * built + (1 - w) * fallback`` with w
@@ -66,18 +85,15 @@ class Params:
 
     lam: Mapping[str, float] = field(default_factory=_lams)
     var_floor: float = 0.02
-    av_lead_s: float = 0.0
     dominance_theta: float = 1.0
     dominance_c: float = 1.0
     solve_rate: float = 60.0
     diff_order: int = 2
     min_count: int = 2
-    shrink: float = 0.0
     d_power: float = 1.0
     closure_weight: float = 0.0
     closure_hold_s: float = 0.02
     contexts: str = "paper"
-    additive_ridge: float = ADDITIVE_RIDGE
     additive_var: float = 1.0
     additive_blend: float = 1.0
     missing_var: float = 1.0
@@ -92,15 +108,64 @@ class Params:
         lam = {**_lams(), **{m: float(v) for m, v in dict(self.lam).items()}}  # missing: default
         object.__setattr__(self, "lam", MappingProxyType(lam))
 
+
+_TABLE = frozenset(f.name for f in dataclasses.fields(TableParams))
+# the stored order of the fields (a file's ``params`` JSON, as written before the two types)
+_ORDER = ("lam", "var_floor", "av_lead_s", "dominance_theta", "dominance_c", "solve_rate", "diff_order",
+          "min_count", "shrink", "d_power", "closure_weight", "closure_hold_s", "contexts", "additive_ridge",
+          "additive_var", "additive_blend", "missing_var", "missing_context")
+_SYNTHESIS = frozenset(f.name for f in dataclasses.fields(SynthesisParams))
+
+
+class Params:
+    """A model's parameters: ``tables`` (``TableParams``) and ``synthesis``
+    (``SynthesisParams``); either's fields read by name. Immutable.
+
+    ``Params(shrink=1.0, lam={"cstv": 0.1})`` takes any fields of both by name.
+    """
+
+    __slots__ = ("tables", "synthesis")
+
+    def __init__(self, tables: TableParams | None = None, synthesis: SynthesisParams | None = None,
+                 **fields: Any) -> None:
+        unknown = sorted(set(fields) - _TABLE - _SYNTHESIS)
+        if unknown:
+            raise InvalidInput(f"unknown model parameters {unknown}; known: {sorted(_TABLE | _SYNTHESIS)}")
+        t = dataclasses.replace(tables or TableParams(), **{k: v for k, v in fields.items() if k in _TABLE})
+        s = dataclasses.replace(synthesis or SynthesisParams(),
+                                **{k: v for k, v in fields.items() if k in _SYNTHESIS})
+        object.__setattr__(self, "tables", t)
+        object.__setattr__(self, "synthesis", s)
+
+    def __setattr__(self, name: str, value: Any) -> None:
+        raise AttributeError(f"Params is immutable; use replace({name}=...)")
+
+    def __getattr__(self, name: str) -> Any:
+        if name in _SYNTHESIS:
+            return getattr(self.synthesis, name)
+        if name in _TABLE:
+            return getattr(self.tables, name)
+        raise AttributeError(name)
+
+    def __eq__(self, other: object) -> bool:
+        return (isinstance(other, Params) and self.tables == other.tables
+                and self.synthesis == other.synthesis)
+
+    __hash__ = None     # lam is a mapping
+
+    def __repr__(self) -> str:
+        return f"Params({self.tables!r}, {self.synthesis!r})"
+
     def replace(self, **changes: Any) -> "Params":
         """A copy with ``changes`` (``lam`` may be a partial mapping, merged into this one)."""
         if "lam" in changes:
             changes["lam"] = {**self.lam, **dict(changes["lam"])}
-        return dataclasses.replace(self, **changes)
+        return Params(self.tables, self.synthesis, **changes)
 
     def to_dict(self) -> dict[str, Any]:
-        """The JSON form stored in a model file (``lam`` and ``dominance`` nested)."""
-        d = {f.name: getattr(self, f.name) for f in dataclasses.fields(self)}
+        """The JSON form stored in a model file: one flat object (``lam`` and ``dominance``
+        nested), the same as before the two types."""
+        d = {name: getattr(self, name) for name in _ORDER}
         d["lam"] = dict(self.lam)
         d["dominance"] = {"theta": d.pop("dominance_theta"), "c": d.pop("dominance_c")}
         return d
@@ -114,8 +179,4 @@ class Params:
             d["dominance_theta"] = dom["theta"]
         if "c" in dom:
             d["dominance_c"] = dom["c"]
-        names = {f.name for f in dataclasses.fields(cls)}
-        unknown = sorted(set(d) - names)
-        if unknown:
-            raise InvalidInput(f"unknown model parameters {unknown}; known: {sorted(names)}")
         return cls(**d)

@@ -18,6 +18,9 @@ from animeme.choice import Choice
 from animeme.model import Model
 from animeme.tables import GRID, N_COEF
 
+# The data terms' parameters that tuning chooses (``animeme.tuning``): the variance floor and
+# the phone-length weight's exponent, (name, candidates, what a candidate rebuilds: nothing).
+STAGES = (("var_floor", (0.005, 0.02, 0.08), False), ("d_power", (1.0, 0.5, 0.0), False))
 
 def targets(model: Model, phones, choice: Choice, t: np.ndarray, lead: float):
     """Per grid frame: a = sum D/V and b = sum D mu/V, (J, N) each.

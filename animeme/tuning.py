@@ -29,35 +29,33 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from animeme.animemes import CONTEXTS, neighbours
+from animeme.animemes import CONTEXTS, FITTED, PAPER_LEVELS, neighbours
+from animeme.choice import CONTRIBUTIONS
+from animeme.levels import LEVEL_OBJECTS
 from animeme.tables import tri_key
 from animeme.assemble import Prepared, Progress, assemble, refit_additive
 from animeme.corpus import Corpus
 from animeme.evaluate import utterance_figures
 from animeme.model import Model
-from animeme.params import MISSING_CONTEXTS, SOLVED_METHODS, Params
+from animeme.params import SOLVED_METHODS, Params
 from animeme.phones import SIL, SP
 from animeme.synthesis import synthesize, weights_for_lambdas
+from animeme.targets import STAGES as TARGET_STAGES
 from animeme.visemes import looks_alike, substitute
 
 LAMBDAS = tuple(float(x) for x in np.logspace(-4, 1, 11))
 LEADS = (0.0,)
-# Coordinate descent, in this order, each stage at the best values found so far. Parameters
-# marked True change the tables (the model is re-assembled), ADDITIVE_REFIT only the additive
-# level (``assemble.refit_additive``); the others only the synthesis.
+# Coordinate descent, in this order, each stage at the best values found so far: the stages the
+# parts of synthesis declare (the data terms' ``targets.STAGES``, each context level's
+# ``stages``, the context sequence, then the missing-phone contribution's). A stage's third item
+# says what a candidate rebuilds: True the whole model (``assemble``), ADDITIVE_REFIT only the
+# additive level (``assemble.refit_additive``), False nothing (synthesis parameters only).
 ADDITIVE_REFIT = "additive"
+# the context sequences whose levels a build fits (``animemes.FITTED``): what validation compares
+CONTEXT_CANDIDATES = tuple(name for name, seq in CONTEXTS.items() if set(seq) <= set(PAPER_LEVELS + FITTED))
 STAGES: tuple[tuple[str, tuple, bool | str], ...] = (
-    ("var_floor", (0.005, 0.02, 0.08), False),
-    ("shrink", (0.0, 1.0, 3.0, 10.0), True),
-    ("d_power", (1.0, 0.5, 0.0), False),
-    ("min_count", (2, 3, 5), False),
-    ("additive_ridge", (10.0, 3.0, 30.0, 100.0), ADDITIVE_REFIT),
-    ("additive_blend", (1.0, 0.75, 0.5, 0.25), False),
-    ("additive_var", (1.0, 2.0, 4.0, 8.0), False),
-    ("contexts", tuple(CONTEXTS), False),
-    ("missing_var", (1.0, 16.0, 256.0, 4096.0), False),
-    ("missing_context", MISSING_CONTEXTS, False),
-)
+    TARGET_STAGES + tuple(st for lv in LEVEL_OBJECTS.values() for st in lv.stages)
+    + (("contexts", CONTEXT_CANDIDATES, False),) + CONTRIBUTIONS["missing"]["stages"])
 # Stages that decide how a context the fit part never had is animated. They are scored on the
 # validation of words the fit part never saw (``word_split``): on a random validation part
 # nearly every triphone is seen (GRID's grammar), so no generalisation could win there. There
@@ -66,11 +64,11 @@ STAGES: tuple[tuple[str, tuple, bool | str], ...] = (
 # the candidate gets on the random part (the lambda the build will use). A candidate is eligible
 # only if its error on the random validation part stays within GENERALISE_SLACK of the stage's
 # first candidate (seen contexts must not pay for it).
-GENERALISING = frozenset({"contexts", "additive_ridge", "additive_blend", "additive_var"})
+ADDITIVE_STAGES = frozenset(name for name, _, _ in LEVEL_OBJECTS["additive"].stages)
+GENERALISING = ADDITIVE_STAGES | {"contexts"}
 GENERALISE_SLACK = 1.005
 # The additive stages come before ``contexts`` and are scored with the additive level consulted
 # (``ADDITIVE_PROBE``), so the contexts stage compares the paper's rule with a tuned additive level.
-ADDITIVE_STAGES = frozenset({"additive_ridge", "additive_blend", "additive_var"})
 ADDITIVE_PROBE = "additive"
 # Word validations of disjoint word sets (``word_folds``). One set of words is noisy (on GRID's
 # unseen split one fold's unseen-triphone frames favour the additive level, two the paper's
@@ -81,7 +79,7 @@ WORD_FOLDS = 3
 # ``missing_context``) are scored likewise on phone validations (``phone_folds``): the
 # utterances holding a phone whose stand-in in the rest does not look alike are the validation
 # part, the rest the fit part.
-MISSING_STAGES = frozenset({"missing_var", "missing_context"})
+MISSING_STAGES = frozenset(name for name, _, _ in CONTRIBUTIONS["missing"]["stages"])
 PHONE_FOLDS = 4
 # Bilabial closure keyposes (cstv): (closure_weight, closure_hold_s) candidates. The error
 # objective barely sees a closure, so this stage maximises the validation closure rate among
@@ -290,7 +288,7 @@ def tune(prep: Prepared, lambdas=LAMBDAS, leads=LEADS, stages=STAGES,
         if how is True:
             return assemble(prep, trial, subset=subset, label_maps={})
         if how == ADDITIVE_REFIT:
-            return refit_additive(prep, model.with_params(trial), subset)
+            return refit_additive(prep, model, trial.additive_ridge, subset).with_params(trial)
         return model.with_params(trial)
 
     # per fold of the last stage's kind ("word" or "phone"), the fold's fit-part model at

@@ -57,6 +57,15 @@ def synthetic_model(synthetic_train):
 
 
 @pytest.fixture(scope="session")
+def classes_model(synthetic_train):
+    """The same untuned model with the class levels of issue 11 fitted too (a build fits them
+    only for a ``Params.contexts`` that names them: validation never chose them)."""
+    from animeme.assemble import build_untuned
+    from animeme.params import Params
+    return build_untuned(synthetic_train, name="synthetic", params=Params(contexts="classes+right"))
+
+
+@pytest.fixture(scope="session")
 def synthetic_tuned_model(synthetic_train):
     """Its first 150 utterances through the one (tuned) build: for the tests that assert how
     the methods order on held-out data (150 order them as 300 do, in half the build time)."""

@@ -43,8 +43,8 @@ def test_every_context_order_runs_from_specific_to_phone_in_levels_order() -> No
     assert Params.from_dict({}).contexts == "paper"          # a file without the field
 
 
-def test_class_tables_pool_the_occurrences_of_alike_neighbours(synthetic_model, synthetic_train) -> None:
-    inv = synthetic_model.inventories["phones"]
+def test_class_tables_pool_the_occurrences_of_alike_neighbours(classes_model, synthetic_train) -> None:
+    inv = classes_model.inventories["phones"]
     assert set(inv.classes) == set(CLASS_LEVELS)
     # count the class triphones of the training phones by hand
     counts: dict[str, int] = {}
@@ -56,7 +56,7 @@ def test_class_tables_pool_the_occurrences_of_alike_neighbours(synthetic_model, 
     table = inv.classes["class-triphone"]
     assert dict(zip(table.keys, table.count.tolist())) == counts
     # a viseme inventory has no classes (its labels have none)
-    assert synthetic_model.inventories["visemes:polly"].classes is None
+    assert classes_model.inventories["visemes:polly"].classes is None
 
 
 def _exact(model, contexts):
@@ -84,13 +84,13 @@ def _unseen_triphone_with_class_row(inv):
     raise AssertionError("no unseen context with a class triphone in the virtual speaker")
 
 
-def test_synthesis_uses_the_class_triphone_where_the_triphone_is_unseen(synthetic_model) -> None:
-    inv = synthetic_model.inventories["phones"]
+def test_synthesis_uses_the_class_triphone_where_the_triphone_is_unseen(classes_model) -> None:
+    inv = classes_model.inventories["phones"]
     a, b, c, key = _unseen_triphone_with_class_row(inv)
     segs = [Segment(p, 0.5 * i, 0.5 * (i + 1)) for i, p in enumerate([a, b, c])]
-    paper = synthesize(_exact(synthetic_model, "paper"), segs, fps=60)
+    paper = synthesize(_exact(classes_model, "paper"), segs, fps=60)
     assert paper.segments[1]["context"] == "phone"          # the paper falls to the bare phone
-    m = _exact(synthetic_model, "classes")
+    m = _exact(classes_model, "classes")
     r = synthesize(m, segs, fps=60)
     assert r.segments[1]["context"] == "class-triphone"
     sel = np.flatnonzero((r.times > 0.55) & (r.times < 0.95))
@@ -115,10 +115,10 @@ def test_fallback_reaches_the_class_levels_only_when_asked() -> None:
     assert fallback(tables, context_keys("SIL", "B", "AA"), 2, CONTEXTS["classes"]) == ("class-right", 0)
 
 
-def test_class_levels_are_saved_and_a_file_without_them_still_loads(synthetic_model, tmp_path) -> None:
+def test_class_levels_are_saved_and_a_file_without_them_still_loads(classes_model, tmp_path) -> None:
     from model_store.format import load_model, save_model
 
-    m = synthetic_model.with_params(synthetic_model.params.replace(contexts="classes+right"))
+    m = classes_model.with_params(classes_model.params.replace(contexts="classes+right"))
     path = save_model(m, tmp_path / "m.h5")
     back = load_model(path)
     assert back.params.contexts == "classes+right"
@@ -139,10 +139,10 @@ def test_class_levels_are_saved_and_a_file_without_them_still_loads(synthetic_mo
     assert synthesize(old, segs).segments[1]["context"] in ("triphone", "biphone", "phone")
 
 
-def test_shrinkage_pulls_class_rows_toward_their_parents(synthetic_model) -> None:
+def test_shrinkage_pulls_class_rows_toward_their_parents(classes_model) -> None:
     from animeme.animemes import shrink_inventory
 
-    inv = synthetic_model.inventories["phones"]
+    inv = classes_model.inventories["phones"]
     big = shrink_inventory(inv, 1e9)                   # kappa >> n: every row becomes its parent's
     cbi, phone = big.classes["class-biphone"], inv.phone
     k = cbi.keys[0]
@@ -170,14 +170,14 @@ def test_words_split_holds_out_every_utterance_with_a_word(corpus_dir, tmp_path)
         words_split(corpus_dir, ["no-such-word"])
 
 
-def test_context_scoring_groups_every_phone_frame_once(synthetic_model, synthetic_train,
+def test_context_scoring_groups_every_phone_frame_once(classes_model, synthetic_train,
                                                        synthetic_test) -> None:
     """Per level the frames add up to the utterance's phone frames; an utterance of the
     training corpus has no unseen triphone; the per-level errors, weighted by their frames,
     are the utterance's LVE (one utterance: its mean per-frame largest lip error)."""
     from animeme.evaluate import UNSEEN, evaluate_contexts
 
-    m = synthetic_model.with_params(synthetic_model.params.replace(contexts="classes+right"))
+    m = classes_model.with_params(classes_model.params.replace(contexts="classes+right"))
     one = synthetic_test.subset(synthetic_test.ids[:1])
     u = one.utterances[0]
     res = evaluate_contexts({"cstv": (m, "cstv"), "flat": (m, "flat")}, one, ["cstv"])

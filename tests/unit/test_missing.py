@@ -184,7 +184,9 @@ def test_refit_additive_is_what_assemble_gives_at_that_ridge(synthetic_train) ->
     p = Params(additive_ridge=10.0, av_lead_s=0.02, shrink=1.0)
     old = assemble(prep, p, subset=sub, label_maps={})
     full = assemble(prep, p.replace(additive_ridge=100.0), subset=sub, label_maps={})
-    refit = refit_additive(prep, old.with_params(p.replace(additive_ridge=100.0)), sub)
+    with pytest.raises(InvalidInput, match="additive_ridge shape the tables"):
+        old.with_params(p.replace(additive_ridge=100.0))      # a table parameter: refused
+    refit = refit_additive(prep, old, 100.0, sub)
     assert refit.params.additive_ridge == 100.0
     for name in ("intercept", "left", "right", "slopes"):
         a, b = getattr(full.inventories["phones"].additive, name), getattr(refit.inventories["phones"].additive, name)
