@@ -26,7 +26,8 @@ The groups ``tri``, ``bi`` and ``uni`` hold the context levels ``triphone``, ``b
 (left) and ``phone`` (the phone alone) of ``animeme.animemes.LEVELS``; ``ctri``, ``rbi``, ``cbi``
 and ``crt`` its ``class-triphone``, ``right-biphone``, ``class-biphone`` and ``class-right`` (the phones inventory of
 a model built since they existed; a file without them loads with none, and its
-``params.contexts`` is ``"paper"``). ``add``, ``addl``, ``addr`` and ``adds`` are the ``additive`` level's
+``params.contexts`` is ``"paper"``; a file's class levels are read only when its
+``params.contexts`` consults them: validation never chose them, and builds no longer fit them). ``add``, ``addl``, ``addr`` and ``adds`` are the ``additive`` level's
 intercept (keyed by phone; var the residual V), left and right effects, and the neighbour-pose
 slopes (rows ``left``, ``right``, and since issue 11f ``left2``, ``right2``, ``left3``, ``right3``: the phones beyond the
 neighbours; a file with the first two only predicts without them) (``animeme.animemes.Additive``; var zero but the intercept's), written since issue 11's second part; a file without them loads with none. ``params`` is ``Params.to_dict()`` (a key a file lacks reads
@@ -51,28 +52,29 @@ import h5py
 import numpy as np
 
 from animeme.additive import Additive
-from animeme.animemes import CLASS_LEVELS, Inventory, PAPER_LEVELS
+from animeme.animemes import CLASS_LEVELS, CONTEXTS, Inventory, PAPER_LEVELS
 from animeme.keyposes import KeyLevel
 from animeme.tables import Flat, GRID, Level, N_COEF
 from animeme.avatar import AvatarLayer, BlinkStats
 from animeme.errors import CorpusError, InvalidInput, ModelFormatError
 from animeme.frame import check_frame
 from animeme.model import Model, freeze
+from animeme.levels import LEVEL_OBJECTS
 from animeme.params import Params
 
 FORMAT = "animeme-model"
 FORMAT_VERSION = 1
 _STR = h5py.string_dtype(encoding="utf-8")
-# On-disk group of each context level (format_version 1 spelled them short).
-_GROUP = {"triphone": "tri", "biphone": "bi", "phone": "uni",
-          "class-triphone": "ctri", "right-biphone": "rbi", "class-biphone": "cbi", "class-right": "crt",
-          "additive": "add"}
-# ``Additive``'s tables (the slopes are optional within it)
-_ADDITIVE = {"intercept": "add", "left": "addl", "right": "addr", "slopes": "adds"}
+# On-disk group of each context level, as the levels declare them (``animeme.levels``;
+# format_version 1 spelled them short), and the additive level's groups by table (the slopes
+# are optional within it).
+_GROUP = {name: lv.group for name, lv in LEVEL_OBJECTS.items()}
+_ADDITIVE = LEVEL_OBJECTS["additive"].groups
 
 
 def _ro(a) -> np.ndarray:
-    a = np.array(a)
+    """``a`` as a read-only array (no copy of an array just read)."""
+    a = np.asarray(a)
     a.setflags(write=False)
     return a
 
@@ -180,10 +182,13 @@ def _read_level(g: h5py.Group, N: int, where: str) -> Level:
     return Level(keys, _ro(count), _ro(coef), _ro(var))
 
 
-def _read_inventory(g: h5py.Group, N: int, where: str) -> Inventory:
+def _read_inventory(g: h5py.Group, N: int, where: str, wanted: tuple[str, ...]) -> Inventory:
+    """One inventory; of the class levels only those in ``wanted`` (the levels the file's
+    ``params.contexts`` consults: a model made before validation stopped fitting them may hold
+    the others, which nothing reads)."""
     levels = {lv: _read_level(g[_GROUP[lv]], N, f"{where}/{_GROUP[lv]}") for lv in PAPER_LEVELS}
     classes = {lv: _read_level(g[_GROUP[lv]], N, f"{where}/{_GROUP[lv]}")
-               for lv in CLASS_LEVELS if _GROUP[lv] in g} or None
+               for lv in CLASS_LEVELS if _GROUP[lv] in g and lv in wanted} or None
     additive = None
     if "add" in g:
         missing = [grp for grp in ("addl", "addr") if grp not in g]
@@ -263,17 +268,18 @@ def _read(f: h5py.File, path: Path) -> Model:
     C, N = len(channels), B.shape[0]
     if x0.shape != (C,) or B.shape != (N, C):
         raise ModelFormatError(f"{path}: basis shapes {x0.shape}, {B.shape} do not fit {C} channels")
-    invs = {n: _read_inventory(f["inventories"][n], N, f"{path}:inventories/{n}")
+    try:
+        params = Params.from_dict(json.loads(f.attrs["params"]))
+    except (InvalidInput, TypeError) as exc:
+        raise ModelFormatError(f"{path}: invalid `params` attribute ({exc})") from None
+    wanted = CONTEXTS[params.contexts]
+    invs = {n: _read_inventory(f["inventories"][n], N, f"{path}:inventories/{n}", wanted)
             for n in f["inventories"]}
     if "phones" not in invs:
         raise ModelFormatError(f"{path}: the model has no `phones` inventory")
     kind = str(f.attrs["kind"])
     if kind not in ("points", "weights"):
         raise ModelFormatError(f"{path}: unknown model kind {kind!r}")
-    try:
-        params = Params.from_dict(json.loads(f.attrs["params"]))
-    except (InvalidInput, TypeError) as exc:
-        raise ModelFormatError(f"{path}: invalid `params` attribute ({exc})") from None
     model = Model(
         frame=_read_frame(f, C, path),
         name=str(f.attrs["name"]), kind=kind, channels=channels, x0=x0, B=B,
