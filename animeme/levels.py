@@ -30,7 +30,7 @@ import numpy as np
 
 from animeme.additive import ADDITIVE_RIDGE, OUTER_DEPTH, Additive, additive_from
 from animeme.phones import phone_class
-from animeme.tables import Flat, Level, _level, tri_key
+from animeme.tables import N_COEF, Flat, Level, _level, tri_key
 
 _SPLIT = re.compile(r"[-+]")
 
@@ -59,6 +59,7 @@ class Symbols:
 
     ids: dict[str, int] = field(default_factory=dict)
     cls: np.ndarray | None = None
+    n_units: int = 0        # ids below this are units (the edge, the inventory's, the flat table's)
 
     def add(self, token: str) -> int:
         i = self.ids.get(token)
@@ -210,19 +211,41 @@ class AdditiveLevel(ContextLevel):
         return [s for t in (a.intercept, a.left, a.right) for k in t.keys for s in _SPLIT.split(k)]
 
     def compile(self, inv, sym: Symbols):
+        """Dense tables over the request units' symbols (ids below ``sym.n_units``): per (prev,
+        phone) the intercept plus both left effects and the left pose slopes times prev's flat
+        pose, per (phone, next) both right effects and the right pose term, per farther side
+        and unit the pose slopes times that unit's flat pose; so a request's targets are a few
+        row gathers, whatever its contexts."""
         a = inv.additive
         if a is None:
             return None
+        U, S, N = sym.n_units, sym.size, a.intercept.coef.shape[2]
+        flat6 = lambda t: np.asarray(t.coef, dtype=np.float64).reshape(len(t.keys), -1)  # noqa: E731
+        x, y = (g.ravel() for g in np.meshgrid(np.arange(U), np.arange(U), indexing="ij"))
+        inter = compile_keys(a.intercept.keys, a.intercept.count, ("ph",), sym)
         left = compile_keys(a.left.keys, a.left.count, ("prev", "ph"), sym)
         right = compile_keys(a.right.keys, a.right.count, ("ph", "next"), sym)
-        inter = compile_keys(a.intercept.keys, a.intercept.count, ("ph",), sym)
+        IL = np.zeros((U * U, N_COEF * N))       # row p U + h: a_h + l_{p,h} + l_{c(p),h}
+        R = np.zeros((U * U, N_COEF * N))        # row h U + n: r_{h,n} + r_{h,c(n)}
+        for out, table, src, q in ((IL, inter, a.intercept, y),
+                                   (IL, left, a.left, encode([x, y], S)),
+                                   (IL, left, a.left, encode([sym.cls[x], y], S)),
+                                   (R, right, a.right, encode([x, y], S)),
+                                   (R, right, a.right, encode([x, sym.cls[y]], S))):
+            r = table.find(q)
+            hit = np.flatnonzero(r >= 0)
+            out[hit] += flat6(src)[r[hit]]
         slopes = None
-        if a.slopes is not None:                # per side, every flat pose times its slopes
-            N = a.intercept.coef.shape[2]
+        if a.slopes is not None:                # per side, every unit's flat pose times its slopes
             k = len(a.slopes.keys) // N
-            P = inv.flat.mean                                                  # (F, N)
-            slopes = np.stack([P @ a.slopes.coef[j * N:(j + 1) * N].reshape(N, -1) for j in range(k)])
-        return _AdditiveCompiled(inter, left, right, slopes, a)
+            pose = np.zeros((U, N))
+            rows = _flat_rows(inv.flat, sym)[:U]
+            pose[rows >= 0] = inv.flat.mean[rows[rows >= 0]]
+            slopes = np.stack([pose @ a.slopes.coef[j * N:(j + 1) * N].reshape(N, -1) for j in range(k)])
+            IL += np.repeat(slopes[0], U, axis=0)       # the left neighbour's pose: row p U + h
+            R += np.tile(slopes[1], (U, 1))             # the right neighbour's: row h U + n
+            slopes = slopes[2:]                         # the phones beyond them
+        return _AdditiveCompiled(inter, IL, R, slopes, a)
 
     def find(self, compiled, ctx: Contexts, min_count: int) -> np.ndarray:
         rows = compiled.intercept.find(ctx.ph)
@@ -232,39 +255,55 @@ class AdditiveLevel(ContextLevel):
 
     def targets(self, compiled, ctx: Contexts, sel, rows, model, inv_c):
         a = compiled.tables
-        coef = np.asarray(a.intercept.coef[rows], dtype=np.float64)           # (n, 6, N)
-        n, _, N = coef.shape
-        if compiled.slopes is not None and inv_c.flat_rows is not None:
-            P = compiled.slopes                                                # (k, F, 6N)
-            k = P.shape[0]
-            sides = [ctx.prev[sel], ctx.next[sel]] + [ctx.outer[sel, j] for j in range(k - 2)]
-            at = inv_c.flat_rows[np.stack(sides)]                             # (k, n) flat rows
-            coef += P[np.arange(k)[:, None], at].sum(axis=0).reshape(n, -1, N)
-        S_ = _size(ctx)
         ph, pv, nx = ctx.ph[sel], ctx.prev[sel], ctx.next[sel]
-        cls = ctx.cls
-        for table, src, q in ((compiled.left, a.left, encode([pv, ph], S_)),
-                              (compiled.left, a.left, encode([cls[pv], ph], S_)),
-                              (compiled.right, a.right, encode([ph, nx], S_)),
-                              (compiled.right, a.right, encode([ph, cls[nx]], S_))):
-            r = table.find(q)
-            hit = np.flatnonzero(r >= 0)
-            coef[hit] += src.coef[r[hit]]
+        U = compiled.n_units
+        coef = compiled.IL[pv * U + ph]                                       # (n, 6N)
+        coef += compiled.R[ph * U + nx]
+        if compiled.slopes is not None:                                        # (k - 2, U, 6N)
+            for j, P in enumerate(compiled.slopes):
+                coef += P[ctx.outer[sel, j]]
+        N = a.intercept.coef.shape[2]
+        coef = coef.reshape(len(sel), N_COEF, N)
         var = np.asarray(a.intercept.var[rows], dtype=np.float64) * float(model.params.additive_var)
         w = float(model.params.additive_blend)
         if w != 1.0:                        # toward the paper rule's target below the triphone
-            fb_coef, _ = inv_c.first_hit(ctx, ("biphone", "phone"), model.params.min_count, sel)
-            coef = w * coef + (1.0 - w) * fb_coef
+            fb = compiled.fallback(inv_c, int(model.params.min_count))
+            coef = w * coef + (1.0 - w) * fb[pv * U + ph].reshape(coef.shape)
         return coef, var
+
+
+def _flat_rows(flat: Flat, sym: Symbols) -> np.ndarray:
+    """(S,) row of each symbol in the flat table, -1 if none."""
+    out = np.full(sym.size, -1, dtype=np.intp)
+    out[[sym.ids[k] for k in flat.keys]] = np.arange(len(flat.keys))
+    return out
 
 
 @dataclass(frozen=True)
 class _AdditiveCompiled:
     intercept: Table
-    left: Table
-    right: Table
-    slopes: np.ndarray | None       # (k, F, 6N): side j's slopes times every flat pose
+    IL: np.ndarray                  # (U U, 6N) per (prev, phone): intercept, left effects, left pose slopes
+    R: np.ndarray                   # (U U, 6N) per (phone, next): right effects, right pose slopes
+    slopes: np.ndarray | None       # (k - 2, U, 6N): the slopes of the phones beyond the
+    #                                 neighbours (prev2, next2, ...) times every unit's flat pose
     tables: Additive
+    _fallback: dict = field(default_factory=dict, compare=False)
+
+    @property
+    def n_units(self) -> int:
+        return int(round(np.sqrt(self.IL.shape[0])))
+
+    def fallback(self, inv_c: "CompiledInventory", min_count: int) -> np.ndarray:
+        """(U U, 6N) the paper rule's target below the triphone per (prev, phone): the left
+        biphone's mean if seen ``min_count`` times, else the phone's (built once per count)."""
+        fb = self._fallback.get(min_count)
+        if fb is None:
+            U = self.n_units
+            x, y = (g.ravel() for g in np.meshgrid(np.arange(U), np.arange(U), indexing="ij"))
+            ctx = Contexts(y, x, y, np.zeros((U * U, 0), dtype=np.int64), inv_c.sym.cls)
+            coef, _ = inv_c.first_hit(ctx, ("biphone", "phone"), min_count)
+            fb = self._fallback[min_count] = coef.reshape(U * U, -1)
+        return fb
 
 
 _SHRINK = ("shrink", (0.0, 1.0, 3.0, 10.0), True)
@@ -336,7 +375,8 @@ class CompiledInventory:
 
     def choose(self, ctx: Contexts, levels, min_count: int) -> tuple[np.ndarray, np.ndarray]:
         """(L,) index into ``levels`` of each context's first level found, and its row there
-        (every unit is in the phone level, which closes every sequence)."""
+        (-1 where none is: a request's units are all in the phone level, which closes every
+        sequence, ``synthesis._check_units``)."""
         L = ctx.ph.size
         which = np.full(L, -1, dtype=np.intp)
         rows = np.full(L, -1, dtype=np.intp)
@@ -348,8 +388,6 @@ class CompiledInventory:
             open_ &= ~hit
             if not open_.any():
                 break
-        if open_.any():
-            raise ValueError("a unit is in none of the levels")       # _check_units prevents it
         return which, rows
 
     def stats(self, ctx: Contexts, levels, which, rows, model):
@@ -363,7 +401,8 @@ class CompiledInventory:
             if out is None:
                 if sel.size == which.size:
                     return np.asarray(coef, dtype=np.float64), np.asarray(var, dtype=np.float64)
-                out = (np.empty((which.size,) + coef.shape[1:]), np.empty((which.size,) + var.shape[1:]))
+                new = np.empty if (which >= 0).all() else np.zeros      # none found: zeros
+                out = (new((which.size,) + coef.shape[1:]), new((which.size,) + var.shape[1:]))
             out[0][sel], out[1][sel] = coef, var
         return out
 
@@ -385,6 +424,7 @@ def _compile(inv, edge: str) -> CompiledInventory:
     sym = Symbols()
     for t in (edge, *inv.units, *inv.flat.keys):
         sym.add(t)
+    sym.n_units = sym.size
     for lv in LEVEL_OBJECTS.values():
         for t in lv.tokens(inv):
             sym.add(t)
@@ -395,8 +435,7 @@ def _compile(inv, edge: str) -> CompiledInventory:
     sym.seal()
     levels = {name: lv.compile(inv, sym) for name, lv in LEVEL_OBJECTS.items()}
     levels = {k: v for k, v in levels.items() if v is not None}
-    flat_rows = np.full(sym.size, -1, dtype=np.intp)
-    flat_rows[[sym.ids[k] for k in inv.flat.keys]] = np.arange(len(inv.flat.keys))
+    flat_rows = _flat_rows(inv.flat, sym)
     keyposes = {lv: (compile_keys(kl.keys, kl.count, KEY_SLOTS[lv], sym), kl)
                 for lv, kl in (inv.keyposes or {}).items()}
     return CompiledInventory(sym, sym.ids[edge], levels, inv.flat, flat_rows, keyposes)

@@ -98,12 +98,13 @@ def eval_stats(choice: Choice, pi: np.ndarray, ti: np.ndarray):
     """
     if choice.flat:
         return np.take(choice.coef, pi, axis=0), np.take(choice.var, pi, axis=0)   # (L, N) each
-    coef, grid = choice.coef, choice.var                            # (L, 6, N), (L, G, N)
+    coef = np.ascontiguousarray(choice.coef.transpose(1, 0, 2))    # (6, L, N): rows gather fast
+    grid = choice.var                                               # (L, G, N)
     tau = ti[:, None]
-    mu = np.take(coef[:, N_COEF - 1], pi, axis=0)
+    mu = np.take(coef[N_COEF - 1], pi, axis=0)
     for k in range(N_COEF - 2, -1, -1):
         mu *= tau
-        mu += np.take(coef[:, k], pi, axis=0)
+        mu += np.take(coef[k], pi, axis=0)
     g = ti * (GRID - 1)
     g0 = np.minimum(np.floor(g).astype(int), GRID - 2)              # grid interval of tau
     f = (g - g0)[:, None]
