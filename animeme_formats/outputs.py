@@ -4,6 +4,12 @@ The curves document (the CLI's OUT.json and the API's reply) is built once, from
 ``frames`` is the (T, C) channel values rounded to 5 decimals in float64 (float32 values
 print with float64 noise, 2.6x the bytes) and serialised by orjson straight from numpy.
 
+Its compact form for points models (``frames="basis"``, :data:`FRAME_FORMS`) carries, instead
+of ``frames``, ``basis``: the basis weights (T, N) and the basis (``x0`` (C,), ``B`` (N, C))
+once, all float32 (printed in the shortest form that reads back to the same float32), so
+``x0 + weights @ B`` is ``frames`` (docs/formats.md): a landmark model has ~1400 channels and
+~20 basis vectors, so the document is ~30x smaller.
+
 CSV layouts:
 
 * **ARKit models** (weight models whose channels are ARKit blendshape names, any case): the
@@ -44,6 +50,8 @@ MEDIA_TYPES = {"curves": "application/json", "csv": "text/csv; charset=utf-8",
                "glb": "model/gltf-binary"}
 OUTPUT_FORMATS = tuple(MEDIA_TYPES)
 _EXTENSIONS = {"json": "curves", "csv": "csv", "glb": "glb"}
+# How the curves document carries the frames: the (T, C) values, or basis weights + basis.
+FRAME_FORMS = ("full", "basis")
 
 
 def is_arkit(model: Any) -> bool:
@@ -62,16 +70,47 @@ def format_for_path(path: str) -> str:
     return _EXTENSIONS[ext]
 
 
-def curves_document(synthesis: Any, model_ref: str, attach: dict[str, Any] | None = None) -> dict:
+def check_frames(model: Any, frames: str, fmt: str = "curves") -> None:
+    """Validate the ``frames`` option (:data:`FRAME_FORMS`) for ``model`` and output ``fmt``.
+
+    ``"basis"`` needs the curves reply of a points model: a weights model's curves are the
+    avatar layer's (clipped, neutral-relative, visemes), not a linear map of the weights.
+    """
+    if frames not in FRAME_FORMS:
+        raise InvalidInput(f"`frames` must be one of {', '.join(FRAME_FORMS)}; got {frames!r}")
+    if frames == "full":
+        return
+    if fmt != "curves":
+        raise InvalidInput(f"`frames` 'basis' is a form of the curves reply; with `output` "
+                           f"{fmt!r} allowed: full")
+    if model.kind != "points":
+        raise InvalidInput(f"`frames` 'basis' needs a points model; model {model.name!r} is a "
+                           f"{model.kind} model (its curves are not a linear map of the basis "
+                           "weights): allowed: full")
+
+
+def _frames_fields(synthesis: Any, frames: str) -> dict[str, Any]:
+    """The document's ``frames`` (rounded (T, C) values) or ``basis`` (float32 weights and
+    basis, whose ``x0 + weights @ B`` the model decodes the values from)."""
+    if frames == "full":
+        return {"frames": np.round(np.asarray(synthesis.values, dtype=np.float64), 5)}
+    model = synthesis.model
+    return {"basis": {name: np.asarray(a, dtype=np.float32) for name, a in
+                      (("x0", model.x0), ("B", model.B), ("weights", synthesis.weights))}}
+
+
+def curves_document(synthesis: Any, model_ref: str, attach: dict[str, Any] | None = None,
+                    frames: str = "full") -> dict:
     """The curves document: model, method, fps, duration, inventory, lam, clipped, channels,
-    frames ((T, C) float64 array), phonemes, plus the ``attach`` fields (text input: ``text``,
-    ``text_path``, ``audio``)."""
+    frames ((T, C) float64 array) or, with ``frames="basis"`` (points models), basis
+    (``x0`` (C,), ``B`` (N, C), ``weights`` (T, N), float32), phonemes, plus the ``attach``
+    fields (text input: ``text``, ``text_path``, ``audio``)."""
     doc = {
         "model": model_ref, "method": synthesis.method, "fps": synthesis.fps,
         "duration": synthesis.duration, "inventory": synthesis.inventory,
         "lam": synthesis.lam, "clipped": synthesis.clipped,
         "channels": list(synthesis.channels),
-        "frames": np.round(np.asarray(synthesis.values, dtype=np.float64), 5),
+        **_frames_fields(synthesis, frames),
         "phonemes": synthesis.segments,
     }
     if synthesis.extras:
@@ -80,15 +119,18 @@ def curves_document(synthesis: Any, model_ref: str, attach: dict[str, Any] | Non
 
 
 def render(synthesis: Any, model_ref: str, fmt: str = "curves",
-           attach: dict[str, Any] | None = None) -> tuple[bytes, str]:
+           attach: dict[str, Any] | None = None, frames: str = "full") -> tuple[bytes, str]:
     """Serialise a synthesis for a user: ``(body, media_type)``.
 
     fmt : "curves" (:func:`curves_document` as JSON, with ``attach``), "csv" (Live Link Face
         layout for ARKit models, else time + one column per channel) or "glb" (glTF 2.0
         binary, see :mod:`animeme_formats.gltf`).
+    frames : "full" or, for the curves of a points model, "basis" (:func:`check_frames`).
     """
+    if frames != "full":
+        check_frames(synthesis.model, frames, fmt)
     if fmt == "curves":
-        doc = curves_document(synthesis, model_ref, attach)
+        doc = curves_document(synthesis, model_ref, attach, frames)
         return orjson.dumps(doc, option=orjson.OPT_SERIALIZE_NUMPY), MEDIA_TYPES["curves"]
     if fmt == "csv":
         return to_csv(synthesis, synthesis.model).encode(), MEDIA_TYPES["csv"]

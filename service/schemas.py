@@ -17,6 +17,7 @@ Method = Literal[METHODS]  # type: ignore[valid-type]
 # animeme_formats.outputs.OUTPUT_FORMATS, spelled here so that the app starts without numpy
 # (tests/api/test_openapi.py holds the two equal)
 Output = Literal["curves", "csv", "glb"]
+Frames = Literal["full", "basis"]  # animeme_formats.outputs.FRAME_FORMS, likewise
 Status = Literal["queued", "running", "succeeded", "failed"]
 
 
@@ -63,6 +64,10 @@ class SynthesisRequest(BaseModel):
     fps: float = Field(60.0, gt=0, le=FPS_MAX, description="Output frame rate; the server's "
                        "`max_fps` may be lower.")
     output: Output = "curves"
+    frames: Frames = Field(
+        "full", description="How the curves reply carries the frames: `full` the (T, C) channel "
+        "values; `basis` (points models, ~25x smaller) the basis weights (T, N) and the basis "
+        "once, `basis: {x0, B, weights}` with frames = x0 + weights @ B (docs/formats.md).")
     lam: float | None = Field(None, ge=0, le=LAM_MAX, description="Override the model's "
                               f"smoothness weight (0 to {LAM_MAX:g}; tuned values lie in "
                               "1e-4..10).")

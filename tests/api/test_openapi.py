@@ -36,6 +36,18 @@ def test_output_formats_are_the_renderers() -> None:
     assert get_args(Output) == OUTPUT_FORMATS
 
 
+def test_frame_forms_are_the_renderers(client) -> None:
+    from typing import get_args
+
+    from animeme_formats.outputs import FRAME_FORMS
+    from service.schemas import Frames
+
+    assert get_args(Frames) == FRAME_FORMS
+    r = client.post("/v1/synthesize", json={"phonemes": [{"phoneme": "AA", "start": 0.0,
+                                                          "end": 0.2}], "frames": "f32"})
+    assert r.status_code == 422 and "frames" in r.text and "basis" in r.text
+
+
 def test_schema_states_the_rules_clients_hit() -> None:
     """The phonemes-text-or-audio rule, a non-empty `name`, the 400 for an unparseable upload
     body, and the backpressure answers are in the document, not only in the code."""
