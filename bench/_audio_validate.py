@@ -9,6 +9,10 @@
 - ``--part rhubarb``: the Rhubarb inventory (phone map or Rhubarb's rules) and a cue shift
   (``validate_rhubarb``); ``--part rhubarb-sim``: how close the simulated rules come to
   Rhubarb's own cues on the held-out clips (a diagnostic; nothing is chosen on it).
+
+Only ``validate_rhubarb`` scores captured points: it puts the training corpus into the
+committed model's face frame first, as ``animeme evaluate`` does (a no-op for the corpus the
+model was built from); the others compare animations with animations, or cues with cues.
 """
 
 from __future__ import annotations
@@ -115,10 +119,10 @@ def validate_rhubarb(args) -> dict:
     inventories, each learned from the other 85 % with the committed model's parameters: the
     phone -> shape map (``animeme.visemes.RHUBARB``, what models before this one hold) and
     the corpus labelled by Rhubarb's rules; each scored (cstv, ``animeme evaluate``'s
-    figures) with the cues as given and shifted by ``SHIFTS_S`` (every cue, or the A cues only).
+    figures, in the committed model's face frame) with the cues as given and shifted by ``SHIFTS_S`` (every cue, or the A cues only).
     """
     from animeme.assemble import assemble, prepare
-    from animeme.evaluate import _summarise, utterance_figures
+    from animeme.evaluate import _summarise, in_model_frame, utterance_figures
     from animeme.rhubarb import rhubarb_cues
     from animeme.synthesis import synthesize
     from animeme.tuning import _split
@@ -127,7 +131,7 @@ def validate_rhubarb(args) -> dict:
     from model_store.format import load_model
 
     base = load_model(args.model)
-    corpus = load_corpus(args.train, kind=base.kind)
+    corpus = in_model_frame(base, load_corpus(args.train, kind=base.kind))[0]
     t0 = time.perf_counter()
     prep = prepare(corpus)
     fit, val = _split(len(prep.W), 0.15, 0)

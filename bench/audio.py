@@ -13,7 +13,9 @@
 transcript (``animeme_formats.audio``: decode, forced alignment), (3) its audio alone (phone
 recognition), (4-5) Rhubarb Lip Sync 1.14's cues for the clip with and without its dialog
 file, read as Rhubarb shapes (``visemes:rhubarb``); each scored as ``animeme evaluate``
-scores (gamma, lip displacement error, LVE, closure on captured P/B/M) plus the real-time
+scores (gamma, lip displacement error, LVE, closure on captured P/B/M; a points corpus first
+put into the model's face frame, as ``animeme evaluate`` puts it: :func:`heldout_in_frame`;
+the fit is printed and in the JSON's ``frame``) plus the real-time
 factor: seconds of our processing (decode, alignment or recognition, synthesis) per second
 of audio. Rhubarb's own run time is not measured here (the cues are files). Prints a
 Markdown table (docs/evaluation.md) and a JSON line.
@@ -61,21 +63,32 @@ def _score(model, u, segments, meta, inventory="phones"):
     return utterance_figures(model, u, Y, meta)
 
 
+def heldout_in_frame(model, path: str):
+    """The held-out corpus at ``path`` as ``animeme evaluate`` scores it for ``model``: a
+    points corpus put into the model's face frame (``animeme.evaluate.in_model_frame``; a
+    corpus of another face is refused, FrameMismatch). Returns (corpus, the fit's summary or
+    None, the meta the figures read)."""
+    from animeme.evaluate import in_model_frame
+    from model_store.corpus import load_corpus
+
+    corpus = load_corpus(path, kind=model.kind)
+    seen = set(corpus.ids) & set(model.train_ids)
+    if seen:
+        raise SystemExit(f"{len(seen)} utterances of {path} trained the model")
+    corpus, fit = in_model_frame(model, corpus)
+    return corpus, fit.summary() if fit is not None else None, {**dict(model.meta), **corpus.meta}
+
+
 def table(args, model_path: str) -> dict:
     from animeme.errors import AnimemeError
     from animeme.evaluate import _summarise
     from animeme_formats.audio import audio_to_segments
     from animeme_formats.timings import read_timings
-    from model_store.corpus import load_corpus
     from model_store.format import load_model
 
     model = load_model(model_path)
-    corpus = load_corpus(args.heldout, kind=model.kind)
+    corpus, frame, meta = heldout_in_frame(model, args.heldout)
     rows = ROWS if args.rows == "all" else tuple(r for r in ROWS if r.startswith("Rhubarb"))
-    seen = set(corpus.ids) & set(model.train_ids)
-    if seen:
-        raise SystemExit(f"{len(seen)} utterances of {args.heldout} trained the model")
-    meta = {**dict(model.meta), **corpus.meta}
     utts = corpus.utterances[: args.limit] if args.limit else corpus.utterances
     per = {r: [] for r in rows}
     clos = {r: [] for r in rows}
@@ -110,7 +123,7 @@ def table(args, model_path: str) -> dict:
             clos[row] += c
         print(f"{k + 1}/{len(utts)} {u.id}", file=sys.stderr, end="\r")
     out = {"n_utterances": len(utts), "model": model.name, "audio_s": round(audio_s, 2),
-           "rows": {}}
+           "frame": frame, "rows": {}}
     for row in rows:
         s = _summarise(per[row], clos[row], model.kind)
         out["rows"][row] = {"gamma": s["gamma"], "lip_disp_error": s["lip_disp_error"],
@@ -121,8 +134,11 @@ def table(args, model_path: str) -> dict:
 
 
 def markdown(res: dict) -> str:
+    fr = res["frame"]
+    where = ("" if fr is None else f", put into the model's face frame (rotation "
+             f"{fr['rotation_deg']:.2f} deg, scale {fr['scale']:.4f}, residual {fr['residual_mm']:.2f} mm)")
     lines = [f"{res['n_utterances']} held-out utterances ({res['audio_s']:.0f} s of audio), "
-             f"model `{res['model']}`, cstv:", "",
+             f"model `{res['model']}`, cstv{where}:", "",
              "| input | utterances | gamma % | lip disp % | LVE mm | closure | real-time factor |",
              "|---|---|---|---|---|---|---|"]
     for row, f in res["rows"].items():
