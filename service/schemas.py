@@ -66,8 +66,9 @@ class SynthesisRequest(BaseModel):
     output: Output = "curves"
     frames: Frames = Field(
         "full", description="How the curves reply carries the frames: `full` the (T, C) channel "
-        "values; `basis` (points models, ~25x smaller) the basis weights (T, N) and the basis "
-        "once, `basis: {x0, B, weights}` with frames = x0 + weights @ B (docs/formats.md).")
+        "values; `basis` (points models) the basis weights (T, N) and the basis once, `basis: "
+        "{x0, B, weights}` with frames = x0 + weights @ B (docs/formats.md): 28 s of a "
+        "1434-channel model 0.9 MB instead of 22 MB (the basis itself is ~0.35 MB).")
     lam: float | None = Field(None, ge=0, le=LAM_MAX, description="Override the model's "
                               f"smoothness weight (0 to {LAM_MAX:g}; tuned values lie in "
                               "1e-4..10).")
