@@ -1,0 +1,255 @@
+"""Job records in a SQLite file (WAL): the embedded backend, no server."""
+
+from __future__ import annotations
+
+import json
+import os
+import sqlite3
+import threading
+import time
+from dataclasses import asdict
+from pathlib import Path
+from typing import Any
+
+from animeme.errors import JobNotFound
+
+from worker.jobs.store import (
+    GZIP,
+    Job,
+    JobStatus,
+    JobStore,
+    compress,
+    guard,
+    lost_message,
+    new_job_id,
+    no_result,
+)
+
+_COLUMNS = [f for f in Job.__dataclass_fields__]
+_JSON_COLUMNS = {"params", "summary"}
+
+
+class SqliteJobStore(JobStore):
+    """Jobs in a SQLite file (WAL): the embedded backend. One connection per thread."""
+
+    def __init__(self, path: Path | str) -> None:
+        self.path = Path(path)
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        self._local = threading.local()
+        with self._db() as db:
+            db.execute(
+                "CREATE TABLE IF NOT EXISTS jobs (id TEXT PRIMARY KEY, kind TEXT, status TEXT, "
+                "progress REAL, stage TEXT, error TEXT, error_type TEXT, params TEXT, "
+                "summary TEXT, media_type TEXT, attempts INTEGER, worker TEXT, created_at REAL, "
+                "started_at REAL, finished_at REAL, heartbeat_at REAL, result_bytes INTEGER, "
+                "result_encoding TEXT)"
+            )
+            cols = {row[1] for row in db.execute("PRAGMA table_info(jobs)")}
+            for col, kind in (("error_type", "TEXT"), ("result_bytes", "INTEGER"),
+                              ("result_encoding", "TEXT")):
+                if col not in cols:  # a job database of an earlier version
+                    db.execute(f"ALTER TABLE jobs ADD COLUMN {col} {kind}")
+            db.execute("CREATE INDEX IF NOT EXISTS jobs_status ON jobs (status, created_at)")
+            db.execute("CREATE INDEX IF NOT EXISTS jobs_finished ON jobs (finished_at)")
+            db.execute("CREATE TABLE IF NOT EXISTS results (id TEXT PRIMARY KEY, body BLOB)")
+
+    def _db(self) -> sqlite3.Connection:
+        db = getattr(self._local, "db", None)
+        if db is None or getattr(self._local, "pid", None) != os.getpid():
+            db = sqlite3.connect(self.path, timeout=30, isolation_level=None,
+                                 check_same_thread=False)
+            # before the first table exists (a new file): freed pages can be given back
+            db.execute("PRAGMA auto_vacuum=INCREMENTAL")
+            db.execute("PRAGMA journal_mode=WAL")
+            db.execute("PRAGMA synchronous=NORMAL")
+            self._local.db, self._local.pid = db, os.getpid()
+        return db
+
+    def _row(self, row: tuple) -> Job:
+        d = dict(zip(_COLUMNS, row))
+        for k in _JSON_COLUMNS:
+            d[k] = json.loads(d[k]) if d[k] else {}
+        return Job(**d)
+
+    def create(self, kind: str, params: dict[str, Any]) -> Job:
+        job = Job(id=new_job_id(), kind=kind, params=params, created_at=time.time())
+        d = asdict(job)
+        for k in _JSON_COLUMNS:
+            d[k] = json.dumps(d[k])
+        cols = ",".join(_COLUMNS)
+        self._db().execute(f"INSERT INTO jobs ({cols}) VALUES ({','.join('?' * len(_COLUMNS))})",
+                           [d[c] for c in _COLUMNS])
+        return job
+
+    def get(self, job_id: str) -> Job:
+        row = self._db().execute(f"SELECT {','.join(_COLUMNS)} FROM jobs WHERE id=?",
+                                 (job_id,)).fetchone()
+        if row is None:
+            raise JobNotFound(f"no job with id {job_id!r}")
+        return self._row(row)
+
+    def _update(self, sql: str, args: tuple) -> bool:
+        return self._db().execute(sql, args).rowcount == 1
+
+    def claim(self, job_id: str, worker: str) -> Job | None:
+        now = time.time()
+        ok = self._update(
+            "UPDATE jobs SET status='running', stage='starting', worker=?, attempts=attempts+1, "
+            "started_at=?, heartbeat_at=? WHERE id=? AND status='queued'",
+            (worker, now, now, job_id))
+        return self.get(job_id) if ok else None
+
+    def heartbeat(self, job_id, worker, progress=None, stage=None) -> bool:
+        return self._update(
+            "UPDATE jobs SET heartbeat_at=?, progress=COALESCE(?, progress), "
+            "stage=COALESCE(?, stage) WHERE id=? AND status='running' AND worker=?",
+            (time.time(), progress, stage, job_id, worker))
+
+    def finish(self, job_id, worker, media_type, body, summary=None) -> bool:
+        stored = compress(body)
+        db = self._db()
+        db.execute("BEGIN IMMEDIATE")
+        try:
+            n = db.execute(
+                "UPDATE jobs SET status='succeeded', progress=1, stage='done', media_type=?, "
+                "summary=?, finished_at=?, result_bytes=?, result_encoding=? "
+                "WHERE id=? AND status='running' AND worker=?",
+                (media_type, json.dumps(summary or {}), time.time(), len(stored), GZIP, job_id,
+                 worker)).rowcount
+            if n == 1:
+                db.execute("INSERT OR REPLACE INTO results (id, body) VALUES (?, ?)",
+                           (job_id, stored))
+            db.execute("COMMIT")
+        except BaseException:
+            db.execute("ROLLBACK")
+            raise
+        return n == 1
+
+    def fail(self, job_id, error, worker=None, error_type=None) -> bool:
+        sql = ("UPDATE jobs SET status='failed', stage='failed', error=?, error_type=?, "
+               "finished_at=? WHERE id=? AND status IN ('queued','running')")
+        args: tuple = (error, error_type, time.time(), job_id)
+        if worker is not None:
+            sql += " AND worker=?"
+            args += (worker,)
+        return self._update(sql, args)
+
+    def result_raw(self, job_id: str) -> tuple[str, bytes, str | None]:
+        job = self.get(job_id)
+        row = self._db().execute(
+            "SELECT r.body, j.result_encoding FROM results r JOIN jobs j ON j.id = r.id "
+            "WHERE r.id=?", (job_id,)).fetchone()
+        if row is None:
+            raise no_result(job)
+        return job.media_type or "application/octet-stream", bytes(row[0]), row[1]
+
+    def reap(self, stale_s: float, max_attempts: int) -> list[tuple[str, str]]:
+        now = time.time()
+        out = []
+        rows = self._db().execute(
+            "SELECT id, attempts, worker FROM jobs WHERE status='running' AND heartbeat_at < ?",
+            (now - stale_s,)).fetchall()
+        for job_id, attempts, worker in rows:
+            if attempts < max_attempts:
+                if self._update("UPDATE jobs SET status='queued', stage='retrying', worker=NULL "
+                                "WHERE id=? AND status='running' AND worker=?", (job_id, worker)):
+                    out.append((job_id, "requeued"))
+            elif self.fail(job_id, lost_message(worker, stale_s, attempts), worker, "WorkerLost"):
+                out.append((job_id, "failed"))
+        return out
+
+    def queued_before(self, cutoff: float, limit: int = 1000) -> list[str]:
+        rows = self._db().execute(
+            "SELECT id FROM jobs WHERE status='queued' AND created_at < ? LIMIT ?",
+            (cutoff, limit)).fetchall()
+        return [r[0] for r in rows]
+
+    def result_bytes(self) -> int:
+        row = self._db().execute("SELECT COALESCE(SUM(result_bytes), 0) FROM jobs "
+                                 "WHERE result_bytes > 0").fetchone()
+        return int(row[0])
+
+    def _batch(self, select: str, args: tuple, *, records: bool) -> int:
+        """Drop one batch of results (and, with ``records``, their job records) in one
+        short write transaction: other writers wait for at most one batch."""
+        db = self._db()
+        db.execute("BEGIN IMMEDIATE")
+        try:
+            ids = [r[0] for r in db.execute(select, args).fetchall()]
+            if ids:
+                marks = ",".join("?" * len(ids))
+                db.execute(f"DELETE FROM results WHERE id IN ({marks})", ids)
+                if records:
+                    db.execute(f"DELETE FROM jobs WHERE id IN ({marks})", ids)
+                else:
+                    db.execute(f"UPDATE jobs SET result_bytes=0 WHERE id IN ({marks})", ids)
+            db.execute("COMMIT")
+        except BaseException:
+            db.execute("ROLLBACK")
+            raise
+        return len(ids)
+
+    def maintain(self, ttl_s, result_ttl_s, max_results_bytes, batch=200, pause_s=0.005):
+        now = time.time()
+        done = {"jobs": 0, "results": 0}
+        finished = "status IN ('succeeded','failed') AND finished_at < ?"
+        while n := self._batch(f"SELECT id FROM jobs WHERE {finished} LIMIT ?",
+                               (now - ttl_s, batch), records=True):
+            done["jobs"] += n
+            time.sleep(pause_s)  # let a waiting writer in between batches
+        while n := self._batch("SELECT id FROM jobs WHERE result_bytes > 0 AND finished_at < ? "
+                               "LIMIT ?", (now - result_ttl_s, batch), records=False):
+            done["results"] += n
+            time.sleep(pause_s)
+        excess = self.result_bytes() - max_results_bytes
+        while excess > 0:  # oldest first, until the results fit the cap
+            rows = self._db().execute("SELECT id, result_bytes FROM jobs WHERE result_bytes > 0 "
+                                      "ORDER BY finished_at LIMIT ?", (batch,)).fetchall()
+            take, freed = [], 0
+            for job_id, size in rows:
+                if freed >= excess:
+                    break
+                take.append(job_id)
+                freed += size
+            if not take:
+                break
+            marks = ",".join("?" * len(take))
+            done["results"] += self._batch(f"SELECT id FROM jobs WHERE id IN ({marks})",
+                                           tuple(take), records=False)
+            excess -= freed
+            time.sleep(pause_s)
+        self._give_back_pages(batch * 16, pause_s)
+        return done
+
+    def _give_back_pages(self, pages: int, pause_s: float) -> None:
+        """Return free pages to the file system, ``pages`` at a time (incremental vacuum);
+        a database made before auto_vacuum was on is converted once (VACUUM)."""
+        db = self._db()
+        if db.execute("PRAGMA auto_vacuum").fetchone()[0] != 2:
+            db.execute("PRAGMA auto_vacuum=INCREMENTAL")
+            db.execute("VACUUM")  # one-off for a file of an earlier version
+        free = db.execute("PRAGMA freelist_count").fetchone()[0]
+        while free > 0:
+            db.executescript(f"PRAGMA incremental_vacuum({int(pages)})")
+            left = db.execute("PRAGMA freelist_count").fetchone()[0]
+            if left >= free:
+                break
+            free = left
+            time.sleep(pause_s)
+        db.execute("PRAGMA wal_checkpoint(TRUNCATE)").fetchall()
+
+    def counts(self) -> dict[str, int]:
+        rows = self._db().execute("SELECT status, COUNT(*) FROM jobs GROUP BY status").fetchall()
+        return {s.value: 0 for s in JobStatus} | dict(rows)
+
+    def ping(self) -> None:
+        self._db().execute("SELECT 1").fetchone()
+
+    def close(self) -> None:
+        db = getattr(self._local, "db", None)
+        if db is not None:
+            db.close()
+            self._local.db = None
+
+
+guard(SqliteJobStore)
