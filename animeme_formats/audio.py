@@ -25,7 +25,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from animeme.errors import InvalidInput, SilentAudio, TranscriptMismatch, UndecodableAudio
-from animeme_formats._segments import make_segments
+from animeme.segments import segments_from_triples
 from animeme_formats.lexicon import pronounce
 from animeme_formats.normalize import PAUSE_LONG, PAUSE_SHORT, normalize_text
 from animeme_formats.text import DEFAULT_DURATIONS, MAX_TEXT_CHARS, _fit_to_model
@@ -164,7 +164,7 @@ def _finish(res: AudioResult, phones: list[tuple[str, float, float]], model: Any
         last = next(p for p in reversed(phones) if p[0] not in ("SIL", "SP"))
         words[0] = (words[0][0], max(words[0][1], first[1]), words[0][2])
         words[-1] = (words[-1][0], words[-1][1], min(words[-1][2], last[2]))
-    segs = make_segments(phones, source="audio")
+    segs = segments_from_triples(phones, source="audio")
     return _fit_to_model(dataclasses.replace(res, segments=segs, words=words), model)
 
 

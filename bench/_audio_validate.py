@@ -32,7 +32,7 @@ def validate(args) -> dict:
     from animeme.synthesis import synthesize
     from animeme.visemes import substitute
     from animeme_audio.decode import decode_audio
-    from animeme_formats._segments import make_segments
+    from animeme.segments import segments_from_triples
     from model_store.format import load_model
 
     split = json.loads((REPO / "model_store/models/grid-s1-split.json").read_text())
@@ -45,7 +45,7 @@ def validate(args) -> dict:
 
     def lip_curves(phones, n):
         segs = [dataclasses.replace(s, phoneme=substitute(s.phoneme, units))
-                for s in make_segments(phones, source="validate")]
+                for s in segments_from_triples(phones, source="validate")]
         return synthesize(model, segs, fps=25, n_frames=n).values.reshape(n, -1, 3)[:, lips]
 
     al = A.PhoneAligner()
