@@ -1,0 +1,144 @@
+"""``ingest-video`` stage 2, in the main process: the corpus's neutral-face template from every
+clip's leading silence, each clip head-aligned onto it in millimetres (``headalign``), checked
+for implausible tracking and lightly filtered; the mesh and the ingest report.
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+
+import numpy as np
+from scipy.signal import savgol_filter
+
+from animeme.errors import CaptureError
+from animeme.phones import SIL
+from model_store.capture import headalign
+from model_store.capture.tracking import ClipResult, Options
+
+# MediaPipe lip points (METHOD.md, = the points of FaceLandmarksConnections.FACE_LANDMARKS_LIPS)
+LIP_POINTS = (0, 13, 14, 17, 37, 39, 40, 61, 78, 80, 81, 82, 84, 87, 88, 91, 95, 146, 178, 181,
+              185, 191, 267, 269, 270, 291, 308, 310, 311, 312, 314, 317, 318, 321, 324, 375, 402,
+              405, 409, 415)
+CLOSURE_PAIR = (13, 14)
+SCALE_REFERENCE = ("outer eye corners (MediaPipe points 33 and 263) of the neutral face set to "
+                   "90 mm; origin at the neutral face's centroid; x right (image), y up, z towards "
+                   "the camera")
+
+
+
+def rest_frames(res: ClipResult, guard_s: float = 0.08) -> np.ndarray:
+    """Frames (F, 478, 3) of the leading silence, stopping ``guard_s`` before speech onset
+    (lips move ahead of the sound); the first frame if the silence is too short."""
+    p, s, e = res.phones[0]
+    n = int(np.floor((e - guard_s) * res.fps)) if p == SIL else 0
+    return res.P[: max(1, min(n, len(res.P)))]
+
+
+def make_template(results: list[ClipResult]) -> tuple[np.ndarray, float]:
+    """The corpus neutral face in mm (centroid at 0) and the mm per image pixel at it."""
+    rest = np.stack([rest_frames(r).mean(0) for r in results])
+    return headalign.metric_template(headalign.generalized_procrustes(rest))
+
+
+def check_plausible(X: np.ndarray, template: np.ndarray, opts: Options) -> None:
+    """Raise CaptureError if the aligned stable points of too many frames sit far from the
+    neutral face: the tracker followed a damaged picture (GRID has a few damaged originals).
+    On GRID s1 the per-frame RMS is 1.3 mm at the median clip's worst frame, 2.3 mm at the
+    99th percentile; a damaged clip sits near 5 mm throughout."""
+    idx = list(headalign.STABLE_POINTS)
+    rms = np.sqrt(((X[:, idx] - template[idx]) ** 2).sum(-1).mean(-1))
+    bad = int((rms > opts.max_stable_rms_mm).sum())
+    if bad > opts.max_bad_share * len(X):
+        raise CaptureError(
+            f"implausible tracking: stable points more than {opts.max_stable_rms_mm:g} mm (RMS) "
+            f"off the neutral face in {bad} of {len(X)} frames (damaged video?)")
+
+
+def finish_clip(res: ClipResult, template: np.ndarray, opts: Options,
+                stable=headalign.STABLE_POINTS) -> tuple[np.ndarray, np.ndarray, dict]:
+    """Head-aligned, filtered points (T, 1434) in mm, clipped ARKit weights (T, 52) and the
+    stable-point jitter before filtering.
+
+    Raises CaptureError (``check_plausible``) for a clip tracked on a damaged picture.
+    """
+    X = headalign.align_frames(res.P, template, stable)
+    check_plausible(X, template, opts)
+    jitter = headalign.stable_jitter(X)
+    W = res.blend.astype(np.float64)
+    if opts.filter_window > 1 and len(X) >= opts.filter_window:
+        X = savgol_filter(X, opts.filter_window, opts.filter_order, axis=0, mode="interp")
+        W = savgol_filter(W, opts.filter_window, opts.filter_order, axis=0, mode="interp")
+    return X.reshape(len(X), -1).astype(np.float32), np.clip(W, 0.0, 1.0).astype(np.float32), jitter
+
+
+def mesh_faces(template: np.ndarray | None = None) -> list[list[int]] | None:
+    """MediaPipe's face-mesh triangles (852; the iris points 468-477 are not meshed) from the
+    installed package; None if the package does not have them.
+
+    The package's winding is consistent (no directed edge repeats); on ``template`` it is
+    flipped as a whole if most normals face away from +z (the camera), never per triangle.
+    On GRID s1 850 of 852 face +z as shipped (the other 2 are edge-on)."""
+    try:
+        from mediapipe.tasks.python.vision import FaceLandmarksConnections
+    except ImportError:
+        return None
+    edges = FaceLandmarksConnections.FACE_LANDMARKS_TESSELATION
+    F = np.array([[edges[k].start, edges[k + 1].start, edges[k + 2].start]
+                  for k in range(0, len(edges) - 2, 3)], dtype=np.int64)
+    if template is not None:
+        a, b, c = template[F[:, 0]], template[F[:, 1]], template[F[:, 2]]
+        if (np.cross(b - a, c - a)[:, 2] < 0).mean() > 0.5:
+            F = F[:, ::-1].copy()
+    return F.tolist()
+
+
+
+
+def filter_text(opts: Options) -> str:
+    """The filter as the corpus meta names it."""
+    if opts.filter_window <= 1:
+        return "none"
+    return f"Savitzky-Golay, window {opts.filter_window} frames, order {opts.filter_order}"
+
+
+def ingest_report(results, good, clips, jit_raw, jit_out, mm_per_px, wall, jobs) -> dict:
+    """``ingest_report.json``: what was ingested and skipped (by reason), tracking and alignment
+    figures and the time per clip."""
+    skipped = [r for r in results if not r.ok]
+    dis = np.array([r.disagreement_s for r in good if r.disagreement_s is not None])
+    fresh = [r.track_s for r in good if not r.cached]
+    return {
+        "clips": len(clips),
+        "ingested": len(good),
+        "skipped": len(skipped),
+        "skipped_by_reason": dict(Counter(_reason_kind(r.reason) for r in skipped)),
+        "skipped_clips": {r.id: r.reason for r in skipped},
+        "frames": int(sum(len(r.P) for r in good)),
+        "phones": int(sum(len(r.phones) for r in good)),
+        "interpolated_frames": int(sum(r.n_interpolated for r in good)),
+        "word_boundary_disagreement_ms": None if not len(dis) else {
+            "mean": round(float(dis.mean() * 1000), 2), "median": round(float(np.median(dis) * 1000), 2),
+            "p90": round(float(np.percentile(dis, 90) * 1000), 2), "n_utterances": int(len(dis))},
+        "stable_point_jitter_mm": {
+            "rms_before_filter": round(float(np.mean([j["rms"] for j in jit_raw])), 4),
+            "hf_before_filter": round(float(np.mean([j["hf"] for j in jit_raw])), 4),
+            "rms_after_filter": round(float(np.mean([j["rms"] for j in jit_out])), 4),
+            "hf_after_filter": round(float(np.mean([j["hf"] for j in jit_out])), 4)},
+        "mm_per_pixel_at_template": round(float(mm_per_px), 4),
+        "time_per_clip_s": {
+            "tracking_uncached": round(float(np.mean(fresh)), 3) if fresh else None,
+            "n_tracked": len(fresh), "n_from_cache": len(good) - len(fresh),
+            "alignment": round(float(np.mean([r.align_s for r in good])), 3),
+            "wall_per_clip": round(wall / max(1, len(clips)), 3), "jobs": jobs},
+        "wall_s": round(wall, 1),
+    }
+
+
+def _reason_kind(reason: str | None) -> str:
+    """Group skip reasons: the text before the first number or colon."""
+    r = reason or "unknown"
+    for key in ("video too short", "tracking lost", "no face", "implausible tracking", "disagrees", "not in the pronouncing dictionary",
+                "alignment", "no transcript", "cannot open", "no audio"):
+        if key in r:
+            return key
+    return r.split(":")[0][:60]
