@@ -15,7 +15,7 @@ Registration is atomic: the file is written under a temporary name in the name's
 fsynced, then hard-linked to ``vN.h5`` (``link`` fails rather than overwrite, so a version
 can never be replaced), and the alias moves only after that succeeded. This module imports
 no web, queue or settings code; the model directory comes from the caller or the
-environment.
+environment. The cache of loaded models and their listing metadata: ``model_store.cache``.
 """
 
 from __future__ import annotations
@@ -27,14 +27,13 @@ import os
 import re
 import shutil
 import tempfile
-import threading
 import time
-from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Iterator
 
 from animeme.errors import AnimemeError, InvalidInput, ModelNotFound
+from model_store.cache import ModelCache, describe_model, describe_model_file
 
 if TYPE_CHECKING:  # the model (numpy) loads with the first model, not at import
     from animeme.model import Model
@@ -46,46 +45,15 @@ DEFAULT_BUILTIN = "grid-s1@builtin"
 NAME_RE = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._-]{0,63}$")
 _VERSION_FILE = re.compile(r"^v([0-9]+)\.h5$")
 
+__all__ = ["BUILTIN", "BUILTIN_DIR", "DEFAULT", "DEFAULT_BUILTIN", "NAME_RE", "ModelCache",
+           "ModelInUse", "ModelVersion", "Registry", "check_name", "default_model_dir",
+           "describe_model", "describe_model_file", "resolve_model"]
+
 
 class ModelInUse(AnimemeError):
     """A model version cannot be deleted: ``default`` points to it, or it is built in."""
 
     status_code = 409
-
-
-class ModelCache:
-    """Loaded models by file (path, size, mtime), per process; counts hits and misses.
-
-    ``on_lookup(hit)`` is called on every lookup (the service counts them as metrics)."""
-
-    def __init__(self, on_lookup: Callable[[bool], None] | None = None) -> None:
-        self._models: dict[tuple[str, int, float], Model] = {}
-        self._lock = threading.Lock()
-        self.hits = 0
-        self.misses = 0
-        self.on_lookup = on_lookup
-
-    def get(self, path: Path) -> Model:
-        from model_store.format import load_model  # lazy: listing names needs no HDF5
-
-        st = path.stat()
-        key = (str(path), st.st_size, st.st_mtime)
-        model = self._models.get(key)
-        hit = model is not None
-        if not hit:
-            with self._lock:
-                model = self._models.get(key)
-                if model is None:
-                    model = load_model(path)
-                    self._models[key] = model
-        self.hits += hit
-        self.misses += not hit
-        if self.on_lookup is not None:
-            self.on_lookup(hit)
-        return model
-
-    def __len__(self) -> int:
-        return len(self._models)
 
 
 def default_model_dir() -> Path:
@@ -423,39 +391,6 @@ class Registry:
 
 def _iso(ts: float | None = None) -> str:
     return time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime(time.time() if ts is None else ts))
-
-
-def describe_model_file(path: Path) -> dict[str, Any]:
-    """Metadata of a model file for listings: kind, channels, basis size, coverage, figures."""
-    from model_store.format import load_model  # lazy: listing names needs no HDF5
-
-    model = load_model(path)
-    return describe_model(model)
-
-
-def describe_model(model: Model) -> dict[str, Any]:
-    """Listing metadata of a loaded ``Model``: kind, channels, basis size, lambda,
-    coverage (context-table sizes), training size and evaluation figures (if stored)."""
-    info = dict(model.info())
-    meta = dict(getattr(model, "meta", {}) or {})
-    coverage = {k: info.pop(k) for k in ("triphones", "triphones_ge2", "biphones",
-                                         "biphones_ge2", "phones") if k in info}
-    coverage["phone_set"] = list(getattr(model, "phones", ()))
-    info.pop("channels", None)
-    return _jsonable(info | {
-        "model_name": info.pop("name", None),
-        "channels": list(model.channels),
-        "n_basis": int(model.n_basis),
-        "coverage": coverage,
-        "evaluation": meta.get("evaluation") or meta.get("heldout") or {},
-    })
-
-
-def _jsonable(x: Any) -> Any:
-    try:
-        return json.loads(json.dumps(x, default=float))
-    except (TypeError, ValueError):
-        return {}
 
 
 def resolve_model(ref: str, root: Path | str | None = None) -> Path:
