@@ -1,6 +1,8 @@
-"""Formats users already have: text (TTS timings), vendor timing files, and engine outputs.
+"""What users read and write: text (TTS timings), voice lines, vendor timing files (one
+module per format in ``timings``), engine outputs (curves, CSV, GLB) and the evaluation report.
 
-Imports point down to the method (``animeme``) only; storage, queue and HTTP use these.
+Imports point down to the method (``animeme``) and ``animeme_audio`` only; storage, queue and
+HTTP use these.
 
     text_to_segments(text, model=None, *, engine="auto", voice="en-us") -> TextResult
     audio_to_segments(audio, model=None, *, transcript=None, max_s=None) -> AudioResult
