@@ -37,9 +37,14 @@ def _progress_bar(desc: str):
 
 def _load_model(ref: str):
     """The model behind a path or a registered reference (``default``, ``name@version``)."""
+    return _load_ref_model(ref)[1]
+
+
+def _load_ref_model(ref: str):
+    """``(name@version, Model)``: the reference a reply names, as the API's do."""
     from model_store.registry import Registry
 
-    return Registry().load(ref, field="--model", allow_paths=True)[1]
+    return Registry().load(ref, field="--model", allow_paths=True)
 
 
 # ------------------------------------------------------------------------------ commands
@@ -100,11 +105,10 @@ def _read_json(path: str, flag: str):
 
 def cmd_synthesize(args) -> int:
     import animeme_formats as formats
-    from animeme.drive import drive
     from animeme.segments import parse_phonemes
-    from animeme.synthesis import synthesize
+    from animeme_formats import pipeline
 
-    model = _load_model(args.model)
+    ref, model = _load_ref_model(args.model)
     sources = [x for x in (args.phonemes, args.text, args.timings, args.audio, args.audio_dir)
                if x is not None]
     if len(sources) != 1:
@@ -113,7 +117,10 @@ def cmd_synthesize(args) -> int:
     if (args.transcript is not None or args.transcript_file is not None) and args.audio is None:
         raise InvalidInput("`--transcript`/`--transcript-file` go with --audio FILE")
     if args.audio_dir is not None:
-        return _synthesize_batch(args, model)
+        return _synthesize_batch(args, model, ref, pipeline.check(model, _options(args, args.format)))
+    out = Path(args.output) if args.output else None
+    opts = pipeline.check(model, _options(args, formats.format_for_path(out) if out is not None
+                                          else "curves"))
     inventory, extra = "phones", {}
     if args.phonemes is not None:
         segments = parse_phonemes(_read_json(args.phonemes, "--phonemes"))
@@ -135,17 +142,14 @@ def cmd_synthesize(args) -> int:
             Path(args.write_audio).write_bytes(res.wav_bytes)
     else:
         segments, inventory = formats.read_timings(Path(args.timings), args.timings_format)
-    result = synthesize(model, segments, fps=args.fps, method=args.method, lam=args.lam,
-                        inventory=inventory)
-    result = drive(result, blinks=args.blinks, seed=args.seed, intensity=args.intensity,
-                   channels=args.channels)
-    out = Path(args.output) if args.output else None
-    fmt = formats.format_for_path(out) if out is not None else "curves"
-    data, _ = formats.render(result, args.model, fmt, extra)
+    from dataclasses import replace
+
+    rendered = pipeline.run(model, ref, segments, replace(opts, inventory=inventory), extra)
+    result = rendered.synthesis
     if out is None:
-        sys.stdout.write(data.decode() + "\n")
+        sys.stdout.write(rendered.body.decode() + "\n")
     else:
-        out.write_bytes(data)
+        out.write_bytes(rendered.body)
     if out is not None:
         levels = {}
         for s in result.segments:
@@ -153,6 +157,14 @@ def cmd_synthesize(args) -> int:
         print(f"wrote {out}: {len(result.times)} frames at {result.fps:g} fps, method {result.method}, "
               f"contexts {levels}", file=sys.stderr)
     return 0
+
+
+def _options(args, output: str):
+    from animeme_formats.pipeline import Options
+
+    return Options(method=args.method, fps=args.fps, lam=args.lam, output=output,
+                   blinks=args.blinks, seed=args.seed, intensity=args.intensity,
+                   channels=args.channels)
 
 
 def _read_bytes(path: str, flag: str) -> bytes:
@@ -170,7 +182,7 @@ def _transcript(args) -> str | None:
     return args.transcript
 
 
-def _synthesize_batch(args, model) -> int:
+def _synthesize_batch(args, model, ref: str, opts) -> int:
     """``--audio-dir DIR -o OUTDIR``: one result per voice line, and OUTDIR/report.json."""
     from animeme_formats.batch import discover_lines, run_batch
 
@@ -188,8 +200,7 @@ def _synthesize_batch(args, model) -> int:
 
     bar, note = _progress_bar(f"batch of {len(lines)} lines")
     try:
-        report = run_batch(lines, model, args.model, write=write, output=args.format,
-                           fps=args.fps, method=args.method, lam=args.lam,
+        report = run_batch(lines, model, ref, write=write, options=opts,
                            progress=lambda f, stage: note(stage, f))
     finally:
         bar.close()

@@ -15,17 +15,35 @@ Typical use::
     syn = synthesize(model, result.segments, fps=60)
     body, media_type = render(syn, "default", "glb")
 
+    out = pipeline.run(model, ref, segments, pipeline.check(model, pipeline.Options()))
+
     segments, inventory = read_timings("speech.marks")      # Polly -> "visemes:polly"
     syn = synthesize(model, segments, fps=60, inventory=inventory)
 
 See docs/formats.md.
 """
 
-from animeme_formats.audio import AudioResult, audio_to_segments
-from animeme_formats.outputs import OUTPUT_FORMATS, curves_document, format_for_path, render
-from animeme_formats.text import TextResult, text_to_segments, warm
-from animeme_formats.timings import FORMATS as TIMING_FORMATS
-from animeme_formats.timings import read_timings
+import importlib
+from typing import Any
 
-__all__ = ["AudioResult", "OUTPUT_FORMATS", "audio_to_segments", "TIMING_FORMATS", "TextResult", "curves_document", "format_for_path", "read_timings",
-           "render", "text_to_segments", "warm"]
+# name -> the module that defines it; imported on first use, so that ``import
+# animeme_formats.pipeline`` (the CLI's and the worker's path) does not load the text,
+# timing-file and audio readers it does not need
+_LAZY = {
+    "AudioResult": "audio", "audio_to_segments": "audio",
+    "OUTPUT_FORMATS": "outputs", "curves_document": "outputs", "format_for_path": "outputs",
+    "render": "outputs",
+    "TextResult": "text", "text_to_segments": "text", "warm": "text",
+    "read_timings": "timings",
+}
+__all__ = ["AudioResult", "OUTPUT_FORMATS", "audio_to_segments", "TIMING_FORMATS", "TextResult",
+           "curves_document", "format_for_path", "read_timings", "render", "text_to_segments",
+           "warm"]
+
+
+def __getattr__(name: str) -> Any:
+    if name == "TIMING_FORMATS":
+        return importlib.import_module("animeme_formats.timings").FORMATS
+    if name not in _LAZY:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    return getattr(importlib.import_module(f"animeme_formats.{_LAZY[name]}"), name)

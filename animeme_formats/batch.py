@@ -2,9 +2,10 @@
 
 The same code runs the CLI's ``animeme synthesize --audio-dir DIR -o OUTDIR`` and the API's
 batch job: each line is decoded, aligned to its script (or recognised without one),
-synthesised and rendered in the chosen output; a line that fails gets its error (type and
-message) in the report and never stops the rest. ``write(name, data)`` stores each result
-(a file in OUTDIR, or a zip member).
+synthesised and rendered by the one pipeline (``animeme_formats.pipeline``, the avatar
+layer included: a line's result is the bytes the same line gives alone); a line that fails
+gets its error (type and message) in the report and never stops the rest.
+``write(name, data)`` stores each result (a file in OUTDIR, or a zip member).
 """
 
 from __future__ import annotations
@@ -15,6 +16,7 @@ from pathlib import Path
 from typing import Any, Callable
 
 from animeme.errors import AnimemeError, InvalidInput
+from animeme_formats.pipeline import Options, run
 
 AUDIO_SUFFIXES = (".wav", ".flac", ".mp3", ".ogg", ".opus", ".oga", ".m4a", ".aac", ".aiff",
                   ".aif", ".mp4", ".m4v", ".mov", ".webm", ".mkv")
@@ -58,28 +60,27 @@ def discover_lines(folder: str | Path) -> list[Line]:
 
 
 def run_batch(lines: list[Line], model: Any, model_ref: str, *, write: Callable[[str, bytes], None],
-              output: str = "curves", fps: float = 60.0, method: str = "cstv",
-              lam: float | None = None, max_s: float | None = None,
+              options: Options = Options(), max_s: float | None = None,
               progress: Callable[[float, str], None] | None = None) -> dict[str, Any]:
-    """Animate every line; returns the report (also written as ``report.json``).
+    """Animate every line through the one pipeline (``animeme_formats.pipeline.run``, with
+    ``options`` as the caller validated them by ``pipeline.check``); returns the report (also
+    written as ``report.json``).
 
-    Report: ``lines``, ``succeeded``, ``failed``, ``seconds`` (wall), ``audio_seconds`` and
-    ``items`` (per line: ``line``, ``ok``, ``output`` or ``error`` {``type``, ``message``},
-    ``path``, ``duration``, ``confidence``).
+    Report: ``lines``, ``succeeded``, ``failed``, ``output``, ``model``, ``seconds`` (wall),
+    ``audio_seconds`` and ``items`` (per line: ``line``, ``ok``, ``output`` or ``error``
+    {``type``, ``message``}, ``path``, ``duration``, ``confidence``).
     """
     import json
 
-    if output not in EXTENSIONS:
-        raise InvalidInput(f"`output` {output!r} is unknown; allowed: {', '.join(EXTENSIONS)}")
     t0 = time.perf_counter()
     items = []
     for k, line in enumerate(lines):
         if progress is not None:
             progress(k / len(lines), f"line {k + 1} of {len(lines)}: {line.name}")
-        items.append(_one(line, model, model_ref, write, output, fps, method, lam, max_s))
+        items.append(_one(line, model, model_ref, write, options, max_s))
     ok = sum(1 for i in items if i["ok"])
     report = {"lines": len(items), "succeeded": ok, "failed": len(items) - ok,
-              "output": output, "model": model_ref,
+              "output": options.output, "model": model_ref,
               "seconds": round(time.perf_counter() - t0, 3),
               "audio_seconds": round(sum(i.get("duration") or 0.0 for i in items), 3),
               "items": items}
@@ -89,27 +90,29 @@ def run_batch(lines: list[Line], model: Any, model_ref: str, *, write: Callable[
     return report
 
 
-def _one(line: Line, model: Any, model_ref: str, write, output: str, fps: float, method: str,
-         lam: float | None, max_s: float | None) -> dict[str, Any]:
-    from animeme.synthesis import synthesize
+def read_transcript(path: Path | None) -> str | None:
+    """The transcript in ``path`` (UTF-8, stripped; None for no file or an empty one)."""
+    if path is None:
+        return None
+    try:
+        return path.read_text(encoding="utf-8").strip() or None
+    except UnicodeDecodeError:
+        raise InvalidInput(f"{path.name} is not UTF-8 text") from None
+
+
+def _one(line: Line, model: Any, model_ref: str, write, options: Options,
+         max_s: float | None) -> dict[str, Any]:
     from animeme_formats.audio import audio_to_segments
-    from animeme_formats.outputs import render
 
     item: dict[str, Any] = {"line": line.name, "ok": False}
     try:
-        transcript = None
-        if line.transcript is not None:
-            try:
-                transcript = line.transcript.read_text(encoding="utf-8").strip() or None
-            except UnicodeDecodeError:
-                raise InvalidInput(f"{line.transcript.name} is not UTF-8 text") from None
-        res = audio_to_segments(line.audio.read_bytes(), model, transcript=transcript, max_s=max_s)
+        res = audio_to_segments(line.audio.read_bytes(), model,
+                                transcript=read_transcript(line.transcript), max_s=max_s)
         item |= {"path": res.path, "duration": round(res.duration, 4),
                  "confidence": None if res.confidence is None else round(res.confidence, 4)}
-        syn = synthesize(model, res.segments, fps=fps, method=method, lam=lam)
-        body, _ = render(syn, model_ref, output, {"audio_input": res.summary()})
-        name = line.name + EXTENSIONS[output]
-        write(name, body)
+        out = run(model, model_ref, res.segments, options, {"audio_input": res.summary()})
+        name = line.name + EXTENSIONS[options.output]
+        write(name, out.body)
         item |= {"ok": True, "output": name}
     except AnimemeError as exc:
         item["error"] = {"type": type(exc).__name__, "message": str(exc)}

@@ -18,6 +18,7 @@ Method = Literal[METHODS]  # type: ignore[valid-type]
 # (tests/api/test_openapi.py holds the two equal)
 Output = Literal["curves", "csv", "glb"]
 Status = Literal["queued", "running", "succeeded", "failed"]
+ChannelSet = Literal["model", "visemes", "both"]  # animeme.drive.CHANNEL_SETS, without numpy
 
 
 class PhonemeItem(BaseModel):
@@ -75,7 +76,7 @@ class SynthesisRequest(BaseModel):
                       "request and seed give the same blinks.")
     intensity: float = Field(1.0, ge=0, le=2, description="Scales the speech channels' "
                              "displacement from neutral (0..2; 1: the capture speaker's).")
-    channels: Literal["model", "visemes", "both"] = Field(
+    channels: ChannelSet = Field(
         "model", description="Output channels: the model's, the 15 Oculus/Meta visemes "
         "(viseme_sil ... viseme_U), or the model's followed by the visemes (weights models).")
     wait_s: float | None = Field(None, ge=0, description="How long to wait for the result "

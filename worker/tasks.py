@@ -22,7 +22,8 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any, Callable
 
 from animeme.errors import AnimemeError, CorpusError, InvalidInput, ModelNotFound, redact_paths
-from animeme.segments import Segment, parse_phonemes
+from animeme.segments import parse_phonemes
+from animeme_formats.pipeline import Options, run
 from model_store.registry import Registry, describe_model
 from worker import queue as q
 from worker.jobs import (
@@ -39,7 +40,6 @@ from worker.jobs import (
 # use them: an API process or a worker starts in half the time, and ``Runtime`` warms them.
 if TYPE_CHECKING:
     from animeme.frame import Frame
-    from animeme.model import Model
 
 logger = logging.getLogger("animeme.worker")
 
@@ -96,32 +96,14 @@ def synthesize_job(ctx: WorkerContext, params: dict[str, Any]) -> tuple[str, byt
     """Run one queued synthesis request; returns (media type, body, summary).
 
     ``params``: ``phonemes`` (list of dicts), ``model`` (a pinned ``name@version``),
-    ``method``, ``fps``, ``output``, ``lam`` (or None), ``inventory``, ``attach``, and the
-    avatar options ``blinks``, ``seed``, ``intensity``, ``channels`` (defaults if absent:
-    a job queued before they existed).
+    ``attach``, and the ``animeme_formats.pipeline.Options`` fields the API validated before
+    queueing (``method``, ``fps``, ``output``, ``lam``, ``inventory``, ``blinks``, ``seed``,
+    ``intensity``, ``channels``; defaults if absent: a job queued before they existed).
     """
     ref, model = ctx.registry.load(params["model"])
     segments = parse_phonemes(params["phonemes"], normalize=params["inventory"] == "phones")
-    return synthesize_request(model, ref, segments, params)
-
-
-def synthesize_request(model: "Model", ref: str, segments: list[Segment],
-                       params: dict[str, Any]) -> tuple[str, bytes, dict[str, Any]]:
-    """Synthesise validated ``segments`` with ``model`` and render them once: (media type,
-    body, summary). The API's inline path and the queued job both end here."""
-    from animeme.drive import drive
-    from animeme.synthesis import synthesize
-    from animeme_formats.outputs import render
-
-    syn = synthesize(model, segments, fps=params["fps"], method=params["method"],
-                     lam=params.get("lam"), inventory=params["inventory"])
-    syn = drive(syn, blinks=params.get("blinks"), seed=params.get("seed", 0),
-                intensity=params.get("intensity", 1.0), channels=params.get("channels", "model"))
-    output = params["output"]
-    body, media = render(syn, ref, output, params.get("attach"))
-    summary = {"model": ref, "method": syn.method, "fps": syn.fps,
-               "duration": float(syn.duration), "frames": int(len(syn.times)), "output": output}
-    return media, body, summary
+    out = run(model, ref, segments, Options.from_params(params), params.get("attach"))
+    return out.media_type, out.body, out.summary
 
 
 # ---- voice-line batches ------------------------------------------------------------------
@@ -143,9 +125,8 @@ def batch_job(ctx: WorkerContext, params: dict[str, Any],
     buf = io.BytesIO()
     with zipfile.ZipFile(buf, "w", zipfile.ZIP_DEFLATED) as zf:
         report = run_batch(discover_lines(staging), model, ref, write=zf.writestr,
-                           output=params["output"], fps=params["fps"],
-                           method=params["method"], lam=params.get("lam"),
-                           max_s=params.get("max_s"), progress=progress)
+                           options=Options.from_params(params), max_s=params.get("max_s"),
+                           progress=progress)
     summary = {k: v for k, v in report.items() if k != "items"}
     summary["failed_lines"] = [i["line"] for i in report["items"] if not i["ok"]][:50]
     return "application/zip", buf.getvalue(), summary

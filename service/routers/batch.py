@@ -22,7 +22,8 @@ from service.auth import SynthesizeScope
 from service.errors import LimitExceeded
 from service.routers.jobs import job_response
 from service.runtime import Runtime, RuntimeDep
-from service.schemas import MODEL_REF, ErrorResponse, JobStatusResponse, Method, Output
+from animeme.params import FPS_MAX, LAM_MAX
+from service.schemas import MODEL_REF, ChannelSet, ErrorResponse, JobStatusResponse, Method, Output
 from service.uploads import ArchiveLimits, extract
 from worker.jobs import JobKind
 
@@ -76,23 +77,32 @@ async def synthesize_batch(
                                                  "transcript; folders allowed")],
     model: Annotated[str, Form(pattern=MODEL_REF)] = "default",
     method: Annotated[Method, Form()] = "cstv",
-    fps: Annotated[float, Form(gt=0)] = 60.0,
+    fps: Annotated[float, Form(gt=0, le=FPS_MAX)] = 60.0,
     output: Annotated[Output, Form(description="each line's result")] = "curves",
-    lam: Annotated[float | None, Form(ge=0)] = None,
+    lam: Annotated[float | None, Form(ge=0, le=LAM_MAX)] = None,
+    blinks: Annotated[bool | None, Form(description="as in `POST /v1/synthesize`")] = None,
+    seed: Annotated[int, Form(ge=0, le=2**31 - 1)] = 0,
+    intensity: Annotated[float, Form(ge=0, le=2)] = 1.0,
+    channels: Annotated[ChannelSet, Form()] = "model",
 ) -> JSONResponse:
     """Queue a batch of voice lines: 202 with the job; its result is a zip of one output
-    per line (``LINE.json``/``.csv``/``.glb``) and ``report.json`` (per-line errors)."""
+    per line (``LINE.json``/``.csv``/``.glb``: the bytes the line alone gives on
+    ``POST /v1/synthesize``) and ``report.json`` (per-line errors)."""
+    from animeme_formats import pipeline
+
     s = rt.settings
     if fps > s.max_fps:
         raise LimitExceeded("max_fps", f"`fps` {fps:g} is above the limit `max_fps` ({s.max_fps:g})")
     try:
-        ref, _model = rt.registry.load(model)  # the version is pinned in the job
+        ref, loaded = rt.registry.load(model)  # the version is pinned in the job
     except ModelNotFound as e:
         raise InvalidInput(str(e)) from None
+    opts = pipeline.check(loaded, pipeline.Options(method=method, fps=fps, lam=lam, output=output,
+                                                   blinks=blinks, seed=seed, intensity=intensity,
+                                                   channels=channels))  # 422 before staging
     key, n = await run_in_threadpool(_stage, rt, file)
-    params = {"upload": key, "model": ref, "method": method, "fps": fps, "output": output,
-              "lam": lam, "max_s": s.max_audio_s, "lines": n, "filename": file.filename,
-              "owner": caller.owner}
+    params = opts.to_params() | {"upload": key, "model": ref, "max_s": s.max_audio_s,
+                                 "lines": n, "filename": file.filename, "owner": caller.owner}
     try:
         job = rt.jobs.create(JobKind.batch.value, params)
         rt.ctx.enqueue(job.id)

@@ -27,7 +27,6 @@ from service.routers import audio_input
 from service.routers.jobs import job_response, stored_result
 from service.runtime import Runtime, RuntimeDep
 from service.schemas import ErrorResponse, JobStatusResponse, SynthesisRequest
-from worker import tasks
 from worker.jobs import JobKind
 
 if TYPE_CHECKING:  # the model (numpy) loads with the first model, not at import
@@ -120,9 +119,10 @@ async def _synthesize(req: SynthesisRequest, rt: Runtime, caller, audio: bytes |
         ref, model = rt.registry.load(req.model)  # resolved once; the ref pins the version
     except ModelNotFound as e:
         raise InvalidInput(str(e)) from None  # bad content of the request: 422
-    from animeme.drive import check_options  # the model (numpy) is loaded by now
+    from animeme_formats import pipeline  # the model (numpy) is loaded by now
 
-    check_options(model, req.blinks, req.seed, req.intensity, req.channels)  # 422 before any job
+    opts = pipeline.check(model, pipeline.Options.from_params(req.model_dump()))  # 422 now,
+    # before any job is queued
     params = req.model_dump(exclude={"wait_s", "text", "engine", "voice", "audio", "transcript"})
     params["model"] = ref
     if req.text is not None or audio is not None:
@@ -140,12 +140,12 @@ async def _synthesize(req: SynthesisRequest, rt: Runtime, caller, audio: bytes |
         t0 = time.perf_counter()
         outcome = "failed"
         try:
-            media, body, _summary = tasks.synthesize_request(model, ref, segments, params)
+            out = pipeline.run(model, ref, segments, opts, params.get("attach"))
             outcome = "succeeded"
         finally:
             rt.metrics.jobs.labels(JobKind.synthesize.value, "inline", outcome).observe(
                 time.perf_counter() - t0)
-        return Response(body, media_type=media, headers=headers)
+        return Response(out.body, media_type=out.media_type, headers=headers)
     await run_in_threadpool(check_backlog, rt, JobKind.synthesize.value)
     job = await run_in_threadpool(rt.create_job, JobKind.synthesize.value,
                                   params | {"owner": caller.owner})

@@ -1,0 +1,112 @@
+"""The one request pipeline: options -> segments -> synthesis -> avatar layer -> render.
+
+Every way in ends here: ``animeme synthesize`` (one line, or ``--audio-dir``), the batch
+(``animeme_formats.batch``, also behind ``POST /v1/synthesize/batch``), the API's inline
+path and the queued synthesis job. They differ only in where the segments come from and
+where the bytes go, so a line gives the same bytes on every path.
+
+    opts = check(model, Options(fps=30, channels="visemes"))   # once, where the request enters
+    out = run(model, ref, segments, opts, attach)              # -> Rendered(body, media_type, ...)
+
+``check`` validates what depends on the model (the output format and the avatar options:
+``animeme.drive.check_options``) before any work is done or a job is queued; the method,
+``fps`` and ``lam`` are validated by ``animeme.synthesis.synthesize`` itself, at the core's
+boundary. Nothing here re-checks a field that was checked on the way in.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, fields
+from typing import TYPE_CHECKING, Any, Mapping
+
+from animeme.errors import InvalidInput
+
+if TYPE_CHECKING:  # numpy and scipy load with the first synthesis, not at import
+    from animeme.model import Model
+    from animeme.segments import Segment
+    from animeme.synthesis import Synthesis
+
+
+@dataclass(frozen=True)
+class Options:
+    """What a request asks of the synthesis and its output (the defaults are the API's).
+
+    method, fps, lam, inventory : ``animeme.synthesis.synthesize``'s arguments
+    output : ``"curves"``, ``"csv"`` or ``"glb"``
+    blinks, seed, intensity, channels : the avatar layer's (``animeme.drive.drive``)
+    """
+
+    method: str = "cstv"
+    fps: float = 60.0
+    lam: float | None = None
+    inventory: str = "phones"
+    output: str = "curves"
+    blinks: bool | None = None
+    seed: int = 0
+    intensity: float = 1.0
+    channels: str = "model"
+
+    @classmethod
+    def from_params(cls, params: Mapping[str, Any]) -> "Options":
+        """The options among a request's or a job's ``params`` (other keys are ignored; an
+        absent one takes its default, as for a job queued before the field existed)."""
+        return cls(**{f.name: params[f.name] for f in fields(cls) if f.name in params})
+
+    def to_params(self) -> dict[str, Any]:
+        """JSON-ready fields (what a queued job stores)."""
+        return asdict(self)
+
+
+@dataclass(frozen=True)
+class Rendered:
+    """A rendered result: the reply's bytes, its media type, a summary for the job record
+    and the (driven) synthesis it came from."""
+
+    body: bytes
+    media_type: str
+    summary: dict[str, Any]
+    synthesis: "Synthesis"
+
+
+def check(model: "Model", opts: Options) -> Options:
+    """Validate ``opts`` against ``model`` where the request enters; returns ``opts``.
+
+    Raises InvalidInput naming the field: an unknown ``output``, or avatar options the model
+    cannot honour (blinks or visemes on a points model, blinks without blink statistics,
+    ``seed``/``intensity`` out of range)."""
+    from animeme.drive import check_options
+    from animeme_formats.outputs import OUTPUT_FORMATS
+
+    if opts.output not in OUTPUT_FORMATS:
+        raise InvalidInput(f"`output` {opts.output!r} is unknown; allowed: "
+                           f"{', '.join(OUTPUT_FORMATS)}")
+    check_options(model, opts.blinks, opts.seed, opts.intensity, opts.channels)
+    return opts
+
+
+def run(model: "Model", ref: str, segments: "list[Segment]", opts: Options,
+        attach: dict[str, Any] | None = None) -> Rendered:
+    """Synthesise ``segments`` with ``model``, put them through the avatar layer and render
+    them once, the reply naming the model ``ref`` (``name@version``).
+
+    Parameters
+    ----------
+    model : the loaded model.
+    ref : its resolved reference, named in the curves document.
+    segments : validated timed phones (``animeme.segments.Segment``).
+    opts : options validated by :func:`check`.
+    attach : fields added to the curves document (``text``, ``audio_input``, ...).
+    """
+    from animeme.drive import drive
+    from animeme.synthesis import synthesize
+    from animeme_formats.outputs import render
+
+    syn = synthesize(model, segments, fps=opts.fps, method=opts.method, lam=opts.lam,
+                     inventory=opts.inventory)
+    syn = drive(syn, blinks=opts.blinks, seed=opts.seed, intensity=opts.intensity,
+                channels=opts.channels)
+    body, media = render(syn, ref, opts.output, attach)
+    summary = {"model": ref, "method": syn.method, "fps": syn.fps,
+               "duration": float(syn.duration), "frames": int(len(syn.times)),
+               "output": opts.output}
+    return Rendered(body, media, summary, syn)
