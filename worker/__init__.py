@@ -1,1 +1,1 @@
-"""Synthesis solver, evaluation and the queue's job functions."""
+"""The queue: job records (SQLite or Redis), huey, the job functions, the runner and the reaper."""

@@ -120,7 +120,7 @@ def test_a_stalled_worker_does_not_register_a_taken_over_build(tmp_path, builtin
         assert store.claim(job_id, "A") is not None
         store._db().execute("UPDATE jobs SET status='queued', worker=NULL WHERE id=?", (job_id,))
         assert store.claim(job_id, "B") is not None  # re-queued and taken by B meanwhile
-        hb = tasks._Heartbeat(store, job_id, "A", 60)
+        hb = tasks.Heartbeat(store, job_id, "A", 60)
         job = store.get(job_id)
         import pytest
         with pytest.raises(tasks.JobLost):

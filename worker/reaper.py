@@ -1,0 +1,141 @@
+"""Upkeep of the job store and the worker loop: the reaper (jobs whose worker died, messages
+that were lost), retention, one log line per outage instead of a traceback per poll, and
+``run_consumer`` (the ``animeme worker`` process: huey's consumer beside the reaper).
+
+A worker that dies leaves a ``running`` job without heartbeats: ``reap`` (run periodically by
+the API and by every worker) re-queues it while attempts are left, else marks it ``failed``
+with the reason, so no job stays ``running`` forever.
+"""
+
+from __future__ import annotations
+
+import logging
+import threading
+import time
+
+from worker.job_functions import cleanup_upload
+from worker.jobs import outage_errors
+from worker.runner import WorkerContext
+
+logger = logging.getLogger("animeme.worker")
+
+
+def reap(ctx: WorkerContext) -> list[tuple[str, str]]:
+    """Re-queue or fail running jobs whose worker stopped sending heartbeats, and send
+    again the message of a job queued for longer than ``stale_s`` that is not in the queue
+    (a worker took the message and died before claiming the job)."""
+    done = ctx.jobs.reap(ctx.config.stale_s, ctx.config.max_attempts)
+    for job_id, action in done:
+        logger.warning("job %s: worker lost, %s", job_id, action)
+        if action == "requeued":
+            ctx.enqueue(job_id)
+        else:
+            job = ctx.jobs.get(job_id)
+            cleanup_upload(job.params, ctx)
+    return done + resend_stranded(ctx)
+
+
+def resend_stranded(ctx: WorkerContext) -> list[tuple[str, str]]:
+    """Enqueue again every job queued since before ``now - stale_s`` whose message is gone.
+
+    A duplicate message is harmless (``claim`` is atomic; a second delivery is skipped),
+    so at-least-once delivery holds even when a worker dies between taking a message and
+    claiming its job."""
+    old = ctx.jobs.queued_before(time.time() - ctx.config.stale_s)
+    if not old:
+        return []
+    pending = ctx.pending_ids()
+    out = []
+    for job_id in old:
+        if job_id not in pending:
+            logger.warning("job %s: queued with no message in the queue; sent again", job_id)
+            ctx.enqueue(job_id)
+            out.append((job_id, "resent"))
+    return out
+
+
+def maintain(ctx: WorkerContext) -> dict[str, int]:
+    """Retention and the result cap (``JobStore.maintain``, in short batches)."""
+    c = ctx.config
+    done = ctx.jobs.maintain(c.ttl_s, c.result_ttl_s, c.max_results_bytes)
+    if any(done.values()):
+        logger.info("store maintenance: %d job record(s), %d result(s) dropped",
+                    done["jobs"], done["results"])
+    return done
+
+
+def start_reaper(ctx: WorkerContext, stop: threading.Event) -> threading.Thread:
+    """A daemon thread calling ``reap`` every few seconds and ``maintain`` every
+    ``maintain_s`` (off the event loop; the store's maintenance writes in short batches)
+    until ``stop`` is set. An outage is logged once, not at every pass."""
+    interval = max(0.5, min(5.0, ctx.config.stale_s / 3))
+
+    def loop() -> None:
+        last_maintain = time.monotonic()
+        down = False
+        while not stop.wait(interval):
+            try:
+                reap(ctx)
+                if time.monotonic() - last_maintain > ctx.config.maintain_s:
+                    last_maintain = time.monotonic()
+                    maintain(ctx)
+                if down:
+                    logger.warning("job store reachable again")
+                down = False
+            except outage_errors() as e:
+                if not down:
+                    logger.warning("job store or queue unavailable (%s: %s); retrying every "
+                                   "%g s", type(e).__name__, e, interval)
+                down = True
+            except Exception:
+                logger.exception("reaper pass failed")
+
+    t = threading.Thread(target=loop, daemon=True, name="animeme-reaper")
+    t.start()
+    return t
+
+
+class OutageLogFilter(logging.Filter):
+    """Collapse the tracebacks huey (and anything else) logs for an unreachable Redis into
+    one line per ``every_s`` seconds, saying how many were left out."""
+
+    def __init__(self, every_s: float = 30.0) -> None:
+        super().__init__()
+        self.every_s = every_s
+        self._last = -1e9
+        self._dropped = 0
+
+    def filter(self, record: logging.LogRecord) -> bool:
+        exc = record.exc_info[1] if record.exc_info else None
+        if exc is None or not isinstance(exc, outage_errors()):
+            return True
+        now = time.monotonic()
+        if now - self._last < self.every_s:
+            self._dropped += 1
+            return False
+        record.msg = f"{record.getMessage()}: {type(exc).__name__}: {exc}" + (
+            f" ({self._dropped} similar message(s) left out)" if self._dropped else "")
+        record.args, record.exc_info, record.exc_text = None, None, None
+        self._last, self._dropped = now, 0
+        return True
+
+
+def install_outage_log_filter() -> None:
+    """Put one OutageLogFilter on every handler of the root logger."""
+    f = OutageLogFilter()
+    for h in logging.getLogger().handlers:
+        h.addFilter(f)
+
+
+def run_consumer(ctx: WorkerContext, threads: int) -> None:
+    """The ``animeme worker`` loop: a huey consumer with ``threads`` job threads, and the
+    reaper, until the process is told to stop (SIGINT: finish the running jobs; SIGTERM)."""
+    stop = threading.Event()
+    start_reaper(ctx, stop)
+    consumer = ctx.huey.create_consumer(workers=threads, worker_type="thread", periodic=False,
+                                        initial_delay=0.005, backoff=1.5, max_delay=0.1,
+                                        check_worker_health=True)
+    try:
+        consumer.run()
+    finally:
+        stop.set()
