@@ -12,7 +12,6 @@ import sys
 from pathlib import Path
 
 from animeme.errors import InvalidInput
-from model_store.corpus import read_split, split_corpus
 from model_store.registry import BUILTIN_DIR
 
 DEFAULT_SPLIT = BUILTIN_DIR / "grid-s1-split.json"
@@ -71,6 +70,7 @@ def register(sub) -> None:
 
 def cmd_ingest_video(args) -> int:
     from model_store.capture.video import Options, ingest_video
+    from model_store.corpus import split_corpus
 
     if args.jobs < 1:
         raise InvalidInput(f"`--jobs` must be >= 1, got {args.jobs}")
@@ -104,7 +104,7 @@ def frame_of(ref: str):
 
 def _auto_split(corpus: str) -> Path | None:
     """The committed GRID s1 split if the corpus is made of its clips, else None."""
-    from model_store.corpus import read_manifest
+    from model_store.corpus import read_manifest, read_split
 
     if not DEFAULT_SPLIT.is_file():
         return None
@@ -153,6 +153,8 @@ def cmd_ingest_arkit(args) -> int:
 
 
 def cmd_split_corpus(args) -> int:
+    from model_store.corpus import split_corpus
+
     split = args.split
     if args.hold_out_words is not None:
         from model_store.corpus import words_split

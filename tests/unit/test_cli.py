@@ -82,3 +82,27 @@ def test_synthesize_avatar_flags(tmp_path, capsys, synthetic_face_model):
     assert "speech channels: 8 of 12" in info
     assert "eyeLookDownLeft: rest" in info and "upper face: rest" in info
     assert "blinks:" in info and "/min" in info
+
+
+def test_synthesize_from_phonemes_imports_only_its_path(tmp_path):
+    """Cold start: ``animeme synthesize --phonemes`` loads the synthesis, the avatar layer,
+    the render and the model format, not the text, timing-file and audio readers, the
+    corpus reader, the queue or the web stack."""
+    import subprocess
+    import sys
+
+    (tmp_path / "p.json").write_text(json.dumps({"phonemes": [
+        {"phoneme": "SIL", "start": 0.0, "end": 0.1}, {"phoneme": "M", "start": 0.1, "end": 0.2},
+        {"phoneme": "SIL", "start": 0.2, "end": 0.3}]}))
+    code = (f"import sys; from animeme_cli.main import main; main(['synthesize', '--phonemes', "
+            f"{str(tmp_path / 'p.json')!r}, '-o', {str(tmp_path / 'o.json')!r}]); "
+            "print(' '.join(sorted(sys.modules)))")
+    loaded = set(subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                                check=True).stdout.split())
+    assert {"animeme.synthesis", "animeme.drive", "animeme_formats.pipeline",
+            "animeme_formats.outputs", "model_store.format"} <= loaded
+    unwanted = {"animeme_formats.text", "animeme_formats.timings", "animeme_formats.audio",
+                "animeme_formats.espeak", "animeme_formats.batch", "model_store.corpus",
+                "worker", "service", "fastapi", "pydantic", "huey", "tqdm", "matplotlib"}
+    assert not unwanted & loaded, unwanted & loaded
+    assert json.loads((tmp_path / "o.json").read_text())["model"].endswith("@builtin")
