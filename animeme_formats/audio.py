@@ -28,7 +28,7 @@ from animeme.errors import InvalidInput, SilentAudio, TranscriptMismatch, Undeco
 from animeme_formats._segments import make_segments
 from animeme_formats.lexicon import pronounce
 from animeme_formats.normalize import PAUSE_LONG, PAUSE_SHORT, normalize_text
-from animeme_formats.text import DEFAULT_DURATIONS, MAX_TEXT_CHARS, _fit_to_model
+from animeme_formats.text import DEFAULT_DURATIONS, MAX_TEXT_CHARS
 
 SILENCE_DB = -45.0      # loudest 10 % of 20 ms frames below this (dBFS): silence only
 MIN_CONFIDENCE = 0.85   # below: the transcript does not explain the audio (bench/audio.py validate)
@@ -49,8 +49,9 @@ class AudioResult:
     confidence : alignment confidence in (0, 1] (aligned path; see ``animeme_audio.align``)
     transcript : the normalised words that were aligned
     oov : words pocketsphinx's dictionary lacked (read by the text path's pronunciations)
-    substitutions : phone -> the phone synthesis animates it by, for phones the model has no data
-        for (the segments keep the phone asked; ``animeme_formats.text._fit_to_model``)
+
+    The segments keep every phone asked; synthesis reports a stand-in per phone as
+    ``substituted`` (as on the text path).
     """
 
     segments: list
@@ -60,14 +61,13 @@ class AudioResult:
     confidence: float | None = None
     transcript: str | None = None
     oov: list[str] = field(default_factory=list)
-    substitutions: dict[str, str] = field(default_factory=dict)
 
     def summary(self) -> dict[str, Any]:
         """JSON-ready description (for a response's ``audio_input`` block)."""
         return {"path": self.path, "duration": round(self.duration, 4),
                 "transcript": self.transcript,
                 "confidence": None if self.confidence is None else round(self.confidence, 4),
-                "oov": list(self.oov), "substitutions": dict(self.substitutions),
+                "oov": list(self.oov),
                 "words": [{"word": w, "start": round(s, 4), "end": round(e, 4)}
                           for w, s, e in self.words],
                 "phones": [{"phoneme": g.phoneme, "start": round(g.start, 4), "end": round(g.end, 4)}
@@ -165,7 +165,7 @@ def _finish(res: AudioResult, phones: list[tuple[str, float, float]], model: Any
         words[0] = (words[0][0], max(words[0][1], first[1]), words[0][2])
         words[-1] = (words[-1][0], words[-1][1], min(words[-1][2], last[2]))
     segs = make_segments(phones, source="audio")
-    return _fit_to_model(dataclasses.replace(res, segments=segs, words=words), model)
+    return dataclasses.replace(res, segments=segs, words=words)
 
 
 def trim_edges(phones: list[tuple[str, float, float]], durations: dict,

@@ -223,8 +223,9 @@ def free_text_contexts(model: Model, sentences: Sequence[str], method: str = "cs
     for text in sentences:
         res = text_to_segments(text, model)
         paths.add(res.path)
-        subs.update(res.substitutions)
         for sg in synthesize(model, res.segments, method=method).segments:
+            if "substituted" in sg:                 # synthesis names each stand-in it used
+                subs[sg["phoneme"]] = sg["substituted"]
             if sg["phoneme"] not in ("SIL", "SP"):
                 levels[sg["context"]] = levels.get(sg["context"], 0) + 1
     n = sum(levels.values())

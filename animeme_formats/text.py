@@ -13,13 +13,11 @@ Two paths, both reading the same normalised tokens (:mod:`animeme_formats.normal
 
 from __future__ import annotations
 
-import dataclasses
 import re
 from dataclasses import dataclass, field
 from typing import Any
 
 from animeme.errors import InvalidInput
-from animeme.visemes import substitute
 from animeme_formats import espeak
 from animeme_formats._segments import make_segments
 from animeme_formats.lexicon import pronounce
@@ -62,9 +60,12 @@ class TextResult:
     oov : words the dictionary did not know (read by letter-to-sound rules; cmudict path only)
     words : (word, start_s, end_s) for each spoken word (captions, karaoke)
     sample_rate : Hz of ``wav_bytes`` (None without audio)
-    substitutions : phone -> the phone synthesis animates it by, for phones the model has no
-        data for (``animeme.visemes.substitute``: visually nearest first; the segments keep
-        the phone asked)
+
+    The segments keep every phone asked, also one the model has no data for: synthesis
+    stands it in (``animeme.visemes.substitute``), reports it per phone as ``substituted``
+    and, where the stand-in does not look alike, lets the neighbours shape it
+    (``Params.missing_var``, ``missing_context``), which it could not see if the text path had
+    replaced it already.
     """
 
     segments: list
@@ -74,13 +75,12 @@ class TextResult:
     oov: list[str] = field(default_factory=list)
     words: list[tuple[str, float, float]] = field(default_factory=list)
     sample_rate: int | None = None
-    substitutions: dict[str, str] = field(default_factory=dict)
 
     def summary(self) -> dict[str, Any]:
         """JSON-ready description (for a response's ``text`` block); the audio is not included."""
         return {"path": self.path, "duration": self.segments[-1].end if self.segments else 0.0,
                 "audio": self.wav_bytes is not None, "sample_rate": self.sample_rate,
-                "oov": list(self.oov), "substitutions": dict(self.substitutions),
+                "oov": list(self.oov),
                 "words": [{"word": w, "start": round(s, 4), "end": round(e, 4)} for w, s, e in self.words]}
 
 
@@ -122,28 +122,8 @@ def text_to_segments(text: str, model: Any = None, *, engine: str = "auto",
     if engine == "espeak-ng" and not espeak.available():
         raise InvalidInput("`engine` 'espeak-ng' is not installed on this server; use 'auto' or 'cmudict'")
     if engine == "espeak-ng" or (engine == "auto" and espeak.available()):
-        result = _espeak_path(tokens, voice, rate)
-    else:
-        result = _dictionary_path(tokens, model)
-    return _fit_to_model(result, model)
-
-
-def _fit_to_model(result: TextResult, model: Any) -> TextResult:
-    """``result`` with the phones the model has no data for named in ``substitutions``, each
-    with its visually nearest available phone. The segments keep the phones asked: synthesis
-    stands them in itself (``animeme.synthesis``), reports each per phone as ``substituted``
-    and, where the stand-in does not look alike, lets the neighbours shape it
-    (``Params.missing_var``, ``missing_context``), which it could not see if the text path had
-    replaced them already."""
-    units = set(getattr(model, "phones", None) or ())
-    if not units:
-        return result
-    subs: dict[str, str] = {}
-    for seg in result.segments:
-        use = substitute(seg.phoneme, units)
-        if use is not None and use != seg.phoneme:
-            subs[seg.phoneme] = use
-    return dataclasses.replace(result, substitutions=subs) if subs else result
+        return _espeak_path(tokens, voice, rate)
+    return _dictionary_path(tokens, model)
 
 
 def _espeak_path(tokens: list[str], voice: str, rate: int) -> TextResult:

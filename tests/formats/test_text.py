@@ -199,7 +199,7 @@ def test_warm_names_the_path_auto_takes():
     assert warm() == ("espeak-ng" if espeak.available() else "cmudict")
 
 
-def test_phones_the_model_lacks_are_substituted(points_model):
+def test_phones_the_model_lacks_are_kept_for_synthesis_to_stand_in(points_model):
     import dataclasses as dc
 
     class GridLike:  # a model whose corpus never said ER HH NG OY SH UH ZH
@@ -210,9 +210,7 @@ def test_phones_the_model_lacks_are_substituted(points_model):
     labels = {s.phoneme for s in r.segments}
     # the timings keep the phones asked (synthesis stands them in and says so per phone)
     assert {"SH", "NG", "HH", "ER"} <= labels
-    assert r.substitutions["SH"] == "CH" and r.substitutions["NG"] == "N"
-    assert set(r.substitutions) == labels - set(GridLike.phones)
-    assert r.summary()["substitutions"] == r.substitutions
+    assert "substitutions" not in r.summary()        # synthesis names them, once
     assert dc.is_dataclass(r)
 
 

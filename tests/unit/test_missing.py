@@ -199,7 +199,7 @@ def test_the_text_path_leaves_a_missing_phone_to_synthesis_which_lets_the_neighb
     from animeme_formats.text import text_to_segments
 
     res = text_to_segments("you", no_y_model, engine="cmudict")
-    assert res.substitutions == {"Y": "IY"} and "Y" in [s.phoneme for s in res.segments]
+    assert "Y" in [s.phoneme for s in res.segments]
     p = no_y_model.params.replace(closure_weight=0.0)
     one, huge = (synthesize(no_y_model.with_params(p.replace(missing_var=k)), res.segments, fps=60.0)
                  for k in (1.0, 4096.0))
