@@ -33,6 +33,8 @@ def register(sub) -> None:
                    "LINE.txt); needs -o OUTDIR")
     s.add_argument("--format", choices=("curves", "csv", "glb"), default="curves",
                    help="with --audio-dir: the output of each line")
+    s.add_argument("--frames", choices=("full", "basis"), default="full",
+                   help="curves of a points model: basis = weights + basis once (docs/formats.md)")
     s.add_argument("--method", choices=METHODS, default="cstv")
     s.add_argument("--fps", type=float, default=60.0)
     s.add_argument("--lam", "--lambda", dest="lam", type=float, default=None)
@@ -86,7 +88,7 @@ def _check_sources(args) -> None:
 def _options(args, output: str):
     from animeme_formats.pipeline import Options
 
-    return Options(method=args.method, fps=args.fps, lam=args.lam, output=output,
+    return Options(method=args.method, fps=args.fps, lam=args.lam, output=output, frames=args.frames,
                    blinks=args.blinks, seed=args.seed, intensity=args.intensity,
                    channels=args.channels)
 

@@ -33,6 +33,8 @@ class Options:
 
     method, fps, lam, inventory : ``animeme.synthesis.synthesize``'s arguments
     output : ``"curves"``, ``"csv"`` or ``"glb"``
+    frames : how a curves reply carries the frames (``outputs.FRAME_FORMS``: ``"full"``, or
+        ``"basis"``, the compact form of a points model)
     blinks, seed, intensity, channels : the avatar layer's (``animeme.drive.drive``)
     """
 
@@ -41,6 +43,7 @@ class Options:
     lam: float | None = None
     inventory: str = "phones"
     output: str = "curves"
+    frames: str = "full"
     blinks: bool | None = None
     seed: int = 0
     intensity: float = 1.0
@@ -71,15 +74,17 @@ class Rendered:
 def check(model: "Model", opts: Options) -> Options:
     """Validate ``opts`` against ``model`` where the request enters; returns ``opts``.
 
-    Raises InvalidInput naming the field: an unknown ``output``, or avatar options the model
-    cannot honour (blinks or visemes on a points model, blinks without blink statistics,
+    Raises InvalidInput naming the field: an unknown ``output``, ``frames`` the model or the
+    output cannot carry (``basis`` is for the curves of a points model), or avatar options the
+    model cannot honour (blinks or visemes on a points model, blinks without blink statistics,
     ``seed``/``intensity`` out of range)."""
     from animeme.drive import check_options
-    from animeme_formats.outputs import OUTPUT_FORMATS
+    from animeme_formats.outputs import OUTPUT_FORMATS, check_frames
 
     if opts.output not in OUTPUT_FORMATS:
         raise InvalidInput(f"`output` {opts.output!r} is unknown; allowed: "
                            f"{', '.join(OUTPUT_FORMATS)}")
+    check_frames(model, opts.frames, opts.output)
     check_options(model, opts.blinks, opts.seed, opts.intensity, opts.channels)
     return opts
 
@@ -105,7 +110,7 @@ def run(model: "Model", ref: str, segments: "list[Segment]", opts: Options,
                      inventory=opts.inventory)
     syn = drive(syn, blinks=opts.blinks, seed=opts.seed, intensity=opts.intensity,
                 channels=opts.channels)
-    body, media = render(syn, ref, opts.output, attach)
+    body, media = render(syn, ref, opts.output, attach, frames=opts.frames)
     summary = {"model": ref, "method": syn.method, "fps": syn.fps,
                "duration": float(syn.duration), "frames": int(len(syn.times)),
                "output": opts.output}

@@ -23,7 +23,7 @@ from service.errors import LimitExceeded
 from service.routers.jobs import job_response
 from service.runtime import Runtime, RuntimeDep
 from animeme.params import FPS_MAX, LAM_MAX
-from service.schemas import MODEL_REF, ChannelSet, ErrorResponse, JobStatusResponse, Method, Output
+from service.schemas import MODEL_REF, ChannelSet, ErrorResponse, Frames, JobStatusResponse, Method, Output
 from service.uploads import ArchiveLimits, extract
 from worker.jobs import JobKind
 
@@ -84,6 +84,7 @@ async def synthesize_batch(
     seed: Annotated[int, Form(ge=0, le=2**31 - 1)] = 0,
     intensity: Annotated[float, Form(ge=0, le=2)] = 1.0,
     channels: Annotated[ChannelSet, Form()] = "model",
+    frames: Annotated[Frames, Form()] = "full",
 ) -> JSONResponse:
     """Queue a batch of voice lines: 202 with the job; its result is a zip of one output
     per line (``LINE.json``/``.csv``/``.glb``: the bytes the line alone gives on
@@ -98,8 +99,8 @@ async def synthesize_batch(
     except ModelNotFound as e:
         raise InvalidInput(str(e)) from None
     opts = pipeline.check(loaded, pipeline.Options(method=method, fps=fps, lam=lam, output=output,
-                                                   blinks=blinks, seed=seed, intensity=intensity,
-                                                   channels=channels))  # 422 before staging
+                                                   frames=frames, blinks=blinks, seed=seed,
+                                                   intensity=intensity, channels=channels))  # 422 before staging
     key, n = await run_in_threadpool(_stage, rt, file)
     params = opts.to_params() | {"upload": key, "model": ref, "max_s": s.max_audio_s,
                                  "lines": n, "filename": file.filename, "owner": caller.owner}

@@ -33,7 +33,8 @@ CASES = ([(ARKIT, fmt, ["--channels", ch]) for fmt in EXT for ch in ("model", "v
              ["--fps", "30", "--method", "citv"], ["--lam", "0.1", "--method", "flat"])]
          + [(POINTS, fmt, []) for fmt in EXT]
          + [(POINTS, "curves", flags) for flags in (
-             ["--intensity", "1.5"], ["--no-blinks", "--fps", "24"], ["--method", "dominance"])])
+             ["--intensity", "1.5"], ["--no-blinks", "--fps", "24"], ["--method", "dominance"],
+             ["--frames", "basis"])])
 
 
 @pytest.fixture(scope="module")
@@ -76,6 +77,9 @@ def test_batch_output_equals_the_single_line_output(lines, model, fmt, flags, tm
     for name in LINES:
         alone = _single(lines, name, model, fmt, flags, tmp_path)
         assert (out / f"{name}.{EXT[fmt]}").read_bytes() == alone, name
+    if "basis" in flags:                     # the compact form reached both paths
+        doc = json.loads(alone)
+        assert "basis" in doc and "frames" not in doc
 
 
 @needs_audio
@@ -117,6 +121,10 @@ def test_options_that_the_model_cannot_honour_are_refused_before_any_line(lines,
     assert main(["synthesize", "--model", str(POINTS), "--audio-dir", str(lines), "-o", str(out),
                  "--channels", "visemes"]) == 2
     assert "`channels` 'visemes' needs a weights" in capsys.readouterr().err
+    assert not out.exists()
+    assert main(["synthesize", "--model", str(ARKIT), "--audio-dir", str(lines), "-o", str(out),
+                 "--frames", "basis"]) == 2
+    assert "`frames`" in capsys.readouterr().err
     assert not out.exists()
 
 
