@@ -21,7 +21,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from animeme.animemes import CONTEXTS, PAPER_LEVELS
-from animeme.levels import KEY_SLOTS, CompiledInventory, Contexts, compiled, encode
+from animeme.codes import Contexts, encode
+from animeme.compiled import KEY_SLOTS, CompiledInventory, compiled
 from animeme.model import Model
 from animeme.params import MISSING_CONTEXTS
 from animeme.phones import SIL

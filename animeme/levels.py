@@ -11,7 +11,7 @@ articulatory classes). Each level is one object of ``LEVEL_OBJECTS`` that declar
 
 and it fits its tables from the occurrences (``fit``), compiles them into integer-indexed arrays
 (``compile``) and, for arrays of context ids, returns a found-mask and the rows (``find``) and
-the targets (``targets``). Compiling happens once per inventory (``compiled``): every unit,
+the targets (``targets``). Compiling happens once per inventory (``animeme.compiled``): every unit,
 neighbour and class becomes a symbol id, every key an integer code ``sum_k id_k S^(n-1-k)``
 over its slots, and a table's codes are sorted, so a request's lookups are one
 ``np.searchsorted`` per level for all its phones, not a string key per phone.
@@ -23,100 +23,14 @@ has ``count >= min_count``; the ``phone`` level needs only to exist.
 
 from __future__ import annotations
 
-import re
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from animeme.additive import ADDITIVE_RIDGE, OUTER_DEPTH, Additive, additive_from
+from animeme.additive import ADDITIVE_RIDGE, Additive, additive_from
+from animeme.codes import _SPLIT, Contexts, Symbols, Table, _flat_rows, _size, compile_keys, encode
 from animeme.phones import phone_class
 from animeme.tables import N_COEF, Flat, Level, _level, tri_key
-
-_SPLIT = re.compile(r"[-+]")
-
-
-@dataclass(frozen=True)
-class Table:
-    """A keyed table compiled: sorted integer codes and, per code, the row it names."""
-
-    codes: np.ndarray       # (K,) int64, sorted
-    rows: np.ndarray        # (K,) intp, row of each code in the table
-    count: np.ndarray       # (K_rows,) the table's counts (by row)
-
-    def find(self, q: np.ndarray) -> np.ndarray:
-        """(L,) row of each code of ``q`` (-1 where the table has none)."""
-        if self.codes.size == 0:
-            return np.full(q.shape, -1, dtype=np.intp)
-        pos = np.searchsorted(self.codes, q)
-        np.minimum(pos, self.codes.size - 1, out=pos)
-        return np.where(self.codes[pos] == q, self.rows[pos], -1)
-
-
-@dataclass
-class Symbols:
-    """Symbol ids of one inventory's units, classes and key tokens; ``cls[i]`` is the id of
-    symbol i's class (``phone_class``)."""
-
-    ids: dict[str, int] = field(default_factory=dict)
-    cls: np.ndarray | None = None
-    n_units: int = 0        # ids below this are units (the edge, the inventory's, the flat table's)
-
-    def add(self, token: str) -> int:
-        i = self.ids.get(token)
-        if i is None:
-            i = self.ids[token] = len(self.ids)
-        return i
-
-    def seal(self) -> "Symbols":
-        """Add every symbol's class, then fix ``cls``."""
-        for t in list(self.ids):
-            self.add(phone_class(t))
-        self.cls = np.array([self.ids[phone_class(t)] for t in self.ids], dtype=np.int64)
-        return self
-
-    @property
-    def size(self) -> int:
-        return len(self.ids)
-
-
-@dataclass(frozen=True)
-class Contexts:
-    """A request's contexts as symbol ids: (L,) each; ``outer`` (L, 2 OUTER_DEPTH) the phones
-    beyond the neighbours, ``prev2, next2, prev3, next3`` (``animeme.additive.SLOPE_SIDES``)."""
-
-    ph: np.ndarray
-    prev: np.ndarray
-    next: np.ndarray
-    outer: np.ndarray
-    cls: np.ndarray         # (S,) class id of each symbol
-
-    def slot(self, name: str) -> np.ndarray:
-        if name == "cprev":
-            return self.cls[self.prev]
-        if name == "cnext":
-            return self.cls[self.next]
-        return getattr(self, name)
-
-
-def encode(cols, S: int) -> np.ndarray:
-    """Integer codes ``sum_k cols[k] S^(n-1-k)`` of columns of symbol ids (S symbols)."""
-    out = np.asarray(cols[0], dtype=np.int64).copy()
-    for c in cols[1:]:
-        out *= S
-        out += c
-    return out
-
-
-def compile_keys(keys, count, slots: tuple[str, ...], sym: Symbols) -> Table:
-    """A table's string keys (``tables.tri_key``'s spelling) as a sorted code ``Table``."""
-    parts = [_SPLIT.split(k) for k in keys]
-    if any(len(p) != len(slots) for p in parts):
-        bad = next(k for k, p in zip(keys, parts) if len(p) != len(slots))
-        raise ValueError(f"context key {bad!r} does not spell the slots {slots}")
-    ids = np.array([[sym.ids[t] for t in p] for p in parts], dtype=np.int64).reshape(-1, len(slots))
-    codes = encode(ids.T, sym.size)
-    order = np.argsort(codes, kind="stable")
-    return Table(codes[order], order.astype(np.intp), np.asarray(count))
 
 
 @dataclass(frozen=True)
@@ -178,10 +92,6 @@ class ContextLevel:
         """(n, 6, N) mean coefficients and (n, G, N) V of the phones ``sel`` at ``rows``."""
         _, t = compiled
         return t.coef[rows], t.var[rows]
-
-
-def _size(ctx: Contexts) -> int:
-    return ctx.cls.size
 
 
 @dataclass(frozen=True)
@@ -272,13 +182,6 @@ class AdditiveLevel(ContextLevel):
         return coef, var
 
 
-def _flat_rows(flat: Flat, sym: Symbols) -> np.ndarray:
-    """(S,) row of each symbol in the flat table, -1 if none."""
-    out = np.full(sym.size, -1, dtype=np.intp)
-    out[[sym.ids[k] for k in flat.keys]] = np.arange(len(flat.keys))
-    return out
-
-
 @dataclass(frozen=True)
 class _AdditiveCompiled:
     intercept: Table
@@ -293,7 +196,7 @@ class _AdditiveCompiled:
     def n_units(self) -> int:
         return int(round(np.sqrt(self.IL.shape[0])))
 
-    def fallback(self, inv_c: "CompiledInventory", min_count: int) -> np.ndarray:
+    def fallback(self, inv_c, min_count: int) -> np.ndarray:
         """(U U, 6N) the paper rule's target below the triphone per (prev, phone): the left
         biphone's mean if seen ``min_count`` times, else the phone's (built once per count)."""
         fb = self._fallback.get(min_count)
@@ -323,119 +226,3 @@ LEVEL_OBJECTS: dict[str, ContextLevel] = {lv.name: lv for lv in (
                           ("additive_var", (1.0, 2.0, 4.0, 8.0), False))),
     ContextLevel("phone", "uni", ("ph",), params=("shrink", "min_count")),
 )}
-
-
-@dataclass
-class CompiledInventory:
-    """One inventory's levels compiled for one edge (silence) unit: symbol ids, each level's
-    code table, the flat rows by symbol, the keypose tables."""
-
-    sym: Symbols
-    edge: int
-    levels: dict[str, object]
-    flat: Flat
-    flat_rows: np.ndarray               # (S,) row of each symbol in the flat table, -1 if none
-    keyposes: dict[str, tuple[Table, object]]
-
-    def ids(self, names) -> np.ndarray:
-        ids = self.sym.ids
-        return np.fromiter((ids[n] for n in names), dtype=np.int64, count=len(names))
-
-    def contexts(self, names, skip=()) -> Contexts:
-        """``(prev, unit, next)`` and the phones beyond (``OUTER_DEPTH`` each way) of every unit of
-        ``names`` (inventory units), the edge unit padding both ends; the positions in ``skip``
-        are no one's context (their neighbours see each other across them)."""
-        ph = self.ids(names)
-        L, D = len(names), OUTER_DEPTH
-        keep = np.setdiff1d(np.arange(L), np.asarray(list(skip), dtype=np.int64)) if skip else np.arange(L)
-        pad = np.concatenate([np.full(D + 1, self.edge), ph[keep], np.full(D + 1, self.edge)])
-        at = np.arange(L)
-        k = np.searchsorted(keep, at, side="left") + D          # pad index of the previous kept
-        j = np.searchsorted(keep, at, side="right") + D + 1     # pad index of the next kept
-        outer = np.empty((L, 2 * D), dtype=np.int64)
-        for d in range(2, D + 2):
-            outer[:, 2 * d - 4] = pad[k - d + 1]
-            outer[:, 2 * d - 3] = pad[j + d - 1]
-        return Contexts(ph, pad[k], pad[j], outer, self.sym.cls)
-
-    def spell(self, ctx: Contexts) -> tuple[list[tuple[str, str, str]], list[tuple[str, ...]]]:
-        """The contexts by name: per phone ``(prev, unit, next)`` and the phones beyond
-        ``(prev2, next2, prev3, next3)`` (for tests and reports; synthesis reads the ids)."""
-        name = list(self.sym.ids)
-        tri = [(name[a], name[b], name[c]) for a, b, c in zip(ctx.prev.tolist(), ctx.ph.tolist(), ctx.next.tolist())]
-        return tri, [tuple(name[i] for i in row) for row in ctx.outer.tolist()]
-
-    def first_hit(self, ctx: Contexts, levels, min_count: int, sel=None, model=None):
-        """Coefficients and V of the first of ``levels`` found for each context (``sel``: only
-        those phones; the additive level's targets need ``model``)."""
-        sub = ctx if sel is None else Contexts(ctx.ph[sel], ctx.prev[sel], ctx.next[sel],
-                                               ctx.outer[sel], ctx.cls)
-        which, rows = self.choose(sub, levels, min_count)
-        return self.stats(sub, levels, which, rows, model)
-
-    def choose(self, ctx: Contexts, levels, min_count: int) -> tuple[np.ndarray, np.ndarray]:
-        """(L,) index into ``levels`` of each context's first level found, and its row there
-        (-1 where none is: a request's units are all in the phone level, which closes every
-        sequence, ``synthesis._check_units``)."""
-        L = ctx.ph.size
-        which = np.full(L, -1, dtype=np.intp)
-        rows = np.full(L, -1, dtype=np.intp)
-        open_ = np.ones(L, dtype=bool)
-        for i, name in enumerate(levels):
-            r = LEVEL_OBJECTS[name].find(self.levels[name], ctx, min_count)
-            hit = open_ & (r >= 0)
-            which[hit], rows[hit] = i, r[hit]
-            open_ &= ~hit
-            if not open_.any():
-                break
-        return which, rows
-
-    def stats(self, ctx: Contexts, levels, which, rows, model):
-        """(L, 6, N) coefficients and (L, G, N) V of each context at its chosen level."""
-        out = None
-        for i, name in enumerate(levels):
-            sel = np.flatnonzero(which == i)
-            if sel.size == 0:
-                continue
-            coef, var = LEVEL_OBJECTS[name].targets(self.levels[name], ctx, sel, rows[sel], model, self)
-            if out is None:
-                if sel.size == which.size:
-                    return np.asarray(coef, dtype=np.float64), np.asarray(var, dtype=np.float64)
-                new = np.empty if (which >= 0).all() else np.zeros      # none found: zeros
-                out = (new((which.size,) + coef.shape[1:]), new((which.size,) + var.shape[1:]))
-            out[0][sel], out[1][sel] = coef, var
-        return out
-
-
-KEY_SLOTS = {"triphone": ("prev", "ph", "next"), "biphone": ("prev", "ph"), "phone": ("ph",)}
-
-
-def compiled(inv, edge: str) -> CompiledInventory:
-    """``inv`` compiled for the edge unit ``edge`` (built once per inventory and edge; the
-    inventory is immutable)."""
-    cache = inv.__dict__.setdefault("_compiled", {})
-    c = cache.get(edge)
-    if c is None:
-        c = cache[edge] = _compile(inv, edge)
-    return c
-
-
-def _compile(inv, edge: str) -> CompiledInventory:
-    sym = Symbols()
-    for t in (edge, *inv.units, *inv.flat.keys):
-        sym.add(t)
-    sym.n_units = sym.size
-    for lv in LEVEL_OBJECTS.values():
-        for t in lv.tokens(inv):
-            sym.add(t)
-    for kl in (inv.keyposes or {}).values():
-        for k in kl.keys:
-            for t in _SPLIT.split(k):
-                sym.add(t)
-    sym.seal()
-    levels = {name: lv.compile(inv, sym) for name, lv in LEVEL_OBJECTS.items()}
-    levels = {k: v for k, v in levels.items() if v is not None}
-    flat_rows = _flat_rows(inv.flat, sym)
-    keyposes = {lv: (compile_keys(kl.keys, kl.count, KEY_SLOTS[lv], sym), kl)
-                for lv, kl in (inv.keyposes or {}).items()}
-    return CompiledInventory(sym, sym.ids[edge], levels, inv.flat, flat_rows, keyposes)

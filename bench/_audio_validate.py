@@ -112,7 +112,7 @@ def shift_cues(cues, delta: float, shapes: str | None = None):
 
 def validate_rhubarb(args) -> dict:
     """The Rhubarb inventory and a cue shift, on the tuning's own validation utterances of the
-    training corpus (``animeme.tuning._split``: 15 %, seed 0).
+    training corpus (``animeme.folds._split``: 15 %, seed 0).
 
     Rhubarb's output exists only for held-out clips, so the validation input is Rhubarb's
     rules simulated on each validation utterance's aligned phones (``animeme.rhubarb``). Two
@@ -125,7 +125,7 @@ def validate_rhubarb(args) -> dict:
     from animeme.evaluate import _summarise, in_model_frame, utterance_figures
     from animeme.rhubarb import rhubarb_cues
     from animeme.synthesis import synthesize
-    from animeme.tuning import _split
+    from animeme.folds import _split
     from animeme.visemes import RHUBARB
     from model_store.corpus import load_corpus
     from model_store.format import load_model

@@ -86,7 +86,7 @@ def main() -> None:
     from animeme.assemble import assemble, prepare
     from animeme.evaluate import utterance_figures
     from animeme.synthesis import synthesize
-    from animeme.tuning import _split
+    from animeme.folds import _split
     from animeme_audio.decode import SAMPLE_RATE, decode_audio, speech_level_db
     from model_store.corpus import load_corpus
     from model_store.format import load_model

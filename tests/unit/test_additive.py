@@ -17,7 +17,7 @@ from animeme.tables import Flat, N_COEF
 from animeme.corpus import Corpus, Utterance
 from animeme.segments import Segment
 from animeme.synthesis import synthesize
-from animeme.tuning import word_split
+from animeme.folds import word_split
 
 rng = np.random.default_rng(3)
 N = 2

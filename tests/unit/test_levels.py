@@ -15,7 +15,8 @@ import pytest
 
 from animeme.animemes import CONTEXTS, PAPER_LEVELS, context_keys, fallback
 from animeme.choice import choose, keyposes, request_contexts, silence_unit
-from animeme.levels import LEVEL_OBJECTS, compiled
+from animeme.compiled import compiled
+from animeme.levels import LEVEL_OBJECTS
 from animeme.synthesis import _check_units, _tile
 
 
@@ -40,7 +41,7 @@ def _split(key: str):
 
 
 def _contexts_of(c, triples):
-    from animeme.levels import Contexts
+    from animeme.codes import Contexts
     ids = c.sym.ids
     prev, ph, nxt = (np.array([ids[t[k]] for t in triples], dtype=np.int64) for k in range(3))
     outer = np.full((len(triples), 4), c.edge, dtype=np.int64)

@@ -19,7 +19,7 @@ from animeme.params import Params
 from animeme.segments import Segment
 from animeme.choice import missing_scale, request_contexts
 from animeme.synthesis import _plan
-from animeme.tuning import phone_folds
+from animeme.folds import phone_folds
 from animeme.visemes import looks_alike
 
 
