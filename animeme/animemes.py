@@ -28,12 +28,14 @@ has ``count >= min_count``; the phone level needs only to exist.
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
 
 from animeme.additive import ADDITIVE_RIDGE, OUTER_DEPTH, Additive
+from animeme.duration import DurationTable, fit_duration
 from animeme.keyposes import KeyLevel, _key_levels, closure_keyposes
 from animeme.levels import LEVEL_OBJECTS
 from animeme.phones import phone_class
@@ -163,6 +165,7 @@ class Inventory:
     keyposes: Mapping[str, KeyLevel] | None = None   # PAPER_LEVELS -> KeyLevel, bilabial units
     classes: Mapping[str, Level] | None = None       # CLASS_LEVELS -> Level (phones inventory)
     additive: Additive | None = None                 # the additive level (phones inventory)
+    duration: DurationTable | None = None            # duration slopes (phones inventory, issue 22)
 
     @property
     def units(self) -> tuple[str, ...]:
@@ -176,7 +179,6 @@ class Inventory:
         if self.additive is not None:          # rows by phone; ``Additive.predict`` makes the target
             out["additive"] = self.additive.intercept
         return out
-
 
 
 
@@ -213,7 +215,8 @@ def build_inventory(occ: Occurrences, label_map: Callable[[str], str] | None = N
     keyposes = _key_levels(occ, keys, ph) if occ.key_pose is not None else None
     return Inventory(**tables, flat=flat, dur_keys=tuple(names), dur_mean=dmean[:, 0],
                      dur_std=np.sqrt(dvar[:, 0]), dur_count=fcount, keyposes=keyposes,
-                     classes=classes, additive=additive)
+                     classes=classes, additive=additive,
+                     duration=fit_duration(occ) if label_map is None else None)
 
 
 def _shrink_level(child: Level, parent: Level, parent_key, kappa: float) -> Level:
@@ -255,6 +258,5 @@ def shrink_inventory(inv: Inventory, kappa: float) -> Inventory:
                    "class-triphone": _shrink_level(inv.classes["class-triphone"], cbi, left, kappa),
                    "right-biphone": _shrink_level(inv.classes["right-biphone"], inv.phone, left, kappa),
                    "class-right": _shrink_level(inv.classes["class-right"], inv.phone, left, kappa)}
-    return Inventory(tri, bi, inv.phone, inv.flat, inv.dur_keys, inv.dur_mean, inv.dur_std,
-                     inv.dur_count, inv.keyposes, classes, inv.additive)
+    return dataclasses.replace(inv, triphone=tri, biphone=bi, classes=classes)
 

@@ -28,6 +28,7 @@ from animeme.levels import LEVEL_OBJECTS
 from animeme.frame import Frame, rest_face
 from animeme.model import Model, freeze
 from animeme.params import Params
+from animeme.prior import blend_intercepts, with_prior_phones
 from animeme.rhubarb import RHUBARB_LABELS, occurrence_label, rhubarb_cues, unit
 from animeme.visemes import SCHEMES
 
@@ -88,8 +89,8 @@ def assemble(prep: Prepared, params: Params | None = None, name: str = "model",
     occ = occurrences([u.phones for u in utts])
     kappa = float(p.shrink)
     levels = FITTED + CONTEXTS[p.contexts]            # what validation kept, and what p names
-    inventories = {"phones": shrink_inventory(build_inventory(occ, additive_ridge=p.additive_ridge,
-                                                              levels=levels), kappa)}
+    inventories = {"phones": with_prior(shrink_inventory(build_inventory(
+        occ, additive_ridge=p.additive_ridge, levels=levels), kappa), p)}
     for inv_name, fn in (label_maps if label_maps is not None else _viseme_maps()).items():
         inventories[inv_name] = shrink_inventory(build_inventory(occ, fn), kappa)
     if label_maps is None:
@@ -148,6 +149,30 @@ def refit_additive(prep: Prepared, model: Model, ridge: float, subset: Sequence[
     inventories = {**model.inventories, "phones": dataclasses.replace(inv, additive=additive)}
     return dataclasses.replace(model, inventories=MappingProxyType(inventories),
                                params=model.params.replace(additive_ridge=ridge))
+
+
+def with_prior(inv, p: Params):
+    """The phones inventory ``inv`` with the phonetic prior as ``p`` asks (``animeme.prior``:
+    rows for the phones it lacks, its additive intercepts blended toward the prior)."""
+    if p.prior_phones:
+        inv = with_prior_phones(inv)
+    return blend_intercepts(inv, float(p.prior_blend))
+
+
+def apply_prior(model: Model, params: Params) -> Model:
+    """``model`` with the phonetic prior of ``params`` and those params: what ``assemble`` gives
+    with them, without re-assembling (the tuning's prior stages). Only what ``params`` adds to
+    ``model.params`` can be applied (prior rows where there were none, a blend where there was
+    none); anything else is a ValueError (assemble again)."""
+    old, inv = model.params, model.inventories["phones"]
+    if (old.prior_phones and not params.prior_phones) or (old.prior_blend and params.prior_blend != old.prior_blend):
+        raise ValueError("the prior can be added to a model, not taken back: assemble it again")
+    if params.prior_phones and not old.prior_phones:
+        inv = with_prior_phones(inv)
+    if params.prior_blend != old.prior_blend:
+        inv = blend_intercepts(inv, float(params.prior_blend))
+    inventories = {**model.inventories, "phones": inv}
+    return dataclasses.replace(model, inventories=MappingProxyType(inventories), params=params)
 
 
 def _frame(corpus: Corpus, meta: dict | None) -> Frame | None:

@@ -9,7 +9,9 @@ coefficients and V, and for cstv the two contributions beyond the animeme target
 - **missing phones** (``Params.missing_var``, ``missing_context``): a phone the model has no data
   for is animated by its stand-in (``visemes.substitute``); when the stand-in does not look alike
   (``visemes.looks_alike``) its V is multiplied by ``missing_var`` (``missing_scale``), and with
-  ``missing_context = "skip"`` it is no one's context.
+  ``missing_context = "skip"`` it is no one's context;
+- **duration** (``Params.duration_gain``): each phone's coefficients move along its duration
+  slope by how much longer or shorter than usual it is (``animeme.duration``).
 
 citv reads the phone level alone, flat and dominance the flat (Ezzat) table.
 """
@@ -31,10 +33,13 @@ from animeme.visemes import SCHEMES, looks_alike
 # The contributions to cstv's targets beyond the animemes: the Params fields each reads and the
 # tuning stages it declares (``animeme.tuning``; the closure stage is its own search).
 CONTRIBUTIONS = {
-    "missing": {"params": ("missing_var", "missing_context"),
-                "stages": (("missing_var", (1.0, 16.0, 256.0, 4096.0), False),
+    "missing": {"params": ("prior_phones", "missing_var", "missing_context"),
+                "stages": (("prior_phones", (False, True), "prior"),
+                           ("missing_var", (1.0, 16.0, 256.0, 4096.0), False),
                            ("missing_context", MISSING_CONTEXTS, False))},
     "closure": {"params": ("closure_weight", "closure_hold_s"), "stages": ()},
+    "duration": {"params": ("duration_gain",),
+                 "stages": (("duration_gain", (0.0, 0.5, 1.0, 2.0), False),)},
 }
 
 
@@ -112,6 +117,10 @@ def choose(model: Model, phones, subs: dict, method: str, inventory: str) -> Cho
     min_count = model.params.min_count
     which, rows = c.choose(ctx, levels, min_count)
     coef, var = c.stats(ctx, levels, which, rows, model)
+    gain = float(model.params.duration_gain)
+    if method == "cstv" and gain and c.duration is not None:          # how far each phone reaches
+        d = np.array([p[2] - p[1] for p in phones])
+        coef = coef + c.duration.term(ctx.ph, d, gain).reshape(coef.shape)
     out = Choice([levels[i] for i in which.tolist()], coef, var)
     if method == "cstv":
         if model.params.closure_weight > 0:

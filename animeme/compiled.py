@@ -12,6 +12,7 @@ import numpy as np
 
 from animeme.additive import OUTER_DEPTH
 from animeme.codes import _SPLIT, Contexts, Symbols, Table, _flat_rows, compile_keys
+from animeme.duration import CompiledDuration
 from animeme.levels import LEVEL_OBJECTS
 from animeme.tables import Flat
 
@@ -27,6 +28,7 @@ class CompiledInventory:
     flat: Flat
     flat_rows: np.ndarray               # (S,) row of each symbol in the flat table, -1 if none
     keyposes: dict[str, tuple[Table, object]]
+    duration: CompiledDuration | None = None   # the duration slopes by symbol (``animeme.duration``)
 
     def ids(self, names) -> np.ndarray:
         ids = self.sym.ids
@@ -129,4 +131,6 @@ def _compile(inv, edge: str) -> CompiledInventory:
     flat_rows = _flat_rows(inv.flat, sym)
     keyposes = {lv: (compile_keys(kl.keys, kl.count, KEY_SLOTS[lv], sym), kl)
                 for lv, kl in (inv.keyposes or {}).items()}
-    return CompiledInventory(sym, sym.ids[edge], levels, inv.flat, flat_rows, keyposes)
+    duration = (CompiledDuration.of(inv.duration, sym.ids, sym.n_units)
+                if getattr(inv, "duration", None) is not None else None)
+    return CompiledInventory(sym, sym.ids[edge], levels, inv.flat, flat_rows, keyposes, duration)

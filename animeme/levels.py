@@ -220,9 +220,10 @@ LEVEL_OBJECTS: dict[str, ContextLevel] = {lv.name: lv for lv in (
     ContextLevel("class-biphone", "cbi", ("cprev", "ph"), phones_only=True),
     ContextLevel("class-right", "crt", ("ph", "cnext"), phones_only=True),
     AdditiveLevel("additive", "add", ("ph",), phones_only=True,
-                  params=("additive_ridge", "additive_blend", "additive_var"),
+                  params=("additive_ridge", "additive_blend", "additive_var", "prior_blend"),
                   stages=(("additive_ridge", (10.0, 3.0, 30.0, 100.0), "additive"),
                           ("additive_blend", (1.0, 0.75, 0.5, 0.25), False),
-                          ("additive_var", (1.0, 2.0, 4.0, 8.0), False))),
+                          ("additive_var", (1.0, 2.0, 4.0, 8.0), False),
+                          ("prior_blend", (0.0, 0.5, 1.0), "prior"))),
     ContextLevel("phone", "uni", ("ph",), params=("shrink", "min_count")),
 )}

@@ -35,7 +35,7 @@ def _lams(value: float = 1.0) -> Mapping[str, float]:
     return MappingProxyType({m: float(value) for m in SOLVED_METHODS})
 
 
-TABLE_FIELDS = ("av_lead_s", "shrink", "additive_ridge")
+TABLE_FIELDS = ("av_lead_s", "shrink", "additive_ridge", "prior_phones", "prior_blend")
 
 
 @dataclass(frozen=True)
@@ -47,11 +47,17 @@ class TableParams:
     shrink : pseudo-occurrences pulling sparse contexts toward their parent level (paper: 0).
     additive_ridge : ridge of the ``additive`` level's per-phone regression
         (``animeme.additive.fit_additive``).
+    prior_phones : the phones the corpus lacks get rows from the phonetic prior
+        (``animeme.prior``) instead of a stand-in (False: models before it).
+    prior_blend : the additive level's intercepts move toward the phonetic prior by this share
+        (0: as fitted, models before it).
     """
 
     av_lead_s: float = 0.0
     shrink: float = 0.0
     additive_ridge: float = ADDITIVE_RIDGE
+    prior_phones: bool = False
+    prior_blend: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -81,6 +87,8 @@ class SynthesisParams:
         before it).
     missing_context : such a phone is its neighbours' context as its stand-in (``"stand-in"``,
         models before it) or as nothing (``"skip"``: they see each other across it).
+    duration_gain : cstv adds this times the duration term (``animeme.duration``: how far a
+        phone reaches with its length) to each phone's target (0: off, models before it).
     """
 
     lam: Mapping[str, float] = field(default_factory=_lams)
@@ -98,6 +106,7 @@ class SynthesisParams:
     additive_blend: float = 1.0
     missing_var: float = 1.0
     missing_context: str = "stand-in"
+    duration_gain: float = 0.0
 
     def __post_init__(self) -> None:
         if self.missing_context not in MISSING_CONTEXTS:
@@ -113,7 +122,8 @@ _TABLE = frozenset(f.name for f in dataclasses.fields(TableParams))
 # the stored order of the fields (a file's ``params`` JSON, as written before the two types)
 _ORDER = ("lam", "var_floor", "av_lead_s", "dominance_theta", "dominance_c", "solve_rate", "diff_order",
           "min_count", "shrink", "d_power", "closure_weight", "closure_hold_s", "contexts", "additive_ridge",
-          "additive_var", "additive_blend", "missing_var", "missing_context")
+          "additive_var", "additive_blend", "missing_var", "missing_context", "duration_gain",
+          "prior_phones", "prior_blend")
 _SYNTHESIS = frozenset(f.name for f in dataclasses.fields(SynthesisParams))
 
 

@@ -32,7 +32,7 @@ from animeme.animemes import CONTEXTS, FITTED, PAPER_LEVELS, neighbours
 from animeme.choice import CONTRIBUTIONS
 from animeme.levels import LEVEL_OBJECTS
 from animeme.tables import tri_key
-from animeme.assemble import Prepared, Progress, assemble, refit_additive
+from animeme.assemble import Prepared, Progress, apply_prior, assemble, refit_additive
 from animeme.evaluate import utterance_figures
 from animeme.folds import _split, phone_folds, word_folds
 from animeme.model import Model
@@ -49,11 +49,13 @@ LEADS = (0.0,)
 # says what a candidate rebuilds: True the whole model (``assemble``), ADDITIVE_REFIT only the
 # additive level (``assemble.refit_additive``), False nothing (synthesis parameters only).
 ADDITIVE_REFIT = "additive"
+PRIOR = "prior"                 # the phonetic prior applied to the model (``assemble.apply_prior``)
 # the context sequences whose levels a build fits (``animemes.FITTED``): what validation compares
 CONTEXT_CANDIDATES = tuple(name for name, seq in CONTEXTS.items() if set(seq) <= set(PAPER_LEVELS + FITTED))
 STAGES: tuple[tuple[str, tuple, bool | str], ...] = (
     TARGET_STAGES + tuple(st for lv in LEVEL_OBJECTS.values() for st in lv.stages)
-    + (("contexts", CONTEXT_CANDIDATES, False),) + CONTRIBUTIONS["missing"]["stages"])
+    + (("contexts", CONTEXT_CANDIDATES, False),) + CONTRIBUTIONS["missing"]["stages"]
+    + CONTRIBUTIONS["duration"]["stages"])
 # Stages that decide how a context the fit part never had is animated. They are scored on the
 # validation of words the fit part never saw (``word_split``): on a random validation part
 # nearly every triphone is seen (GRID's grammar), so no generalisation could win there. There
@@ -202,6 +204,11 @@ def tune(prep: Prepared, lambdas=LAMBDAS, leads=LEADS, stages=STAGES,
             return assemble(prep, trial, subset=subset, label_maps={})
         if how == ADDITIVE_REFIT:
             return refit_additive(prep, model, trial.additive_ridge, subset).with_params(trial)
+        if how == PRIOR:                # the prior added to the model, else assembled with it
+            try:
+                return apply_prior(model, trial)
+            except ValueError:
+                return assemble(prep, trial, subset=subset, label_maps={})
         return model.with_params(trial)
 
     # per fold of the last stage's kind ("word" or "phone"), the fold's fit-part model at

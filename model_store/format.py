@@ -13,6 +13,8 @@ Layout (format_version 1)::
     /inventories/NAME/{tri,bi,uni}/{keys,count,coef,var}   (K,), (K,), (K,6,N), (K,G,N)
     /inventories/NAME/flat/{keys,count,mean,var}           (K,), (K,), (K,N), (K,N)
     /inventories/NAME/durations/{keys,mean,std,count}      (K,) each
+    /inventories/NAME/dur/{keys,count,mean,sd,slope}       optional (phones, since issue 22): the
+                         duration slopes, (P,), (P,), (P,) log s, (P,), (P, 6, N) (``animeme.duration``)
     /inventories/NAME/keyposes/{tri,bi,uni}/{keys,count,pose,var,tau}   bilabial closures
     /inventories/NAME/{ctri,rbi,cbi,crt}/{keys,count,coef,var}   optional: the class levels
     /inventories/NAME/{add,addl,addr,adds}/{keys,count,coef,var}  optional: the additive level
@@ -53,6 +55,7 @@ import numpy as np
 
 from animeme.additive import Additive
 from animeme.animemes import CLASS_LEVELS, CONTEXTS, Inventory, PAPER_LEVELS
+from animeme.duration import DurationTable
 from animeme.keyposes import KeyLevel
 from animeme.tables import Flat, GRID, Level, N_COEF
 from animeme.avatar import AvatarLayer, BlinkStats
@@ -131,6 +134,8 @@ def save_model(model: Model, path: str | os.PathLike) -> Path:
                         kg.create_dataset("count", data=kl.count.astype(np.int32))
                         for k in ("pose", "var", "tau"):
                             kg.create_dataset(k, data=getattr(kl, k).astype(np.float32))
+                if inv.duration is not None:
+                    _write_duration(g.create_group("dur"), inv.duration)
                 d = g.create_group("durations")
                 d.create_dataset("keys", data=np.array(inv.dur_keys, dtype=object), dtype=_STR)
                 d.create_dataset("mean", data=inv.dur_mean.astype(np.float64))
@@ -143,6 +148,23 @@ def save_model(model: Model, path: str | os.PathLike) -> Path:
         Path(tmp).unlink(missing_ok=True)
         raise
     return path
+
+
+def _write_duration(g: h5py.Group, t: DurationTable) -> None:
+    g.create_dataset("keys", data=np.array(t.keys, dtype=object), dtype=_STR)
+    g.create_dataset("count", data=t.count.astype(np.int32))
+    g.create_dataset("mean", data=t.mean.astype(np.float64))
+    g.create_dataset("sd", data=t.sd.astype(np.float64))
+    g.create_dataset("slope", data=t.slope.astype(np.float32), compression="gzip", shuffle=True)
+
+
+def _read_duration(g: h5py.Group, N: int, where: str) -> DurationTable:
+    t = DurationTable(_strs(g["keys"]), _ro(g["count"][()]), _ro(g["mean"][()]), _ro(g["sd"][()]),
+                      _ro(g["slope"][()].astype(np.float64)))
+    K = len(t.keys)
+    if t.mean.shape != (K,) or t.sd.shape != (K,) or t.slope.shape != (K, N_COEF, N):
+        raise ModelFormatError(f"{where}/dur: inconsistent shapes")
+    return t
 
 
 def _write_avatar(g: h5py.Group, av: AvatarLayer) -> None:
@@ -215,9 +237,10 @@ def _read_inventory(g: h5py.Group, N: int, where: str, wanted: tuple[str, ...]) 
             if kl.pose.shape != (len(kl.keys), N) or kl.tau.shape != (len(kl.keys),):
                 raise ModelFormatError(f"{where}/keyposes/{grp}: inconsistent shapes")
             keyposes[lvl] = kl
+    duration = _read_duration(g["dur"], N, where) if "dur" in g else None
     return Inventory(**levels, flat=flat, dur_keys=_strs(d["keys"]), dur_mean=_ro(d["mean"][()]),
                      dur_std=_ro(d["std"][()]), dur_count=_ro(d["count"][()]), keyposes=keyposes,
-                     classes=classes, additive=additive)
+                     classes=classes, additive=additive, duration=duration)
 
 
 def load_model(path: str | os.PathLike) -> Model:
