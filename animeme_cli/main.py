@@ -17,9 +17,10 @@ import sys
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 from animeme.errors import AnimemeError  # noqa: E402
-from animeme_cli import build, capture, evaluate, info, report, service, synthesize, synthetic  # noqa: E402
+from animeme_cli import (build, capture, evaluate, free_english, info, report, service, synthesize,  # noqa: E402
+                         synthetic)
 
-COMMANDS = (build, synthesize, evaluate, info, report, synthetic, capture, service)
+COMMANDS = (build, synthesize, evaluate, info, report, free_english, synthetic, capture, service)
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -13,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
+from animeme_formats.free_english import BEGIN as FREE_BEGIN, END as FREE_END
 from animeme.corpus import Corpus
 from animeme.model import Model
 from animeme.basis import fit_weights
@@ -368,14 +369,15 @@ def contexts_section(unseen: dict, split: dict, model: Model, free: dict, free_m
     return lines
 
 
-def replace_section(page: str | Path, lines: Sequence[str]) -> Path:
-    """Write ``lines`` (a section starting ``SECTION_BEGIN``, ending ``SECTION_END``) into
-    ``page``, in place of the one there or at its end."""
+def replace_section(page: str | Path, lines: Sequence[str], begin: str = SECTION_BEGIN,
+                    end: str = SECTION_END) -> Path:
+    """Write ``lines`` (a section starting ``begin``, ending ``end``: by default the contexts
+    section) into ``page``, in place of the one there or at its end."""
     page = Path(page)
     text = page.read_text() if page.is_file() else ""
     block = "\n".join(lines)
-    if SECTION_BEGIN in text and SECTION_END in text:
-        a, b = text.index(SECTION_BEGIN), text.index(SECTION_END) + len(SECTION_END)
+    if begin in text and end in text:
+        a, b = text.index(begin), text.index(end) + len(end)
         text = text[:a] + block + text[b:]
     else:
         text = text.rstrip("\n") + ("\n\n" if text else "") + block + "\n"
@@ -383,9 +385,13 @@ def replace_section(page: str | Path, lines: Sequence[str]) -> Path:
     return page
 
 
+# the sections other commands write into the page, which ``write_report`` keeps
+KEPT_SECTIONS = ((SECTION_BEGIN, SECTION_END), (FREE_BEGIN, FREE_END))
+
+
 def _kept_section(page: Path) -> str:
-    """The contexts section of an existing page (``write_report`` keeps it), or ''."""
+    """The sections of an existing page other commands wrote (``KEPT_SECTIONS``; ``write_report``
+    keeps them), or ''."""
     text = page.read_text() if page.is_file() else ""
-    if SECTION_BEGIN in text and SECTION_END in text:
-        return text[text.index(SECTION_BEGIN):text.index(SECTION_END) + len(SECTION_END)]
-    return ""
+    kept = [text[text.index(b):text.index(e) + len(e)] for b, e in KEPT_SECTIONS if b in text and e in text]
+    return "\n\n".join(kept)

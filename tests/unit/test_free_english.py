@@ -67,3 +67,75 @@ def test_prior_rows_give_a_missing_phone_its_own_target() -> None:
     for p in inv.phone.keys:                       # the phones it has keep their rows
         np.testing.assert_array_equal(out.phone.coef[out.phone.index()[p]], inv.phone.coef[inv.phone.index()[p]])
     assert all(out.phone.count[out.phone.index()[p]] == 0 for p in missing)
+
+
+def _utterance(phones, fps=100.0, X=None, channels=("jawOpen", "mouthFunnel")):
+    from animeme.corpus import Utterance
+    n = int(round(phones[-1][2] * fps))
+    return Utterance("u", fps, X if X is not None else np.zeros((n, len(channels))), phones)
+
+
+def test_the_vowel_rule_opens_on_vowels_by_their_openness_and_length() -> None:
+    from animeme.speech_r import speech_mask, vowel_rule
+
+    u = _utterance([("SIL", 0.0, 0.2), ("AA", 0.2, 0.44), ("T", 0.44, 0.6), ("IY", 0.6, 0.84),
+                    ("S", 0.84, 1.0), ("AA", 1.0, 1.06), ("SIL", 1.06, 1.3)])
+    y = vowel_rule(u)
+    t = np.arange(u.n_frames) / u.fps
+    peak = lambda a, b: y[(t >= a) & (t < b)].max()                  # noqa: E731
+    assert peak(0.2, 0.44) == pytest.approx(1.0, abs=0.01)            # AA, long: full openness
+    assert peak(0.6, 0.84) == pytest.approx(0.3, abs=0.01)            # IY: 0.3
+    assert peak(1.0, 1.06) == pytest.approx(0.5, abs=0.08)            # AA of 60 ms: half, smoothed
+    assert y[(t > 0.5) & (t < 0.55)].max() < 0.01                     # consonants 0
+    m = speech_mask(u)
+    assert not m[t < 0.2].any() and m[(t >= 0.2) & (t < 1.06)].all() and not m[t >= 1.06].any()
+
+
+def test_speech_correlations_are_read_off_captured_truth(synthetic_weights_model) -> None:
+    """A corpus whose captured jawOpen is the rule's curve scores the rule r = 1; one whose
+    channels are the model's own cstv curves scores cstv r = 1 on jaw and mouth, flat below 1;
+    shifting the truth off the phones lowers them."""
+    from animeme.corpus import Corpus
+    from animeme.speech_r import speech_correlations, vowel_rule
+    from animeme.synthesis import synthesize
+
+    m = synthetic_weights_model
+    phones = [("SIL", 0.0, 0.2), ("B", 0.2, 0.28), ("AA", 0.28, 0.5), ("M", 0.5, 0.58),
+              ("IY", 0.58, 0.75), ("SIL", 0.75, 1.0)]
+    u = _utterance(phones, fps=50.0, channels=m.channels)
+    jaw = list(m.channels).index("jawOpen")
+    X = synthesize(m, phones, fps=50.0, n_frames=u.n_frames).values.astype(np.float64)
+    own = Corpus("weights", list(m.channels), [type(u)("a", 50.0, X, phones)])
+    res = speech_correlations(m, own)
+    assert res["jaw"]["cstv"] == pytest.approx(1.0) and res["mouth"]["cstv"] == pytest.approx(1.0)
+    assert res["jaw"]["flat"] < 0.999
+    X2 = X.copy()
+    X2[:, jaw] = vowel_rule(u)
+    ruled = speech_correlations(m, Corpus("weights", list(m.channels), [type(u)("b", 50.0, X2, phones)]))
+    assert ruled["jaw"]["rule"] == pytest.approx(1.0)
+    X3 = np.roll(X, 6, axis=0)                                          # 120 ms late
+    late = speech_correlations(m, Corpus("weights", list(m.channels), [type(u)("c", 50.0, X3, phones)]))
+    assert late["jaw"]["cstv"] < 0.9
+
+
+def test_report_free_english_rewrites_only_its_section(synthetic_weights_model, tmp_path) -> None:
+    import json
+
+    from animeme_cli.main import main
+    from model_store.corpus import write_corpus
+    from model_store.format import save_model
+    from model_store.synthetic import synthetic_corpus
+
+    model = save_model(synthetic_weights_model, tmp_path / "w.h5")
+    corpus = tmp_path / "held"
+    write_corpus(corpus, synthetic_corpus(6, seed=99, kind="weights"))
+    page = tmp_path / "evaluation.md"
+    page.write_text("# Evaluation\n\nkept above\n")
+    argv = ["report-free-english", "--pair", f"synthetic={model}={corpus}", "--plot", "synthetic",
+            "-o", str(page)]
+    assert main(argv) == 0 and main(argv) == 0                 # twice: one section, replaced
+    text = page.read_text()
+    assert text.startswith("# Evaluation\n\nkept above\n") and text.count("free-english:begin") == 1
+    assert "| synthetic |" in text and (tmp_path / "figures" / "free-english-jaw.png").stat().st_size > 1000
+    data = json.loads((tmp_path / "evaluation-free-english.json").read_text())
+    assert data["synthetic"]["n_utterances"] == 6 and -1 <= data["synthetic"]["jaw"]["cstv"] <= 1
