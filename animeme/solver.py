@@ -13,19 +13,22 @@ calls): cost O(N T k^2).
 
 from __future__ import annotations
 
+import glob
+import importlib.machinery
+import importlib.util
+import math
+import os
+import sys
 from functools import lru_cache
 
 import numpy as np
-from scipy.linalg import get_lapack_funcs
-from scipy.special import comb
 
 from animeme.errors import SolverError
 
 
 def difference_stencil(k: int) -> np.ndarray:
     """Coefficients of the k-th forward difference: k=2 -> [1, -2, 1]."""
-    j = np.arange(k + 1)
-    return ((-1.0) ** (k - j)) * comb(k, j)
+    return np.array([(-1.0) ** (k - j) * math.comb(k, j) for j in range(k + 1)])
 
 
 @lru_cache(maxsize=64)
@@ -82,7 +85,27 @@ def bands(a: np.ndarray, lam: np.ndarray, k: int = 2) -> np.ndarray:
     return ab.reshape(k + 1, N * J)
 
 
-_PBSV = get_lapack_funcs(("pbsv",), (np.zeros((3, 2)),))[0]
+@lru_cache(maxsize=1)
+def _lapack_pbsv():
+    """LAPACK's ``dpbsv`` from scipy's own Fortran wrappers (``scipy.linalg._flapack``), the
+    routine ``solveh_banded`` calls. Loaded from its file without ``scipy.linalg``'s package
+    (whose import costs ~0.3 s of a cold ``animeme synthesize``: it brings numpy.testing and f2py
+    along); where that is not possible (another layout, a frozen build) through
+    ``scipy.linalg.get_lapack_funcs``, the same routine."""
+    name = "scipy.linalg._flapack"
+    mod = sys.modules.get(name)
+    if mod is None:
+        try:
+            import scipy
+
+            (path,) = glob.glob(os.path.join(os.path.dirname(scipy.__file__), "linalg", "_flapack*.so"))
+            loader = importlib.machinery.ExtensionFileLoader(name, path)
+            mod = importlib.util.module_from_spec(importlib.util.spec_from_file_location(name, path, loader=loader))
+            loader.exec_module(mod)
+        except (ImportError, OSError, ValueError):
+            from scipy.linalg import get_lapack_funcs
+            return get_lapack_funcs(("pbsv",), (np.zeros((3, 2)),))[0]
+    return mod.dpbsv
 
 
 def pbsv(ab: np.ndarray, rhs: np.ndarray) -> np.ndarray:
@@ -90,7 +113,7 @@ def pbsv(ab: np.ndarray, rhs: np.ndarray) -> np.ndarray:
     ``scipy.linalg.solveh_banded(ab, rhs, overwrite_ab=True, overwrite_b=True,
     check_finite=False)`` computes, without its per-call checks and look-ups (the inputs are
     built here, validated once at the boundary); overwrites both."""
-    _, x, info = _PBSV(ab, rhs, lower=0, overwrite_ab=1, overwrite_b=1)
+    _, x, info = _lapack_pbsv()(ab, rhs, lower=0, overwrite_ab=1, overwrite_b=1)
     if info > 0:
         raise SolverError(f"banded Cholesky failed ({info}th leading minor not positive "
                           f"definite); the data weights are degenerate")

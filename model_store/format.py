@@ -49,8 +49,8 @@ import os
 import tempfile
 from pathlib import Path
 from types import MappingProxyType
+from typing import TYPE_CHECKING
 
-import h5py
 import numpy as np
 
 from animeme.additive import Additive
@@ -64,10 +64,13 @@ from animeme.frame import check_frame
 from animeme.model import Model, freeze
 from animeme.levels import LEVEL_OBJECTS
 from animeme.params import Params
+from model_store import snapshot
+
+if TYPE_CHECKING:
+    import h5py
 
 FORMAT = "animeme-model"
 FORMAT_VERSION = 1
-_STR = h5py.string_dtype(encoding="utf-8")
 # On-disk group of each context level, as the levels declare them (``animeme.levels``;
 # format_version 1 spelled them short), and the additive level's groups by table (the slopes
 # are optional within it).
@@ -85,8 +88,14 @@ def _ro(a) -> np.ndarray:
 # ------------------------------------------------------------------------------- writing
 
 
+def _str_dtype():
+    import h5py
+
+    return h5py.string_dtype(encoding="utf-8")
+
+
 def _write_level(g: h5py.Group, lv: Level) -> None:
-    g.create_dataset("keys", data=np.array(lv.keys, dtype=object), dtype=_STR)
+    g.create_dataset("keys", data=np.array(lv.keys, dtype=object), dtype=_str_dtype())
     g.create_dataset("count", data=lv.count.astype(np.int32))
     g.create_dataset("coef", data=lv.coef.astype(np.float32), compression="gzip", shuffle=True)
     g.create_dataset("var", data=lv.var.astype(np.float32), compression="gzip", shuffle=True)
@@ -96,6 +105,8 @@ def save_model(model: Model, path: str | os.PathLike) -> Path:
     """Write ``model`` to ``path`` atomically (temp file in the same folder, then rename)."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
+    import h5py
+
     fd, tmp = tempfile.mkstemp(prefix=".tmp-", suffix=".h5", dir=path.parent)
     os.close(fd)
     try:
@@ -103,13 +114,13 @@ def save_model(model: Model, path: str | os.PathLike) -> Path:
             f.attrs.update(format=FORMAT, format_version=FORMAT_VERSION, name=model.name,
                            kind=model.kind, created=model.created,
                            params=json.dumps(model.params.to_dict()), meta=json.dumps(dict(model.meta)))
-            f.create_dataset("channels", data=np.array(model.channels, dtype=object), dtype=_STR)
+            f.create_dataset("channels", data=np.array(model.channels, dtype=object), dtype=_str_dtype())
             b = f.create_group("basis")
             for k in ("x0", "B", "lower", "upper", "explained"):
                 b.create_dataset(k, data=getattr(model, k).astype(np.float64))
             f.create_dataset("neutral", data=model.neutral.astype(np.float64))
             f.create_dataset("weight_var", data=model.weight_var.astype(np.float64))
-            f.create_dataset("train_ids", data=np.array(model.train_ids, dtype=object), dtype=_STR)
+            f.create_dataset("train_ids", data=np.array(model.train_ids, dtype=object), dtype=_str_dtype())
             if model.frame is not None:
                 fr = f.create_dataset("frame/template", data=model.frame.template.astype(np.float64))
                 fr.attrs["stable_points"] = np.asarray(model.frame.stable, dtype=np.int32)
@@ -123,21 +134,21 @@ def save_model(model: Model, path: str | os.PathLike) -> Path:
                         if getattr(inv.additive, part) is not None:
                             _write_level(g.create_group(grp), getattr(inv.additive, part))
                 fl = g.create_group("flat")
-                fl.create_dataset("keys", data=np.array(inv.flat.keys, dtype=object), dtype=_STR)
+                fl.create_dataset("keys", data=np.array(inv.flat.keys, dtype=object), dtype=_str_dtype())
                 fl.create_dataset("count", data=inv.flat.count.astype(np.int32))
                 fl.create_dataset("mean", data=inv.flat.mean.astype(np.float32))
                 fl.create_dataset("var", data=inv.flat.var.astype(np.float32))
                 if inv.keyposes:
                     for lvl, kl in inv.keyposes.items():
                         kg = g.create_group(f"keyposes/{_GROUP[lvl]}")
-                        kg.create_dataset("keys", data=np.array(kl.keys, dtype=object), dtype=_STR)
+                        kg.create_dataset("keys", data=np.array(kl.keys, dtype=object), dtype=_str_dtype())
                         kg.create_dataset("count", data=kl.count.astype(np.int32))
                         for k in ("pose", "var", "tau"):
                             kg.create_dataset(k, data=getattr(kl, k).astype(np.float32))
                 if inv.duration is not None:
                     _write_duration(g.create_group("dur"), inv.duration)
                 d = g.create_group("durations")
-                d.create_dataset("keys", data=np.array(inv.dur_keys, dtype=object), dtype=_STR)
+                d.create_dataset("keys", data=np.array(inv.dur_keys, dtype=object), dtype=_str_dtype())
                 d.create_dataset("mean", data=inv.dur_mean.astype(np.float64))
                 d.create_dataset("std", data=inv.dur_std.astype(np.float64))
                 d.create_dataset("count", data=inv.dur_count.astype(np.int32))
@@ -151,7 +162,7 @@ def save_model(model: Model, path: str | os.PathLike) -> Path:
 
 
 def _write_duration(g: h5py.Group, t: DurationTable) -> None:
-    g.create_dataset("keys", data=np.array(t.keys, dtype=object), dtype=_STR)
+    g.create_dataset("keys", data=np.array(t.keys, dtype=object), dtype=_str_dtype())
     g.create_dataset("count", data=t.count.astype(np.int32))
     g.create_dataset("mean", data=t.mean.astype(np.float64))
     g.create_dataset("sd", data=t.sd.astype(np.float64))
@@ -244,21 +255,39 @@ def _read_inventory(g: h5py.Group, N: int, where: str, wanted: tuple[str, ...]) 
 
 
 def load_model(path: str | os.PathLike) -> Model:
-    """Read and validate a model file; raise ``ModelFormatError`` for anything else."""
+    """Read and validate a model file; raise ``ModelFormatError`` for anything else.
+
+    The file's contents are read once into arrays (``model_store.snapshot``) and kept in the
+    machine's model cache, which the next load of the same, unchanged file reads instead (no
+    HDF5); either way ``_read`` validates them."""
     path = Path(path)
     if not path.is_file():
         raise ModelFormatError(f"{path}: no such model file")
+    entry = snapshot.cache_path(path)
+    if entry is not None and entry.is_file():
+        try:
+            tree = snapshot.load(entry)
+            os.utime(entry)                                  # recently used
+            return _read(tree, path)
+        except (KeyError, OSError, ValueError, TypeError, json.JSONDecodeError, ModelFormatError):
+            entry.unlink(missing_ok=True)                    # a broken entry: read the file
+    import h5py
+
     try:
         f = h5py.File(path, "r")
     except OSError as exc:
         raise ModelFormatError(f"{path}: not an HDF5 file ({exc.__class__.__name__})") from None
     try:
         with f:
-            return _read(f, path)
+            tree = snapshot.snapshot(f)
+        model = _read(tree, path)
     except ModelFormatError:
         raise
     except (KeyError, OSError, ValueError, TypeError, json.JSONDecodeError) as exc:
         raise ModelFormatError(f"{path}: corrupt or incomplete animeme model ({exc})") from None
+    if entry is not None:
+        snapshot.remember(tree, entry)
+    return model
 
 
 def _read_frame(f: h5py.File, C: int, path: Path):

@@ -8,6 +8,14 @@ from pathlib import Path
 import pytest
 
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+# the model cache (model_store.snapshot) of this test session: not the user's, removed at exit
+if "ANIMEME_MODEL_CACHE_DIR" not in os.environ:
+    import atexit
+    import shutil
+    import tempfile
+
+    os.environ["ANIMEME_MODEL_CACHE_DIR"] = _cache = tempfile.mkdtemp(prefix="animeme-model-cache-")
+    atexit.register(shutil.rmtree, _cache, True)
 
 REPO = Path(__file__).resolve().parents[1]
 SHARED = REPO.parent / "shared"
