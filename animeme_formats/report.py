@@ -122,8 +122,10 @@ def _choices(model: Model) -> list[str]:
         f"- context levels `contexts = {p.contexts}`"
         + (f" (additive ridge {p.additive_ridge}, blend {p.additive_blend} with the paper rule's"
            f" target, its variance x {p.additive_var})" if "additive" in p.contexts else ""),
-        f"- a phone the corpus lacks, with a stand-in that does not look alike: variance x "
-        f"{p.missing_var:g} (cstv), its neighbours' context `{p.missing_context}`",
+        f"- a phone the corpus lacks: " + ("its row from the phonetic prior (`animeme.prior`)" if p.prior_phones
+                                           else f"a stand-in; one that does not look alike gets variance x "
+                                                f"{p.missing_var:g} (cstv), its neighbours' context `{p.missing_context}`")
+        + f"; additive intercepts blended {p.prior_blend:g} toward the prior; duration term x {p.duration_gain:g}",
         f"- dominance baseline: theta {p.dominance_theta}, c {p.dominance_c}",
         f"- training utterances {len(model.train_ids)}, frames {model.meta.get('train_frames')}, "
         f"basis fit residual RMS {model.meta.get('fit_residual_rms', float('nan')):.3f}",

@@ -53,14 +53,13 @@ def test_the_phonetic_prior_recovers_a_linear_feature_map_for_a_phone_it_never_s
     np.testing.assert_allclose(predict(["ER"])[0], features("ER") @ B0, atol=1e-8)
 
 
-def test_prior_rows_give_a_missing_phone_its_own_target() -> None:
-    from pathlib import Path
+def test_prior_rows_give_a_missing_phone_its_own_target(synthetic_train) -> None:
+    from animeme.assemble import build_untuned
 
-    from model_store.format import load_model
-
-    inv = load_model(Path(__file__).resolve().parents[2] / "model_store/models/grid-s1-arkit.h5").inventories["phones"]
+    ids = [u.id for u in synthetic_train.utterances if all(p[0] != "Y" for p in u.phones)][:80]
+    inv = build_untuned(synthetic_train.subset(ids), name="no-y").inventories["phones"]
     missing = [p for p in SPEECH if p not in inv.phone.index()]
-    assert {"ER", "NG", "SH"} <= set(missing)            # GRID's 51 words never have them
+    assert "Y" in missing
     out = with_prior_phones(inv)
     assert set(missing) <= set(out.phone.keys) and set(missing) <= set(out.flat.keys)
     assert list(out.phone.keys) == sorted(out.phone.keys)
