@@ -33,10 +33,11 @@ from animeme.visemes import SCHEMES, looks_alike
 # The contributions to cstv's targets beyond the animemes: the Params fields each reads and the
 # tuning stages it declares (``animeme.tuning``; the closure stage is its own search).
 CONTRIBUTIONS = {
-    "missing": {"params": ("prior_phones", "missing_var", "missing_context"),
-                "stages": (("prior_phones", (False, True), "prior"),
-                           ("missing_var", (1.0, 16.0, 256.0, 4096.0), False),
-                           ("missing_context", MISSING_CONTEXTS, False))},
+    # the stand-in rule is tuned first, so the prior is ranked against the best stand-in
+    "missing": {"params": ("missing_var", "missing_context", "prior_phones"),
+                "stages": (("missing_var", (1.0, 16.0, 256.0, 4096.0), False),
+                           ("missing_context", MISSING_CONTEXTS, False),
+                           ("prior_phones", (False, True), "prior"))},
     "closure": {"params": ("closure_weight", "closure_hold_s"), "stages": ()},
     "duration": {"params": ("duration_gain",),
                  "stages": (("duration_gain", (0.0, 0.5, 1.0, 2.0), False),)},

@@ -12,8 +12,8 @@ on this face, the features say how open or round each phone is.
 
 Two uses, each chosen on held-out training utterances (``animeme.tuning``):
 - ``Params.prior_phones``: the phones the corpus lacks get the prior's rows (phone level, flat
-  table) instead of a stand-in (``visemes.substitute``), validated on the phone folds (utterances
-  holding a phone the fit part never had);
+  table, the additive level's intercept) instead of a stand-in (``visemes.substitute``),
+  validated on the phone folds (utterances holding a phone the fit part never had);
 - ``Params.prior_blend``: the additive level's intercepts move toward the prior by this share
   (a target built for a context the corpus never had leans on phonetics), validated on the
   word folds with the other generalising stages.
@@ -26,7 +26,7 @@ import dataclasses
 import numpy as np
 
 from animeme.phones import PHONE_CLASS, PHONES, SIL, SP
-from animeme.tables import Flat, Level
+from animeme.tables import _GRID_PHI, Flat, Level
 
 # jaw openness (0 closed .. 3 open), lip rounding and spreading (0 .. 1), from the phonetics
 # textbooks' vowel chart and consonant places; classes add the place of articulation
@@ -65,19 +65,49 @@ def regress(keys, values: np.ndarray, count: np.ndarray, ridge: float = PRIOR_RI
 
 def with_prior_phones(inv, phones=SPEECH):
     """``inv`` (a phones inventory) with prior rows for the ``phones`` it has no data for: its
-    phone level (mean coefficients, V at least the smallest V it has) and flat table, count 0
-    (the phone level needs no count; no other level has them)."""
+    phone level and flat table, count 0 (the phone level needs no count; no other level has
+    them). The mean is the prior's; V is the prior's V plus how far the prior misses the
+    phones the corpus has (the mean squared left-out error of their trajectories on the grid),
+    so a phone the features place badly leaves more to its neighbours."""
     new = [p for p in phones if p not in inv.phone.index()]
     if not new:
         return inv
     ph, fl = inv.phone, inv.flat
     coef = regress(ph.keys, ph.coef, ph.count)(new)
-    var = np.maximum(regress(ph.keys, ph.var, ph.count)(new), ph.var.min(axis=0))
+    var = regress(ph.keys, ph.var, ph.count)(new) + _miss(ph.keys, ph.coef, ph.count, _GRID_PHI)
+    var = np.maximum(var, ph.var.min(axis=0))
     mean = regress(fl.keys, fl.mean, fl.count)(new)
-    fvar = np.maximum(regress(fl.keys, fl.var, fl.count)(new), fl.var.min(axis=0))
+    fvar = regress(fl.keys, fl.var, fl.count)(new) + _miss(fl.keys, fl.mean, fl.count)
+    fvar = np.maximum(fvar, fl.var.min(axis=0))
     zeros = np.zeros(len(new), dtype=np.int64)
-    return dataclasses.replace(inv, phone=_merged(ph, new, zeros, coef, var, Level),
-                               flat=_merged(fl, new, zeros, mean, fvar, Flat))
+    out = dataclasses.replace(inv, phone=_merged(ph, new, zeros, coef, var, Level),
+                              flat=_merged(fl, new, zeros, mean, fvar, Flat))
+    a = inv.additive
+    if a is None:
+        return out
+    # the additive level's intercept too, so the prior phone takes its neighbours' poses through
+    # the pose slopes as any phone does (counted as a typical phone, found at any min_count)
+    it = a.intercept
+    icoef = regress(it.keys, it.coef, it.count)(new)
+    ivar = np.maximum(regress(it.keys, it.var, it.count)(new) + _miss(it.keys, it.coef, it.count, _GRID_PHI),
+                      it.var.min(axis=0))
+    typical = np.full(len(new), int(np.median(it.count)), dtype=np.int64)
+    return dataclasses.replace(out, additive=dataclasses.replace(a, intercept=_merged(it, new, typical, icoef, ivar, Level)))
+
+
+def _miss(keys, values: np.ndarray, count: np.ndarray, phi: np.ndarray | None = None) -> np.ndarray:
+    """The prior's mean squared error over the speech phones of ``keys``, each predicted
+    without itself (weighted by count); for quintic coefficients (``phi``: the grid's design
+    matrix) the error of the trajectories on the grid, (G, N), else of the rows, (N,)."""
+    use = [i for i, k in enumerate(keys) if k in SPEECH]
+    errs, w = [], []
+    for i in use:
+        rest = [j for j in use if j != i]
+        pred = regress([keys[j] for j in rest], np.asarray(values)[rest], np.asarray(count)[rest])([keys[i]])[0]
+        d = np.asarray(values[i], dtype=np.float64) - pred
+        errs.append((phi @ d) ** 2 if phi is not None else d ** 2)
+        w.append(float(count[i]))
+    return np.average(np.array(errs), axis=0, weights=np.array(w))
 
 
 def _merged(table, new, count, a, b, cls):

@@ -52,10 +52,14 @@ ADDITIVE_REFIT = "additive"
 PRIOR = "prior"                 # the phonetic prior applied to the model (``assemble.apply_prior``)
 # the context sequences whose levels a build fits (``animemes.FITTED``): what validation compares
 CONTEXT_CANDIDATES = tuple(name for name, seq in CONTEXTS.items() if set(seq) <= set(PAPER_LEVELS + FITTED))
-STAGES: tuple[tuple[str, tuple, bool | str], ...] = (
-    TARGET_STAGES + tuple(st for lv in LEVEL_OBJECTS.values() for st in lv.stages)
-    + (("contexts", CONTEXT_CANDIDATES, False),) + CONTRIBUTIONS["missing"]["stages"]
-    + CONTRIBUTIONS["duration"]["stages"])
+_DECLARED = (TARGET_STAGES + tuple(st for lv in LEVEL_OBJECTS.values() for st in lv.stages)
+             + (("contexts", CONTEXT_CANDIDATES, False),) + CONTRIBUTIONS["missing"]["stages"]
+             + CONTRIBUTIONS["duration"]["stages"])
+# The paper's own choices first, in the order the builds before the declarations ran them (the
+# data terms' and the paper levels' stages interleaved), then the rest as declared.
+_FIRST = ("var_floor", "shrink", "d_power", "min_count")
+STAGES: tuple[tuple[str, tuple, bool | str], ...] = tuple(
+    sorted(_DECLARED, key=lambda st: _FIRST.index(st[0]) if st[0] in _FIRST else len(_FIRST)))
 # Stages that decide how a context the fit part never had is animated. They are scored on the
 # validation of words the fit part never saw (``word_split``): on a random validation part
 # nearly every triphone is seen (GRID's grammar), so no generalisation could win there. There
