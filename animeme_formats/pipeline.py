@@ -89,6 +89,21 @@ def check(model: "Model", opts: Options) -> Options:
     return opts
 
 
+def drive_frames(model: "Model", frames, method: str, fps: float,
+                 opts: Options) -> "Synthesis":
+    """The avatar layer on a chunk of streamed frames (``animeme.stream.Frames``): what ``run``
+    does per frame (intensity, ``channels``; visemes read each frame's phone and neighbours).
+    Blinks are placed over a whole utterance and are not streamed (``opts.blinks`` not true)."""
+    from animeme.drive import drive
+    from animeme.synthesis import Synthesis
+
+    phones = [p[:3] for p in frames.phones]
+    syn = Synthesis(frames.times, frames.weights, model, phones, [p[3] for p in frames.phones],
+                    method, float(fps), float(phones[-1][2]))
+    return drive(syn, blinks=False, seed=opts.seed, intensity=opts.intensity,
+                 channels=opts.channels)
+
+
 def run(model: "Model", ref: str, segments: "list[Segment]", opts: Options,
         attach: dict[str, Any] | None = None) -> Rendered:
     """Synthesise ``segments`` with ``model``, put them through the avatar layer and render

@@ -58,22 +58,28 @@ def require(scope: str):
         key: Annotated[str | None, Security(api_key_header)] = None,
         cred: Annotated[HTTPAuthorizationCredentials | None, Security(bearer)] = None,
     ) -> Caller:
-        settings = request.app.state.runtime.settings
-        if settings.open_mode:
-            return OPEN
         given = key or (cred.credentials if cred is not None else None)
-        if not given:
-            raise AuthError("missing API key: send `Authorization: Bearer KEY` or "
-                            "`X-API-Key: KEY`", 401)
-        scopes = _lookup(settings.api_keys, given)
-        if scopes is None:
-            raise AuthError("unknown API key", 401)
-        if scope not in scopes and "admin" not in scopes:
-            raise AuthError(f"this API key lacks the `{scope}` scope (it has: "
-                            f"{', '.join(scopes) or 'none'})", 403)
-        return Caller(key_owner(given), admin="admin" in scopes)
+        return admit(request.app.state.runtime.settings, given, scope)
 
     return check
+
+
+def admit(settings, given: str | None, scope: str) -> Caller:
+    """The ``Caller`` of key ``given`` if it has ``scope`` (or ``admin``); AuthError (401/403)
+    otherwise. Open mode admits everyone. (HTTP routes: ``require``; ``/v1/stream`` calls it
+    with the key of its handshake's headers.)"""
+    if settings.open_mode:
+        return OPEN
+    if not given:
+        raise AuthError("missing API key: send `Authorization: Bearer KEY` or "
+                        "`X-API-Key: KEY`", 401)
+    scopes = _lookup(settings.api_keys, given)
+    if scopes is None:
+        raise AuthError("unknown API key", 401)
+    if scope not in scopes and "admin" not in scopes:
+        raise AuthError(f"this API key lacks the `{scope}` scope (it has: "
+                        f"{', '.join(scopes) or 'none'})", 403)
+    return Caller(key_owner(given), admin="admin" in scopes)
 
 
 async def optional_caller(

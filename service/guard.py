@@ -42,15 +42,19 @@ class HostOriginMiddleware:
         self.origins = frozenset(o.rstrip("/").lower() for o in origins)
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
-        if scope["type"] != "http":
+        if scope["type"] not in ("http", "websocket"):
             await self.app(scope, receive, send)
             return
         headers = {k.decode("latin-1"): v.decode("latin-1") for k, v in scope["headers"]}
         host = headers.get("host", "")
+        ws = scope["type"] == "websocket"   # a browser opens one from any page: check Origin
         why = self._host_problem(host) or (
-            self._origin_problem(headers, host) if scope["method"] in UNSAFE_METHODS else None)
+            self._origin_problem(headers, host) if ws or scope["method"] in UNSAFE_METHODS else None)
         if why is None:
             await self.app(scope, receive, send)
+            return
+        if ws:                               # refuse the handshake (HTTP 403 to the client)
+            await send({"type": "websocket.close", "code": 1008})
             return
         status, exc = why
         body = json.dumps(error_body(exc)).encode()

@@ -16,7 +16,7 @@ import os
 import time
 from typing import Any, Callable, Iterator
 
-from prometheus_client import CollectorRegistry, Counter, Histogram, generate_latest
+from prometheus_client import CollectorRegistry, Counter, Gauge, Histogram, generate_latest
 from prometheus_client.core import GaugeMetricFamily
 from prometheus_client.registry import Collector
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
@@ -39,6 +39,12 @@ class Metrics:
                               ["kind", "where", "outcome"], buckets=JOB_BUCKETS, registry=r)
         self.cache = Counter("animeme_model_cache_lookups", "Model cache lookups",
                              ["result"], registry=r)
+        self.streams = Counter("animeme_streams", "WebSocket streams (/v1/stream) by outcome",
+                               ["outcome"], registry=r)
+        self.streams_open = Gauge("animeme_streams_open", "Open WebSocket streams",
+                                  registry=r, multiprocess_mode="livesum")
+        self.stream_frames = Counter("animeme_stream_frames", "Frames sent on streams",
+                                     registry=r)
         self.live = _LiveCollector()
         r.register(self.live)
 

@@ -105,6 +105,11 @@ class Settings(BaseSettings):
     max_batch_lines: int = Field(1000, ge=1, description="Most voice lines in one batch.")
     default_wait_s: float = Field(10.0, ge=0)
     max_wait_s: float = Field(60.0, ge=0, description="Longest `wait_s` a request may ask for.")
+    max_streams: int = Field(200, ge=1, description="Most open `/v1/stream` sockets per process.")
+    max_stream_message_bytes: int = Field(256 * 1024, ge=1, description="Largest message a "
+                                          "stream client may send.")
+    stream_idle_timeout_s: float = Field(30.0, gt=0, description="A stream that sends nothing "
+                                         "this long is closed (1008).")
 
     @field_validator("api_keys", mode="before")
     @classmethod

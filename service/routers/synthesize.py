@@ -47,13 +47,8 @@ def check_limits(req: SynthesisRequest, rt: Runtime, segments: list,
     n = len(segments)
     what = ("`phonemes` has" if req.phonemes is not None else "`text` gives"
             if req.text is not None else "`audio` gives")
-    if n > s.max_phonemes:
-        raise LimitExceeded("max_phonemes", f"{what} {n} phonemes; the limit "
-                            f"`max_phonemes` is {s.max_phonemes}")
     duration = max(seg.end for seg in segments)
-    if duration > s.max_duration_s:
-        raise LimitExceeded("max_duration_s", f"the utterance lasts {duration:g} s; the limit "
-                            f"`max_duration_s` is {s.max_duration_s:g} s")
+    size_limits(s, n, f"{what} {n} phonemes", duration, f"the utterance lasts {duration:g} s")
     if req.fps > s.max_fps:
         raise LimitExceeded("max_fps", f"`fps` {req.fps:g} is above the limit `max_fps` "
                             f"({s.max_fps:g})")
@@ -68,6 +63,17 @@ def check_limits(req: SynthesisRequest, rt: Runtime, segments: list,
         raise LimitExceeded("max_wait_s", f"`wait_s` {wait:g} is above the limit `max_wait_s` "
                             f"({s.max_wait_s:g} s)")
     return duration, wait
+
+
+def size_limits(s, n: int, count: str, duration: float, lasts: str) -> None:
+    """``max_phonemes`` and ``max_duration_s`` (a request's, or a stream's so far): raise
+    LimitExceeded naming the setting; ``count``/``lasts`` say what was sent."""
+    if n > s.max_phonemes:
+        raise LimitExceeded("max_phonemes", f"{count}; the limit `max_phonemes` is "
+                            f"{s.max_phonemes}")
+    if duration > s.max_duration_s:
+        raise LimitExceeded("max_duration_s", f"{lasts}; the limit `max_duration_s` is "
+                            f"{s.max_duration_s:g} s")
 
 
 async def synthesize_multipart(request: Request, rt: RuntimeDep,

@@ -1,0 +1,339 @@
+"""Streaming synthesis: timed phones arrive in chunks, final frames leave under a fixed look-ahead.
+
+The system is Eq. 2's, the one ``animeme.synthesis.synthesize`` solves whole: per basis dimension
+``(diag(a) + lam_d K) y = b`` with ``K = (Delta^k)^T Delta^k`` (bandwidth k) and the data terms
+of ``animeme.targets`` for the phones' statistics of ``animeme.choice``. Two facts make it
+streamable:
+
+- **Data become final.** A grid frame's ``a, b`` depend on the phone that owns it, that phone's
+  frame count (known with its end) and its context: the neighbours out to ``reach`` phones (1 for
+  the paper's levels, ``OUTER_DEPTH + 1`` with the additive level; a skipped missing phone does
+  not count), plus closure keyposes held +-closure_hold_s. So frames are final once ``reach``
+  phones follow their owner and no keypose of a not-yet-final phone reaches them; the frames
+  after them (up to the newest input) get provisional data from the phones known so far, with
+  the stream's end taken as silence, and are recomputed as phones arrive.
+- **The banded Cholesky runs forward.** Eliminating frame j (its row of ``U`` with
+  ``A = U^T U``) touches only the next k frames: the factorisation state is a (k, k) correction
+  to the next k diagonal entries and a (k,) correction to their right-hand sides, per
+  dimension (``FixedLag``). Frames leave the state once they were sent and their data are
+  final. Each chunk solves the short banded system from the state's first frame to the newest
+  input (the system truncated there: the exact least-squares estimate given the data so far)
+  and sends the output frames that the look-ahead covers. Cost per frame is constant and memory
+  is bounded by the look-ahead plus the newest phones, not by the utterance.
+
+``synthesize``'s grid, tiling, stand-ins, clipping and resampling are used as they are, so the
+streamed frames converge to the offline result as the look-ahead grows (``bench/stream.py``
+prints the error per look-ahead; docs/service.md has the table).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from animeme.additive import OUTER_DEPTH
+from animeme.choice import choose, context_levels, near, silence_unit
+from animeme.errors import InvalidInput, SolverError
+from animeme.model import Model
+from animeme.params import FPS_MAX
+from animeme.segments import Segment
+from animeme.solver import _k_bands, pbsv
+from animeme.synthesis import TAU0_S, _check_lam, _check_units, _clip
+from animeme.targets import targets
+
+STREAM_METHODS = ("cstv", "citv", "flat")   # dominance blends every phone at once: not streamed
+LOOKAHEAD_MAX_S = 2.0
+
+
+class FixedLag:
+    """The banded Cholesky of ``diag(a) + lam_d K`` (all N dimensions), kept as a running state.
+
+    ``P`` frames are eliminated; ``S`` (N, k, k) and ``c`` (N, k) are what their elimination
+    added to the rows of frames ``P .. P+k-1`` (matrix and right-hand side). Eliminated frames
+    use K's interior rows, so only frames at least 2k before the newest data may leave.
+    """
+
+    def __init__(self, lam_d: np.ndarray, k: int) -> None:
+        self.lam, self.k, self.P = np.asarray(lam_d, dtype=np.float64), int(k), 0
+        N = self.lam.size
+        self.S, self.c = np.zeros((N, k, k)), np.zeros((N, k))
+        self._kb = _k_bands(4 * k + 2, k)          # column i <= k: K's bands at frame i
+
+    def _K(self, j: int) -> np.ndarray:
+        """(k+1,) ``K[j, j+m]`` for m = 0..k of an interior frame j (any utterance length)."""
+        return self._kb[:, min(j, self.k)]
+
+    def eliminate(self, a: np.ndarray, b: np.ndarray) -> None:
+        """Eliminate the next ``len(a)`` frames, whose data (a, b: (n, N)) are final."""
+        k, lam = self.k, self.lam
+        for r in range(a.shape[0]):
+            Kj = self._K(self.P)
+            piv = a[r] + lam * Kj[0] + self.S[:, 0, 0]          # U[j, j]^2
+            row = lam[:, None] * Kj[None, 1:]                   # A[j, j+1..j+k] as corrected
+            row[:, :k - 1] += self.S[:, 0, 1:]
+            beta = b[r] + self.c[:, 0]
+            if np.any(piv <= 0):
+                raise SolverError("streamed banded Cholesky: a pivot is not positive")
+            S = np.zeros_like(self.S)
+            S[:, :k - 1, :k - 1] = self.S[:, 1:, 1:]
+            S -= row[:, :, None] * row[:, None, :] / piv[:, None, None]   # Schur complement
+            c = np.zeros_like(self.c)
+            c[:, :k - 1] = self.c[:, 1:]
+            c -= row * (beta / piv)[:, None]
+            self.S, self.c, self.P = S, c, self.P + 1
+
+    def solve(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        """(W, N) solution on frames ``P .. P+W-1`` of the system truncated after them, given
+        their data a, b (W, N): one banded Cholesky of the short system (LAPACK ``pbsv``)."""
+        W, N = a.shape
+        k, P = self.k, self.P
+        H = P + W
+        kb = _k_bands(W + k, k)[:, k:] if P >= k else _k_bands(H, k)[:, P:]   # K of length H
+        ab = np.zeros((k + 1, N, W))
+        for m in range(1, k + 1):
+            ab[k - m, :, m:] = self.lam[:, None] * kb[m, None, :W - m]
+        ab[k] = self.lam[:, None] * kb[0][None, :] + a.T
+        ab[k] += 1e-12 * (a.max(axis=0)[:, None] + 1e-300)      # synthesis.bands' ridge
+        rhs = np.array(b.T)
+        for r in range(min(k, W)):                              # the state's correction
+            for m in range(min(k - r, W - r)):
+                ab[k - m, :, r + m] += self.S[:, r, r + m]      # A[P+r, P+r+m]
+        rhs[:, :min(k, W)] += self.c[:, :min(k, W)]
+        return pbsv(ab.reshape(k + 1, N * W), rhs.reshape(-1)).reshape(N, W).T
+
+
+@dataclass
+class Frames:
+    """Output frames ``start .. start + len(weights) - 1`` (frame K at ``K / fps``)."""
+
+    start: int
+    times: np.ndarray          # (T,) seconds
+    weights: np.ndarray        # (T, N) clipped basis weights
+    phones: list               # (unit, start, end) covering the frames and one phone each side
+
+
+class Stream:
+    """One streamed synthesis: ``push`` timed phones in time order, ``finish`` at the end.
+
+    Parameters
+    ----------
+    model : the built model.
+    fps : output frame rate.
+    method : one of ``STREAM_METHODS``.
+    lookahead_s : frame K is sent once the input reaches ``K / fps + lookahead_s``.
+    lam : lambda override, as for ``synthesize``.
+    """
+
+    def __init__(self, model: Model, fps: float = 60.0, method: str = "cstv",
+                 lookahead_s: float = 0.15, lam: float | None = None) -> None:
+        if method not in STREAM_METHODS:
+            raise InvalidInput(f"`method` must be one of {', '.join(STREAM_METHODS)} for a stream; "
+                               f"got {method!r}")
+        if isinstance(fps, bool) or not isinstance(fps, (int, float)) or not 0 < fps <= FPS_MAX:
+            raise InvalidInput(f"`fps` must be a number in (0, {FPS_MAX:g}], got {fps!r}")
+        if (isinstance(lookahead_s, bool) or not isinstance(lookahead_s, (int, float))
+                or not 0 <= lookahead_s <= LOOKAHEAD_MAX_S):
+            raise InvalidInput(f"`lookahead_ms` must be a number from 0 to "
+                               f"{LOOKAHEAD_MAX_S * 1000:g}, got {lookahead_s * 1000!r}")
+        _check_lam(lam)
+        self.model, self.fps, self.method = model, float(fps), method
+        self.lookahead = float(lookahead_s)
+        p = model.params
+        self.rate = max(float(p.solve_rate), self.fps)
+        self.lead = float(p.av_lead_s)
+        k = int(p.diff_order)
+        used = float(model.lam[method] if lam is None else lam)
+        self.lam = used
+        self.solver = FixedLag(used * (TAU0_S * self.rate) ** (2 * k - 1) / model.weight_var, k)
+        levels = context_levels(model, "phones") if method == "cstv" else ("phone",)
+        self.reach = OUTER_DEPTH + 1 if "additive" in levels else 1
+        self.gate = 1                     # a phone is sent once its right neighbour is known
+        self.margin = int(np.ceil(float(p.closure_hold_s) * self.rate)) + 2   # keypose spill
+        self.base = 0                     # global index of self.phones[0]
+        self.phones: list[tuple[str, float, float]] = []
+        self.subs: dict[int, tuple[str, str]] = {}   # global position -> (asked, used)
+        self.levels: dict[int, str] = {}
+        self.end = 0.0                    # the tiling's end: how far the input reaches
+        self.F = 0                        # first grid frame whose data are not final
+        self.ab = np.zeros((0, 2, model.B.shape[0] if model.B is not None else 0))
+        self.sent = 0                     # output frames sent
+        self.done = False
+
+    # ---- input -------------------------------------------------------------------------
+    def push(self, segments) -> Frames | None:
+        """Add timed phones (``Segment``s or (unit, start, end), sorted, starting no earlier
+        than the previous chunk's last start) and return the frames that became final."""
+        if self.done:
+            raise InvalidInput("the stream has ended; no input may follow `end`")
+        self._append(segments)
+        self._update(ended=False)
+        return self._emit(ended=False)
+
+    def finish(self) -> Frames | None:
+        """End the stream: the last frames (up to ``ceil(duration * fps)``, as offline)."""
+        if self.done:
+            raise InvalidInput("the stream has ended already")
+        if not self.phones and self.base == 0:
+            raise InvalidInput("`phonemes` must not be empty: the stream ended before any input")
+        self.done = True
+        self._update(ended=True)
+        return self._emit(ended=True)
+
+    @property
+    def n_phones(self) -> int:
+        return self.base + len(self.phones)
+
+    def _append(self, segments) -> None:
+        """Tile the new phones onto the timeline (gaps become silence, as ``synthesis._tile``)."""
+        sil = silence_unit("phones")
+        new: list[tuple[str, float, float]] = []
+        t = self.end
+        last_start = self.phones[-1][1] if self.phones else 0.0
+        for sg in segments:
+            ph, s, e = (sg.phoneme, sg.start, sg.end) if isinstance(sg, Segment) else sg
+            if s < last_start - 1e-9:
+                raise InvalidInput(f"`phonemes` must continue the timeline in time order: "
+                                   f"{ph!r} starts at {s:g} s, before the previous start "
+                                   f"{last_start:g} s")
+            last_start = s
+            if s > t + 1e-6:
+                new.append((sil, t, s))
+            s = max(s, t)
+            e = max(e, s)
+            new.append((ph, s, e))
+            t = e
+        if not new:
+            return
+        new, subs = _check_units(self.model, new, "phones")
+        at = self.n_phones
+        self.subs.update({at + i: v for i, v in subs.items()})
+        self.phones += new
+        self.end = t
+
+    # ---- data terms ----------------------------------------------------------------------
+    def _owner_start(self, q: int) -> int:
+        """First grid frame owned by global phone q (frames owned by q: t - lead-shifted in
+        [e_{q-1}, e_q))."""
+        if q <= 0:
+            return 0
+        e = self.phones[q - 1 - self.base][2] - self.lead
+        return max(0, int(np.ceil(e * self.rate - 1e-9)))
+
+    def _final_phones(self, ended: bool) -> int:
+        """How many phones (globally) have final statistics: those followed by ``reach`` phones
+        that are someone's context (a skipped missing phone is no one's)."""
+        L = self.n_phones
+        if ended:
+            return L
+        skip = set(near(self.subs)) if (self.method == "cstv"
+                                        and self.model.params.missing_context == "skip") else set()
+        need, q = self.reach, L
+        while q > self.base and need > 0:
+            q -= 1
+            if q not in skip:
+                need -= 1
+        return max(q, self.base)
+
+    def _horizon(self, ended: bool) -> int:
+        """Grid frames with data: those owned by the phones so far (all J frames at the end)."""
+        if ended:
+            n_out = max(1, int(np.ceil(self.end * self.fps - 1e-9)))
+            return max(2, int(np.ceil(max(self.end, (n_out - 1) / self.fps) * self.rate - 1e-9)) + 1)
+        return max(0, int(np.ceil((self.end - self.lead) * self.rate - 1e-9)))
+
+    def _update(self, ended: bool) -> None:
+        """Recompute the data of grid frames ``F .. H-1`` from the phones that shape them."""
+        H = self._horizon(ended)
+        P = self.solver.P
+        if H <= self.F:
+            return
+        q_lo = self._owner(max(self.F - self.margin, 0)) - self.reach - 1
+        q_lo = max(q_lo, self.base)
+        j0 = self._owner_start(q_lo)
+        local = self.phones[q_lo - self.base:]
+        subs = {g - q_lo: v for g, v in self.subs.items() if g >= q_lo}
+        choice = choose(self.model, local, subs, self.method, "phones")
+        for i, lv in enumerate(choice.levels):
+            self.levels[q_lo + i] = lv
+        t = np.arange(j0, H) / self.rate
+        a, b = targets(self.model, local, choice, t, self.lead)
+        keep = self.ab[: self.F - P]
+        self.ab = np.concatenate([keep, np.stack([a, b], axis=1)[self.F - j0:]])
+        nf = self._final_phones(ended)
+        self.F = H if ended else max(self.F, min(self._owner_start(nf) - self.margin, H))
+        self._prune(min(q_lo, self._owner(int(self.sent / self.fps * self.rate)) - 1))
+
+    def _owner(self, j: int) -> int:
+        """Global index of the phone owning grid frame j (the last phone for later frames)."""
+        ends = np.array([p[2] for p in self.phones]) - self.lead
+        return self.base + min(int(np.searchsorted(ends, j / self.rate, side="right")),
+                               len(self.phones) - 1)
+
+    def _prune(self, q_lo: int) -> None:
+        """Forget phones no future frame's data can depend on (memory bounded by the lag)."""
+        keep_from = max(self.base, q_lo - 1)
+        self.phones = self.phones[keep_from - self.base:]
+        self.base = keep_from
+        self.subs = {g: v for g, v in self.subs.items() if g >= keep_from}
+        self.levels = {g: v for g, v in self.levels.items() if g >= keep_from}
+
+    # ---- output --------------------------------------------------------------------------
+    def _emit(self, ended: bool) -> Frames | None:
+        """Solve the window from the state's first frame and send the frames now final."""
+        if ended:
+            n_out = max(1, int(np.ceil(self.end * self.fps - 1e-9)))
+        else:
+            reach = self._known() - self.lookahead
+            n_out = int(np.floor(reach * self.fps + 1e-9)) + 1 if reach >= 0 else 0
+            H = self.solver.P + self.ab.shape[0]
+            n_out = min(n_out, int(np.floor((H - 1) / self.rate * self.fps + 1e-9)) + 1)
+        if n_out <= self.sent:
+            return None
+        P = self.solver.P
+        y = self.solver.solve(self.ab[:, 0], self.ab[:, 1])
+        K = np.arange(self.sent, n_out)
+        t_out = K / self.fps
+        W, _ = _clip(self.model, self._resample(y, P, t_out))
+        out = Frames(self.sent, t_out, W, self._phones_around(t_out))
+        self.sent = n_out
+        self._advance(P)
+        return out
+
+    def _known(self) -> float:
+        """How far the input reaches for sending: the end of the last phone followed by
+        ``gate`` phones (its animeme then has the right neighbours it reads)."""
+        i = len(self.phones) - 1 - self.gate
+        return self.phones[i][2] if i >= 0 else 0.0
+
+    def _resample(self, y: np.ndarray, P: int, t_out: np.ndarray) -> np.ndarray:
+        """Linear interpolation of grid rows ``P ..`` at ``t_out`` (``synthesis._resampler``)."""
+        pos = np.clip(t_out * self.rate - P, 0, y.shape[0] - 1)
+        i0 = np.minimum(np.floor(pos + 1e-9).astype(int), max(y.shape[0] - 2, 0))
+        i1 = np.minimum(i0 + 1, y.shape[0] - 1)
+        f = np.clip(pos - i0, 0.0, 1.0)[:, None]
+        return y[i0] * (1 - f) + y[i1] * f
+
+    def _advance(self, P: int) -> None:
+        """Eliminate the frames no unsent output frame needs and whose data are final."""
+        first_needed = int(np.floor(self.sent / self.fps * self.rate + 1e-9))
+        H = P + self.ab.shape[0]
+        stop = min(first_needed, self.F, H - 2 * self.solver.k - 1)
+        if stop > P:
+            n = stop - P
+            self.solver.eliminate(self.ab[:n, 0], self.ab[:n, 1])
+            self.ab = self.ab[n:]
+
+    def _phones_around(self, t_out: np.ndarray) -> list:
+        """The phones (as asked) that own ``t_out`` and one each side (the avatar layer's
+        visemes read a frame's phone and its neighbours)."""
+        ends = np.array([p[2] for p in self.phones])
+        lo = max(int(np.searchsorted(ends, t_out[0], side="right")) - 1, 0)
+        hi = min(int(np.searchsorted(ends, t_out[-1], side="right")) + 2, len(self.phones))
+        out = []
+        for i in range(lo, hi):
+            g = self.base + i
+            u, s, e = self.phones[i]
+            out.append((self.subs[g][0] if g in self.subs else u, s, e,
+                        self.levels.get(g, "")))
+        return out

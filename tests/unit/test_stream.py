@@ -1,0 +1,97 @@
+"""The streamed fixed-lag solve (animeme.stream) against the offline synthesis."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from animeme.errors import InvalidInput
+from animeme.solver import smooth_solve
+from animeme.stream import FixedLag, Stream
+from animeme.synthesis import synthesize
+
+PHONES = [("SIL", 0.0, 0.2), ("B", 0.2, 0.28), ("AA", 0.28, 0.45), ("M", 0.45, 0.55),
+          ("IY", 0.55, 0.7), ("S", 0.7, 0.82), ("T", 0.82, 0.9), ("OW", 0.9, 1.1),
+          ("N", 1.1, 1.2), ("SIL", 1.2, 1.5)]
+
+
+@pytest.fixture(scope="module")
+def model():
+    from animeme.assemble import build_untuned
+    from model_store.synthetic import synthetic_corpus
+
+    return build_untuned(synthetic_corpus(60, seed=4, kind="weights"), name="w")
+
+
+def streamed(model, phones, step=1, **kw) -> np.ndarray:
+    st = Stream(model, **kw)
+    out = [st.push(phones[i:i + step]) for i in range(0, len(phones), step)] + [st.finish()]
+    return np.concatenate([o.weights for o in out if o is not None])
+
+
+@pytest.mark.parametrize("k", [1, 2, 3])
+def test_fixed_lag_state_gives_the_whole_solve(k):
+    rng = np.random.default_rng(k)
+    J, N = 40, 3
+    a, b, lam = rng.uniform(0.1, 2, (J, N)), rng.normal(size=(J, N)), rng.uniform(0.5, 5, N)
+    want = smooth_solve(a, b, lam, k)
+    fl = FixedLag(lam, k)
+    fl.eliminate(a[:7], b[:7])
+    fl.eliminate(a[7:25], b[7:25])           # eliminated in two steps: the same state
+    assert fl.P == 25
+    np.testing.assert_allclose(fl.solve(a[25:], b[25:]), want[25:], rtol=1e-9, atol=1e-12)
+
+
+@pytest.mark.parametrize("fps", [60, 25, 100])
+def test_long_lookahead_equals_offline(model, fps):
+    want = synthesize(model, PHONES, fps=fps).weights
+    got = streamed(model, PHONES, fps=fps, lookahead_s=2.0)
+    assert got.shape == want.shape
+    np.testing.assert_allclose(got, want, atol=1e-9)
+
+
+@pytest.mark.parametrize("lookahead, bound", [(0.3, 0.01), (0.15, 0.03)])
+def test_error_within_the_documented_bound(model, lookahead, bound):
+    want = synthesize(model, PHONES, fps=60).values
+    got = model.decode(streamed(model, PHONES, step=2, lookahead_s=lookahead))
+    span = np.maximum(np.ptp(want, axis=0), 1e-3)
+    err = np.max(np.abs(got - want) / span)
+    assert err <= bound
+    assert err > 1e-6            # a fixed lag, not the whole utterance re-solved
+
+
+def test_frames_leave_under_the_lookahead(model):
+    st = Stream(model, lookahead_s=0.15)
+    assert st.push(PHONES[:3]) is not None     # input to 0.45 s, SIL/B final: frames to 0.05 s
+    fr = st.push(PHONES[3:5])                  # input to 0.7 s; frames to (0.55 - 0.15) s
+    assert fr.start > 0 and fr.times[-1] <= 0.55 - 0.15 + 1e-9
+    assert fr.times[-1] > 0.55 - 0.15 - 1 / 60
+
+
+def test_memory_is_bounded_by_the_lookahead(model):
+    rng = np.random.default_rng(0)
+    units = ["B", "AA", "M", "IY", "S", "T", "OW", "N"]
+    st, t, sizes = Stream(model, lookahead_s=0.15), 0.0, []
+    for i in range(600):                       # about a minute of speech
+        d = float(rng.uniform(0.05, 0.15))
+        st.push([(units[i % len(units)], t, t + d)])
+        t += d
+        sizes.append((len(st.phones), st.ab.shape[0]))
+    late = np.array(sizes[100:])
+    assert late[:, 0].max() <= 12 and late[:, 1].max() <= 60
+
+
+def test_bad_stream_input(model):
+    with pytest.raises(InvalidInput, match="method"):
+        Stream(model, method="dominance")
+    with pytest.raises(InvalidInput, match="lookahead_ms"):
+        Stream(model, lookahead_s=-0.1)
+    st = Stream(model)
+    st.push(PHONES[:3])
+    with pytest.raises(InvalidInput, match="time order"):
+        st.push([("AA", 0.1, 0.2)])
+    with pytest.raises(InvalidInput, match="no data"):
+        st.push([("QQ", 0.5, 0.6)])
+    st.finish()
+    with pytest.raises(InvalidInput, match="ended"):
+        st.push(PHONES[3:4])
