@@ -34,7 +34,7 @@ import numpy as np
 
 from animeme.additive import OUTER_DEPTH
 from animeme.choice import choose, context_levels, near, silence_unit
-from animeme.errors import InvalidInput, SolverError
+from animeme.errors import InvalidInput
 from animeme.model import Model
 from animeme.params import FPS_MAX
 from animeme.segments import Segment
@@ -60,47 +60,59 @@ class FixedLag:
         self.S, self.c = np.zeros((N, k, k)), np.zeros((N, k))
         self._kb = _k_bands(4 * k + 2, k)          # column i <= k: K's bands at frame i
 
-    def _K(self, j: int) -> np.ndarray:
-        """(k+1,) ``K[j, j+m]`` for m = 0..k of an interior frame j (any utterance length)."""
-        return self._kb[:, min(j, self.k)]
+    def _upper(self, a: np.ndarray, Kb: np.ndarray) -> np.ndarray:
+        """(k+1, N, n) upper bands of ``diag(a) + lam_d K`` on frames ``P .. P+n-1`` with the
+        state's correction on the first k (``Kb[m, r] = K[P+r, P+r+m]``)."""
+        k, (n, N) = self.k, a.shape
+        ab = np.zeros((k + 1, N, n))
+        for m in range(1, k + 1):
+            ab[k - m, :, m:] = self.lam[:, None] * Kb[m, None, :n - m]
+        ab[k] = self.lam[:, None] * Kb[0][None, :] + a.T
+        ab[k] += 1e-12 * (a.max(axis=0)[:, None] + 1e-300)      # synthesis.bands' ridge
+        for r in range(min(k, n)):
+            for m in range(min(k - r, n - r)):
+                ab[k - m, :, r + m] += self.S[:, r, r + m]      # A[P+r, P+r+m]
+        return ab
 
     def eliminate(self, a: np.ndarray, b: np.ndarray) -> None:
-        """Eliminate the next ``len(a)`` frames, whose data (a, b: (n, N)) are final."""
-        k, lam = self.k, self.lam
-        for r in range(a.shape[0]):
-            Kj = self._K(self.P)
-            piv = a[r] + lam * Kj[0] + self.S[:, 0, 0]          # U[j, j]^2
-            row = lam[:, None] * Kj[None, 1:]                   # A[j, j+1..j+k] as corrected
-            row[:, :k - 1] += self.S[:, 0, 1:]
-            beta = b[r] + self.c[:, 0]
-            if np.any(piv <= 0):
-                raise SolverError("streamed banded Cholesky: a pivot is not positive")
-            S = np.zeros_like(self.S)
-            S[:, :k - 1, :k - 1] = self.S[:, 1:, 1:]
-            S -= row[:, :, None] * row[:, None, :] / piv[:, None, None]   # Schur complement
-            c = np.zeros_like(self.c)
-            c[:, :k - 1] = self.c[:, 1:]
-            c -= row * (beta / piv)[:, None]
-            self.S, self.c, self.P = S, c, self.P + 1
+        """Eliminate the next n = ``len(a)`` frames, whose data (a, b: (n, N)) are final.
+
+        Their block ``A11`` couples to the next k frames through ``A12`` (n, k); those frames
+        keep the Schur complement ``- A12^T A11^-1 A12`` as their correction and
+        ``- A12^T A11^-1 b1`` on their right-hand sides: one banded solve with k+1 right-hand
+        sides (LAPACK ``pbsv``), the same numbers as n steps of the banded Cholesky.
+        """
+        k, (n, N), P = self.k, a.shape, self.P
+        Kb = self._kb[:, np.minimum(P + np.arange(n + k), k)]      # interior rows of K
+        A12 = np.zeros((N, n, k))
+        for j in range(k):
+            for r in range(max(0, n + j - k), n):                  # K[P+r, P+n+j], 0 < n+j-r <= k
+                A12[:, r, j] = self.lam * Kb[n + j - r, r]
+                if n + j < k and r < k:
+                    A12[:, r, j] += self.S[:, r, n + j]
+        rhs = np.empty((N, n, k + 1))
+        rhs[:, :, :k] = A12
+        rhs[:, :, k] = b.T
+        rhs[:, :min(k, n), k] += self.c[:, :min(k, n)]
+        ab = self._upper(a, Kb[:, :n]).reshape(k + 1, N * n)
+        X = pbsv(ab, rhs.reshape(N * n, k + 1)).reshape(N, n, k + 1)
+        G = np.einsum("dri,drj->dij", A12, X)                     # A12^T A11^-1 [A12 | b1]
+        S, c = np.zeros_like(self.S), np.zeros_like(self.c)
+        if n < k:
+            S[:, :k - n, :k - n] = self.S[:, n:, n:]
+            c[:, :k - n] = self.c[:, n:]
+        self.S, self.c, self.P = S - G[:, :, :k], c - G[:, :, k], P + n
 
     def solve(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
         """(W, N) solution on frames ``P .. P+W-1`` of the system truncated after them, given
         their data a, b (W, N): one banded Cholesky of the short system (LAPACK ``pbsv``)."""
         W, N = a.shape
         k, P = self.k, self.P
-        H = P + W
-        kb = _k_bands(W + k, k)[:, k:] if P >= k else _k_bands(H, k)[:, P:]   # K of length H
-        ab = np.zeros((k + 1, N, W))
-        for m in range(1, k + 1):
-            ab[k - m, :, m:] = self.lam[:, None] * kb[m, None, :W - m]
-        ab[k] = self.lam[:, None] * kb[0][None, :] + a.T
-        ab[k] += 1e-12 * (a.max(axis=0)[:, None] + 1e-300)      # synthesis.bands' ridge
+        kb = _k_bands(W + k, k)[:, k:] if P >= k else _k_bands(P + W, k)[:, P:]   # K, length P+W
         rhs = np.array(b.T)
-        for r in range(min(k, W)):                              # the state's correction
-            for m in range(min(k - r, W - r)):
-                ab[k - m, :, r + m] += self.S[:, r, r + m]      # A[P+r, P+r+m]
         rhs[:, :min(k, W)] += self.c[:, :min(k, W)]
-        return pbsv(ab.reshape(k + 1, N * W), rhs.reshape(-1)).reshape(N, W).T
+        ab = self._upper(a, kb).reshape(k + 1, N * W)
+        return pbsv(ab, rhs.reshape(-1)).reshape(N, W).T
 
 
 @dataclass
@@ -123,10 +135,14 @@ class Stream:
     method : one of ``STREAM_METHODS``.
     lookahead_s : frame K is sent once the input reaches ``K / fps + lookahead_s``.
     lam : lambda override, as for ``synthesize``.
+    context_phones : how many phones must follow a frame's look-ahead before it is sent (1:
+        a phone's animeme has its right neighbour; None: all the phones its context reads,
+        ``reach``; 0: the look-ahead alone). More waits longer and errs less (docs/service.md).
     """
 
     def __init__(self, model: Model, fps: float = 60.0, method: str = "cstv",
-                 lookahead_s: float = 0.15, lam: float | None = None) -> None:
+                 lookahead_s: float = 0.15, lam: float | None = None,
+                 context_phones: int | None = 1) -> None:
         if method not in STREAM_METHODS:
             raise InvalidInput(f"`method` must be one of {', '.join(STREAM_METHODS)} for a stream; "
                                f"got {method!r}")
@@ -148,7 +164,7 @@ class Stream:
         self.solver = FixedLag(used * (TAU0_S * self.rate) ** (2 * k - 1) / model.weight_var, k)
         levels = context_levels(model, "phones") if method == "cstv" else ("phone",)
         self.reach = OUTER_DEPTH + 1 if "additive" in levels else 1
-        self.gate = 1                     # a phone is sent once its right neighbour is known
+        self.gate = self.reach if context_phones is None else int(context_phones)
         self.margin = int(np.ceil(float(p.closure_hold_s) * self.rate)) + 2   # keypose spill
         self.base = 0                     # global index of self.phones[0]
         self.phones: list[tuple[str, float, float]] = []
@@ -272,7 +288,7 @@ class Stream:
 
     def _prune(self, q_lo: int) -> None:
         """Forget phones no future frame's data can depend on (memory bounded by the lag)."""
-        keep_from = max(self.base, q_lo - 1)
+        keep_from = max(self.base, min(q_lo, self.n_phones - 1 - self.gate) - 1)
         self.phones = self.phones[keep_from - self.base:]
         self.base = keep_from
         self.subs = {g: v for g, v in self.subs.items() if g >= keep_from}

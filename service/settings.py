@@ -108,6 +108,9 @@ class Settings(BaseSettings):
     max_streams: int = Field(200, ge=1, description="Most open `/v1/stream` sockets per process.")
     max_stream_message_bytes: int = Field(256 * 1024, ge=1, description="Largest message a "
                                           "stream client may send.")
+    stream_context_phones: Annotated[int, Field(ge=0, le=8)] | Literal["all"] = Field(
+        1, description="Phones that must follow a streamed frame's look-ahead before it is "
+        "sent (`all`: every phone its context reads; docs/service.md, Streaming).")
     stream_idle_timeout_s: float = Field(30.0, gt=0, description="A stream that sends nothing "
                                          "this long is closed (1008).")
 

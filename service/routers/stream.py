@@ -67,7 +67,9 @@ class Session:
             method=msg.get("method", "cstv"), fps=fps, blinks=False, seed=msg.get("seed", 0),
             intensity=msg.get("intensity", 1.0), channels=msg.get("channels", "model")))
         self.stream = Stream(self.model, fps=fps, method=self.opts.method,
-                             lookahead_s=look / 1000.0)
+                             lookahead_s=look / 1000.0,
+                             context_phones=None if s.stream_context_phones == "all"
+                             else s.stream_context_phones)
         self.settings, self.sent_channels, self.n_frames, self.n_phones = s, False, 0, 0
 
     # ---- inputs -> segments ----------------------------------------------------------------

@@ -36,8 +36,10 @@ def test_fixed_lag_state_gives_the_whole_solve(k):
     a, b, lam = rng.uniform(0.1, 2, (J, N)), rng.normal(size=(J, N)), rng.uniform(0.5, 5, N)
     want = smooth_solve(a, b, lam, k)
     fl = FixedLag(lam, k)
-    fl.eliminate(a[:7], b[:7])
-    fl.eliminate(a[7:25], b[7:25])           # eliminated in two steps: the same state
+    fl.eliminate(a[:1], b[:1])               # fewer frames than the bandwidth at a time,
+    fl.eliminate(a[1:2], b[1:2])
+    fl.eliminate(a[2:7], b[2:7])             # then more: the same state
+    fl.eliminate(a[7:25], b[7:25])
     assert fl.P == 25
     np.testing.assert_allclose(fl.solve(a[25:], b[25:]), want[25:], rtol=1e-9, atol=1e-12)
 
@@ -95,3 +97,14 @@ def test_bad_stream_input(model):
     st.finish()
     with pytest.raises(InvalidInput, match="ended"):
         st.push(PHONES[3:4])
+
+
+def test_waiting_for_more_context_errs_less(model):
+    want = synthesize(model, PHONES, fps=60).values
+    span = np.maximum(np.ptp(want, axis=0), 1e-3)
+
+    def err(ctx):
+        got = model.decode(streamed(model, PHONES, lookahead_s=0.15, context_phones=ctx))
+        return np.max(np.abs(got - want) / span)
+
+    assert err(2) < err(1) < err(0)
