@@ -44,6 +44,7 @@ from animeme.targets import targets
 
 STREAM_METHODS = ("cstv", "citv", "flat")   # dominance blends every phone at once: not streamed
 LOOKAHEAD_MAX_S = 2.0
+ELIMINATE_EVERY = 24      # grid frames: fewer, larger eliminations; the window stays short
 
 
 class FixedLag:
@@ -331,11 +332,12 @@ class Stream:
         return y[i0] * (1 - f) + y[i1] * f
 
     def _advance(self, P: int) -> None:
-        """Eliminate the frames no unsent output frame needs and whose data are final."""
+        """Eliminate the frames no unsent output frame needs and whose data are final, once
+        there are ``ELIMINATE_EVERY`` of them (one banded solve per batch, not per chunk)."""
         first_needed = int(np.floor(self.sent / self.fps * self.rate + 1e-9))
         H = P + self.ab.shape[0]
         stop = min(first_needed, self.F, H - 2 * self.solver.k - 1)
-        if stop > P:
+        if stop - P >= ELIMINATE_EVERY:
             n = stop - P
             self.solver.eliminate(self.ab[:n, 0], self.ab[:n, 1])
             self.ab = self.ab[n:]

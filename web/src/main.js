@@ -4,6 +4,7 @@
 import { ApiError, audioOf, curvesOf, glbBytesOf, listModels, phonemesOf, setApiKey, stats, synthesize } from './api.js';
 import { CurvesPlot } from './curves.js';
 import { AvatarView, FaceView } from './face.js';
+import { setupStreaming } from './stream.js';
 
 const AVATAR_MODEL = 'grid-s1-arkit';
 const FPS = 60;
@@ -511,6 +512,7 @@ window.addEventListener('resize', () => {
   for (const p of Object.values(panels)) if (p.view) p.view.resize();
 });
 setupDrop();
+setupStreaming({ form: ui.form, status: say, showError });
 panels.a.plot.draw();
 panels.a.view = new FaceView(panels.a.gl);
 requestAnimationFrame(tick);
