@@ -162,7 +162,14 @@ class Stream:
         k = int(p.diff_order)
         used = float(model.lam[method] if lam is None else lam)
         self.lam = used
-        self.solver = FixedLag(used * (TAU0_S * self.rate) ** (2 * k - 1) / model.weight_var, k)
+        # a weights model's channels speech does not drive are held at rest (synthesis._clip):
+        # only the others are solved (the dimensions are independent blocks of the system)
+        N = model.B.shape[0]
+        still = (np.zeros(N, dtype=bool) if model.avatar is None or model.kind != "weights"
+                 else ~np.asarray(model.avatar.speech, dtype=bool))
+        self.dims = np.flatnonzero(~still)
+        lam_d = used * (TAU0_S * self.rate) ** (2 * k - 1) / model.weight_var
+        self.solver = FixedLag(np.broadcast_to(lam_d, (N,))[self.dims], k)
         levels = context_levels(model, "phones") if method == "cstv" else ("phone",)
         self.reach = OUTER_DEPTH + 1 if "additive" in levels else 1
         self.gate = self.reach if context_phones is None else int(context_phones)
@@ -173,7 +180,7 @@ class Stream:
         self.levels: dict[int, str] = {}
         self.end = 0.0                    # the tiling's end: how far the input reaches
         self.F = 0                        # first grid frame whose data are not final
-        self.ab = np.zeros((0, 2, model.B.shape[0] if model.B is not None else 0))
+        self.ab = np.zeros((0, 2, self.dims.size))
         self.sent = 0                     # output frames sent
         self.done = False
 
@@ -276,7 +283,8 @@ class Stream:
         t = np.arange(j0, H) / self.rate
         a, b = targets(self.model, local, choice, t, self.lead)
         keep = self.ab[: self.F - P]
-        self.ab = np.concatenate([keep, np.stack([a, b], axis=1)[self.F - j0:]])
+        new = np.stack([a[:, self.dims], b[:, self.dims]], axis=1)[self.F - j0:]
+        self.ab = np.concatenate([keep, new])
         nf = self._final_phones(ended)
         self.F = H if ended else max(self.F, min(self._owner_start(nf) - self.margin, H))
         self._prune(min(q_lo, self._owner(int(self.sent / self.fps * self.rate)) - 1))
@@ -311,7 +319,9 @@ class Stream:
         y = self.solver.solve(self.ab[:, 0], self.ab[:, 1])
         K = np.arange(self.sent, n_out)
         t_out = K / self.fps
-        W, _ = _clip(self.model, self._resample(y, P, t_out))
+        y_all = np.zeros((y.shape[0], self.model.B.shape[0]))
+        y_all[:, self.dims] = y
+        W, _ = _clip(self.model, self._resample(y_all, P, t_out))
         out = Frames(self.sent, t_out, W, self._phones_around(t_out))
         self.sent = n_out
         self._advance(P)

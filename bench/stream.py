@@ -149,15 +149,36 @@ async def one_stream(url: str, chunks: list[list[tuple]], la_s: float, delay: fl
     out["received"] += len(got)
 
 
-def chained(utts: list[dict], seconds: float, start: int) -> list[list[tuple]]:
-    """Utterances one after another (times shifted) until ``seconds`` of speech."""
+def chained(utts: list[dict], seconds: float, start: int, by: str) -> list[list[tuple]]:
+    """Utterances one after another (times shifted) until ``seconds`` of speech, in chunks of
+    a word (``by="word"``) or a phone."""
     out, t, i = [], 0.0, start
     while t < seconds:
         u = utts[i % len(utts)]
-        out += [[(p, s + t, e + t) for p, s, e in c] for c in word_chunks(u)]
+        chunks = word_chunks(u) if by == "word" else [[p] for p in u["phones"]]
+        out += [[(p, s + t, e + t) for p, s, e in c] for c in chunks]
         t += u["phones"][-1][2]
         i += 1
     return out
+
+
+def cpu_seconds(pid: int) -> float:
+    """User + system CPU seconds of process ``pid`` and its live descendants (Linux /proc)."""
+    tick = os.sysconf("SC_CLK_TCK")
+    stats = {}
+    for d in Path("/proc").iterdir():
+        if d.name.isdigit():
+            try:
+                f = (d / "stat").read_text().rsplit(")", 1)[1].split()
+            except OSError:
+                continue
+            stats[int(d.name)] = (int(f[1]), (int(f[11]) + int(f[12])) / tick)   # ppid, cpu
+    todo, total = [pid], 0.0
+    while todo:
+        p = todo.pop()
+        total += stats.get(p, (0, 0.0))[1]
+        todo += [c for c, (pp, _) in stats.items() if pp == p]
+    return total
 
 
 def load(args) -> None:
@@ -188,15 +209,18 @@ def load(args) -> None:
         la = args.lookahead_ms / 1000
 
         async def main() -> None:
-            await asyncio.gather(*(one_stream(ws_url, chained(utts, args.seconds, i), la,
+            await asyncio.gather(*(one_stream(ws_url, chained(utts, args.seconds, i, args.chunks), la,
                                               i / args.streams, out)
                                    for i in range(args.streams)))
 
+        cpu0 = cpu_seconds(proc.pid) if proc is not None else None
         t0 = time.perf_counter()
         asyncio.run(main())
         wall = time.perf_counter() - t0
+        cpu = cpu_seconds(proc.pid) - cpu0 if proc is not None else None
         q = lambda xs, p: 1000 * statistics.quantiles(xs, n=100)[p - 1]   # noqa: E731
-        print(f"{args.streams} streams x {args.seconds:g} s, look-ahead {args.lookahead_ms:g} ms, "
+        print(f"{args.streams} streams x {args.seconds:g} s by {args.chunks}, look-ahead "
+              f"{args.lookahead_ms:g} ms, context_phones {args.context_phones}, "
               f"{args.api_workers} API process(es), {wall:.1f} s wall")
         print(f"latency (chunk covering t -> frame t), frames in speech: median {1000 * statistics.median(out['latency']):.1f} ms, "
               f"p90 {q(out['latency'], 90):.1f}, p99 {q(out['latency'], 99):.1f}")
@@ -207,6 +231,11 @@ def load(args) -> None:
         print(f"frames: {out['received']} received of {out['expected']} expected "
               f"(dropped {out['expected'] - out['received']}), "
               f"errors {len(out['errors'])} {out['errors'][:2]}")
+        if cpu is not None:
+            speech = out["expected"] / 60
+            print(f"server CPU: {cpu:.1f} s for {speech:.0f} s of streamed speech = "
+                  f"{1000 * cpu / speech:.1f} ms per stream-second, i.e. about "
+                  f"{speech / cpu:.0f} real-time streams per core")
     finally:
         if proc is not None:
             proc.terminate()
@@ -229,6 +258,7 @@ def main() -> None:
     ld.add_argument("--seconds", type=float, default=9.0)
     ld.add_argument("--lookahead-ms", type=float, default=150)
     ld.add_argument("--api-workers", type=int, default=1)
+    ld.add_argument("--chunks", choices=("word", "phone"), default="word")
     ld.add_argument("--context-phones", default="1", help="the server's "
                     "ANIMEME_STREAM_CONTEXT_PHONES (`all`: the model's reach)")
     args = ap.parse_args()

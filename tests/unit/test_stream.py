@@ -108,3 +108,22 @@ def test_waiting_for_more_context_errs_less(model):
         return np.max(np.abs(got - want) / span)
 
     assert err(2) < err(1) < err(0)
+
+
+def test_shipped_weights_model_streams_as_offline():
+    """grid-s1-arkit holds its upper face at rest: the stream solves only the speech dims."""
+    from pathlib import Path
+
+    from model_store.format import load_model
+
+    path = Path(__file__).resolve().parents[2] / "model_store" / "models" / "grid-s1-arkit.h5"
+    m = load_model(path)
+    assert m.avatar is not None and not all(m.avatar.speech)
+    assert Stream(m).dims.size < m.B.shape[0]
+    phones = [(p, s + k * 1.5, e + k * 1.5) for k in range(3) for p, s, e in PHONES]
+    want = synthesize(m, phones, fps=60).weights
+    st = Stream(m, lookahead_s=2.0)            # frames leave (and are eliminated) mid-stream
+    out = [st.push(phones[i:i + 2]) for i in range(0, len(phones), 2)]
+    assert st.solver.P > 0 and sum(len(o.times) for o in out if o is not None) > 60
+    got = np.concatenate([o.weights for o in out + [st.finish()] if o is not None])
+    np.testing.assert_allclose(got, want, atol=1e-9)
