@@ -50,6 +50,8 @@ def run_stream(stack: Stack, inputs: list[dict], **start) -> tuple[list[dict], i
                     got.append(json.loads(ws.recv(timeout=0.3)))
                 except TimeoutError:
                     break
+        if not any(m["type"] == "frames" for m in got):   # a loaded box: wait for the first
+            got.append(json.loads(ws.recv(timeout=30)))
         before = sum(len(m["frames"]) for m in got if m["type"] == "frames")
         ws.send(json.dumps({"type": "end"}))
         for raw in ws:
