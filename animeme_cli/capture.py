@@ -43,6 +43,11 @@ def register(sub) -> None:
                         "the clips are another face")
     v.add_argument("--no-filter", action="store_true", help="no temporal filtering of the tracks")
     v.add_argument("--max-gap-s", type=float, default=0.2, help="longest tracking loss interpolated")
+    v.add_argument("--max-bad-frame-mm", type=float, default=3.0,
+                   help="a frame whose stable points sit further (RMS, head pose removed) off the "
+                        "neutral face is dropped as badly tracked and reported (default 3)")
+    v.add_argument("--same-speaker-mm", type=float, default=3.0,
+                   help="clips whose rest faces lie further apart are another speaker (default 3)")
     v.add_argument("--max-disagreement-ms", type=float, default=100.0,
                    help="skip clips whose words disagree with the given alignment by more")
     v.add_argument("--snap-to-given-words", action="store_true",
@@ -77,7 +82,8 @@ def cmd_ingest_video(args) -> int:
     opts = Options(max_gap_s=args.max_gap_s, max_disagreement_s=args.max_disagreement_ms / 1000.0,
                    filter_window=1 if args.no_filter else 5,
                    snap_to_given_words=args.snap_to_given_words, bundle=args.face_landmarker,
-                   cache=args.cache_dir)
+                   cache=args.cache_dir, max_stable_rms_mm=args.max_bad_frame_mm,
+                   same_speaker_mm=args.same_speaker_mm)
     ref, frame = frame_of(args.frame) if args.frame else (None, None)
     report = ingest_video(args.dir, args.output, jobs=args.jobs, limit=args.limit, opts=opts,
                           frame=frame, frame_of=f"the face frame of model {ref}")

@@ -27,7 +27,7 @@ from typing import Any
 from animeme.errors import InvalidInput, SilentAudio, TranscriptMismatch, UndecodableAudio
 from animeme.segments import segments_from_triples
 from animeme_formats.lexicon import pronounce
-from animeme_formats.normalize import PAUSE_LONG, PAUSE_SHORT, normalize_text
+from animeme_formats.normalize import spoken_words
 from animeme_formats.text import DEFAULT_DURATIONS, MAX_TEXT_CHARS
 
 SILENCE_DB = -45.0      # loudest 10 % of 20 ms frames below this (dBFS): silence only
@@ -105,7 +105,7 @@ def transcript_words(transcript: str) -> list[str]:
     if len(transcript) > MAX_TEXT_CHARS:
         raise InvalidInput(f"`transcript` is {len(transcript)} characters; at most "
                            f"{MAX_TEXT_CHARS} are allowed")
-    words = [t for t in normalize_text(transcript) if t not in (PAUSE_SHORT, PAUSE_LONG)]
+    words = spoken_words(transcript)
     if not words:
         raise InvalidInput("`transcript` contains no words")
     return words

@@ -179,7 +179,9 @@ def _capture(folder: Path, progress: Callable[[float, str], None], frame_ref: st
 def _video_root(folder: Path) -> Path:
     """The upload's folder that holds ``video/`` (GRID layout) or the videos themselves."""
     def holds(d: Path) -> bool:
-        return (d / "video").is_dir() or any(d.glob("*.mp4")) or any(d.glob("*.mov"))
+        from model_store.capture.discovery import VIDEO_SUFFIXES
+
+        return (d / "video").is_dir() or any(p.suffix.lower() in VIDEO_SUFFIXES for p in d.iterdir())
 
     for d in [folder, *sorted(p for p in folder.rglob("*") if p.is_dir())]:
         if holds(d):

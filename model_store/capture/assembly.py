@@ -13,7 +13,7 @@ from scipy.signal import savgol_filter
 from animeme.errors import CaptureError
 from animeme.phones import SIL
 from model_store.capture import headalign
-from model_store.capture.tracking import ClipResult, Options
+from model_store.capture.tracking import ClipResult, Options, fill_gaps
 
 # MediaPipe lip points (METHOD.md, = the points of FaceLandmarksConnections.FACE_LANDMARKS_LIPS)
 LIP_POINTS = (0, 13, 14, 17, 37, 39, 40, 61, 78, 80, 81, 82, 84, 87, 88, 91, 95, 146, 178, 181,
@@ -40,31 +40,70 @@ def make_template(results: list[ClipResult]) -> tuple[np.ndarray, float]:
     return headalign.metric_template(headalign.generalized_procrustes(rest))
 
 
-def check_plausible(X: np.ndarray, template: np.ndarray, opts: Options) -> None:
-    """Raise CaptureError if the aligned stable points of too many frames sit far from the
-    neutral face: the tracker followed a damaged picture (GRID has a few damaged originals).
-    On GRID s1 the per-frame RMS is 1.3 mm at the median clip's worst frame, 2.3 mm at the
-    99th percentile; a damaged clip sits near 5 mm throughout."""
-    idx = list(headalign.STABLE_POINTS)
-    rms = np.sqrt(((X[:, idx] - template[idx]) ** 2).sum(-1).mean(-1))
-    bad = int((rms > opts.max_stable_rms_mm).sum())
-    if bad > opts.max_bad_share * len(X):
+def pose_free_residual(X: np.ndarray, template: np.ndarray, stable=headalign.STABLE_POINTS) -> np.ndarray:
+    """(T,) RMS distance (mm) of each frame's stable points from the template's after the head's
+    pose is removed: a 3D affine map per frame (rotation, scale, translation, and the shear
+    that a head turn gives image-space landmarks, whose depth is an estimate), fitted by least
+    squares on the stable points. What is left is what the tracker got wrong.
+
+    On a GRID s1 clip turned by 27 degrees (its frames rotated and foreshortened) the similarity
+    residual rises to 3.6 mm at the turn; this one stays at 0.4-1.2 mm, as on the clip unturned.
+    """
+    idx = list(stable)
+    S = np.asarray(X, np.float64)[:, idx]                          # (T, K, 3)
+    A = np.concatenate([S, np.ones(S.shape[:2] + (1,))], axis=2)   # (T, K, 4)
+    Y = np.asarray(template, np.float64)[idx]
+    AtA = A.transpose(0, 2, 1) @ A + 1e-9 * np.eye(4)
+    coef = np.linalg.solve(AtA, A.transpose(0, 2, 1) @ Y)         # (T, 4, 3)
+    return np.sqrt(((A @ coef - Y) ** 2).sum(-1).mean(-1))
+
+
+def drop_bad_frames(X: np.ndarray, W: np.ndarray, template: np.ndarray, opts: Options,
+                    fps: float, stable=headalign.STABLE_POINTS) -> tuple[np.ndarray, np.ndarray, list[list[int]]]:
+    """Replace the implausible frames of aligned points ``X`` (T, K, 3) and weights ``W`` (T, 52)
+    by interpolation from their neighbours; return both and the dropped runs ``[[first, last]]``.
+
+    A frame is implausible when its stable points sit more than ``opts.max_stable_rms_mm`` off
+    the neutral face with the pose removed (``pose_free_residual``): the tracker followed a
+    damaged picture. Raises CaptureError when more than ``opts.max_bad_share`` of the frames
+    are, or a run of them is longer than ``opts.max_gap_s``.
+    """
+    bad = pose_free_residual(X, template, stable) > opts.max_stable_rms_mm
+    if not bad.any():
+        return X, W, []
+    T = len(X)
+    if bad.sum() > opts.max_bad_share * T:
         raise CaptureError(
             f"implausible tracking: stable points more than {opts.max_stable_rms_mm:g} mm (RMS) "
-            f"off the neutral face in {bad} of {len(X)} frames (damaged video?)")
+            f"off the neutral face with the head's pose removed in {int(bad.sum())} of {T} frames "
+            f"(at most {opts.max_bad_share:.0%}; damaged video?)")
+    max_gap = max(1, int(round(opts.max_gap_s * fps)))
+    try:
+        X, _ = fill_gaps(X, ~bad, max_gap)
+        W, _ = fill_gaps(W, ~bad, max_gap)
+    except CaptureError as exc:
+        raise CaptureError(f"implausible tracking: {str(exc).replace('tracking lost', 'bad frames')}") from None
+    return X, W, _runs(bad)
+
+
+def _runs(mask: np.ndarray) -> list[list[int]]:
+    """``[[first, last], ...]`` of the runs of True in ``mask``."""
+    edges = np.diff(np.concatenate([[0], mask.astype(np.int8), [0]]))
+    return [[int(a), int(b) - 1] for a, b in zip(np.flatnonzero(edges == 1), np.flatnonzero(edges == -1))]
 
 
 def finish_clip(res: ClipResult, template: np.ndarray, opts: Options,
                 stable=headalign.STABLE_POINTS) -> tuple[np.ndarray, np.ndarray, dict]:
     """Head-aligned, filtered points (T, 1434) in mm, clipped ARKit weights (T, 52) and the
-    stable-point jitter before filtering.
+    stable-point jitter before filtering; the frames dropped as implausible go to
+    ``res.dropped_frames``.
 
-    Raises CaptureError (``check_plausible``) for a clip tracked on a damaged picture.
+    Raises CaptureError (``drop_bad_frames``) for a clip tracked on a damaged picture.
     """
     X = headalign.align_frames(res.P, template, stable)
-    check_plausible(X, template, opts)
-    jitter = headalign.stable_jitter(X)
     W = res.blend.astype(np.float64)
+    X, W, res.dropped_frames = drop_bad_frames(X, W, template, opts, res.fps, stable)
+    jitter = headalign.stable_jitter(X)
     if opts.filter_window > 1 and len(X) >= opts.filter_window:
         X = savgol_filter(X, opts.filter_window, opts.filter_order, axis=0, mode="interp")
         W = savgol_filter(W, opts.filter_window, opts.filter_order, axis=0, mode="interp")
@@ -116,6 +155,8 @@ def ingest_report(results, good, clips, jit_raw, jit_out, mm_per_px, wall, jobs)
         "frames": int(sum(len(r.P) for r in good)),
         "phones": int(sum(len(r.phones) for r in good)),
         "interpolated_frames": int(sum(r.n_interpolated for r in good)),
+        "dropped_frames": int(sum(b - a + 1 for r in good for a, b in r.dropped_frames)),
+        "dropped_frames_by_clip": {r.id: r.dropped_frames for r in good if r.dropped_frames},
         "word_boundary_disagreement_ms": None if not len(dis) else {
             "mean": round(float(dis.mean() * 1000), 2), "median": round(float(np.median(dis) * 1000), 2),
             "p90": round(float(np.percentile(dis, 90) * 1000), 2), "n_utterances": int(len(dis))},
@@ -137,7 +178,7 @@ def ingest_report(results, good, clips, jit_raw, jit_out, mm_per_px, wall, jobs)
 def _reason_kind(reason: str | None) -> str:
     """Group skip reasons: the text before the first number or colon."""
     r = reason or "unknown"
-    for key in ("video too short", "tracking lost", "no face", "implausible tracking", "disagrees", "not in the pronouncing dictionary",
+    for key in ("another speaker", "video too short", "tracking lost", "no face", "implausible tracking", "disagrees", "not in the pronouncing dictionary",
                 "alignment", "no transcript", "cannot open", "no audio"):
         if key in r:
             return key

@@ -9,6 +9,11 @@ from pathlib import Path
 
 from animeme.errors import CaptureError
 
+# Containers PyAV (FFmpeg) decodes that cameras, TV and corpora use; matched case-insensitively.
+VIDEO_SUFFIXES = (".mp4", ".m4v", ".mov", ".qt", ".mkv", ".webm", ".avi", ".flv", ".f4v", ".mpg",
+                  ".mpeg", ".m2v", ".vob", ".ts", ".mts", ".m2ts", ".3gp", ".3g2", ".wmv", ".asf",
+                  ".ogv", ".ogg", ".mxf", ".dv", ".y4m", ".nut")
+
 
 @dataclass(frozen=True)
 class Clip:
@@ -21,8 +26,9 @@ class Clip:
 
 
 def discover_clips(root: str | os.PathLike) -> list[Clip]:
-    """Clips of ``root``: GRID layout (``manifest.csv``, ``video/``, ``align/``) or ``ID.mp4``
-    files with ``ID.txt`` transcripts (and optional ``ID.align``) side by side.
+    """Clips of ``root``: GRID layout (``manifest.csv``, ``video/``, ``align/``) or video files
+    (any of ``VIDEO_SUFFIXES``: ``ID.mp4``, ``ID.flv``, ``ID.mkv`` ...) with ``ID.txt``
+    transcripts (and optional ``ID.align``) side by side.
 
     Raises CaptureError if the directory holds no videos.
     """
@@ -33,7 +39,7 @@ def discover_clips(root: str | os.PathLike) -> list[Clip]:
     adir = root / "align" if (root / "align").is_dir() else vdir
     manifest = _read_manifest(root / "manifest.csv")
     clips = []
-    for video in sorted(vdir.glob("*.mp4")) + sorted(vdir.glob("*.mov")):
+    for video in video_files(vdir):
         cid = video.stem
         row = manifest.get(cid, {})
         txt = row.get("transcript")
@@ -43,8 +49,22 @@ def discover_clips(root: str | os.PathLike) -> list[Clip]:
         clips.append(Clip(cid, str(video), txt, str(words) if words.is_file() else None,
                           row.get("sha256") or None))
     if not clips:
-        raise CaptureError(f"{root}: no .mp4/.mov videos found (looked in {vdir})")
+        raise CaptureError(f"{root}: no videos found (looked in {vdir} for "
+                           f"{', '.join(VIDEO_SUFFIXES)})")
     return clips
+
+
+def video_files(folder: Path) -> list[Path]:
+    """The video files of ``folder`` by name; two files of one id (``a.mp4``, ``a.flv``) are
+    refused, as the corpus cannot hold both."""
+    found = sorted(p for p in folder.iterdir() if p.suffix.lower() in VIDEO_SUFFIXES and p.is_file())
+    seen: dict[str, Path] = {}
+    for p in found:
+        if p.stem in seen:
+            raise CaptureError(f"{folder}: two videos of one id {p.stem!r} ({seen[p.stem].name}, "
+                               f"{p.name}); keep one")
+        seen[p.stem] = p
+    return found
 
 
 def _read_manifest(path: Path) -> dict[str, dict]:

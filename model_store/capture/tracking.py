@@ -17,6 +17,7 @@ import numpy as np
 
 from animeme.arkit import ARKIT_NAMES
 from animeme.errors import AnimemeError, CaptureError
+from animeme_audio.normalize import spoken_words
 from model_store.capture import headalign
 from model_store.capture.discovery import Clip
 from model_store.capture.extract import extract_clip
@@ -32,6 +33,7 @@ class Options:
     filter_order: int = 2
     max_stable_rms_mm: float = 3.0   # stable points this far off the neutral face: a bad frame
     max_bad_share: float = 0.1       # more bad frames than this share: skip the clip
+    same_speaker_mm: float = 3.0     # rest faces further apart than this: another speaker
     min_video_cover: float = 0.9     # the frames must span this share of the clip's sound
     snap_to_given_words: bool = False  # phones moved onto given word boundaries (measured worse on GRID)
     bundle: str | None = None
@@ -56,6 +58,7 @@ class ClipResult:
     track_s: float = 0.0
     align_s: float = 0.0
     cached: bool = False
+    dropped_frames: list = field(default_factory=list)  # [[first, last]] replaced as implausible (stage 2)
 
 
 
@@ -200,7 +203,7 @@ def _process_clip(clip: Clip, opts: Options) -> ClipResult:
     duration = len(P) / fps
     audio = read_audio(clip.video, start_at=float(track.times[0]))
     check_video_cover(len(P), fps, len(audio) / SAMPLE_RATE, opts.min_video_cover)
-    alignment = _aligner().align(audio, clip.transcript, duration)
+    alignment = _aligner().align(audio, " ".join(spoken_words(clip.transcript)), duration)
     t2 = time.perf_counter()
     dis, phones = None, alignment.phones
     if clip.words:

@@ -31,15 +31,17 @@ from model_store.capture.assembly import (
     CLOSURE_PAIR,
     LIP_POINTS,
     SCALE_REFERENCE,
-    check_plausible,
+    drop_bad_frames,
     filter_text,
     finish_clip,
     make_template,
     mesh_faces,
+    pose_free_residual,
     ingest_report,
     rest_frames,
 )
 from model_store.capture.discovery import Clip, discover_clips
+from model_store.capture.speakers import keep_main_speaker
 from model_store.capture.extract import N_LANDMARKS, find_bundle
 from model_store.capture.tracking import (
     COMMON_RATES,
@@ -55,9 +57,9 @@ from model_store.capture.tracking import (
 )
 
 __all__ = ["CLOSURE_PAIR", "COMMON_RATES", "Clip", "ClipResult", "LIP_POINTS", "Options",
-           "SCALE_REFERENCE", "arkit_from_mediapipe", "check_plausible", "check_video_cover",
+           "SCALE_REFERENCE", "arkit_from_mediapipe", "check_video_cover", "drop_bad_frames",
            "discover_clips", "fill_gaps", "finish_clip", "ingest_video", "make_template",
-           "mesh_faces", "nominal_fps", "process_clip", "rest_frames", "run_stage1",
+           "mesh_faces", "nominal_fps", "pose_free_residual", "process_clip", "rest_frames", "run_stage1",
            "to_uniform_grid"]
 
 
@@ -87,6 +89,8 @@ def ingest_video(root: str | os.PathLike, out: str | os.PathLike, *, jobs: int =
     if not good:
         reasons = Counter(r.reason for r in results)
         raise CaptureError(f"no clip could be ingested; reasons: {dict(reasons)}")
+    speakers = keep_main_speaker(good, opts.same_speaker_mm)
+    good = [r for r in good if r.ok]
     template, mm_per_px = make_template(good)
     stable, frame_report = headalign.STABLE_POINTS, {"source": "this ingest's own template"}
     if frame is not None:
@@ -131,6 +135,7 @@ def ingest_video(root: str | os.PathLike, out: str | os.PathLike, *, jobs: int =
     np.save(Path(out) / "landmarks.neutral_template.npy", template.astype(np.float32))
     report = ingest_report(results, good, clips, jit_raw, jit_out, mm_per_px, time.perf_counter() - t0, jobs)
     report["frame"] = frame_report
+    report["speakers"] = speakers
     _write_json(Path(out) / "ingest_report.json", report)
     return report
 

@@ -28,12 +28,12 @@ from service.schemas import (
     ModelResponse,
     ModelVersionResponse,
 )
+from model_store.capture.discovery import VIDEO_SUFFIXES
 from service.uploads import ArchiveLimits, extract
 from worker.jobs import JobKind
 from worker.tasks import find_corpus_root
 
 router = APIRouter(prefix="/v1/models", tags=["models"])
-VIDEO_SUFFIXES = {".mp4", ".mpg", ".mpeg", ".mov", ".avi", ".mkv", ".webm"}
 _META_FIELDS = {"created", "kind", "channels", "n_basis", "coverage", "evaluation"}
 _ADMIN_META = {"job", "source"}  # the build job's id and the uploaded file's name
 

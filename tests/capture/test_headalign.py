@@ -79,15 +79,24 @@ def test_fill_gaps_rejects_long_losses_and_says_where():
         fill_gaps(np.zeros((20, 3)), np.zeros(20, bool), max_gap=5)
 
 
-def test_plausibility_check_rejects_clips_tracked_on_damaged_pictures():
-    from model_store.capture.video import Options, check_plausible
+def test_bad_frames_are_judged_with_the_pose_removed_dropped_and_reported():
+    from model_store.capture.video import Options, drop_bad_frames
 
     rng = np.random.default_rng(3)
     template = rng.normal(scale=40.0, size=(478, 3))
     X = np.repeat(template[None], 20, axis=0) + rng.normal(scale=0.3, size=(20, 478, 3))
-    check_plausible(X, template, Options())                 # ordinary tracking noise passes
-    X[3, list(H.STABLE_POINTS)] += 6.0                      # one bad frame: still passes
-    check_plausible(X, template, Options())
-    X[5:12, list(H.STABLE_POINTS)] += 6.0                   # 8 of 20 frames off: rejected
-    with pytest.raises(CaptureError, match="implausible tracking.*in 8 of 20 frames"):
-        check_plausible(X, template, Options())
+    W = np.zeros((20, 52))
+    shear = np.array([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.3, 0.0, 0.8]])   # a turn seen in depth
+    X[8:14] = X[8:14] @ shear.T + 5.0
+    out, _, dropped = drop_bad_frames(X, W, template, Options(), fps=25.0)
+    assert dropped == [] and out is X                       # pose and foreshortening are not damage
+    stable = list(H.STABLE_POINTS)
+    X[3, stable] += rng.normal(scale=6.0, size=(16, 3))     # one damaged frame: dropped, reported
+    out, _, dropped = drop_bad_frames(X, W, template, Options(), fps=25.0)
+    assert dropped == [[3, 3]]
+    np.testing.assert_allclose(out[3], 0.5 * (X[2] + X[4]))
+    X[5:12, stable] += rng.normal(scale=6.0, size=(7, 16, 3))   # 8 of 20 frames damaged: refused
+    with pytest.raises(CaptureError, match="implausible tracking.*pose removed in 8 of 20 frames"):
+        drop_bad_frames(X, W, template, Options(), fps=25.0)
+    with pytest.raises(CaptureError, match="implausible tracking: bad frames for 7 consecutive"):
+        drop_bad_frames(X, W, template, Options(max_bad_share=0.5), fps=25.0)
