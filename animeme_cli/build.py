@@ -49,7 +49,7 @@ def run(args) -> int:
         extra["evaluation"] = {"corpus": Path(args.heldout).name, "n_utterances": res["n_utterances"],
                                **({"frame": res["frame"]} if res.get("frame") else {}),
                                **{m: {k: v for k, v in f.items() if v is not None}
-                                  for m, f in res["methods"].items()}}
+                                  for m, f in {**res["methods"], "basis": res["references"]["basis"]}.items()}}
     if extra:
         from dataclasses import replace
         from types import MappingProxyType

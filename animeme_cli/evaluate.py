@@ -20,6 +20,9 @@ def register(sub) -> None:
     e.add_argument("--plot", default=None, help="write the Figure 1 analogue (PNG)")
     e.add_argument("--utterance", default=None, help="utterance for --plot")
     e.add_argument("--allow-train", action="store_true", help="score training utterances too")
+    e.add_argument("--allow-other-face", action="store_true",
+                   help="score a points corpus whose basis projection error says it is another "
+                        "face than the model's speaker (refused by default), with a warning")
     e.set_defaults(func=run)
 
 
@@ -37,6 +40,7 @@ def run(args) -> int:
     for m in methods:
         if m not in METHODS:
             raise InvalidInput(f"`--methods`: {m!r} is not one of {', '.join(METHODS)}")
+    projection = projection_check(model, corpus, args.allow_other_face)
     bar = tqdm(total=len(corpus.utterances), desc="evaluate", unit="utt", file=sys.stderr, leave=False)
 
     def step(n, total):
@@ -47,6 +51,8 @@ def run(args) -> int:
         result = evaluate_model(model, corpus, methods, allow_train=args.allow_train, progress=step)
     finally:
         bar.close()
+    if projection is not None:
+        result["projection"] = projection.summary()
     if args.plot:
         from animeme.evaluate import in_model_frame
         corpus = in_model_frame(model, corpus)[0]  # the plot shows what was scored
@@ -61,6 +67,20 @@ def run(args) -> int:
     else:
         print(format_table(result))
     return 0
+
+
+def projection_check(model, corpus, allow: bool):
+    """The basis projection test of a points corpus (``animeme.projection``), printed; None
+    for weights. Raises OtherFace for another face unless ``allow``, which warns instead."""
+    from animeme.evaluate import in_model_frame
+    from animeme.projection import check_projection
+
+    if model.kind != "points":
+        return None
+    p = check_projection(model, in_model_frame(model, corpus)[0], allow=allow)
+    warn = "warning: " if p.other_face or p.floor_mm is None else ""
+    print(f"animeme: {warn}{p.message()}", file=sys.stderr)
+    return p
 
 
 def format_table(result: dict) -> str:

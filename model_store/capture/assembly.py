@@ -40,22 +40,49 @@ def make_template(results: list[ClipResult]) -> tuple[np.ndarray, float]:
     return headalign.metric_template(headalign.generalized_procrustes(rest))
 
 
+def affine_pose(P: np.ndarray, template: np.ndarray, stable=headalign.STABLE_POINTS) -> np.ndarray:
+    """(T, 4, 3) per frame the 3D affine map (rows: x, y, z, 1) of the stable points of ``P``
+    (T, K, 3) onto the template's, by least squares: rotation, scale, translation, and the
+    shear that a head turn gives image-space landmarks, whose depth is an estimate."""
+    idx = list(stable)
+    A = _homogeneous(np.asarray(P, np.float64)[:, idx])            # (T, K, 4)
+    AtA = A.transpose(0, 2, 1) @ A + 1e-9 * np.eye(4)
+    return np.linalg.solve(AtA, A.transpose(0, 2, 1) @ np.asarray(template, np.float64)[idx])
+
+
+def _homogeneous(S: np.ndarray) -> np.ndarray:
+    return np.concatenate([S, np.ones(S.shape[:2] + (1,))], axis=2)
+
+
 def pose_free_residual(X: np.ndarray, template: np.ndarray, stable=headalign.STABLE_POINTS) -> np.ndarray:
     """(T,) RMS distance (mm) of each frame's stable points from the template's after the head's
-    pose is removed: a 3D affine map per frame (rotation, scale, translation, and the shear
-    that a head turn gives image-space landmarks, whose depth is an estimate), fitted by least
-    squares on the stable points. What is left is what the tracker got wrong.
+    pose is removed (``affine_pose``). What is left is what the tracker got wrong.
 
     On a GRID s1 clip turned by 27 degrees (its frames rotated and foreshortened) the similarity
     residual rises to 3.6 mm at the turn; this one stays at 0.4-1.2 mm, as on the clip unturned.
     """
     idx = list(stable)
-    S = np.asarray(X, np.float64)[:, idx]                          # (T, K, 3)
-    A = np.concatenate([S, np.ones(S.shape[:2] + (1,))], axis=2)   # (T, K, 4)
-    Y = np.asarray(template, np.float64)[idx]
-    AtA = A.transpose(0, 2, 1) @ A + 1e-9 * np.eye(4)
-    coef = np.linalg.solve(AtA, A.transpose(0, 2, 1) @ Y)         # (T, 4, 3)
-    return np.sqrt(((A @ coef - Y) ** 2).sum(-1).mean(-1))
+    S = _homogeneous(np.asarray(X, np.float64)[:, idx])
+    fit = S @ affine_pose(X, template, stable)
+    return np.sqrt(((fit - np.asarray(template, np.float64)[idx]) ** 2).sum(-1).mean(-1))
+
+
+def align_turns(P: np.ndarray, X: np.ndarray, template: np.ndarray, turn_mm: float,
+                stable=headalign.STABLE_POINTS) -> tuple[np.ndarray, int]:
+    """Frames of the similarity-aligned ``X`` whose stable points sit more than ``turn_mm`` off
+    the template re-aligned by ``affine_pose`` from the raw ``P``; returns X and their number.
+
+    A head turn seen by one camera foreshortens the face: the similarity fit leaves it in the
+    shape (a GRID s1 clip turned by 27 degrees: basis-projection LVE 5.0 mm), the affine fit
+    takes it out (0.75 mm). On untouched clips the similarity fit is the better (0.32 against
+    0.38 mm), so it stays for the frames without a turn (on GRID s1 nearly all)."""
+    idx = list(stable)
+    rms = np.sqrt(((X[:, idx] - np.asarray(template)[idx]) ** 2).sum(-1).mean(-1))
+    turn = np.flatnonzero(rms > turn_mm)
+    if turn.size:
+        Pt = np.asarray(P[turn], np.float64)
+        X[turn] = _homogeneous(Pt) @ affine_pose(Pt, template, stable)
+    return X, int(turn.size)
 
 
 def drop_bad_frames(X: np.ndarray, W: np.ndarray, template: np.ndarray, opts: Options,
@@ -101,6 +128,7 @@ def finish_clip(res: ClipResult, template: np.ndarray, opts: Options,
     Raises CaptureError (``drop_bad_frames``) for a clip tracked on a damaged picture.
     """
     X = headalign.align_frames(res.P, template, stable)
+    X, res.turn_frames = align_turns(res.P, X, template, opts.turn_mm, stable)
     W = res.blend.astype(np.float64)
     X, W, res.dropped_frames = drop_bad_frames(X, W, template, opts, res.fps, stable)
     jitter = headalign.stable_jitter(X)
@@ -155,6 +183,7 @@ def ingest_report(results, good, clips, jit_raw, jit_out, mm_per_px, wall, jobs)
         "frames": int(sum(len(r.P) for r in good)),
         "phones": int(sum(len(r.phones) for r in good)),
         "interpolated_frames": int(sum(r.n_interpolated for r in good)),
+        "turn_frames": int(sum(r.turn_frames for r in good)),
         "dropped_frames": int(sum(b - a + 1 for r in good for a, b in r.dropped_frames)),
         "dropped_frames_by_clip": {r.id: r.dropped_frames for r in good if r.dropped_frames},
         "word_boundary_disagreement_ms": None if not len(dis) else {

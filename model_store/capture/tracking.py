@@ -33,6 +33,7 @@ class Options:
     filter_order: int = 2
     max_stable_rms_mm: float = 3.0   # stable points this far off the neutral face: a bad frame
     max_bad_share: float = 0.1       # more bad frames than this share: skip the clip
+    turn_mm: float = 1.5             # stable points this far off after the similarity fit: a turn
     same_speaker_mm: float = 3.0     # rest faces further apart than this: another speaker
     min_video_cover: float = 0.9     # the frames must span this share of the clip's sound
     snap_to_given_words: bool = False  # phones moved onto given word boundaries (measured worse on GRID)
@@ -58,6 +59,7 @@ class ClipResult:
     track_s: float = 0.0
     align_s: float = 0.0
     cached: bool = False
+    turn_frames: int = 0                 # frames aligned with a head turn's foreshortening removed
     dropped_frames: list = field(default_factory=list)  # [[first, last]] replaced as implausible (stage 2)
 
 
