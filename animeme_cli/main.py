@@ -1,7 +1,7 @@
 """The ``animeme`` command line: the top floor, which may import every package.
 
 One module per command (``build``, ``synthesize``, ``evaluate``, ``info``, ``report`` with
-``report-contexts``, ``synthetic``), plus ``capture`` (ingest-video, ingest-arkit,
+``report-contexts``, ``synthetic``, ``script``, ``coverage``), plus ``capture`` (ingest-video, ingest-arkit,
 split-corpus) and ``service`` (serve, worker, models); each has ``register(subparsers)``.
 Every module imports only the standard library and small pieces of the core at import: the
 commands load what they use, so ``animeme --help`` is quick and ``animeme synthesize`` loads
@@ -17,9 +17,10 @@ import sys
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 from animeme.errors import AnimemeError  # noqa: E402
-from animeme_cli import build, capture, evaluate, info, report, service, synthesize, synthetic  # noqa: E402
+from animeme_cli import (build, capture, coverage, evaluate, info, report, script, service,  # noqa: E402
+                         synthesize, synthetic)
 
-COMMANDS = (build, synthesize, evaluate, info, report, synthetic, capture, service)
+COMMANDS = (build, synthesize, evaluate, info, report, synthetic, capture, script, coverage, service)
 
 
 def build_parser() -> argparse.ArgumentParser:
