@@ -68,21 +68,29 @@ def pose_free_residual(X: np.ndarray, template: np.ndarray, stable=headalign.STA
 
 
 def align_turns(P: np.ndarray, X: np.ndarray, template: np.ndarray, turn_mm: float,
-                stable=headalign.STABLE_POINTS) -> tuple[np.ndarray, int]:
-    """Frames of the similarity-aligned ``X`` whose stable points sit more than ``turn_mm`` off
-    the template re-aligned by ``affine_pose`` from the raw ``P``; returns X and their number.
+                stable=headalign.STABLE_POINTS, gain: float = 2.0) -> tuple[np.ndarray, int]:
+    """Frames of the similarity-aligned ``X`` that show a head turn re-aligned by
+    ``affine_pose`` from the raw ``P``; returns X and their number. A frame shows a turn when
+    its stable points sit more than ``turn_mm`` off the template after the similarity fit and
+    the affine fit leaves less than 1/``gain`` of that.
 
     A head turn seen by one camera foreshortens the face: the similarity fit leaves it in the
     shape (a GRID s1 clip turned by 27 degrees: basis-projection LVE 5.0 mm), the affine fit
-    takes it out (0.75 mm). On untouched clips the similarity fit is the better (0.32 against
-    0.38 mm), so it stays for the frames without a turn (on GRID s1 nearly all)."""
+    takes it out (0.75 mm). Elsewhere the similarity fit is the better (untouched GRID clips
+    0.32 against 0.38 mm with the affine everywhere), so it stays where the affine fit does
+    not explain much more."""
     idx = list(stable)
-    rms = np.sqrt(((X[:, idx] - np.asarray(template)[idx]) ** 2).sum(-1).mean(-1))
-    turn = np.flatnonzero(rms > turn_mm)
-    if turn.size:
-        Pt = np.asarray(P[turn], np.float64)
-        X[turn] = _homogeneous(Pt) @ affine_pose(Pt, template, stable)
-    return X, int(turn.size)
+    tmpl = np.asarray(template, np.float64)
+    rms = np.sqrt(((X[:, idx] - tmpl[idx]) ** 2).sum(-1).mean(-1))
+    cand = np.flatnonzero(rms > turn_mm)
+    if not cand.size:
+        return X, 0
+    Pc = np.asarray(P[cand], np.float64)
+    fit = _homogeneous(Pc) @ affine_pose(Pc, template, stable)
+    aff = np.sqrt(((fit[:, idx] - tmpl[idx]) ** 2).sum(-1).mean(-1))
+    turn = aff * gain < rms[cand]
+    X[cand[turn]] = fit[turn]
+    return X, int(turn.sum())
 
 
 def drop_bad_frames(X: np.ndarray, W: np.ndarray, template: np.ndarray, opts: Options,
