@@ -43,6 +43,20 @@ class FrameMismatch(InvalidInput):
         return {"residual_mm": residual, "limit_mm": self.limit_mm}
 
 
+class OtherFace(InvalidInput):
+    """A points corpus does not fit a model's basis (``animeme.projection``): another speaker.
+
+    The message and ``details()`` give the projection error, the model's floor and the limit."""
+
+    def __init__(self, message: str, error_mm: float, floor_mm: float, limit_mm: float) -> None:
+        super().__init__(message)
+        self.error_mm, self.floor_mm, self.limit_mm = error_mm, floor_mm, limit_mm
+
+    def details(self) -> dict:
+        return {"projection_error_mm": self.error_mm, "floor_mm": self.floor_mm,
+                "limit_mm": self.limit_mm}
+
+
 class ModelNotFound(AnimemeError, LookupError):
     """No model of that name, version or path; the message lists the available ones."""
 

@@ -25,26 +25,13 @@ import numpy as np
 
 from animeme.basis import fit_weights
 from animeme.corpus import Corpus
-from animeme.errors import InvalidInput
+from animeme.errors import InvalidInput, OtherFace
 from animeme.model import Model
 
 # Measured (docs/capture.md): GRID s1's own held-out clips captured a second time 0.29-0.38 mm
 # per clip and 0.75 mm for clips with a 27-degree head turn, against a floor of 0.33 mm; other
 # faces 1.70 mm (ten GRID speakers) and 4.10 mm (CREMA-D actor 1001, 3.0-6.9 per clip).
 FACTOR = 3.0
-
-
-class OtherFace(InvalidInput):
-    """A points corpus does not fit the model's basis: another speaker. The message and
-    ``details()`` give the corpus's projection error, the model's floor and the limit."""
-
-    def __init__(self, message: str, error_mm: float, floor_mm: float, limit_mm: float) -> None:
-        super().__init__(message)
-        self.error_mm, self.floor_mm, self.limit_mm = error_mm, floor_mm, limit_mm
-
-    def details(self) -> dict:
-        return {"projection_error_mm": self.error_mm, "floor_mm": self.floor_mm,
-                "limit_mm": self.limit_mm}
 
 
 @dataclass(frozen=True)
