@@ -25,6 +25,7 @@ import time
 import numpy as np
 
 from animeme.errors import AnimemeError, InvalidInput
+from animeme_formats.espeak_voice import steady_data_root, steady_voice
 from animeme_formats.espeak_phones import (
     ESPEAK_TO_ARPABET,
     INITIAL_CLOSURE_S,
@@ -170,13 +171,28 @@ class _Espeak:
         lib.espeak_SetParameter.argtypes = [ctypes.c_int, ctypes.c_int, ctypes.c_int]
         lib.espeak_Synth.argtypes = [ctypes.c_char_p, ctypes.c_size_t, ctypes.c_uint, ctypes.c_int,
                                      ctypes.c_uint, ctypes.c_uint, ctypes.c_void_p, ctypes.c_void_p]
-        rate = lib.espeak_Initialize(_AUDIO_OUTPUT_SYNCHRONOUS, 0, None,
+        rate = lib.espeak_Initialize(_AUDIO_OUTPUT_SYNCHRONOUS, 0, self._data_root(lib),
                                      _INITIALIZE_PHONEME_EVENTS | _INITIALIZE_DONT_EXIT)
         if rate <= 0:
             raise EspeakUnavailable("espeak_Initialize failed (is espeak-ng-data installed?)")
         lib.espeak_SetSynthCallback(self._callback)
         self.lib, self.sample_rate = lib, rate
         return lib
+
+    @staticmethod
+    def _data_root(lib: ctypes.CDLL) -> bytes | None:
+        """The data directory with the steady voice variant (``espeak_voice``), built next
+        to the library's default one; None (the default, flutter and all) if it cannot be."""
+        lib.espeak_ng_InitializePath.argtypes = [ctypes.c_char_p]
+        lib.espeak_Info.argtypes = [ctypes.POINTER(ctypes.c_char_p)]
+        lib.espeak_Info.restype = ctypes.c_char_p
+        lib.espeak_ng_InitializePath(None)
+        path = ctypes.c_char_p()
+        lib.espeak_Info(ctypes.byref(path))
+        try:
+            return steady_data_root(path.value.decode()).encode() if path.value else None
+        except OSError:
+            return None
 
     def _on_synth(self, wav, n: int, events) -> int:
         if wav and n > 0:
@@ -196,7 +212,7 @@ class _Espeak:
               priority: float | None = None) -> EspeakOutput:
         with self.lock.hold(priority):
             lib = self.load()
-            if lib.espeak_SetVoiceByName(voice.encode()) != 0:
+            if lib.espeak_SetVoiceByName(steady_voice(voice).encode()) != 0:
                 raise InvalidInput(f"`voice` {voice!r} is not an espeak-ng voice (e.g. en-us, en-gb)")
             # the library keeps parameters between calls: set the rate every time
             lib.espeak_SetParameter(_PARAM_RATE, int(rate_wpm), 0)

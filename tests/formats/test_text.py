@@ -314,3 +314,35 @@ def test_chunked_speech_keeps_word_positions():
     assert words.count("wizards") == 8 and len(r.words) >= 170
     assert all(a[2] <= b[1] + 1e-6 for a, b in zip(r.words, r.words[1:]))  # in time order
     _assert_tiles(r.segments)
+
+
+@needs_espeak
+def test_identical_requests_give_identical_timings():
+    # eSpeak NG's pitch flutter carried its phase from one synthesis to the next and moved
+    # phone starts by 5-15 ms; the steady variant makes the same text give the same events
+    texts = ["Don't be afraid of the boat, my friend.", "Place blue at B nine now.",
+             "Don't be afraid of the boat, my friend."]
+    first = [text_to_segments(t) for t in texts]
+    again = [text_to_segments(t) for t in texts]
+    for a, b in zip(first + first[:1], again + first[2:]):
+        assert [(s.phoneme, s.start, s.end) for s in a.segments] == \
+               [(s.phoneme, s.start, s.end) for s in b.segments]
+        assert len(a.wav_bytes) == len(b.wav_bytes)      # (fricative noise is random)
+
+
+def test_steady_data_root_adds_one_variant_to_the_system_data(tmp_path):
+    from animeme_formats.espeak_voice import STEADY_VARIANT, steady_data_root, steady_voice
+
+    system = tmp_path / "sys" / "espeak-ng-data"
+    (system / "voices" / "!v").mkdir(parents=True)
+    (system / "voices" / "!v" / "Andy").write_text("flutter 0\n")
+    (system / "lang").mkdir()
+    (system / "phontab").write_bytes(b"x")
+    root = steady_data_root(str(system), where=tmp_path / "cache")
+    data = tmp_path / "cache" / root.rsplit("/", 1)[-1] / "espeak-ng-data"
+    assert (data / "phontab").resolve() == (system / "phontab").resolve()
+    assert (data / "voices" / "!v" / "Andy").is_symlink()
+    assert "flutter 0" in (data / "voices" / "!v" / STEADY_VARIANT).read_text()
+    assert not list(system.rglob(STEADY_VARIANT))                # the system data is untouched
+    assert steady_data_root(str(system), where=tmp_path / "cache") == root
+    assert steady_voice("en-us") == f"en-us+{STEADY_VARIANT}" and steady_voice("en+Andy") == "en+Andy"
