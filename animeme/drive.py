@@ -3,8 +3,12 @@ and ``channels`` (docs/formats.md).
 
 Weights models (``animeme.avatar`` holds what the build learned):
 
-- every channel is ``clip(intensity * (score - rest), 0, 1)``, rest the speaker's mean score
-  in the capture's silences (``Model.neutral``): silence is the avatar's neutral;
+- every channel is ``clip(intensity * gain * (score - rest), 0, 1)``, rest the speaker's mean
+  score in the capture's silences (``Model.neutral``): silence is the avatar's neutral; gain
+  puts a MediaPipe capture's scores on ARKit's scale (``animeme.arkit.arkit_gains``: 1.9 on
+  jawOpen, 16 on mouthFunnel, ...; 1 for an ARKit capture);
+- the lips seal on P, B and M: mouthClose is raised to jawOpen over each bilabial's closure,
+  timed from its phone (``animeme.arkit.seal_lips``);
 - channels speech does not drive (``speech_mask``: the upper face, channels the phones do not
   explain on held-out data) are 0, plus, on ``eyeBlinkLeft``/``eyeBlinkRight``, the seeded
   blink layer (``animeme.avatar.blink_times``): full blinks at the speaker's rate;
@@ -35,6 +39,7 @@ from dataclasses import replace
 
 import numpy as np
 
+from animeme.arkit import arkit_gains, seal_curve, seal_lips
 from animeme.avatar import BLINK_CHANNELS, blink_curve, blink_times, speech_mask
 from animeme.errors import InvalidInput
 from animeme.model import Model
@@ -99,7 +104,9 @@ def drive(syn: Synthesis, blinks: bool | None = None, seed: int = 0, intensity: 
     rel[:, ~speech] = 0.0
     cols, names = [], []
     if channels in ("model", "both"):
-        out = np.clip(k * rel, 0.0, 1.0)
+        out = np.clip(k * rel * np.asarray(arkit_gains(model.channels, model.meta.get("source"))),
+                      0.0, 1.0)
+        seal_lips(out, model.channels, seal_curve(syn.times, syn.segments, syn.fps))
         if on:
             placed = blink_times(model.avatar.blinks, syn.duration, syn.segments, int(seed))
             extras["blinks"] = [{"time": round(c, 4), "width": round(w, 4)} for c, w in placed]
