@@ -24,8 +24,10 @@ neutral-relative speech channels by the poses over the simplex, non-zero only on
 spans them; a viseme two phones away would fit tracker noise), with a small pull
 (``VISEME_PRIOR``) toward the frame's own class (poses of some classes are alike, e.g. DD
 and nn; the pull decides between them). ``simplex_qp`` solves the <= 4-variable problems
-exactly, all frames at once. So the visemes move as the solved trajectory does, coarticulation
-included. ``intensity`` scales the 14 speaking visemes (each clipped to 1) and ``viseme_sil``
+exactly, all frames at once; those fits start the solve over time
+(``animeme.viseme_track``): the same objective plus the method's smoothness penalty on every
+viseme's track, on the simplex, with viseme_PP / viseme_FF held >= 0.5 mid-phone on every
+P/B/M and F/V. So the visemes move as the solved trajectory does, no faster than speech. ``intensity`` scales the 14 speaking visemes (each clipped to 1) and ``viseme_sil``
 takes what is left of 1 (0 if nothing is).
 
 Points models: ``intensity`` scales the displacement from the neutral face (the basis
@@ -44,12 +46,15 @@ from animeme.avatar import BLINK_CHANNELS, blink_curve, blink_times, speech_mask
 from animeme.errors import InvalidInput
 from animeme.model import Model
 from animeme.synthesis import Synthesis
+from animeme.viseme_track import PP_FLOOR, track
 from animeme.visemes import OCULUS, OCULUS_VISEMES, SCHEMES, substitute
 
 CHANNEL_SETS = ("model", "visemes", "both")
 SEED_MAX = 2**31 - 1
 INTENSITY_MAX = 2.0
 VISEME_PRIOR = 0.05      # pull toward the frame's own class, x the mean squared pose size
+VISEME_LAM = 30.0        # smoothness of the viseme tracks at 60 fps, x the mean squared pose size
+FLOORED = ("viseme_PP", "viseme_FF")   # lip contacts: held >= PP_FLOOR mid-phone
 
 
 def check_options(model: Model, blinks: bool | None, seed: int, intensity: float,
@@ -117,7 +122,7 @@ def drive(syn: Synthesis, blinks: bool | None = None, seed: int = 0, intensity: 
         cols.append(out)
         names += list(model.channels)
     if channels in ("visemes", "both"):
-        V = viseme_weights(model, rel[:, speech], syn.segments, syn.times, syn.inventory)
+        V = viseme_weights(model, rel[:, speech], syn.segments, syn.times, syn.inventory, syn.fps)
         V[:, 1:] = np.clip(k * V[:, 1:], 0.0, 1.0)
         V[:, 0] = np.clip(1.0 - V[:, 1:].sum(axis=1), 0.0, 1.0)
         cols.append(V)
@@ -169,23 +174,47 @@ def _classes(segments, inventory: str = "phones") -> np.ndarray:
 
 
 def viseme_weights(model: Model, Y: np.ndarray, segments, times: np.ndarray,
-                   inventory: str = "phones") -> np.ndarray:
+                   inventory: str = "phones", fps: float = 60.0) -> np.ndarray:
     """(T, 15) Oculus viseme weights (>= 0, each row summing to 1) of the neutral-relative
-    speech channels ``Y`` (T, S).
+    speech channels ``Y`` (T, S), solved over time (``animeme.viseme_track.track``).
 
-    Per frame, ``min ||w P - y||^2 + beta ||w - e_c||^2`` over the simplex, with w non-zero
-    only on ``viseme_sil`` and the classes of the frame's phone (c) and of its two
-    neighbours: the visemes blend as the solved trajectory moves between them.
+    Per frame, ``||w P - y||^2 + beta ||w - e_c||^2`` with w non-zero only on ``viseme_sil``
+    and the classes of the frame's phone (c) and of its two neighbours, plus ``lam`` times the
+    k-th differences of every viseme's track (``VISEME_LAM`` at 60 fps, scaled so the same
+    motion costs the same at any fps), and the lip contacts (``FLOORED``: viseme_PP, viseme_FF)
+    at least 0.5 at the middle frame of every P/B/M and F/V. The per-frame fits (``simplex_qp``) start the solve.
     """
     P = viseme_poses(model, speech_mask(model))
     n_vis = P.shape[0]
-    beta = VISEME_PRIOR * (float(np.mean((P[1:] ** 2).sum(axis=1))) or 1.0)
-    H = P @ P.T + beta * np.eye(n_vis)                  # 1/2 w H w - g w, the same objective
+    size = float(np.mean((P[1:] ** 2).sum(axis=1))) or 1.0
+    beta = VISEME_PRIOR * size
     cls = _classes(segments, inventory)
     ends = np.array([float(s["end"]) for s in segments])
     own = np.minimum(np.searchsorted(ends, times, side="right"), len(segments) - 1)
+    V, U = _support(cls, own)
+    rows = np.arange(len(times))[:, None]
     G = Y @ P.T
     G[np.arange(len(times)), cls[own]] += beta
+    H = P @ P.T + beta * np.eye(n_vis)                  # 1/2 w H w - g w, the same objective
+    Wv = simplex_qp(H[V[:, :, None], V[:, None, :]], G[rows, V], U)
+    W0 = np.zeros((len(times), n_vis))
+    np.add.at(W0, (np.broadcast_to(rows, V.shape), V), np.where(U, Wv, 0.0))
+    hi = np.zeros_like(W0)
+    np.maximum.at(hi, (np.broadcast_to(rows, V.shape), V), U.astype(float))
+    lo = np.zeros_like(W0)
+    for i in np.flatnonzero(np.isin(cls, [OCULUS_VISEMES.index(v) for v in FLOORED])):
+        mid = 0.5 * (float(segments[i]["start"]) + float(segments[i]["end"]))
+        t = int(np.argmin(np.abs(times - mid)))
+        if hi[t, cls[i]] > 0:
+            lo[t, cls[i]] = PP_FLOOR
+    k = int(model.params.diff_order)
+    lam = VISEME_LAM * size * (fps / 60.0) ** (2 * k)
+    return track(P, Y, cls[own], lo, hi, beta, lam, k, start=W0)
+
+
+def _support(cls: np.ndarray, own: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(T, 4) viseme indices a frame may use (sil, then the distinct classes of its phone and
+    its neighbours) and (T, 4) whether each slot is used."""
     L = len(cls)
     nb = np.stack([cls[np.maximum(np.arange(L) - 1, 0)], cls, cls[np.minimum(np.arange(L) + 1, L - 1)]],
                   axis=1)
@@ -195,12 +224,7 @@ def viseme_weights(model: Model, Y: np.ndarray, segments, times: np.ndarray,
         rest = sorted(set(nb[i].tolist()) - {0})
         slots[i, 1:1 + len(rest)] = rest
         used[i, 1 + len(rest):] = False
-    V, U = slots[own], used[own]                        # (T, 4) per frame
-    rows = np.arange(len(times))[:, None]
-    Wv = simplex_qp(H[V[:, :, None], V[:, None, :]], G[rows, V], U)
-    W = np.zeros((len(times), n_vis))
-    np.add.at(W, (np.broadcast_to(rows, V.shape), V), np.where(U, Wv, 0.0))
-    return W
+    return slots[own], used[own]
 
 
 def simplex_qp(H: np.ndarray, G: np.ndarray, used: np.ndarray | None = None) -> np.ndarray:
