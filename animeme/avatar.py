@@ -34,7 +34,15 @@ BLINK_HEIGHT = 0.25        # a captured blink rises this much above its utteranc
 RATE_WINDOW_S = 30.0       # the rate range: 10th-90th percentile over windows this long
 SNAP_S = 0.6               # a blink moves into a pause this close (s)
 MIN_GAP_S = 0.25           # between two blinks' peaks (s)
-DURATION_S = (0.08, 0.5)   # blink half-height width bounds (s)
+DURATION_S = (0.05, 0.5)   # blink half-height width bounds (s)
+# Blinks that look natural on an avatar (the default): about 17 a minute, as in conversation
+# (15-20), each closing and reopening in ~130 ms (a half-height width of 65 ms). A tracked
+# speaker's own (GRID s1: 41 a minute, widths near 0.2 s, what a 25 fps tracker smears) is
+# the option ``blink_rate="speaker"``.
+NATURAL_RATE_PER_MIN = 17.0
+NATURAL_WIDTH_S = 0.065
+NATURAL_WIDTH_LOG_SD = 0.15
+BLINK_RATE_MAX = 60.0      # per minute
 
 
 def is_upper_face(name: str) -> bool:
@@ -194,6 +202,18 @@ def _rate_range(counts: np.ndarray, secs: np.ndarray, rate: float, total: float)
 
 
 # ------------------------------------------------------------------------------ placing
+
+
+def natural_blinks(rate_per_min: float = NATURAL_RATE_PER_MIN,
+                   speaker: "BlinkStats | None" = None) -> "BlinkStats":
+    """Blink statistics for an avatar: ``rate_per_min`` blinks a minute (its 10th-90th
+    window range +-30 %), natural widths, the speaker's share of blinks in pauses (0.5
+    without one)."""
+    r = rate_per_min / 60.0
+    return BlinkStats(rate_hz=r, rate_lo=0.7 * r, rate_hi=1.3 * r, dur_median_s=NATURAL_WIDTH_S,
+                      dur_log_sd=NATURAL_WIDTH_LOG_SD,
+                      pause_share=speaker.pause_share if speaker is not None else 0.5,
+                      n_blinks=0, seconds=0.0)
 
 
 def _pauses(segments: Sequence[dict], duration: float) -> np.ndarray:

@@ -11,7 +11,8 @@ Weights models (``animeme.avatar`` holds what the build learned):
   timed from its phone (``animeme.arkit.seal_lips``);
 - channels speech does not drive (``speech_mask``: the upper face, channels the phones do not
   explain on held-out data) are 0, plus, on ``eyeBlinkLeft``/``eyeBlinkRight``, the seeded
-  blink layer (``animeme.avatar.blink_times``): full blinks at the speaker's rate;
+  blink layer (``animeme.avatar.blink_times``): full blinks, by default at a natural rate
+  (``blink_rate``, 17 a minute, ~130 ms each), or at the speaker's own (``"speaker"``);
 - ``channels``: ``"model"`` the model's channels; ``"visemes"`` the 15 Oculus/Meta visemes
   (``animeme.visemes.OCULUS_VISEMES``); ``"both"`` the model's followed by the visemes.
 
@@ -42,7 +43,8 @@ from dataclasses import replace
 import numpy as np
 
 from animeme.arkit import arkit_gains, seal_curve, seal_lips
-from animeme.avatar import BLINK_CHANNELS, blink_curve, blink_times, speech_mask
+from animeme.avatar import (BLINK_CHANNELS, BLINK_RATE_MAX, NATURAL_RATE_PER_MIN, blink_curve,
+                            blink_times, natural_blinks, speech_mask)
 from animeme.errors import InvalidInput
 from animeme.model import Model
 from animeme.synthesis import Synthesis
@@ -57,9 +59,20 @@ VISEME_LAM = 30.0        # smoothness of the viseme tracks at 60 fps, x the mean
 FLOORED = ("viseme_PP", "viseme_FF")   # lip contacts: held >= PP_FLOOR mid-phone
 
 
+def check_blink_rate(blink_rate: float | str) -> None:
+    """``blink_rate``: blinks a minute in 0..BLINK_RATE_MAX, or ``"speaker"``."""
+    if blink_rate == "speaker":
+        return
+    if (isinstance(blink_rate, bool) or not isinstance(blink_rate, (int, float, np.floating))
+            or not np.isfinite(blink_rate) or not 0 <= blink_rate <= BLINK_RATE_MAX):
+        raise InvalidInput(f"`blink_rate` must be blinks per minute in [0, {BLINK_RATE_MAX:g}] or "
+                           f"\"speaker\" (the capture speaker's own), got {blink_rate!r}")
+
+
 def check_options(model: Model, blinks: bool | None, seed: int, intensity: float,
-                  channels: str) -> bool:
+                  channels: str, blink_rate: float | str = NATURAL_RATE_PER_MIN) -> bool:
     """Validate the drive options once; return whether blinks are on."""
+    check_blink_rate(blink_rate)
     if blinks is not None and not isinstance(blinks, bool):
         raise InvalidInput(f"`blinks` must be true, false or null, got {blinks!r}")
     if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or not 0 <= seed <= SEED_MAX:
@@ -86,7 +99,7 @@ def check_options(model: Model, blinks: bool | None, seed: int, intensity: float
 
 
 def drive(syn: Synthesis, blinks: bool | None = None, seed: int = 0, intensity: float = 1.0,
-          channels: str = "model") -> Synthesis:
+          channels: str = "model", blink_rate: float | str = NATURAL_RATE_PER_MIN) -> Synthesis:
     """The synthesis as the avatar's curves (a new ``Synthesis``; ``values`` and ``channels``
     are the output's, ``extras`` records the options and the blinks placed).
 
@@ -97,11 +110,14 @@ def drive(syn: Synthesis, blinks: bool | None = None, seed: int = 0, intensity: 
     seed : 0..2**31-1; the same request and seed give the same blinks.
     intensity : 0..2, scales the speech channels' displacement from neutral.
     channels : "model", "visemes" or "both".
+    blink_rate : blinks a minute (natural widths), or "speaker": the capture speaker's own
+        rate and widths (``Model.avatar.blinks``).
     """
     model = syn.model
-    on = check_options(model, blinks, seed, intensity, channels)
+    on = check_options(model, blinks, seed, intensity, channels, blink_rate)
     k = float(intensity)
-    extras = {"intensity": k, "seed": int(seed), "channel_set": channels, "blinks": []}
+    extras = {"intensity": k, "seed": int(seed), "channel_set": channels, "blinks": [],
+              "blink_rate": blink_rate}
     if model.kind != "weights":
         return replace(syn, weights=_scale_points(model, syn.weights, k), extras=extras)
     rel = np.clip(np.asarray(syn.values, dtype=np.float64) - model.neutral, 0.0, 1.0)
@@ -113,7 +129,9 @@ def drive(syn: Synthesis, blinks: bool | None = None, seed: int = 0, intensity: 
                       0.0, 1.0)
         seal_lips(out, model.channels, seal_curve(syn.times, syn.segments, syn.fps))
         if on:
-            placed = blink_times(model.avatar.blinks, syn.duration, syn.segments, int(seed))
+            stats = (model.avatar.blinks if blink_rate == "speaker"
+                     else natural_blinks(float(blink_rate), model.avatar.blinks))
+            placed = blink_times(stats, syn.duration, syn.segments, int(seed))
             extras["blinks"] = [{"time": round(c, 4), "width": round(w, 4)} for c, w in placed]
             lid = blink_curve(syn.times, placed, syn.fps)
             for j, c in enumerate(model.channels):

@@ -42,6 +42,9 @@ def register(sub) -> None:
                    help="the speaker's blinks on eyeBlinkLeft/Right (default: on for weights "
                    "models with blink statistics)")
     s.add_argument("--seed", type=int, default=0, help="blink seed (0..2**31-1)")
+    s.add_argument("--blink-rate", default="17", metavar="PER_MIN|speaker",
+                   help="blinks per minute (default 17, natural closures) or 'speaker' (the "
+                   "capture speaker's own rate and durations)")
     s.add_argument("--intensity", type=float, default=1.0,
                    help="scale the speech channels' displacement from neutral (0..2)")
     s.add_argument("--channels", choices=("model", "visemes", "both"), default="model",
@@ -90,6 +93,7 @@ def _options(args, output: str):
 
     return Options(method=args.method, fps=args.fps, lam=args.lam, output=output, frames=args.frames,
                    blinks=args.blinks, seed=args.seed, intensity=args.intensity,
+                   blink_rate=_blink_rate(args.blink_rate),
                    channels=args.channels)
 
 
@@ -175,3 +179,13 @@ def _synthesize_batch(args, model, ref: str, opts) -> int:
           f"({report['audio_seconds']:.1f} s of audio in {report['seconds']:.1f} s), "
           f"report {out / 'report.json'}", file=sys.stderr)
     return 0 if report["failed"] == 0 else 1
+
+
+def _blink_rate(value: str) -> float | str:
+    """``--blink-rate``: a number of blinks per minute, or ``speaker``."""
+    if value == "speaker":
+        return value
+    try:
+        return float(value)
+    except ValueError:
+        raise InvalidInput(f"`--blink-rate` must be blinks per minute or 'speaker', got {value!r}") from None

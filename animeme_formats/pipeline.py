@@ -35,7 +35,7 @@ class Options:
     output : ``"curves"``, ``"csv"`` or ``"glb"``
     frames : how a curves reply carries the frames (``outputs.FRAME_FORMS``: ``"full"``, or
         ``"basis"``, the compact form of a points model)
-    blinks, seed, intensity, channels : the avatar layer's (``animeme.drive.drive``)
+    blinks, seed, intensity, channels, blink_rate : the avatar layer's (``animeme.drive.drive``)
     """
 
     method: str = "cstv"
@@ -48,6 +48,7 @@ class Options:
     seed: int = 0
     intensity: float = 1.0
     channels: str = "model"
+    blink_rate: float | str = 17.0
 
     @classmethod
     def from_params(cls, params: Mapping[str, Any]) -> "Options":
@@ -85,7 +86,7 @@ def check(model: "Model", opts: Options) -> Options:
         raise InvalidInput(f"`output` {opts.output!r} is unknown; allowed: "
                            f"{', '.join(OUTPUT_FORMATS)}")
     check_frames(model, opts.frames, opts.output)
-    check_options(model, opts.blinks, opts.seed, opts.intensity, opts.channels)
+    check_options(model, opts.blinks, opts.seed, opts.intensity, opts.channels, opts.blink_rate)
     return opts
 
 
@@ -109,7 +110,7 @@ def run(model: "Model", ref: str, segments: "list[Segment]", opts: Options,
     syn = synthesize(model, segments, fps=opts.fps, method=opts.method, lam=opts.lam,
                      inventory=opts.inventory)
     syn = drive(syn, blinks=opts.blinks, seed=opts.seed, intensity=opts.intensity,
-                channels=opts.channels)
+                channels=opts.channels, blink_rate=opts.blink_rate)
     body, media = render(syn, ref, opts.output, attach, frames=opts.frames)
     summary = {"model": ref, "method": syn.method, "fps": syn.fps,
                "duration": float(syn.duration), "frames": int(len(syn.times)),

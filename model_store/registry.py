@@ -2,7 +2,7 @@
 
 Layout of the model directory (``ANIMEME_MODEL_DIR``, default ``./var/models``)::
 
-    ROOT/aliases.json        {"default": "name@vN"}   (absent: default -> grid-s1@builtin)
+    ROOT/aliases.json        {"default": "name@vN"}   (absent: default -> grid-s1-arkit@builtin)
     ROOT/NAME/vN.h5          one immutable version (never rewritten, never renamed over)
     ROOT/NAME/vN.json        its metadata (created, kind, channels, coverage, evaluation...)
     ROOT/.lock               flock taken while versions or aliases change
@@ -41,7 +41,7 @@ if TYPE_CHECKING:  # the model (numpy) loads with the first model, not at import
 BUILTIN_DIR = Path(__file__).resolve().parent / "models"
 BUILTIN = "builtin"
 DEFAULT = "default"
-DEFAULT_BUILTIN = "grid-s1@builtin"
+DEFAULT_BUILTIN = "grid-s1-arkit@builtin"
 NAME_RE = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._-]{0,63}$")
 _VERSION_FILE = re.compile(r"^v([0-9]+)\.h5$")
 

@@ -80,6 +80,9 @@ class SynthesisRequest(BaseModel):
                                 "for weights models with blink statistics, off for points models.")
     seed: int = Field(0, ge=0, le=2**31 - 1, description="Seed of the blink layer: the same "
                       "request and seed give the same blinks.")
+    blink_rate: float | Literal["speaker"] = Field(
+        17.0, description="Blinks per minute (0..60; default 17, closures of ~130 ms, as in "
+        "conversation), or `speaker`: the capture speaker's own rate and durations.")
     intensity: float = Field(1.0, ge=0, le=2, description="Scales the speech channels' "
                              "displacement from neutral (0..2; 1: the capture speaker's).")
     channels: ChannelSet = Field(

@@ -45,7 +45,7 @@ def test_open_mode_refuses_a_foreign_page(tmp_path, builtin_dir, corpus_dir) -> 
         # nothing was staged or queued, `default` did not move
         uploads = tmp_path / "var" / "models" / ".uploads"
         assert not uploads.exists() or not any(uploads.iterdir())
-        assert c.get("/v1/models").json()["default"] == "grid-s1@builtin"
+        assert c.get("/v1/models").json()["default"] == "grid-s1-arkit@builtin"
 
 
 def test_curl_backends_and_the_demo_page_still_work(tmp_path, builtin_dir) -> None:

@@ -17,7 +17,7 @@ def test_readyz_ready(client: TestClient) -> None:
     assert r.status_code == 200
     body = r.json()
     assert body["status"] == "ready"
-    assert body["checks"]["default_model"] == "ok (grid-s1@builtin)"
+    assert body["checks"]["default_model"] == "ok (grid-s1-arkit@builtin)"
     assert body["checks"]["queue"].startswith("ok (sqlite")
 
 

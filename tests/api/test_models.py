@@ -38,20 +38,20 @@ def test_list_and_get(client: TestClient) -> None:
     r = client.get("/v1/models")
     assert r.status_code == 200
     body = r.json()
-    assert body["default"] == "grid-s1@builtin"
+    assert body["default"] == "grid-s1-arkit@builtin"
     by_ref = {m["ref"]: m for m in body["models"]}
     assert set(by_ref) == {"grid-s1@builtin", "grid-s1-arkit@builtin"}
     g = by_ref["grid-s1@builtin"]
-    assert g["default"] and g["builtin"] and g["kind"] == "points" and len(g["channels"]) == 72
+    assert not g["default"] and g["builtin"] and g["kind"] == "points" and len(g["channels"]) == 72
     assert g["n_basis"] >= 1 and g["coverage"]["phones"] >= 40 and "AH" in g["coverage"]["phone_set"]
     assert g["created"]
-    assert by_ref["grid-s1-arkit@builtin"]["kind"] == "weights"
+    assert by_ref["grid-s1-arkit@builtin"]["kind"] == "weights" and by_ref["grid-s1-arkit@builtin"]["default"]
     one = client.get("/v1/models/grid-s1-arkit").json()
     assert one["name"] == "grid-s1-arkit" and [v["ref"] for v in one["versions"]] == [
         "grid-s1-arkit@builtin"]
-    assert client.get("/v1/models/default").json()["versions"][0]["ref"] == "grid-s1@builtin"
+    assert client.get("/v1/models/default").json()["versions"][0]["ref"] == "grid-s1-arkit@builtin"
     r = client.get("/v1/models/nope")
-    assert r.status_code == 404 and "available: default (grid-s1@builtin)" in r.json()["error"]["message"]
+    assert r.status_code == 404 and "available: default (grid-s1-arkit@builtin)" in r.json()["error"]["message"]
 
 
 def test_upload_builds_a_new_version_and_moves_default(client: TestClient, corpus_dir,
@@ -61,7 +61,7 @@ def test_upload_builds_a_new_version_and_moves_default(client: TestClient, corpu
     job = wait_job(client, r.json()["id"])
     assert job["status"] == "succeeded", job
     assert job["summary"]["model"] == "spk@v1" and job["kind"] == "build"
-    assert client.get("/v1/models").json()["default"] == "grid-s1@builtin"  # not asked to move
+    assert client.get("/v1/models").json()["default"] == "grid-s1-arkit@builtin"  # not asked to move
     res = client.get(f"/v1/jobs/{job['id']}/result").json()
     assert res["model"] == "spk@v1" and res["meta"]["n_utterances"] == 30
 
@@ -98,7 +98,7 @@ def test_failed_build_leaves_models_and_default_untouched(client: TestClient, tm
     assert r.status_code == 202
     job = wait_job(client, r.json()["id"])
     assert job["status"] == "failed" and job["error"].startswith("CorpusError")
-    assert client.get("/v1/models").json()["default"] == "grid-s1@builtin"
+    assert client.get("/v1/models").json()["default"] == "grid-s1-arkit@builtin"
     assert client.get("/v1/models/spk").status_code == 404
     assert snapshot(settings.models_path) == before
 

@@ -12,15 +12,18 @@ from tests.api.conftest import make_settings, phonemes, wait_job
 
 
 def test_curves_from_default_model(client: TestClient) -> None:
+    # the default answers what avatar users want: the ARKit (weights) model's named curves
     r = client.post("/v1/synthesize", json={"phonemes": phonemes(0.9)})
     assert r.status_code == 200, r.text
     assert r.headers["content-type"].startswith("application/json")
-    assert r.headers["x-animeme-model"] == "grid-s1@builtin"
+    assert r.headers["x-animeme-model"] == "grid-s1-arkit@builtin"
     out = r.json()
-    assert out["model"] == "grid-s1@builtin" and out["method"] == "cstv" and out["fps"] == 60
-    assert len(out["channels"]) == 72  # 24 points x 3
+    assert out["model"] == "grid-s1-arkit@builtin" and out["method"] == "cstv" and out["fps"] == 60
+    assert "jawOpen" in out["channels"] and not any(c.startswith("p0.") for c in out["channels"])
     assert len(out["frames"]) == math.ceil(0.9 * 60)
-    assert all(len(f) == 72 for f in out["frames"])
+    assert all(len(f) == len(out["channels"]) for f in out["frames"])
+    pts = client.post("/v1/synthesize", json={"phonemes": phonemes(0.9), "model": "grid-s1"}).json()
+    assert len(pts["channels"]) == 72  # the points model stays, by name: 24 points x 3
     assert [p["phoneme"] for p in out["phonemes"]][:3] == ["SIL", "HH", "AH"]
 
 
@@ -108,7 +111,7 @@ def test_bad_phonemes_are_422_naming_the_item(client: TestClient, items, pattern
 
 
 @pytest.mark.parametrize("extra, pattern", [
-    ({"model": "nope"}, r"`model` 'nope'.*available: default \(grid-s1@builtin\), "
+    ({"model": "nope"}, r"`model` 'nope'.*available: default \(grid-s1-arkit@builtin\), "
                         r"grid-s1@builtin, grid-s1-arkit@builtin"),
     ({"model": "grid-s1@7"}, r"`model` 'grid-s1@7'.*available"),
     ({"model": "../etc/passwd"}, r"`model`"),

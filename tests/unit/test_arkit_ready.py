@@ -70,3 +70,12 @@ def test_grid_lips_seal_on_every_bilabial_and_open_vowels_open(driven) -> None:
             assert np.any(close[sl] >= jaw[sl] - 0.02)
         peaks += [jaw[sl].max() for sl in _phones(syn, ("AA", "AE", "AW", "AY", "AO"))]
     assert len(peaks) >= 6 and np.median(peaks) >= 0.35
+
+
+@pytest.mark.parametrize("bad", [-1, 61, "often", True, float("nan")])
+def test_blink_rate_names_the_field(bad) -> None:
+    from animeme.drive import check_blink_rate
+    from animeme.errors import InvalidInput
+
+    with pytest.raises(InvalidInput, match="`blink_rate` must be blinks per minute"):
+        check_blink_rate(bad)

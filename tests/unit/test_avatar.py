@@ -108,9 +108,9 @@ def test_rest_is_the_avatars_neutral_and_the_upper_face_is_still(face_model, sen
 def test_blinks_are_seeded_full_and_at_the_speakers_rate(face_model) -> None:
     phones = _long_phones(300.0)
     syn = synthesize(face_model, phones, fps=25)
-    a, b = drive(syn, seed=7), drive(syn, seed=7)
+    a, b = drive(syn, seed=7, blink_rate="speaker"), drive(syn, seed=7, blink_rate="speaker")
     assert np.array_equal(a.values, b.values) and a.extras["blinks"] == b.extras["blinks"]
-    c = drive(syn, seed=8)
+    c = drive(syn, seed=8, blink_rate="speaker")
     assert c.extras["blinks"] != a.extras["blinks"]
     stats = face_model.avatar.blinks
     n = len(a.extras["blinks"])

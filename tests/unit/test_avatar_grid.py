@@ -64,8 +64,14 @@ def test_a_long_utterance_blinks_at_the_speakers_rate(grid, spoken) -> None:
     syn = synthesize(grid, segs, fps=30)
     b = grid.avatar.blinks
     for seed in (0, 1):
-        n = len(drive(syn, seed=seed).extras["blinks"])
+        n = len(drive(syn, seed=seed, blink_rate="speaker").extras["blinks"])
         assert b.rate_lo <= n / syn.duration <= b.rate_hi, (n, syn.duration, b)
+        natural = drive(syn, seed=seed)                           # the default: ~17 a minute
+        assert 13 <= 60 * len(natural.extras["blinks"]) / syn.duration <= 21
+        lid = natural.values[:, list(natural.channels).index("eyeBlinkLeft")]
+        assert np.mean(lid > 0.5) <= 0.05                          # short closures
+        widths = [b["width"] for b in natural.extras["blinks"]]
+        assert 0.05 <= np.median(widths) <= 0.08                   # half-shut ~130 ms in all
 
 
 def test_visemes_speak_the_sentence(spoken) -> None:

@@ -37,8 +37,8 @@ def src(tmp_path: Path, content: bytes) -> Path:
     return p
 
 
-def test_default_is_builtin_grid_s1(r: Registry, builtin: Path) -> None:
-    assert r.resolve("default") == builtin / "grid-s1.h5"
+def test_default_is_builtin_grid_s1_arkit(r: Registry, builtin: Path) -> None:
+    assert r.resolve("default") == builtin / "grid-s1-arkit.h5"
     assert r.get("grid-s1").version == "builtin"
     assert r.resolve("grid-s1-arkit@builtin") == builtin / "grid-s1-arkit.h5"
 
@@ -62,7 +62,7 @@ def test_register_versions_are_numbered_and_immutable(r: Registry, tmp_path: Pat
 def test_default_moves_only_when_asked_and_on_success(r: Registry, tmp_path: Path,
                                                      builtin: Path) -> None:
     r.register("spk", src(tmp_path, b"one"))
-    assert r.default_ref() == "grid-s1@builtin"
+    assert r.default_ref() == "grid-s1-arkit@builtin"
     v2 = r.register("spk", src(tmp_path, b"two"), make_default=True)
     assert r.default_ref() == "spk@v2" and r.resolve("default") == v2.path
     with pytest.raises(FileNotFoundError):  # failed registration: alias untouched
