@@ -1,95 +1,17 @@
 // The demo page: wires the form to the API, the views and the audio clock.
 // Built by `npm run build:web` into service/static/app.js (committed; the service needs no node).
 
-import { ApiError, audioOf, curvesOf, glbBytesOf, listModels, phonemesOf, setApiKey, stats, synthesize } from './api.js';
-import { CurvesPlot } from './curves.js';
-import { AvatarView, FaceView } from './face.js';
-
-const AVATAR_MODEL = 'grid-s1-arkit';
-const FPS = 60;
-const $ = (sel) => document.querySelector(sel);
-
-const ui = {
-  form: $('#controls'),
-  text: $('#text'),
-  model: $('#model'),
-  method: $('#method'),
-  compare: $('#compare'),
-  apiKey: $('#api-key'),
-  speak: $('#speak'),
-  replay: $('#replay'),
-  error: $('#error'),
-  status: $('#status'),
-  audio: $('#audio'),
-  audioNote: $('#audio-note'),
-  drop: $('#drop'),
-  avatarFile: $('#avatar-file'),
-  dlGlb: $('#dl-glb'),
-  dlGlbB: $('#dl-glb-b'),
-  dlCsv: $('#dl-csv'),
-  blinks: $('#blinks'),
-  intensity: $('#intensity'),
-  intensityValue: $('#intensity-value'),
-  drive: $('#avatar-drive'),
-};
-
-function makePanel(id) {
-  const fig = document.getElementById(id);
-  return {
-    fig,
-    title: fig.querySelector('.title'),
-    sub: fig.querySelector('.sub'),
-    gl: fig.querySelector('.gl'),
-    plot: new CurvesPlot(fig.querySelector('canvas.curves')),
-    view: null,
-  };
-}
-
-const panels = { a: makePanel('view-a'), b: makePanel('view-b'), avatar: makePanel('view-avatar') };
-
-/** What the tests (and a curious developer, from the console) can read. */
-const demo = {
-  state: 'starting',
-  lastError: null,
-  models: [],
-  panels,
-  clock: { t: 0, playing: false, source: 'none' },
-  avatar: { name: null, targets: [], expressions: [], extensions: [], matched: [], unmatched: [] },
-  avatarDrives: 0, // how many times curves were bound to an avatar (the tests wait on it)
-  api: stats,
-  influences(key) {
-    const p = panels[key];
-    return p && p.view ? p.view.influences() : [];
-  },
-};
-window.animemeDemo = demo;
+import { ApiError, audioOf, curvesOf, glbBytesOf, listModels, phonemesOf, setApiKey, synthesize } from './api.js';
+import { AvatarView } from './avatar.js';
+import { setupDrop } from './drop.js';
+import { FaceView } from './face.js';
+import { AVATAR_MODEL, FPS, clearError, demo, panels, resetDownloads, say, setDownload, showError, ui, words } from './page.js';
 
 let models = [];
 let last = null; // the last spoken request and its answers
 let avatarBytes = null;
 const avatarCache = new Map(); // request JSON -> {curves, segments}, oldest first
 const AVATAR_CACHE = 8;
-let blobUrls = [];
-
-// ---- messages ---------------------------------------------------------------------------------
-
-function showError(message) {
-  demo.lastError = message;
-  ui.error.textContent = message;
-  ui.error.hidden = false;
-}
-
-function clearError() {
-  demo.lastError = null;
-  ui.error.hidden = true;
-  ui.error.textContent = '';
-}
-
-function say(text) {
-  ui.status.textContent = text;
-}
-
-const words = (e) => (e instanceof ApiError ? e.message : `Something went wrong in the page: ${e.message ?? e}`);
 
 // ---- models -----------------------------------------------------------------------------------
 
@@ -238,24 +160,6 @@ async function loadFace(panel, bytes, label, segments) {
   panel.title.textContent = label;
   const n = meshes[0].morphTargetInfluences.length;
   panel.sub.textContent = `${n} morph targets · ${track ? track.times.length : '?'} frames · ${panel.view.duration.toFixed(2)} s`;
-}
-
-function setDownload(a, bytes, filename) {
-  const url = URL.createObjectURL(new Blob([bytes], { type: 'model/gltf-binary' }));
-  blobUrls.push(url);
-  a.href = url;
-  a.download = filename;
-  a.setAttribute('aria-disabled', 'false');
-}
-
-function resetDownloads() {
-  for (const u of blobUrls) URL.revokeObjectURL(u);
-  blobUrls = [];
-  for (const a of [ui.dlGlb, ui.dlGlbB]) {
-    a.removeAttribute('href');
-    a.setAttribute('aria-disabled', 'true');
-  }
-  ui.dlCsv.disabled = true;
 }
 
 async function speak() {
@@ -424,36 +328,6 @@ async function loadAvatar(file) {
   }
 }
 
-function setupDrop() {
-  let depth = 0;
-  const hasFiles = (e) => e.dataTransfer && [...(e.dataTransfer.types || [])].includes('Files');
-  document.addEventListener('dragenter', (e) => {
-    if (!hasFiles(e)) return;
-    e.preventDefault();
-    depth += 1;
-    document.body.classList.add('dragging');
-  });
-  document.addEventListener('dragleave', () => {
-    depth = Math.max(0, depth - 1);
-    if (!depth) document.body.classList.remove('dragging');
-  });
-  document.addEventListener('dragover', (e) => {
-    if (!hasFiles(e)) return;
-    e.preventDefault();
-    e.dataTransfer.dropEffect = 'copy';
-  });
-  document.addEventListener('drop', (e) => {
-    e.preventDefault();
-    depth = 0;
-    document.body.classList.remove('dragging');
-    const file = e.dataTransfer && e.dataTransfer.files && e.dataTransfer.files[0];
-    if (file) loadAvatar(file);
-  });
-  ui.avatarFile.addEventListener('change', () => {
-    if (ui.avatarFile.files[0]) loadAvatar(ui.avatarFile.files[0]);
-  });
-}
-
 // ---- downloads --------------------------------------------------------------------------------
 
 async function downloadCsv() {
@@ -510,7 +384,7 @@ for (const el of [ui.intensity, ui.blinks, ui.drive]) el.addEventListener('chang
 window.addEventListener('resize', () => {
   for (const p of Object.values(panels)) if (p.view) p.view.resize();
 });
-setupDrop();
+setupDrop(ui.avatarFile, loadAvatar);
 panels.a.plot.draw();
 panels.a.view = new FaceView(panels.a.gl);
 requestAnimationFrame(tick);
