@@ -80,10 +80,11 @@ def arkit_gains(channels, source: str | None) -> list[float]:
 # jaw's opening). A bilabial's closure is timed from its phone: ``seal_curve`` is 1 over the
 # phone but its edges (SEAL_RAMP_S raised-cosine ramps inside it, and always at least one
 # frame at 1), and ``seal_lips`` raises mouthClose to jawOpen by it while the lip-parting
-# channels (mouthLowerDown, mouthUpperUp) give way.
+# channels (mouthLowerDown, mouthUpperUp, mouthFunnel) give way.
 BILABIALS = ("P", "B", "M")
 SEAL_RAMP_S = 0.025
-LIP_PARTING = ("mouthLowerDownLeft", "mouthLowerDownRight", "mouthUpperUpLeft", "mouthUpperUpRight")
+LIP_PARTING = ("mouthLowerDownLeft", "mouthLowerDownRight", "mouthUpperUpLeft", "mouthUpperUpRight",
+               "mouthFunnel")
 
 
 def seal_curve(times: np.ndarray, segments, fps: float) -> np.ndarray:
