@@ -56,6 +56,7 @@ SEED_MAX = 2**31 - 1
 INTENSITY_MAX = 2.0
 VISEME_PRIOR = 0.05      # pull toward the frame's own class, x the mean squared pose size
 VISEME_LAM = 30.0        # smoothness of the viseme tracks at 60 fps, x the mean squared pose size
+REST_FADE_S = 0.3        # an idle clip's fade from the line's last frame to rest
 FLOORED = ("viseme_PP", "viseme_FF")   # lip contacts: held >= PP_FLOOR mid-phone
 
 
@@ -99,7 +100,8 @@ def check_options(model: Model, blinks: bool | None, seed: int, intensity: float
 
 
 def drive(syn: Synthesis, blinks: bool | None = None, seed: int = 0, intensity: float = 1.0,
-          channels: str = "model", blink_rate: float | str = NATURAL_RATE_PER_MIN) -> Synthesis:
+          channels: str = "model", blink_rate: float | str = NATURAL_RATE_PER_MIN,
+          rest_from: float | None = None) -> Synthesis:
     """The synthesis as the avatar's curves (a new ``Synthesis``; ``values`` and ``channels``
     are the output's, ``extras`` records the options and the blinks placed).
 
@@ -112,6 +114,8 @@ def drive(syn: Synthesis, blinks: bool | None = None, seed: int = 0, intensity: 
     channels : "model", "visemes" or "both".
     blink_rate : blinks a minute (natural widths), or "speaker": the capture speaker's own
         rate and widths (``Model.avatar.blinks``).
+    rest_from : a time (s) after which the face idles: the speech channels fade to rest over
+        ``REST_FADE_S`` (a clip of idle after a line; blinks go on).
     """
     model = syn.model
     on = check_options(model, blinks, seed, intensity, channels, blink_rate)
@@ -123,6 +127,9 @@ def drive(syn: Synthesis, blinks: bool | None = None, seed: int = 0, intensity: 
     rel = np.clip(np.asarray(syn.values, dtype=np.float64) - model.neutral, 0.0, 1.0)
     speech = speech_mask(model)
     rel[:, ~speech] = 0.0
+    if rest_from is not None:
+        x = np.clip((syn.times - rest_from) / REST_FADE_S, 0.0, 1.0)
+        rel *= (np.cos(0.5 * np.pi * x) ** 2)[:, None]
     cols, names = [], []
     if channels in ("model", "both"):
         out = np.clip(k * rel * np.asarray(arkit_gains(model.channels, model.meta.get("source"))),

@@ -45,6 +45,8 @@ def register(sub) -> None:
     s.add_argument("--blink-rate", default="17", metavar="PER_MIN|speaker",
                    help="blinks per minute (default 17, natural closures) or 'speaker' (the "
                    "capture speaker's own rate and durations)")
+    s.add_argument("--idle", type=float, default=0.0, metavar="S", dest="idle_s",
+                   help="seconds of idle after the line (the face at rest, blinking)")
     s.add_argument("--intensity", type=float, default=1.0,
                    help="scale the speech channels' displacement from neutral (0..2)")
     s.add_argument("--channels", choices=("model", "visemes", "both"), default="model",
@@ -93,7 +95,7 @@ def _options(args, output: str):
 
     return Options(method=args.method, fps=args.fps, lam=args.lam, output=output, frames=args.frames,
                    blinks=args.blinks, seed=args.seed, intensity=args.intensity,
-                   blink_rate=_blink_rate(args.blink_rate),
+                   blink_rate=_blink_rate(args.blink_rate), idle_s=args.idle_s,
                    channels=args.channels)
 
 

@@ -27,6 +27,9 @@ if TYPE_CHECKING:  # numpy and scipy load with the first synthesis, not at impor
     from animeme.synthesis import Synthesis
 
 
+IDLE_MAX_S = 30.0
+
+
 @dataclass(frozen=True)
 class Options:
     """What a request asks of the synthesis and its output (the defaults are the API's).
@@ -36,6 +39,7 @@ class Options:
     frames : how a curves reply carries the frames (``outputs.FRAME_FORMS``: ``"full"``, or
         ``"basis"``, the compact form of a points model)
     blinks, seed, intensity, channels, blink_rate : the avatar layer's (``animeme.drive.drive``)
+    idle_s : seconds of idle after the line (the face at rest, blinking): 0..IDLE_MAX_S
     """
 
     method: str = "cstv"
@@ -49,6 +53,7 @@ class Options:
     intensity: float = 1.0
     channels: str = "model"
     blink_rate: float | str = 17.0
+    idle_s: float = 0.0
 
     @classmethod
     def from_params(cls, params: Mapping[str, Any]) -> "Options":
@@ -86,6 +91,9 @@ def check(model: "Model", opts: Options) -> Options:
         raise InvalidInput(f"`output` {opts.output!r} is unknown; allowed: "
                            f"{', '.join(OUTPUT_FORMATS)}")
     check_frames(model, opts.frames, opts.output)
+    if (isinstance(opts.idle_s, bool) or not isinstance(opts.idle_s, (int, float))
+            or not 0 <= opts.idle_s <= IDLE_MAX_S):
+        raise InvalidInput(f"`idle_s` must be seconds in [0, {IDLE_MAX_S:g}], got {opts.idle_s!r}")
     check_options(model, opts.blinks, opts.seed, opts.intensity, opts.channels, opts.blink_rate)
     return opts
 
@@ -107,10 +115,16 @@ def run(model: "Model", ref: str, segments: "list[Segment]", opts: Options,
     from animeme.synthesis import synthesize
     from animeme_formats.outputs import render
 
+    end = None
+    if opts.idle_s > 0 and segments:                   # a clip of idle after the line
+        from animeme.segments import Segment
+
+        end = max(s.end for s in segments)
+        segments = [*segments, Segment("SIL", end, end + float(opts.idle_s))]
     syn = synthesize(model, segments, fps=opts.fps, method=opts.method, lam=opts.lam,
                      inventory=opts.inventory)
     syn = drive(syn, blinks=opts.blinks, seed=opts.seed, intensity=opts.intensity,
-                channels=opts.channels, blink_rate=opts.blink_rate)
+                channels=opts.channels, blink_rate=opts.blink_rate, rest_from=end)
     body, media = render(syn, ref, opts.output, attach, frames=opts.frames)
     summary = {"model": ref, "method": syn.method, "fps": syn.fps,
                "duration": float(syn.duration), "frames": int(len(syn.times)),

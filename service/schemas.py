@@ -83,6 +83,8 @@ class SynthesisRequest(BaseModel):
     blink_rate: float | Literal["speaker"] = Field(
         17.0, description="Blinks per minute (0..60; default 17, closures of ~130 ms, as in "
         "conversation), or `speaker`: the capture speaker's own rate and durations.")
+    idle_s: float = Field(0.0, ge=0, le=30, description="Seconds of idle after the line: the "
+                          "face at rest, blinking (a clip to loop between lines).")
     intensity: float = Field(1.0, ge=0, le=2, description="Scales the speech channels' "
                              "displacement from neutral (0..2; 1: the capture speaker's).")
     channels: ChannelSet = Field(

@@ -79,3 +79,19 @@ def test_blink_rate_names_the_field(bad) -> None:
 
     with pytest.raises(InvalidInput, match="`blink_rate` must be blinks per minute"):
         check_blink_rate(bad)
+
+
+def test_an_idle_clip_rests_and_blinks_after_the_line() -> None:
+    from animeme.errors import InvalidInput
+    from animeme_formats.pipeline import Options, check, run
+
+    grid = load_model(REPO / "model_store" / "models" / "grid-s1-arkit.h5")
+    segs = text_to_segments("Bob bought a map.", grid, engine="cmudict").segments
+    end = segs[-1].end
+    out = run(grid, "grid-s1-arkit@builtin", segs, check(grid, Options(idle_s=10.0))).synthesis
+    assert out.duration == pytest.approx(end + 10.0, abs=0.02)
+    ch, idle = list(out.channels), out.times > end + 0.3
+    assert out.values[idle][:, ch.index("jawOpen")].max() <= 0.05              # at rest
+    assert sum(b["time"] > end for b in out.extras["blinks"]) >= 1              # and blinking
+    with pytest.raises(InvalidInput, match="`idle_s` must be seconds in"):
+        check(grid, Options(idle_s=31.0))

@@ -3,6 +3,7 @@
 
 import { VRMUtils } from '@pixiv/three-vrm';
 import { FaceView } from './face.js';
+import { idleBlink, idleSway } from './idle.js';
 import { extensionsOf } from './loader.js';
 
 // VRChat spells the Oculus visemes "vrc.v_aa", with ih/oh/ou for I/O/U.
@@ -73,6 +74,7 @@ export class AvatarView extends FaceView {
   }
 
   async load(bytes) {
+    this.baseRotation = undefined; // the sway turns about the new avatar's own orientation
     const meshes = await super.load(bytes);
     // A full-body avatar would show a tiny face: frame the meshes that carry morph targets
     // (head, teeth, eyes), which is where the speech shows.
@@ -164,9 +166,14 @@ export class AvatarView extends FaceView {
     return t[t.length - 1];
   }
 
+  /** Seconds the face has been idle (after a line), for its idle blinks; 0 while it speaks. */
+  setIdle(s) {
+    this.idleS = s;
+  }
+
   setTime(t) {
     if (!this.binding) return;
-    const { times, values } = this.binding.curves;
+    const { times, values, channels } = this.binding.curves;
     // Linear interpolation between the two frames around t.
     let k = 0;
     const T = times.length;
@@ -186,12 +193,24 @@ export class AvatarView extends FaceView {
     const k1 = Math.min(k + 1, T - 1);
     const span = times[k1] - times[k] || 1;
     const a = Math.min(Math.max((t - times[k]) / span, 0), 1);
+    const lid = this.idleS > 0 && t >= times[T - 1] ? idleBlink(this.idleS) : 0;
     for (const { mesh, i, j, expression } of this.binding.links) {
-      const v = Math.min(Math.max(values[k][j] * (1 - a) + values[k1][j] * a, 0), 1);
+      let v = Math.min(Math.max(values[k][j] * (1 - a) + values[k1][j] * a, 0), 1);
+      if (lid > 0 && /^eyeBlink(Left|Right)$/.test(channels[j])) v = Math.max(v, lid);
       if (expression) this.expressionManager.setValue(expression, v);
       else mesh.morphTargetInfluences[i] = v;
     }
     // The expressions write their binds' morph-target influences.
     if (this.binding.via === 'expressions') this.expressionManager.update();
+    this.sway(t + (this.idleS || 0));
+  }
+
+  /** The slight idle sway of the whole avatar about its loaded orientation. */
+  sway(t) {
+    if (!this.root) return;
+    if (this.baseRotation === undefined) this.baseRotation = { y: this.root.rotation.y, x: this.root.rotation.x };
+    const { yaw, pitch } = idleSway(t);
+    this.root.rotation.y = this.baseRotation.y + yaw;
+    this.root.rotation.x = this.baseRotation.x + pitch;
   }
 }

@@ -63,6 +63,7 @@ const clock = {
   duration: 0,
   audio: null,
   playing: false,
+  idleFrom: null, // performance.now() when the face last stopped speaking
   now() {
     if (!this.playing) return demo.clock.t;
     const a = this.audio;
@@ -108,8 +109,13 @@ function tick() {
     demo.state = 'done';
   }
   demo.clock.t = Math.min(t, clock.duration || t);
+  // After a line the avatar idles (blinks, a slight sway) instead of freezing on its last frame.
+  if (clock.playing) clock.idleFrom = null;
+  else if (clock.idleFrom == null) clock.idleFrom = performance.now();
+  const idle = clock.idleFrom == null ? 0 : (performance.now() - clock.idleFrom) / 1000;
   for (const p of Object.values(panels)) {
     if (!p.view || p.fig.hidden) continue;
+    if (p.view.setIdle) p.view.setIdle(idle);
     p.view.setTime(demo.clock.t);
     p.view.render();
     if (p.plot.data) p.plot.setTime(demo.clock.t);
