@@ -27,6 +27,8 @@ def _app():
     builtin = root / "builtin"
     builtin.mkdir()
     save_model(build_untuned(synthetic_corpus(20, seed=3), name="grid-s1"), builtin / "grid-s1.h5")
+    save_model(build_untuned(synthetic_corpus(20, seed=4, kind="weights"), name="grid-s1-arkit"),
+               builtin / "grid-s1-arkit.h5")                 # the default
     return create_app(Settings(data_dir=root / "var", builtin_model_dir=builtin,
                                allowed_hosts=["testserver", "localhost"]))
 

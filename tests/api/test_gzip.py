@@ -37,7 +37,7 @@ def test_no_accept_encoding_gets_plain_bytes(client: TestClient) -> None:
     del req.headers["accept-encoding"]
     r = client.send(req)
     assert r.status_code == 200 and "content-encoding" not in r.headers
-    assert r.json()["model"] == "grid-s1@builtin"
+    assert r.json()["model"] == "grid-s1-arkit@builtin"
 
 
 def test_static_file_is_gzipped_when_asked(client: TestClient) -> None:

@@ -27,7 +27,7 @@ def _corpus_archive(tmp_path, n: int, seed: int) -> bytes:
 def test_synthesis_on_redis_workers(redis_stack: Stack, redis_db) -> None:
     with redis_stack.client() as c:
         inline = c.post("/v1/synthesize", json={"phonemes": phonemes()})
-        assert inline.status_code == 200 and inline.json()["model"] == "grid-s1@builtin"
+        assert inline.status_code == 200 and inline.json()["model"] == "grid-s1-arkit@builtin"
         r = c.post("/v1/synthesize", json={"phonemes": phonemes(), "wait_s": 0})
         assert r.status_code == 202
         job_id = r.json()["id"]
@@ -132,7 +132,7 @@ def test_embedded_serve_runs_its_own_workers(tmp_path, builtin_dir) -> None:
             (stack.data_dir / "phonemes.json").write_text(json.dumps({"phonemes": phonemes()}))
             r = c.post("/v1/synthesize", content=(stack.data_dir / "phonemes.json").read_bytes(),
                        headers={"content-type": "application/json"})
-            assert r.status_code == 200 and r.json()["model"] == "grid-s1@builtin"
+            assert r.status_code == 200 and r.json()["model"] == "grid-s1-arkit@builtin"
             r = c.post("/v1/synthesize", json={"phonemes": phonemes(), "wait_s": 0})
             job = wait_status(c, r.json()["id"], ("succeeded", "failed"))
             assert job["status"] == "succeeded"
