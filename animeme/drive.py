@@ -3,11 +3,16 @@ and ``channels`` (docs/formats.md).
 
 Weights models (``animeme.avatar`` holds what the build learned):
 
-- every channel is ``clip(intensity * (score - rest), 0, 1)``, rest the speaker's mean score
-  in the capture's silences (``Model.neutral``): silence is the avatar's neutral;
+- every channel is ``clip(intensity * gain * (score - rest), 0, 1)``, rest the speaker's mean
+  score in the capture's silences (``Model.neutral``): silence is the avatar's neutral; gain
+  puts a MediaPipe capture's scores on ARKit's scale (``animeme.arkit.arkit_gains``: 1.9 on
+  jawOpen, 16 on mouthFunnel, ...; 1 for an ARKit capture);
+- the lips seal on P, B and M: mouthClose is raised to jawOpen over each bilabial's closure,
+  timed from its phone (``animeme.arkit.seal_lips``);
 - channels speech does not drive (``speech_mask``: the upper face, channels the phones do not
   explain on held-out data) are 0, plus, on ``eyeBlinkLeft``/``eyeBlinkRight``, the seeded
-  blink layer (``animeme.avatar.blink_times``): full blinks at the speaker's rate;
+  blink layer (``animeme.avatar.blink_times``): full blinks, by default at a natural rate
+  (``blink_rate``, 17 a minute, ~130 ms each), or at the speaker's own (``"speaker"``);
 - ``channels``: ``"model"`` the model's channels; ``"visemes"`` the 15 Oculus/Meta visemes
   (``animeme.visemes.OCULUS_VISEMES``); ``"both"`` the model's followed by the visemes.
 
@@ -20,8 +25,10 @@ neutral-relative speech channels by the poses over the simplex, non-zero only on
 spans them; a viseme two phones away would fit tracker noise), with a small pull
 (``VISEME_PRIOR``) toward the frame's own class (poses of some classes are alike, e.g. DD
 and nn; the pull decides between them). ``simplex_qp`` solves the <= 4-variable problems
-exactly, all frames at once. So the visemes move as the solved trajectory does, coarticulation
-included. ``intensity`` scales the 14 speaking visemes (each clipped to 1) and ``viseme_sil``
+exactly, all frames at once; those fits start the solve over time
+(``animeme.viseme_track``): the same objective plus the method's smoothness penalty on every
+viseme's track, on the simplex, with viseme_PP / viseme_FF held >= 0.5 mid-phone on every
+P/B/M and F/V. So the visemes move as the solved trajectory does, no faster than speech. ``intensity`` scales the 14 speaking visemes (each clipped to 1) and ``viseme_sil``
 takes what is left of 1 (0 if nothing is).
 
 Points models: ``intensity`` scales the displacement from the neutral face (the basis
@@ -35,21 +42,38 @@ from dataclasses import replace
 
 import numpy as np
 
-from animeme.avatar import BLINK_CHANNELS, blink_curve, blink_times, speech_mask
+from animeme.arkit import arkit_gains, seal_curve, seal_lips
+from animeme.avatar import (BLINK_CHANNELS, BLINK_RATE_MAX, NATURAL_RATE_PER_MIN, blink_curve,
+                            blink_times, natural_blinks, speech_mask)
 from animeme.errors import InvalidInput
 from animeme.model import Model
 from animeme.synthesis import Synthesis
+from animeme.viseme_track import PP_FLOOR, track
 from animeme.visemes import OCULUS, OCULUS_VISEMES, SCHEMES, substitute
 
 CHANNEL_SETS = ("model", "visemes", "both")
 SEED_MAX = 2**31 - 1
 INTENSITY_MAX = 2.0
 VISEME_PRIOR = 0.05      # pull toward the frame's own class, x the mean squared pose size
+VISEME_LAM = 30.0        # smoothness of the viseme tracks at 60 fps, x the mean squared pose size
+REST_FADE_S = 0.3        # an idle clip's fade from the line's last frame to rest
+FLOORED = ("viseme_PP", "viseme_FF")   # lip contacts: held >= PP_FLOOR mid-phone
+
+
+def check_blink_rate(blink_rate: float | str) -> None:
+    """``blink_rate``: blinks a minute in 0..BLINK_RATE_MAX, or ``"speaker"``."""
+    if blink_rate == "speaker":
+        return
+    if (isinstance(blink_rate, bool) or not isinstance(blink_rate, (int, float, np.floating))
+            or not np.isfinite(blink_rate) or not 0 <= blink_rate <= BLINK_RATE_MAX):
+        raise InvalidInput(f"`blink_rate` must be blinks per minute in [0, {BLINK_RATE_MAX:g}] or "
+                           f"\"speaker\" (the capture speaker's own), got {blink_rate!r}")
 
 
 def check_options(model: Model, blinks: bool | None, seed: int, intensity: float,
-                  channels: str) -> bool:
+                  channels: str, blink_rate: float | str = NATURAL_RATE_PER_MIN) -> bool:
     """Validate the drive options once; return whether blinks are on."""
+    check_blink_rate(blink_rate)
     if blinks is not None and not isinstance(blinks, bool):
         raise InvalidInput(f"`blinks` must be true, false or null, got {blinks!r}")
     if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or not 0 <= seed <= SEED_MAX:
@@ -76,7 +100,8 @@ def check_options(model: Model, blinks: bool | None, seed: int, intensity: float
 
 
 def drive(syn: Synthesis, blinks: bool | None = None, seed: int = 0, intensity: float = 1.0,
-          channels: str = "model") -> Synthesis:
+          channels: str = "model", blink_rate: float | str = NATURAL_RATE_PER_MIN,
+          rest_from: float | None = None) -> Synthesis:
     """The synthesis as the avatar's curves (a new ``Synthesis``; ``values`` and ``channels``
     are the output's, ``extras`` records the options and the blinks placed).
 
@@ -87,21 +112,33 @@ def drive(syn: Synthesis, blinks: bool | None = None, seed: int = 0, intensity: 
     seed : 0..2**31-1; the same request and seed give the same blinks.
     intensity : 0..2, scales the speech channels' displacement from neutral.
     channels : "model", "visemes" or "both".
+    blink_rate : blinks a minute (natural widths), or "speaker": the capture speaker's own
+        rate and widths (``Model.avatar.blinks``).
+    rest_from : a time (s) after which the face idles: the speech channels fade to rest over
+        ``REST_FADE_S`` (a clip of idle after a line; blinks go on).
     """
     model = syn.model
-    on = check_options(model, blinks, seed, intensity, channels)
+    on = check_options(model, blinks, seed, intensity, channels, blink_rate)
     k = float(intensity)
-    extras = {"intensity": k, "seed": int(seed), "channel_set": channels, "blinks": []}
+    extras = {"intensity": k, "seed": int(seed), "channel_set": channels, "blinks": [],
+              "blink_rate": blink_rate}
     if model.kind != "weights":
         return replace(syn, weights=_scale_points(model, syn.weights, k), extras=extras)
     rel = np.clip(np.asarray(syn.values, dtype=np.float64) - model.neutral, 0.0, 1.0)
     speech = speech_mask(model)
     rel[:, ~speech] = 0.0
+    if rest_from is not None:
+        x = np.clip((syn.times - rest_from) / REST_FADE_S, 0.0, 1.0)
+        rel *= (np.cos(0.5 * np.pi * x) ** 2)[:, None]
     cols, names = [], []
     if channels in ("model", "both"):
-        out = np.clip(k * rel, 0.0, 1.0)
+        out = np.clip(k * rel * np.asarray(arkit_gains(model.channels, model.meta.get("source"))),
+                      0.0, 1.0)
+        seal_lips(out, model.channels, seal_curve(syn.times, syn.segments, syn.fps))
         if on:
-            placed = blink_times(model.avatar.blinks, syn.duration, syn.segments, int(seed))
+            stats = (model.avatar.blinks if blink_rate == "speaker"
+                     else natural_blinks(float(blink_rate), model.avatar.blinks))
+            placed = blink_times(stats, syn.duration, syn.segments, int(seed))
             extras["blinks"] = [{"time": round(c, 4), "width": round(w, 4)} for c, w in placed]
             lid = blink_curve(syn.times, placed, syn.fps)
             for j, c in enumerate(model.channels):
@@ -110,7 +147,7 @@ def drive(syn: Synthesis, blinks: bool | None = None, seed: int = 0, intensity: 
         cols.append(out)
         names += list(model.channels)
     if channels in ("visemes", "both"):
-        V = viseme_weights(model, rel[:, speech], syn.segments, syn.times, syn.inventory)
+        V = viseme_weights(model, rel[:, speech], syn.segments, syn.times, syn.inventory, syn.fps)
         V[:, 1:] = np.clip(k * V[:, 1:], 0.0, 1.0)
         V[:, 0] = np.clip(1.0 - V[:, 1:].sum(axis=1), 0.0, 1.0)
         cols.append(V)
@@ -162,23 +199,47 @@ def _classes(segments, inventory: str = "phones") -> np.ndarray:
 
 
 def viseme_weights(model: Model, Y: np.ndarray, segments, times: np.ndarray,
-                   inventory: str = "phones") -> np.ndarray:
+                   inventory: str = "phones", fps: float = 60.0) -> np.ndarray:
     """(T, 15) Oculus viseme weights (>= 0, each row summing to 1) of the neutral-relative
-    speech channels ``Y`` (T, S).
+    speech channels ``Y`` (T, S), solved over time (``animeme.viseme_track.track``).
 
-    Per frame, ``min ||w P - y||^2 + beta ||w - e_c||^2`` over the simplex, with w non-zero
-    only on ``viseme_sil`` and the classes of the frame's phone (c) and of its two
-    neighbours: the visemes blend as the solved trajectory moves between them.
+    Per frame, ``||w P - y||^2 + beta ||w - e_c||^2`` with w non-zero only on ``viseme_sil``
+    and the classes of the frame's phone (c) and of its two neighbours, plus ``lam`` times the
+    k-th differences of every viseme's track (``VISEME_LAM`` at 60 fps, scaled so the same
+    motion costs the same at any fps), and the lip contacts (``FLOORED``: viseme_PP, viseme_FF)
+    at least 0.5 at the middle frame of every P/B/M and F/V. The per-frame fits (``simplex_qp``) start the solve.
     """
     P = viseme_poses(model, speech_mask(model))
     n_vis = P.shape[0]
-    beta = VISEME_PRIOR * (float(np.mean((P[1:] ** 2).sum(axis=1))) or 1.0)
-    H = P @ P.T + beta * np.eye(n_vis)                  # 1/2 w H w - g w, the same objective
+    size = float(np.mean((P[1:] ** 2).sum(axis=1))) or 1.0
+    beta = VISEME_PRIOR * size
     cls = _classes(segments, inventory)
     ends = np.array([float(s["end"]) for s in segments])
     own = np.minimum(np.searchsorted(ends, times, side="right"), len(segments) - 1)
+    V, U = _support(cls, own)
+    rows = np.arange(len(times))[:, None]
     G = Y @ P.T
     G[np.arange(len(times)), cls[own]] += beta
+    H = P @ P.T + beta * np.eye(n_vis)                  # 1/2 w H w - g w, the same objective
+    Wv = simplex_qp(H[V[:, :, None], V[:, None, :]], G[rows, V], U)
+    W0 = np.zeros((len(times), n_vis))
+    np.add.at(W0, (np.broadcast_to(rows, V.shape), V), np.where(U, Wv, 0.0))
+    hi = np.zeros_like(W0)
+    np.maximum.at(hi, (np.broadcast_to(rows, V.shape), V), U.astype(float))
+    lo = np.zeros_like(W0)
+    for i in np.flatnonzero(np.isin(cls, [OCULUS_VISEMES.index(v) for v in FLOORED])):
+        mid = 0.5 * (float(segments[i]["start"]) + float(segments[i]["end"]))
+        t = int(np.argmin(np.abs(times - mid)))
+        if hi[t, cls[i]] > 0:
+            lo[t, cls[i]] = PP_FLOOR
+    k = int(model.params.diff_order)
+    lam = VISEME_LAM * size * (fps / 60.0) ** (2 * k)
+    return track(P, Y, cls[own], lo, hi, beta, lam, k, start=W0)
+
+
+def _support(cls: np.ndarray, own: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(T, 4) viseme indices a frame may use (sil, then the distinct classes of its phone and
+    its neighbours) and (T, 4) whether each slot is used."""
     L = len(cls)
     nb = np.stack([cls[np.maximum(np.arange(L) - 1, 0)], cls, cls[np.minimum(np.arange(L) + 1, L - 1)]],
                   axis=1)
@@ -188,12 +249,7 @@ def viseme_weights(model: Model, Y: np.ndarray, segments, times: np.ndarray,
         rest = sorted(set(nb[i].tolist()) - {0})
         slots[i, 1:1 + len(rest)] = rest
         used[i, 1 + len(rest):] = False
-    V, U = slots[own], used[own]                        # (T, 4) per frame
-    rows = np.arange(len(times))[:, None]
-    Wv = simplex_qp(H[V[:, :, None], V[:, None, :]], G[rows, V], U)
-    W = np.zeros((len(times), n_vis))
-    np.add.at(W, (np.broadcast_to(rows, V.shape), V), np.where(U, Wv, 0.0))
-    return W
+    return slots[own], used[own]
 
 
 def simplex_qp(H: np.ndarray, G: np.ndarray, used: np.ndarray | None = None) -> np.ndarray:
