@@ -396,6 +396,4 @@ panels.a.plot.draw();
 panels.a.view = new FaceView(panels.a.gl);
 requestAnimationFrame(tick);
 setupStreaming({ form: ui.form, status: say, showError });
-loadModels().then(() => {
-  demo.state = 'ready';
-});
+loadModels().then(() => { demo.state = 'ready'; });
