@@ -39,8 +39,10 @@ CONTRIBUTIONS = {
                            ("missing_context", MISSING_CONTEXTS, False),
                            ("prior_phones", (False, True), "prior"))},
     "closure": {"params": ("closure_weight", "closure_hold_s"), "stages": ()},
-    "duration": {"params": ("duration_gain",),
-                 "stages": (("duration_gain", (0.0, 0.5, 1.0, 2.0), False),)},
+    # the duration term is not tuned: the random validation's squared error chose gain 1 on
+    # GRID, the free-English protocol judged it worse (mouth-channel r, GRID held out 0.701 ->
+    # 0.680, CREMA-D 0.387 -> 0.367): kept at 0, available to a caller (docs/method.md)
+    "duration": {"params": ("duration_gain",), "stages": ()},
 }
 
 
