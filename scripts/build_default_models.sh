@@ -31,3 +31,13 @@ $A report-contexts --model var/models/grid-s1-unseen.h5 --heldout "${U}_heldout"
     --standard model_store/models/grid-s1.h5="${C}_heldout" -o docs/evaluation.md
 $A info model_store/models/grid-s1.h5
 $A info model_store/models/grid-s1-arkit.h5
+# Free English on other faces (issue 22): CREMA-D actor 1001 captured, a weights model of the
+# unseen-words split's training part, and the protocol's section of docs/evaluation.md (the plot
+# draws the model before issue 22, taken from git, beside this one).
+$A ingest-video "$SHARED/corpora/crema-d-1001" -o var/corpora/crema-d-1001 --split none
+$A build "${U}_train" --kind weights -o var/models/grid-s1-unseen-arkit.h5 --name grid-s1-unseen-arkit --leads="$LEADS"
+git show deb5763:model_store/models/grid-s1-arkit.h5 > var/models/grid-s1-arkit-deb5763.h5
+$A report-free-english --pair crema-d-1001=model_store/models/grid-s1-arkit.h5=var/corpora/crema-d-1001 \
+    --pair grid-s1-unseen-words=var/models/grid-s1-unseen-arkit.h5="${U}_heldout" \
+    --pair grid-s1-heldout=model_store/models/grid-s1-arkit.h5="${C}_heldout" \
+    --plot crema-d-1001 --before var/models/grid-s1-arkit-deb5763.h5 -o docs/evaluation.md
