@@ -60,6 +60,7 @@ class Alignment:
     frames: int = 0         # 10 ms frames decoded
     oov: list[str] = field(default_factory=list)      # words read by ``pronounce``
     confidence: float | None = None                   # see the module docstring
+    settings: str = "default"                         # decoder settings that aligned it
 
 
 def normalize_words(transcript: str) -> list[str]:
@@ -68,6 +69,16 @@ def normalize_words(transcript: str) -> list[str]:
 
 
 RECOGNIZERS = ("phones", "words")
+# Beams of the retry decoder (pocketsphinx's defaults: 1e-48, 7e-29, 1e-48): wide enough
+# that espeak-ng's clean "She made it." / "Come back soon." align; ~3x slower, so a retry only.
+WIDE_BEAMS = {"beam": 1e-80, "wbeam": 1e-60, "pbeam": 1e-80}
+
+
+def _make_decoder(**options):
+    """An aligning pocketsphinx Decoder (16 kHz, en-us, bestpath off: see PhoneAligner)."""
+    from pocketsphinx import Decoder
+
+    return Decoder(samprate=SAMPLE_RATE, loglevel="FATAL", bestpath=False, **options)
 PHONE_LM_WEIGHT = 6.0  # language weight of the phone loop (chosen on training clips: bench/audio.py validate)
 
 
@@ -81,20 +92,32 @@ class PhoneAligner:
         import threading
 
         import pocketsphinx
-        from pocketsphinx import Decoder
 
         # bestpath off: with it, the word pass can end in a fake one-frame </s> that the
         # phone pass cannot fit ("Failed to reach final state", cmusphinx/pocketsphinx#339);
         # with it on, 4 of 100 GRID clips failed here, with it off none did.
-        self.decoder = Decoder(samprate=SAMPLE_RATE, loglevel="FATAL", bestpath=False)
+        self.decoder = _make_decoder()
         self.lock = threading.RLock()
         self._model_dir = Path(pocketsphinx.get_model_path()) / "en-us"
         self._searches: set[str] = set()
         self._added: dict[str, str] = {}
         self._rec = None
+        self._wide = None
 
-    def _decode(self, raw: bytes) -> None:
-        d = self.decoder
+    def _wide_decoder(self):
+        """The retry decoder (made on first use): ``WIDE_BEAMS``, with the words added so far."""
+        if self._wide is None:
+            self._wide = _make_decoder(**WIDE_BEAMS)
+            for w, phones in self._added.items():
+                self._wide.add_word(w, phones, True)
+        return self._wide
+
+    def _decode(self, raw: bytes, d=None) -> None:
+        """One utterance on ``d`` (default the aligner's decoder) from fresh feature state:
+        live cepstral mean and the front end otherwise carry over from the previous call,
+        so the same audio would give other phones depending on what came before."""
+        d = self.decoder if d is None else d
+        d.reinit_feat()
         d.start_utt()
         d.process_raw(raw, full_utt=True)
         d.end_utt()
@@ -109,16 +132,18 @@ class PhoneAligner:
             if not phones:
                 raise AlignmentFailed(f"no pronunciation for the word {w!r}")
             self.decoder.add_word(w, phones, True)
+            if self._wide is not None:
+                self._wide.add_word(w, phones, True)
             self._added[w] = phones
 
-    def _variants(self, words: list[str], raw: bytes) -> list[str]:
+    def _variants(self, words: list[str], raw: bytes, d) -> list[str]:
         """Pronunciation variant per word from a grammar decode; base forms if it fails."""
         grammar = "#JSGF V1.0; grammar utt; public <utt> = " + " ".join(words) + ";"
         try:
-            self.decoder.add_jsgf_string("utt", grammar)
-            self.decoder.activate_search("utt")
-            self._decode(raw)
-            segs = self.decoder.seg()  # None when the grammar cannot reach its end
+            d.add_jsgf_string("utt", grammar)
+            d.activate_search("utt")
+            self._decode(raw, d)
+            segs = d.seg()  # None when the grammar cannot reach its end
             got = [s.word for s in segs or () if not _is_filler(s.word)]
         except RuntimeError:
             return words
@@ -145,20 +170,35 @@ class PhoneAligner:
             if missing:
                 self._add_words(missing, pronounce)
             raw = np.ascontiguousarray(audio, dtype=np.int16).tobytes()
-            out = self._align_raw(raw, words, duration)
+            out = self._align_retrying(raw, words, duration)
             out.oov = list(dict.fromkeys(w for w in words if w in self._added))
             if confidence:
                 out.confidence = self._confidence(raw, out.score)
             return out
 
-    def _align_raw(self, raw: bytes, words: list[str], duration: float) -> Alignment:
-        prons = self._variants(words, raw)
+    def _align_retrying(self, raw: bytes, words: list[str], duration: float) -> Alignment:
+        """Align with the default beams, then, if that fails, once more with ``WIDE_BEAMS``
+        (the narrow beams prune the true path of some clean clips, e.g. espeak-ng's "She made
+        it.", and the word pass never reaches its end). ``settings`` names the one that held."""
         try:
-            self.decoder.set_align_text(" ".join(prons))
-            self._decode(raw)
-            self.decoder.set_alignment()
-            self._decode(raw)
-            alignment = self.decoder.get_alignment()
+            return self._align_raw(raw, words, duration)
+        except AlignmentFailed as first:
+            try:
+                out = self._align_raw(raw, words, duration, self._wide_decoder())
+            except AlignmentFailed:
+                raise first from None
+            out.settings = "wide"
+            return out
+
+    def _align_raw(self, raw: bytes, words: list[str], duration: float, d=None) -> Alignment:
+        d = self.decoder if d is None else d
+        prons = self._variants(words, raw, d)
+        try:
+            d.set_align_text(" ".join(prons))
+            self._decode(raw, d)
+            d.set_alignment()
+            self._decode(raw, d)
+            alignment = d.get_alignment()
         except RuntimeError as exc:
             raise AlignmentFailed(f"pocketsphinx alignment failed: {exc}") from exc
         if alignment is None:
@@ -192,9 +232,7 @@ class PhoneAligner:
     def _phone_loop(self, raw: bytes) -> tuple[list[tuple[str, float, float]], int]:
         """Free phone recognition: (phone segments in seconds, total acoustic log score)."""
         d = self._recognizer()
-        d.start_utt()
-        d.process_raw(raw, full_utt=True)
-        d.end_utt()
+        self._decode(raw, d)
         logmath = d.get_logmath()
         segs, score = [], 0
         for s in d.seg() or ():
@@ -233,7 +271,7 @@ class PhoneAligner:
             words = [_VARIANT.sub("", w) for w in (hyp.hypstr.split() if hyp else [])]
             if not words:
                 raise AlignmentFailed("no words were recognised")
-            return self._align_raw(raw, words, duration)
+            return self._align_retrying(raw, words, duration)
 
 
 def tile_phones(segs: list[tuple[str, float, float]], duration: float,

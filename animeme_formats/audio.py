@@ -7,13 +7,16 @@ PyAV), then
   :mod:`animeme_formats.normalize`), forced-aligns it with the capture aligner (pocketsphinx);
   words pocketsphinx's dictionary lacks are read by the text path's pronunciations
   (CMU dictionary, then letter-to-sound rules), and the alignment's confidence is scored
-  against the free phone loop;
+  against the free phone loop. Where pocketsphinx's default beams prune the true path (5 of
+  6 short espeak-ng sentences), it aligns again with wide beams (``settings`` in the reply
+  says which held); a transcript that aligns with neither does not match (extra words, 15 of
+  15 held-out clips; espeak-ng lines with a GRID command, 6 of 6);
 - without one: recognises phones from the audio alone (``RECOGNIZER``: the phone loop, which
   validated better than word decoding on training clips, see docs/evaluation.md).
 
 Each failure is its own 422: ``UndecodableAudio``, ``SilentAudio`` (no frame louder than
-``SILENCE_DB``), ``TranscriptMismatch`` (the alignment failed, or its confidence is below
-``MIN_CONFIDENCE``); ``AudioTooLong`` when the caller's ``max_s`` is passed. Nothing is
+``SILENCE_DB``), ``TranscriptMismatch`` (no alignment with either beam setting, or its
+confidence is below ``MIN_CONFIDENCE``, ``MIN_CONFIDENCE_RETRY`` after the retry); ``AudioTooLong`` when the caller's ``max_s`` is passed. Nothing is
 written to disk: the bytes are decoded in memory.
 """
 
@@ -32,6 +35,10 @@ from animeme_formats.text import DEFAULT_DURATIONS, MAX_TEXT_CHARS
 
 SILENCE_DB = -45.0      # loudest 10 % of 20 ms frames below this (dBFS): silence only
 MIN_CONFIDENCE = 0.85   # below: the transcript does not explain the audio (bench/audio.py validate)
+# An alignment that needed the wide beams (animeme_audio.align.WIDE_BEAMS) scores wrong
+# transcripts higher: 15 held-out GRID clips with another clip's command, 0.785-0.931 wide
+# (the clip's own: 0.91-1.0); espeak-ng lines the default beams failed: 0.895-0.922.
+MIN_CONFIDENCE_RETRY = 0.88
 MAX_EDGE_S = 0.4       # longest first/last phone of an utterance (see trim_edges)
 RECOGNIZER = "phones"   # animeme_audio.align.RECOGNIZERS; chosen on training clips
 _lock = threading.Lock()
@@ -49,6 +56,7 @@ class AudioResult:
     confidence : alignment confidence in (0, 1] (aligned path; see ``animeme_audio.align``)
     transcript : the normalised words that were aligned
     oov : words pocketsphinx's dictionary lacked (read by the text path's pronunciations)
+    settings : the aligner's beams that held (``"default"``, or ``"wide"`` on the retry)
 
     The segments keep every phone asked; synthesis reports a stand-in per phone as
     ``substituted`` (as on the text path).
@@ -61,10 +69,12 @@ class AudioResult:
     confidence: float | None = None
     transcript: str | None = None
     oov: list[str] = field(default_factory=list)
+    settings: str | None = None
 
     def summary(self) -> dict[str, Any]:
         """JSON-ready description (for a response's ``audio_input`` block)."""
-        return {"path": self.path, "duration": round(self.duration, 4),
+        return {"path": self.path, "settings": self.settings,
+                "duration": round(self.duration, 4),
                 "transcript": self.transcript,
                 "confidence": None if self.confidence is None else round(self.confidence, 4),
                 "oov": list(self.oov),
@@ -143,14 +153,16 @@ def audio_to_segments(audio: bytes | str | os.PathLike, model: Any = None, *,
     try:
         a = al.align(x, text, duration, pronounce=lambda w: pronounce(w)[0], confidence=True)
     except AlignmentFailed as exc:
-        raise TranscriptMismatch(f"`transcript` does not match `audio`: the alignment failed "
-                                 f"({exc})") from None
-    if a.confidence is not None and a.confidence < MIN_CONFIDENCE:
+        raise TranscriptMismatch(f"`transcript` does not match `audio`: no alignment with the "
+                                 f"default or the wide beams ({exc})") from None
+    least = MIN_CONFIDENCE if a.settings == "default" else MIN_CONFIDENCE_RETRY
+    if a.confidence is not None and a.confidence < least:
         raise TranscriptMismatch(
             f"`transcript` does not match `audio`: the alignment is implausible (confidence "
-            f"{a.confidence:.3f}, below {MIN_CONFIDENCE}); check that the transcript is what "
-            "was said, or leave it out to recognise the speech")
-    res = AudioResult([], "aligned", duration, list(a.words), a.confidence, text, list(a.oov))
+            f"{a.confidence:.3f}, below {least} with the {a.settings} beams); check that the "
+            "transcript is what was said, or leave it out to recognise the speech")
+    res = AudioResult([], "aligned", duration, list(a.words), a.confidence, text, list(a.oov),
+                      a.settings)
     return _finish(res, a.phones, model)
 
 

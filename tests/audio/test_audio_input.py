@@ -119,3 +119,46 @@ def test_longest_audio_is_enforced_while_decoding(clip):
     with pytest.raises(AudioTooLong, match="at most 1 s"):
         decode_audio(wav(clip[2]), max_s=1.0)
     assert len(decode_audio(wav(clip[2]), max_s=10.0)) == len(clip[2])
+
+
+SHORT_LINES = ["She made it.", "Come back soon.", "I like green tea.", "He is here.",
+               "Put the box down.", "We can go now."]
+
+
+def test_short_voice_lines_align_with_their_script(tmp_path):
+    """Issue 26 item 9: ``espeak-ng -w a.wav LINE`` of six short sentences aligns with its
+    text (5 of 6 were refused: the default beams prune the word pass); the reply says which
+    beams held, and the wrong script on the same lines is still refused."""
+    import shutil
+    import subprocess
+
+    pytest.importorskip("pocketsphinx")
+    from animeme_formats.audio import audio_to_segments
+
+    if shutil.which("espeak-ng") is None:
+        pytest.skip("the espeak-ng command is not installed")
+    held = []
+    for line in SHORT_LINES:
+        subprocess.run(["espeak-ng", "-w", str(tmp_path / "a.wav"), line], check=True)
+        speech = (tmp_path / "a.wav").read_bytes()
+        got = audio_to_segments(speech, transcript=line)
+        assert got.path == "aligned" and [w for w, _, _ in got.words] == \
+            line.lower().rstrip(".").split(), line
+        held.append(got.summary()["settings"])
+        with pytest.raises(TranscriptMismatch, match="does not match"):
+            audio_to_segments(speech, transcript="bin blue at f four please")
+    assert set(held) == {"default", "wide"}, held
+
+
+def test_recognition_does_not_depend_on_earlier_calls(grid, heldout_ids):
+    """Issue 26 item 10: one aligner recognising clips A B C D, then D C B A, gives each clip
+    the same phones both times (the decoder's live feature state carried over: 63 of 100
+    held-out clips differed between a first call and a repeat)."""
+    from animeme_audio.align import PhoneAligner
+    from animeme_audio.decode import decode_audio
+
+    clips = [decode_audio(grid / "video" / f"{cid}.mp4") for cid in heldout_ids[:4]]
+    al = PhoneAligner()
+    first = [al.recognize(x, len(x) / 16000).phones for x in clips]
+    again = [al.recognize(x, len(x) / 16000).phones for x in reversed(clips)][::-1]
+    assert first == again
