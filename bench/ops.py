@@ -102,7 +102,7 @@ random.seed(0)  # a 15 s ARKit curves reply is ~46,800 numbers
 body = (b'[' + b','.join(b'%.6f' % random.random() for _ in range(46800)) + b']')
 for i in range({n_jobs}):
     j = s.create('synthesize', {{}}); s.claim(j.id, 'w'); s.finish(j.id, 'w', 'application/json', body)
-s._db().execute('UPDATE jobs SET finished_at = finished_at - 1e6')
+s._all('UPDATE jobs SET finished_at = finished_at - 1e6')
 """, data)
     srv, url = serve(env, data, "--workers", "0")
     lat_inline: list[float] = []

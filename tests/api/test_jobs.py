@@ -95,7 +95,7 @@ def test_finished_jobs_are_purged_after_their_ttl(tmp_path) -> None:
         store.claim(job.id, "w")
         store.finish(job.id, "w", "text/plain", b"x")
     store.claim(running.id, "w")
-    store._db().execute("UPDATE jobs SET finished_at = finished_at - 100 WHERE id = ?", (old.id,))
+    store._all("UPDATE jobs SET finished_at = finished_at - 100 WHERE id = ?", (old.id,))
     assert store.purge(50) == 1
     import pytest
     from animeme.errors import JobNotFound
@@ -118,7 +118,7 @@ def test_a_stalled_worker_does_not_register_a_taken_over_build(tmp_path, builtin
         ctx = c.app.state.runtime.ctx
         store = ctx.jobs
         assert store.claim(job_id, "A") is not None
-        store._db().execute("UPDATE jobs SET status='queued', worker=NULL WHERE id=?", (job_id,))
+        store._all("UPDATE jobs SET status='queued', worker=NULL WHERE id=?", (job_id,))
         assert store.claim(job_id, "B") is not None  # re-queued and taken by B meanwhile
         hb = tasks.Heartbeat(store, job_id, "A", 60)
         job = store.get(job_id)
@@ -146,3 +146,39 @@ def test_a_failed_queued_synthesis_answers_with_its_error_class_status(tmp_path,
                                inprocess_workers=0)) as c:
         r = c.post("/v1/synthesize", json=bad)                            # solved inline
         assert r.status_code == 422 and r.json()["error"]["type"] == "InvalidInput", r.text
+
+
+def _open_files() -> int:
+    import os
+
+    return len(os.listdir("/proc/self/fd"))
+
+
+def test_short_lived_threads_leave_no_open_files(tmp_path) -> None:
+    """Issue 26 item 1: the API's worker threads come and go; bursts of 60 threads reading a
+    job at once must not leave a connection (and its files) behind per thread (a connection
+    per thread: 61 -> 181 open files after 8 bursts of GET /v1/jobs/{id})."""
+    import os
+    import threading
+
+    import pytest
+
+    if not os.path.isdir("/proc/self/fd"):
+        pytest.skip("counts open files in /proc")
+    store = SqliteJobStore(tmp_path / "jobs.db")
+    job = store.create("synthesize", {})
+    before = _open_files()
+    for _ in range(4):
+        gate = threading.Barrier(60)
+
+        def read() -> None:
+            gate.wait()
+            assert store.get(job.id).id == job.id
+
+        threads = [threading.Thread(target=read) for _ in range(60)]
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+    assert _open_files() - before <= 2 * 8, "more open files than the pool keeps"
+    store.close()

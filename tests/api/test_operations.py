@@ -72,7 +72,7 @@ def _finished_store(path, n: int, size: int, age_s: float = 0.0) -> tuple[Sqlite
         store.finish(job.id, "w", "application/octet-stream", os.urandom(size))
         ids.append(job.id)
     if age_s:
-        store._db().execute("UPDATE jobs SET finished_at = finished_at - ?", (age_s,))
+        store._all("UPDATE jobs SET finished_at = finished_at - ?", (age_s,))
     return store, ids
 
 
@@ -84,7 +84,7 @@ def test_purged_jobs_give_their_disk_back(tmp_path):
     """Thousands of finished jobs past their TTL: purging them shrinks the file."""
     path = tmp_path / "jobs.db"
     store, _ = _finished_store(path, 2000, 8000, age_s=100)
-    store._db().execute("PRAGMA wal_checkpoint(TRUNCATE)")
+    store._all("PRAGMA wal_checkpoint(TRUNCATE)")
     before = _file_bytes(path)
     assert before > 16e6
     done = store.maintain(ttl_s=50, result_ttl_s=50, max_results_bytes=1 << 40)
@@ -97,20 +97,19 @@ def test_results_are_dropped_by_age_and_cap_oldest_first(tmp_path, builtin_dir):
     path = tmp_path / "jobs.db"
     store, ids = _finished_store(path, 40, 10_000)
     for i, job_id in enumerate(ids):  # finished one second apart, ids[0] the oldest
-        store._db().execute("UPDATE jobs SET finished_at = ? WHERE id = ?",
-                            (time.time() - 1000 + i, job_id))
+        store._all("UPDATE jobs SET finished_at = ? WHERE id = ?",
+                   (time.time() - 1000 + i, job_id))
     cap = 200_000  # room for about 20 of the 40
     done = store.maintain(ttl_s=1e6, result_ttl_s=1e6, max_results_bytes=cap)
     assert store.result_bytes() <= cap
-    kept = [j for j in ids if store._db().execute(
-        "SELECT 1 FROM results WHERE id = ?", (j,)).fetchone()]
+    kept = [j for j in ids if store._one(
+        "SELECT 1 FROM results WHERE id = ?", (j,))]
     assert kept == ids[-len(kept):] and 15 <= len(kept) <= 20 and done["results"] == 40 - len(kept)
     with pytest.raises(ResultExpired):
         store.result(ids[0])
     assert store.get(ids[0]).status == "succeeded"  # the record stays until job_ttl_s
     store.maintain(ttl_s=1e6, result_ttl_s=963.5, max_results_bytes=cap)  # by age: i >= 37
-    left = [j for j in ids if store._db().execute("SELECT 1 FROM results WHERE id = ?",
-                                                  (j,)).fetchone()]
+    left = [j for j in ids if store._one("SELECT 1 FROM results WHERE id = ?", (j,))]
     assert left == ids[-3:]
 
 

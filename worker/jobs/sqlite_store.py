@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import sqlite3
@@ -9,7 +10,7 @@ import threading
 import time
 from dataclasses import asdict
 from pathlib import Path
-from typing import Any
+from typing import Any, Iterator
 
 from animeme.errors import JobNotFound
 
@@ -18,6 +19,7 @@ from worker.jobs.store import (
     Job,
     JobStatus,
     JobStore,
+    StoreUnavailable,
     compress,
     guard,
     lost_message,
@@ -30,12 +32,22 @@ _JSON_COLUMNS = {"params", "summary"}
 
 
 class SqliteJobStore(JobStore):
-    """Jobs in a SQLite file (WAL): the embedded backend. One connection per thread."""
+    """Jobs in a SQLite file (WAL): the embedded backend.
 
-    def __init__(self, path: Path | str) -> None:
+    At most ``pool_size`` connections, checked out for one operation (or one transaction) by
+    whichever thread runs it: the API's worker threads come and go (anyio ends an idle one
+    after 10 s), and a connection per thread outlived its thread (44 -> 1262 open files,
+    271 -> 521 MB over a long probe of ``GET /v1/jobs``).
+    """
+
+    def __init__(self, path: Path | str, pool_size: int = 8) -> None:
         self.path = Path(path)
         self.path.parent.mkdir(parents=True, exist_ok=True)
-        self._local = threading.local()
+        self._pool_size = pool_size
+        self._pool: list[sqlite3.Connection] = []   # idle connections
+        self._open = 0                               # connections made (idle or in use)
+        self._free = threading.Condition()
+        self._pid = os.getpid()
         with self._db() as db:
             db.execute(
                 "CREATE TABLE IF NOT EXISTS jobs (id TEXT PRIMARY KEY, kind TEXT, status TEXT, "
@@ -53,17 +65,62 @@ class SqliteJobStore(JobStore):
             db.execute("CREATE INDEX IF NOT EXISTS jobs_finished ON jobs (finished_at)")
             db.execute("CREATE TABLE IF NOT EXISTS results (id TEXT PRIMARY KEY, body BLOB)")
 
-    def _db(self) -> sqlite3.Connection:
-        db = getattr(self._local, "db", None)
-        if db is None or getattr(self._local, "pid", None) != os.getpid():
-            db = sqlite3.connect(self.path, timeout=30, isolation_level=None,
-                                 check_same_thread=False)
-            # before the first table exists (a new file): freed pages can be given back
-            db.execute("PRAGMA auto_vacuum=INCREMENTAL")
-            db.execute("PRAGMA journal_mode=WAL")
-            db.execute("PRAGMA synchronous=NORMAL")
-            self._local.db, self._local.pid = db, os.getpid()
+    def _connect(self) -> sqlite3.Connection:
+        db = sqlite3.connect(self.path, timeout=30, isolation_level=None,
+                             check_same_thread=False)
+        # before the first table exists (a new file): freed pages can be given back
+        db.execute("PRAGMA auto_vacuum=INCREMENTAL")
+        db.execute("PRAGMA journal_mode=WAL")
+        db.execute("PRAGMA synchronous=NORMAL")
         return db
+
+    @contextlib.contextmanager
+    def _db(self) -> Iterator[sqlite3.Connection]:
+        """A connection for one operation or transaction, back to the pool afterwards. At
+        most ``pool_size`` exist: a thread waits (up to 30 s, then StoreUnavailable) for one
+        rather than opening more (SQLite keeps a closed connection's file open while others
+        hold locks on the file, so only a bounded count bounds the open files). A forked
+        child never uses its parent's connections."""
+        with self._free:
+            if self._pid != os.getpid():
+                self._pool, self._open, self._pid = [], 0, os.getpid()
+            if not self._free.wait_for(lambda: self._pool or self._open < self._pool_size, 30):
+                raise StoreUnavailable("all job store connections are busy; retry shortly")
+            db = self._pool.pop() if self._pool else None
+            self._open += db is None
+        try:
+            db = db or self._connect()
+        except BaseException:
+            with self._free:
+                self._open -= 1
+                self._free.notify()
+            raise
+        try:
+            yield db
+        finally:
+            with self._free:
+                self._pool.append(db)
+                self._free.notify()
+
+    def _one(self, sql: str, args: tuple = ()) -> tuple | None:
+        with self._db() as db:
+            return db.execute(sql, args).fetchone()
+
+    def _all(self, sql: str, args: tuple = ()) -> list[tuple]:
+        with self._db() as db:
+            return db.execute(sql, args).fetchall()
+
+    @contextlib.contextmanager
+    def _transaction(self) -> Iterator[sqlite3.Connection]:
+        """``BEGIN IMMEDIATE`` ... ``COMMIT`` on one connection (ROLLBACK on any error)."""
+        with self._db() as db:
+            db.execute("BEGIN IMMEDIATE")
+            try:
+                yield db
+                db.execute("COMMIT")
+            except BaseException:
+                db.execute("ROLLBACK")
+                raise
 
     def _row(self, row: tuple) -> Job:
         d = dict(zip(_COLUMNS, row))
@@ -77,19 +134,20 @@ class SqliteJobStore(JobStore):
         for k in _JSON_COLUMNS:
             d[k] = json.dumps(d[k])
         cols = ",".join(_COLUMNS)
-        self._db().execute(f"INSERT INTO jobs ({cols}) VALUES ({','.join('?' * len(_COLUMNS))})",
-                           [d[c] for c in _COLUMNS])
+        with self._db() as db:
+            db.execute(f"INSERT INTO jobs ({cols}) VALUES ({','.join('?' * len(_COLUMNS))})",
+                       [d[c] for c in _COLUMNS])
         return job
 
     def get(self, job_id: str) -> Job:
-        row = self._db().execute(f"SELECT {','.join(_COLUMNS)} FROM jobs WHERE id=?",
-                                 (job_id,)).fetchone()
+        row = self._one(f"SELECT {','.join(_COLUMNS)} FROM jobs WHERE id=?", (job_id,))
         if row is None:
             raise JobNotFound(f"no job with id {job_id!r}")
         return self._row(row)
 
     def _update(self, sql: str, args: tuple) -> bool:
-        return self._db().execute(sql, args).rowcount == 1
+        with self._db() as db:
+            return db.execute(sql, args).rowcount == 1
 
     def claim(self, job_id: str, worker: str) -> Job | None:
         now = time.time()
@@ -107,9 +165,7 @@ class SqliteJobStore(JobStore):
 
     def finish(self, job_id, worker, media_type, body, summary=None) -> bool:
         stored = compress(body)
-        db = self._db()
-        db.execute("BEGIN IMMEDIATE")
-        try:
+        with self._transaction() as db:
             n = db.execute(
                 "UPDATE jobs SET status='succeeded', progress=1, stage='done', media_type=?, "
                 "summary=?, finished_at=?, result_bytes=?, result_encoding=? "
@@ -119,10 +175,6 @@ class SqliteJobStore(JobStore):
             if n == 1:
                 db.execute("INSERT OR REPLACE INTO results (id, body) VALUES (?, ?)",
                            (job_id, stored))
-            db.execute("COMMIT")
-        except BaseException:
-            db.execute("ROLLBACK")
-            raise
         return n == 1
 
     def fail(self, job_id, error, worker=None, error_type=None) -> bool:
@@ -136,9 +188,8 @@ class SqliteJobStore(JobStore):
 
     def result_raw(self, job_id: str) -> tuple[str, bytes, str | None]:
         job = self.get(job_id)
-        row = self._db().execute(
-            "SELECT r.body, j.result_encoding FROM results r JOIN jobs j ON j.id = r.id "
-            "WHERE r.id=?", (job_id,)).fetchone()
+        row = self._one("SELECT r.body, j.result_encoding FROM results r JOIN jobs j "
+                        "ON j.id = r.id WHERE r.id=?", (job_id,))
         if row is None:
             raise no_result(job)
         return job.media_type or "application/octet-stream", bytes(row[0]), row[1]
@@ -146,9 +197,8 @@ class SqliteJobStore(JobStore):
     def reap(self, stale_s: float, max_attempts: int) -> list[tuple[str, str]]:
         now = time.time()
         out = []
-        rows = self._db().execute(
-            "SELECT id, attempts, worker FROM jobs WHERE status='running' AND heartbeat_at < ?",
-            (now - stale_s,)).fetchall()
+        rows = self._all("SELECT id, attempts, worker FROM jobs WHERE status='running' "
+                         "AND heartbeat_at < ?", (now - stale_s,))
         for job_id, attempts, worker in rows:
             if attempts < max_attempts:
                 if self._update("UPDATE jobs SET status='queued', stage='retrying', worker=NULL "
@@ -159,22 +209,18 @@ class SqliteJobStore(JobStore):
         return out
 
     def queued_before(self, cutoff: float, limit: int = 1000) -> list[str]:
-        rows = self._db().execute(
-            "SELECT id FROM jobs WHERE status='queued' AND created_at < ? LIMIT ?",
-            (cutoff, limit)).fetchall()
+        rows = self._all("SELECT id FROM jobs WHERE status='queued' AND created_at < ? LIMIT ?",
+                         (cutoff, limit))
         return [r[0] for r in rows]
 
     def result_bytes(self) -> int:
-        row = self._db().execute("SELECT COALESCE(SUM(result_bytes), 0) FROM jobs "
-                                 "WHERE result_bytes > 0").fetchone()
+        row = self._one("SELECT COALESCE(SUM(result_bytes), 0) FROM jobs WHERE result_bytes > 0")
         return int(row[0])
 
     def _batch(self, select: str, args: tuple, *, records: bool) -> int:
         """Drop one batch of results (and, with ``records``, their job records) in one
         short write transaction: other writers wait for at most one batch."""
-        db = self._db()
-        db.execute("BEGIN IMMEDIATE")
-        try:
+        with self._transaction() as db:
             ids = [r[0] for r in db.execute(select, args).fetchall()]
             if ids:
                 marks = ",".join("?" * len(ids))
@@ -183,10 +229,6 @@ class SqliteJobStore(JobStore):
                     db.execute(f"DELETE FROM jobs WHERE id IN ({marks})", ids)
                 else:
                     db.execute(f"UPDATE jobs SET result_bytes=0 WHERE id IN ({marks})", ids)
-            db.execute("COMMIT")
-        except BaseException:
-            db.execute("ROLLBACK")
-            raise
         return len(ids)
 
     def maintain(self, ttl_s, result_ttl_s, max_results_bytes, batch=200, pause_s=0.005):
@@ -203,8 +245,8 @@ class SqliteJobStore(JobStore):
             time.sleep(pause_s)
         excess = self.result_bytes() - max_results_bytes
         while excess > 0:  # oldest first, until the results fit the cap
-            rows = self._db().execute("SELECT id, result_bytes FROM jobs WHERE result_bytes > 0 "
-                                      "ORDER BY finished_at LIMIT ?", (batch,)).fetchall()
+            rows = self._all("SELECT id, result_bytes FROM jobs WHERE result_bytes > 0 "
+                             "ORDER BY finished_at LIMIT ?", (batch,))
             take, freed = [], 0
             for job_id, size in rows:
                 if freed >= excess:
@@ -224,7 +266,11 @@ class SqliteJobStore(JobStore):
     def _give_back_pages(self, pages: int, pause_s: float) -> None:
         """Return free pages to the file system, ``pages`` at a time (incremental vacuum);
         a database made before auto_vacuum was on is converted once (VACUUM)."""
-        db = self._db()
+        with self._db() as db:
+            self._vacuum(db, pages, pause_s)
+
+    @staticmethod
+    def _vacuum(db: sqlite3.Connection, pages: int, pause_s: float) -> None:
         if db.execute("PRAGMA auto_vacuum").fetchone()[0] != 2:
             db.execute("PRAGMA auto_vacuum=INCREMENTAL")
             db.execute("VACUUM")  # one-off for a file of an earlier version
@@ -239,17 +285,20 @@ class SqliteJobStore(JobStore):
         db.execute("PRAGMA wal_checkpoint(TRUNCATE)").fetchall()
 
     def counts(self) -> dict[str, int]:
-        rows = self._db().execute("SELECT status, COUNT(*) FROM jobs GROUP BY status").fetchall()
+        rows = self._all("SELECT status, COUNT(*) FROM jobs GROUP BY status")
         return {s.value: 0 for s in JobStatus} | dict(rows)
 
     def ping(self) -> None:
-        self._db().execute("SELECT 1").fetchone()
+        self._one("SELECT 1")
 
     def close(self) -> None:
-        db = getattr(self._local, "db", None)
-        if db is not None:
+        """Close the idle connections (the store stays usable: it opens new ones)."""
+        with self._free:
+            idle, self._pool = self._pool, []
+            self._open -= len(idle)
+            self._free.notify_all()
+        for db in idle:
             db.close()
-            self._local.db = None
 
 
 guard(SqliteJobStore)
