@@ -338,6 +338,15 @@ class Registry:
                 self._write_default(version.ref)
         return version
 
+    def remove_temp_files(self) -> int:
+        """Remove ``.tmp-*`` files a process killed while registering left; under the lock
+        every registration holds while its temporary file exists, so none is in use."""
+        with self._locked():
+            found = [*self.root.glob(".tmp-*"), *self.root.glob("*/.tmp-*")]
+            for p in found:
+                p.unlink(missing_ok=True)
+        return len(found)
+
     def version_of_job(self, name: str, job: str) -> ModelVersion | None:
         """The version of ``name`` that build job ``job`` registered, if any."""
         for v in reversed(self._registered(name)):

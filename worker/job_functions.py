@@ -96,9 +96,8 @@ def build_job(ctx: JobContext, job_id: str, params: dict[str, Any],
     (it stalled past ``stale_s``) must not register a second version of the same build.
     The registration is idempotent on the job id (the version's metadata names its job):
     a retry of a job whose worker died after registering finds that version and only
-    writes the job's final state."""
-    import orjson
-
+    writes the job's final state (and the reaper settles a dead worker's job that way:
+    ``worker.reaper.settle_registered``)."""
     done = ctx.registry.version_of_job(params["name"], job_id)
     if done is None:  # a retry after the version was registered goes straight to the end
         staging = ctx.uploads_dir() / params["upload"]
@@ -106,6 +105,13 @@ def build_job(ctx: JobContext, job_id: str, params: dict[str, Any],
             raise CorpusError(f"upload {params['upload']!r} is gone (already built or cleaned)")
         done = _build_and_register(ctx, job_id, staging, params, progress, still_mine)
     cleanup_upload(params, ctx)
+    return build_result(done, params)
+
+
+def build_result(done: Any, params: dict[str, Any]) -> tuple[str, bytes, dict[str, Any]]:
+    """(media type, body, summary) of a build job whose version ``done`` is registered."""
+    import orjson
+
     summary = {"model": done.ref, "name": done.name, "version": done.version,
                "default": bool(params.get("make_default"))}
     return "application/json", orjson.dumps(summary | {"meta": done.meta}), summary

@@ -13,18 +13,19 @@ import logging
 import threading
 import time
 
-from worker.job_functions import cleanup_upload
-from worker.jobs import outage_errors
+from worker.job_functions import build_result, cleanup_upload
+from worker.jobs import JobKind, outage_errors
 from worker.runner import WorkerContext
 
 logger = logging.getLogger("animeme.worker")
 
 
 def reap(ctx: WorkerContext) -> list[tuple[str, str]]:
-    """Re-queue or fail running jobs whose worker stopped sending heartbeats, and send
-    again the message of a job queued for longer than ``stale_s`` that is not in the queue
-    (a worker took the message and died before claiming the job)."""
-    done = ctx.jobs.reap(ctx.config.stale_s, ctx.config.max_attempts)
+    """Settle, re-queue or fail running jobs whose worker stopped sending heartbeats, and
+    send again the message of a job queued for longer than ``stale_s`` that is not in the
+    queue (a worker took the message and died before claiming the job)."""
+    done = ctx.jobs.reap(ctx.config.stale_s, ctx.config.max_attempts,
+                         lambda job_id, worker: settle_registered(ctx, job_id, worker))
     for job_id, action in done:
         logger.warning("job %s: worker lost, %s", job_id, action)
         if action == "requeued":
@@ -33,6 +34,20 @@ def reap(ctx: WorkerContext) -> list[tuple[str, str]]:
             job = ctx.jobs.get(job_id)
             cleanup_upload(job.params, ctx)
     return done + resend_stranded(ctx)
+
+
+def settle_registered(ctx: WorkerContext, job_id: str, worker: str | None) -> bool:
+    """Finish a dead worker's build job that already registered its version (killed between
+    the registration and writing the job's result): its result is that version, not a
+    failure, and no retry builds it again. False for any other job."""
+    job = ctx.jobs.get(job_id)
+    if job.kind != JobKind.build.value or worker is None:
+        return False
+    version = ctx.registry.version_of_job(job.params["name"], job_id)
+    if version is None:
+        return False
+    media, body, summary = build_result(version, job.params)
+    return ctx.jobs.finish(job_id, worker, media, body, summary)
 
 
 def resend_stranded(ctx: WorkerContext) -> list[tuple[str, str]]:
@@ -55,13 +70,23 @@ def resend_stranded(ctx: WorkerContext) -> list[tuple[str, str]]:
 
 
 def maintain(ctx: WorkerContext) -> dict[str, int]:
-    """Retention and the result cap (``JobStore.maintain``, in short batches)."""
+    """Retention and the result cap (``JobStore.maintain``, in short batches), and the
+    temporary files a killed registration left in the model directory."""
     c = ctx.config
     done = ctx.jobs.maintain(c.ttl_s, c.result_ttl_s, c.max_results_bytes)
     if any(done.values()):
         logger.info("store maintenance: %d job record(s), %d result(s) dropped",
                     done["jobs"], done["results"])
+    done["temp_files"] = remove_temp_files(ctx)
     return done
+
+
+def remove_temp_files(ctx: WorkerContext) -> int:
+    """``Registry.remove_temp_files``, logged (at start-up and in every maintenance pass)."""
+    n = ctx.registry.remove_temp_files()
+    if n:
+        logger.warning("model directory: removed %d temporary file(s) of killed registrations", n)
+    return n
 
 
 def start_reaper(ctx: WorkerContext, stop: threading.Event) -> threading.Thread:
@@ -73,6 +98,10 @@ def start_reaper(ctx: WorkerContext, stop: threading.Event) -> threading.Thread:
     def loop() -> None:
         last_maintain = time.monotonic()
         down = False
+        try:
+            remove_temp_files(ctx)  # left by a process killed while registering
+        except OSError:
+            logger.exception("removing temporary files of the model directory failed")
         while not stop.wait(interval):
             try:
                 reap(ctx)

@@ -182,3 +182,32 @@ def test_short_lived_threads_leave_no_open_files(tmp_path) -> None:
             t.join()
     assert _open_files() - before <= 2 * 8, "more open files than the pool keeps"
     store.close()
+
+
+def test_a_build_killed_after_registering_ends_succeeded_once(tmp_path, builtin_dir,
+                                                             corpus_dir) -> None:
+    """Issue 26 item 2: the worker of a build on its last attempt dies right after its version
+    is registered (the version's metadata names the job) and before the job's result is
+    written: the reaper finishes the job with that version (it ended ``failed``, result 409,
+    although ``spk@v1`` was listed), no second version appears, and the temporary file the
+    kill left in the model directory is removed by maintenance."""
+    from tests.api.conftest import tar_gz
+    from worker import reaper
+
+    s = make_settings(tmp_path, builtin_dir)
+    with TestClient(create_app(s, inprocess_workers=0)) as c:
+        job_id = c.post("/v1/models", data={"name": "spk"},
+                        files={"file": ("c.tgz", tar_gz(corpus_dir))}).json()["id"]
+        ctx = c.app.state.runtime.ctx
+        assert ctx.jobs.claim(job_id, "dead-worker") is not None
+        ctx.registry.register("spk", builtin_dir / "grid-s1.h5", job=job_id)  # then SIGKILL
+        left = ctx.registry.root / "spk" / ".tmp-killed.h5"
+        left.write_bytes(b"half a model")
+        ctx.jobs._all("UPDATE jobs SET attempts=?, heartbeat_at=heartbeat_at-1000 WHERE id=?",
+                      (ctx.config.max_attempts, job_id))
+        assert reaper.reap(ctx) == [(job_id, "settled")]
+        job = c.get(f"/v1/jobs/{job_id}").json()
+        assert job["status"] == "succeeded", job
+        assert c.get(f"/v1/jobs/{job_id}/result").json()["model"] == "spk@v1"
+        assert [v["version"] for v in c.get("/v1/models/spk").json()["versions"]] == ["v1"]
+        assert reaper.maintain(ctx)["temp_files"] == 1 and not left.exists()

@@ -197,7 +197,7 @@ class RedisJobStore(JobStore):
                 self.r.zrem(f"{self.prefix}:queued", job_id)
         return done
 
-    def reap(self, stale_s: float, max_attempts: int) -> list[tuple[str, str]]:
+    def reap(self, stale_s, max_attempts, settle=None) -> list[tuple[str, str]]:
         now = time.time()
         out = []
         for raw in self.r.smembers(self._running):
@@ -212,7 +212,9 @@ class RedisJobStore(JobStore):
                 continue
             if (job.heartbeat_at or 0) >= now - stale_s:
                 continue
-            if job.attempts < max_attempts:
+            if settle is not None and settle(job_id, job.worker):
+                out.append((job_id, "settled"))
+            elif job.attempts < max_attempts:
                 if self._requeue(keys=self._keys(job_id),
                                  args=[job.worker or "", job_id, now]):
                     out.append((job_id, "requeued"))

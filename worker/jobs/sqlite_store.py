@@ -194,13 +194,15 @@ class SqliteJobStore(JobStore):
             raise no_result(job)
         return job.media_type or "application/octet-stream", bytes(row[0]), row[1]
 
-    def reap(self, stale_s: float, max_attempts: int) -> list[tuple[str, str]]:
+    def reap(self, stale_s, max_attempts, settle=None) -> list[tuple[str, str]]:
         now = time.time()
         out = []
         rows = self._all("SELECT id, attempts, worker FROM jobs WHERE status='running' "
                          "AND heartbeat_at < ?", (now - stale_s,))
         for job_id, attempts, worker in rows:
-            if attempts < max_attempts:
+            if settle is not None and settle(job_id, worker):
+                out.append((job_id, "settled"))
+            elif attempts < max_attempts:
                 if self._update("UPDATE jobs SET status='queued', stage='retrying', worker=NULL "
                                 "WHERE id=? AND status='running' AND worker=?", (job_id, worker)):
                     out.append((job_id, "requeued"))

@@ -15,7 +15,7 @@ import sqlite3
 import threading
 import uuid
 from dataclasses import dataclass, field
-from typing import Any, Iterator
+from typing import Any, Callable, Iterator
 
 from animeme.errors import AnimemeError, JobNotFound
 
@@ -112,6 +112,9 @@ def worker_id() -> str:
     return f"{os.uname().nodename}:{os.getpid()}:{threading.get_ident()}"
 
 
+Settle = Callable[[str, "str | None"], bool]
+
+
 class JobStore:
     """Interface; see SqliteJobStore and RedisJobStore."""
 
@@ -133,7 +136,13 @@ class JobStore:
         media, body, encoding = self.result_raw(job_id)
         return media, gzip.decompress(body) if encoding == GZIP else body
 
-    def reap(self, stale_s: float, max_attempts: int) -> list[tuple[str, str]]: ...
+    def reap(self, stale_s: float, max_attempts: int,
+             settle: "Settle | None" = None) -> list[tuple[str, str]]:
+        """Running jobs without a heartbeat for ``stale_s``: ``settle(job_id, worker)`` is
+        asked first (True: it recorded the job's final state, e.g. a build that registered
+        its version before its worker died: ``"settled"``), else re-queued while attempts
+        are left (``"requeued"``), else failed (``"failed"``)."""
+        ...
     def queued_before(self, cutoff: float, limit: int = 1000) -> list[str]:
         """Ids of jobs queued since before ``cutoff`` (candidates for a lost message)."""
         ...
