@@ -92,25 +92,31 @@ def remove_temp_files(ctx: WorkerContext) -> int:
 def start_reaper(ctx: WorkerContext, stop: threading.Event) -> threading.Thread:
     """A daemon thread calling ``reap`` every few seconds and ``maintain`` every
     ``maintain_s`` (off the event loop; the store's maintenance writes in short batches)
-    until ``stop`` is set. An outage is logged once, not at every pass."""
+    until ``stop`` is set. An outage is logged once, not at every pass; after one, reaping
+    waits ``stale_s`` so that workers whose heartbeats could not get through beat again
+    first (a worker whose job was re-queued meanwhile takes it back: ``JobStore.heartbeat``)."""
     interval = max(0.5, min(5.0, ctx.config.stale_s / 3))
 
     def loop() -> None:
         last_maintain = time.monotonic()
-        down = False
+        down, grace_until = False, 0.0
         try:
             remove_temp_files(ctx)  # left by a process killed while registering
         except OSError:
             logger.exception("removing temporary files of the model directory failed")
         while not stop.wait(interval):
             try:
-                reap(ctx)
+                ctx.jobs.ping()
+                if down:  # heartbeats missed during the outage were not the workers' fault
+                    logger.warning("job store reachable again; reaping resumes in %g s",
+                                   ctx.config.stale_s)
+                    grace_until = time.monotonic() + ctx.config.stale_s
+                down = False
+                if time.monotonic() >= grace_until:
+                    reap(ctx)
                 if time.monotonic() - last_maintain > ctx.config.maintain_s:
                     last_maintain = time.monotonic()
                     maintain(ctx)
-                if down:
-                    logger.warning("job store reachable again")
-                down = False
             except outage_errors() as e:
                 if not down:
                     logger.warning("job store or queue unavailable (%s: %s); retrying every "

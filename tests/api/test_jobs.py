@@ -211,3 +211,41 @@ def test_a_build_killed_after_registering_ends_succeeded_once(tmp_path, builtin_
         assert c.get(f"/v1/jobs/{job_id}/result").json()["model"] == "spk@v1"
         assert [v["version"] for v in c.get("/v1/models/spk").json()["versions"]] == ["v1"]
         assert reaper.maintain(ctx)["temp_files"] == 1 and not left.exists()
+
+
+def _stores(tmp_path):
+    """The SQLite store and, when the e2e Redis (db 7) answers, the Redis one."""
+    import pytest
+
+    from tests.e2e.conftest import REDIS_URL
+    from worker.jobs import RedisJobStore
+
+    yield SqliteJobStore(tmp_path / "jobs.db")
+    redis = pytest.importorskip("redis")
+    try:
+        redis.Redis.from_url(REDIS_URL).ping()
+    except redis.ConnectionError:
+        return
+    yield RedisJobStore(REDIS_URL, prefix=f"t26-{time.time_ns()}")
+
+
+def test_a_worker_back_from_a_store_outage_keeps_its_job(tmp_path) -> None:
+    """Issue 26 item 3: A's heartbeats could not reach the store for longer than stale_s and
+    a reaper re-queued its job; nobody took it since, so A's next heartbeat takes it back and
+    its result is stored (it discarded its own healthy build: "taken over ... not
+    registering"). Once B has claimed a re-queued job, A's heartbeat and result are refused."""
+    for store in _stores(tmp_path):
+        mine, taken = store.create("build", {}), store.create("build", {})
+        for job in (mine, taken):
+            assert store.claim(job.id, "A") is not None
+        time.sleep(0.05)
+        assert sorted(store.reap(0.01, 2)) == sorted([(mine.id, "requeued"), (taken.id, "requeued")])
+        assert store.claim(taken.id, "B") is not None
+        assert store.heartbeat(mine.id, "A", 0.5, "building")
+        assert store.get(mine.id).status == "running" and store.claim(mine.id, "B") is None
+        assert store.finish(mine.id, "A", "application/json", b"{}")
+        assert store.get(mine.id).status == "succeeded", type(store).__name__
+        assert not store.heartbeat(taken.id, "A") and not store.finish(taken.id, "A", "x", b"")
+        assert store.get(taken.id).worker == "B"
+        if hasattr(store, "r"):  # Redis db 7: remove this test's keys
+            store.r.delete(*store.r.keys(store.prefix + ":*"))

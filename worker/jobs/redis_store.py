@@ -36,17 +36,25 @@ redis.call('SADD', KEYS[2], ARGV[3])
 redis.call('ZREM', KEYS[3], ARGV[3])
 return 1
 """
-_HEARTBEAT = """
-if redis.call('HGET', KEYS[1], 'status') ~= 'running' then return 0 end
+# A job re-queued while its worker could not reach the store (an outage past stale_s) and
+# not claimed since still names that worker: its heartbeat or result takes it back.
+_RECLAIM = """
+local s = redis.call('HGET', KEYS[1], 'status')
+if s ~= 'running' and s ~= 'queued' then return 0 end
 if redis.call('HGET', KEYS[1], 'worker') ~= ARGV[1] then return 0 end
+if s == 'queued' then
+  redis.call('HSET', KEYS[1], 'status', 'running')
+  redis.call('SADD', KEYS[2], ARGV[5])
+  redis.call('ZREM', KEYS[3], ARGV[5])
+end
+"""
+_HEARTBEAT = _RECLAIM + """
 redis.call('HSET', KEYS[1], 'heartbeat_at', ARGV[2])
 if ARGV[3] ~= '' then redis.call('HSET', KEYS[1], 'progress', ARGV[3]) end
 if ARGV[4] ~= '' then redis.call('HSET', KEYS[1], 'stage', ARGV[4]) end
 return 1
 """
-_FINISH = """
-if redis.call('HGET', KEYS[1], 'status') ~= 'running' then return 0 end
-if redis.call('HGET', KEYS[1], 'worker') ~= ARGV[1] then return 0 end
+_FINISH = _RECLAIM.replace("ARGV[5]", "ARGV[7]") + """
 redis.call('SET', KEYS[4], ARGV[2], 'EX', ARGV[8])
 redis.call('HSET', KEYS[1], 'status', 'succeeded', 'progress', '1', 'stage', 'done',
            'media_type', ARGV[3], 'summary', ARGV[4], 'finished_at', ARGV[5],
@@ -73,7 +81,7 @@ return 1
 _REQUEUE = """
 if redis.call('HGET', KEYS[1], 'status') ~= 'running' then return 0 end
 if redis.call('HGET', KEYS[1], 'worker') ~= ARGV[1] then return 0 end
-redis.call('HSET', KEYS[1], 'status', 'queued', 'stage', 'retrying', 'worker', '')
+redis.call('HSET', KEYS[1], 'status', 'queued', 'stage', 'retrying')  -- worker: see _RECLAIM
 redis.call('SREM', KEYS[2], ARGV[2])
 redis.call('ZADD', KEYS[3], ARGV[3], ARGV[2])
 return 1
@@ -154,8 +162,8 @@ class RedisJobStore(JobStore):
         return self.get(job_id) if ok else None
 
     def heartbeat(self, job_id, worker, progress=None, stage=None) -> bool:
-        return bool(self._hb(keys=[self._k(job_id)], args=[
-            worker, time.time(), "" if progress is None else progress, stage or ""]))
+        return bool(self._hb(keys=self._keys(job_id), args=[
+            worker, time.time(), "" if progress is None else progress, stage or "", job_id]))
 
     def finish(self, job_id, worker, media_type, body, summary=None) -> bool:
         return bool(self._finish(

@@ -28,6 +28,9 @@ from worker.jobs.store import (
 )
 
 _COLUMNS = [f for f in Job.__dataclass_fields__]
+# A job re-queued while its worker could not reach the store (an outage past stale_s) and
+# not claimed since still names that worker: its heartbeat or result takes it back.
+_MINE = "worker=? AND status IN ('running','queued')"
 _JSON_COLUMNS = {"params", "summary"}
 
 
@@ -159,8 +162,8 @@ class SqliteJobStore(JobStore):
 
     def heartbeat(self, job_id, worker, progress=None, stage=None) -> bool:
         return self._update(
-            "UPDATE jobs SET heartbeat_at=?, progress=COALESCE(?, progress), "
-            "stage=COALESCE(?, stage) WHERE id=? AND status='running' AND worker=?",
+            "UPDATE jobs SET status='running', heartbeat_at=?, progress=COALESCE(?, progress), "
+            f"stage=COALESCE(?, stage) WHERE id=? AND {_MINE}",
             (time.time(), progress, stage, job_id, worker))
 
     def finish(self, job_id, worker, media_type, body, summary=None) -> bool:
@@ -169,7 +172,7 @@ class SqliteJobStore(JobStore):
             n = db.execute(
                 "UPDATE jobs SET status='succeeded', progress=1, stage='done', media_type=?, "
                 "summary=?, finished_at=?, result_bytes=?, result_encoding=? "
-                "WHERE id=? AND status='running' AND worker=?",
+                f"WHERE id=? AND {_MINE}",
                 (media_type, json.dumps(summary or {}), time.time(), len(stored), GZIP, job_id,
                  worker)).rowcount
             if n == 1:
@@ -203,7 +206,7 @@ class SqliteJobStore(JobStore):
             if settle is not None and settle(job_id, worker):
                 out.append((job_id, "settled"))
             elif attempts < max_attempts:
-                if self._update("UPDATE jobs SET status='queued', stage='retrying', worker=NULL "
+                if self._update("UPDATE jobs SET status='queued', stage='retrying' "  # see _MINE
                                 "WHERE id=? AND status='running' AND worker=?", (job_id, worker)):
                     out.append((job_id, "requeued"))
             elif self.fail(job_id, lost_message(worker, stale_s, attempts), worker, "WorkerLost"):
