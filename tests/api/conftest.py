@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import io
 import tarfile
-import time
 import zipfile
 from pathlib import Path
 from typing import Any, Iterator
@@ -19,6 +18,7 @@ from fastapi.testclient import TestClient
 
 from service.app import create_app
 from service.settings import Settings
+from tests.e2e.conftest import wait_job_done
 
 
 # TestClient sends `Host: testserver`; the defaults (loopback names in open mode) are
@@ -81,10 +81,7 @@ def zip_bytes(folder: Path) -> bytes:
     return buf.getvalue()
 
 
-def wait_job(client: TestClient, job_id: str, timeout: float = 30.0, **kw: Any) -> dict:
-    deadline = time.monotonic() + timeout
-    while True:
-        body = client.get(f"/v1/jobs/{job_id}", **kw).json()
-        if body["status"] in ("succeeded", "failed") or time.monotonic() > deadline:
-            return body
-        time.sleep(0.05)
+def wait_job(client: TestClient, job_id: str, **kw: Any) -> dict:
+    """Wait until the job succeeded or failed, however long it takes while it moves
+    (``tests.e2e.conftest.wait_job_done``: a hang fails, a slow machine does not)."""
+    return wait_job_done(lambda: client.get(f"/v1/jobs/{job_id}", **kw).json())

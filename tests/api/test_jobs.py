@@ -55,7 +55,7 @@ def test_lost_worker_job_is_retried(tmp_path, builtin_dir) -> None:
     _claim_as_dead_worker(s, job_id)
     with TestClient(create_app(s, inprocess_workers=1)) as c:
         assert c.get(f"/v1/jobs/{job_id}").json()["status"] == "running"
-        done = wait_job(c, job_id, timeout=20)
+        done = wait_job(c, job_id)
         assert done["status"] == "succeeded", done
         assert done["attempts"] == 2
 
@@ -66,11 +66,7 @@ def test_lost_worker_job_fails_with_reason_after_max_attempts(tmp_path, builtin_
         job_id = c.post("/v1/synthesize", json={"phonemes": phonemes(), "wait_s": 0}).json()["id"]
         c.app.state.runtime.ctx.huey.dequeue()
         _claim_as_dead_worker(s, job_id)
-        deadline = time.monotonic() + 15
-        while c.get(f"/v1/jobs/{job_id}").json()["status"] == "running":
-            assert time.monotonic() < deadline, "job stuck running"
-            time.sleep(0.1)
-        job = c.get(f"/v1/jobs/{job_id}").json()
+        job = wait_job(c, job_id)
         assert job["status"] == "failed"
         assert "worker lost" in job["error"] and "1 attempt" in job["error"]
         r = c.get(f"/v1/jobs/{job_id}/result")
@@ -249,3 +245,25 @@ def test_a_worker_back_from_a_store_outage_keeps_its_job(tmp_path) -> None:
         assert store.get(taken.id).worker == "B"
         if hasattr(store, "r"):  # Redis db 7: remove this test's keys
             store.r.delete(*store.r.keys(store.prefix + ":*"))
+
+
+def test_job_waits_follow_the_job_not_the_clock(monkeypatch) -> None:
+    """Issue 26 item 11: the suite's job waits end on a condition. A job that keeps moving is
+    waited for past any fixed bound (here 4x the stall limit; a tuned upload build outlived
+    ``wait_job(..., timeout=30)`` on a loaded box), one that stops moving fails, naming it."""
+    import pytest
+
+    import tests.e2e.conftest as e2e
+
+    monkeypatch.setattr(e2e, "STALL_S", 0.25)
+    t0 = time.monotonic()
+
+    def moving() -> dict:
+        t = time.monotonic() - t0
+        if t > 1.0:
+            return {"id": "j", "status": "succeeded"}
+        return {"id": "j", "status": "running", "stage": "tuning", "progress": round(t, 1)}
+
+    assert e2e.wait_job_done(moving)["status"] == "succeeded"
+    with pytest.raises(AssertionError, match="job j stalled"):
+        e2e.wait_job_done(lambda: {"id": "j", "status": "running", "progress": 0.5})

@@ -252,7 +252,7 @@ def test_upload_of_raw_videos_is_captured_and_built(client: TestClient, shared: 
         pytest.skip(str(e))
     r = upload(client, _grid_archive(shared, 6), name="vid", channel_set="arkit")
     assert r.status_code == 202, r.text
-    job = wait_job(client, r.json()["id"], timeout=240)
+    job = wait_job(client, r.json()["id"])
     assert job["status"] == "succeeded", job
     v = client.get("/v1/models/vid@1").json()["versions"][0]
     assert v["kind"] == "weights" and "jawOpen" in v["channels"]

@@ -131,7 +131,7 @@ def test_a_job_whose_message_was_taken_and_never_claimed_is_sent_again(tmp_path,
         job_id = c.post("/v1/synthesize", json={"phonemes": phonemes(), "wait_s": 0}).json()["id"]
         assert c.app.state.runtime.ctx.huey.dequeue() is not None  # taken by a worker that dies
     with TestClient(create_app(s, inprocess_workers=1)) as c:
-        done = wait_job(c, job_id, timeout=20)
+        done = wait_job(c, job_id)
         assert done["status"] == "succeeded", done
         assert done["attempts"] == 1
 
@@ -171,7 +171,7 @@ def test_a_build_retried_after_its_worker_registered_and_died_registers_once(
             shutil.copytree(tmp_path / "kept", staging)
         assert [v.ref for v in ctx.registry.versions("spk")] == ["spk@v1"]
     with TestClient(create_app(s, inprocess_workers=1)) as c:
-        done = wait_job(c, job_id, timeout=60)
+        done = wait_job(c, job_id)
         assert done["status"] == "succeeded", done
         assert done["attempts"] == 2 and done["summary"]["model"] == "spk@v1"
         assert [v["ref"] for v in c.get("/v1/models/spk").json()["versions"]] == ["spk@v1"]

@@ -132,7 +132,7 @@ def test_batch_job_gives_one_result_per_line_and_survives_a_broken_one(api, clip
     r = c.post("/v1/synthesize/batch", files={"file": ("lines.zip", _batch(clip, transcripts))},
                data={"output": "curves", "fps": "25"})
     assert r.status_code == 202, r.text
-    job = wait_job(c, r.json()["id"], timeout=60)
+    job = wait_job(c, r.json()["id"])
     assert job["status"] == "succeeded", job
     assert job["kind"] == "batch" and job["progress"] == 1.0
     assert job["summary"]["succeeded"] == 2 and job["summary"]["failed_lines"] == ["broken"]

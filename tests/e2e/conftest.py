@@ -14,13 +14,52 @@ import subprocess
 import sys
 import time
 from pathlib import Path
-from typing import Iterator
+from typing import Callable, Iterator, TypeVar
 
 import httpx
 import pytest
 
+T = TypeVar("T")
+
 REDIS_URL = os.environ.get("ANIMEME_E2E_REDIS_URL", "redis://127.0.0.1:6379/7")
 REPO = Path(__file__).resolve().parents[2]
+# Waits are on conditions; their bounds only catch a hang, so they are generous for a loaded
+# machine (a tuned upload build took over 30 s with four other suites on 2 cores) and
+# scale with ANIMEME_TEST_WAIT_SCALE.
+WAIT_SCALE = float(os.environ.get("ANIMEME_TEST_WAIT_SCALE", "1"))
+STALL_S = 180.0    # a job whose status, stage and progress do not change for this long hangs
+HANG_S = 120.0     # any other condition (a process starts, a file goes) within this
+
+
+def wait_until(condition: Callable[[], T], what: str, bound_s: float = HANG_S,
+               interval: float = 0.05) -> T:
+    """Poll ``condition`` until it returns a truthy value (returned); AssertionError naming
+    ``what`` after ``bound_s * WAIT_SCALE`` seconds."""
+    deadline = time.monotonic() + bound_s * WAIT_SCALE
+    while not (got := condition()):
+        if time.monotonic() > deadline:
+            raise AssertionError(f"{what}: not within {bound_s * WAIT_SCALE:g} s")
+        time.sleep(interval)
+    return got
+
+
+def wait_job_done(read: Callable[[], dict], statuses: tuple[str, ...] = ("succeeded", "failed"),
+                  interval: float = 0.05) -> dict:
+    """Poll a job (``read()`` -> its JSON) until its status is one of ``statuses``. It may
+    take as long as it needs while it moves; AssertionError once its status, stage and
+    progress stayed the same for ``STALL_S * WAIT_SCALE`` seconds (a hang, not a slow box)."""
+    last, since = None, time.monotonic()
+    while True:
+        job = read()
+        if job["status"] in statuses:
+            return job
+        state = (job["status"], job.get("stage"), job.get("progress"), job.get("attempts"))
+        if state != last:
+            last, since = state, time.monotonic()
+        elif time.monotonic() - since > STALL_S * WAIT_SCALE:
+            raise AssertionError(f"job {job.get('id')} stalled {STALL_S * WAIT_SCALE:g} s "
+                                 f"as {job['status']}: {job}")
+        time.sleep(interval)
 
 
 def free_port() -> int:
@@ -70,16 +109,16 @@ class Stack:
 
     def start_server(self, *extra: str) -> None:
         self.server = self._spawn(["serve", "--port", str(self.port), *extra], "serve")
-        deadline = time.monotonic() + 60
-        while True:
+
+        def ready() -> bool:
+            if self.server.poll() is not None:
+                raise RuntimeError("animeme serve exited:\n" + self.log("serve"))
             try:
-                if httpx.get(self.url + "/readyz", timeout=2).status_code == 200:
-                    return
+                return httpx.get(self.url + "/readyz", timeout=2).status_code == 200
             except httpx.HTTPError:
-                pass
-            if self.server.poll() is not None or time.monotonic() > deadline:
-                raise RuntimeError("animeme serve did not become ready:\n" + self.log("serve"))
-            time.sleep(0.1)
+                return False
+
+        wait_until(ready, "animeme serve ready", interval=0.1)
 
     def start_worker(self) -> subprocess.Popen:
         p = self._spawn(["worker"], f"worker{len(self.workers)}")
@@ -128,13 +167,7 @@ def redis_stack(tmp_path, builtin_dir, redis_db) -> Iterator[Stack]:
         stack.stop()
 
 
-def wait_status(c: httpx.Client, job_id: str, statuses: tuple[str, ...], timeout: float = 60,
+def wait_status(c: httpx.Client, job_id: str, statuses: tuple[str, ...],
                 interval: float = 0.05) -> dict:
-    deadline = time.monotonic() + timeout
-    while True:
-        job = c.get(f"/v1/jobs/{job_id}").json()
-        if job["status"] in statuses:
-            return job
-        if time.monotonic() > deadline:
-            raise AssertionError(f"job {job_id} still {job['status']} after {timeout} s: {job}")
-        time.sleep(interval)
+    """Wait until the job's status is one of ``statuses`` (``wait_job_done``)."""
+    return wait_job_done(lambda: c.get(f"/v1/jobs/{job_id}").json(), statuses, interval)

@@ -22,7 +22,7 @@ def _upload_and_build(settings, corpus_dir: Path):
         r = c.post("/v1/models", data={"name": "spk"},
                    files={"file": ("c.tgz", tar_gz(corpus_dir), "application/gzip")})
         assert r.status_code == 202, r.text
-        done = wait_job(c, r.json()["id"], timeout=120)
+        done = wait_job(c, r.json()["id"])
         assert done["status"] == "succeeded", done
     return load_model(Registry(settings.models_path, settings.builtin_model_dir).get("spk").path)
 

@@ -18,7 +18,8 @@ import httpx
 import pytest
 
 from tests.api.conftest import phonemes, tar_gz
-from tests.e2e.conftest import REDIS_URL, Stack, free_port, wait_status
+from tests.e2e.conftest import (HANG_S, REDIS_URL, WAIT_SCALE, Stack, free_port, wait_status,
+                                wait_until)
 
 pytestmark = pytest.mark.e2e
 
@@ -38,15 +39,13 @@ def test_a_job_taken_by_a_worker_that_is_stopped_and_killed_is_not_stranded(
             os.kill(w.pid, signal.SIGSTOP)
             job_id = c.post("/v1/synthesize", json={"phonemes": phonemes(),
                                                     "wait_s": 0}).json()["id"]
-            deadline = time.monotonic() + 10
-            while redis_db.llen("huey.redis.animeme") > 0:  # the stopped worker took it
-                assert time.monotonic() < deadline, "the message was never taken"
-                time.sleep(0.05)
+            wait_until(lambda: redis_db.llen("huey.redis.animeme") == 0,  # the stopped worker
+                       "the message taken by the stopped worker")
             os.kill(w.pid, signal.SIGKILL)
             w.wait()
             assert c.get(f"/v1/jobs/{job_id}").json()["status"] == "queued"
             stack.start_worker()
-            job = wait_status(c, job_id, ("succeeded", "failed"), timeout=30)
+            job = wait_status(c, job_id, ("succeeded", "failed"))
             assert job["status"] == "succeeded", job
     finally:
         stack.stop()
@@ -81,7 +80,7 @@ def test_a_killed_embedded_worker_is_reported_reaped_and_restarted(tmp_path, bui
         with stack.client() as c:
             assert "1/1 embedded worker(s) alive" in c.get("/readyz").json()["checks"]["workers"]
             seen_dead, killed = None, []
-            deadline = time.monotonic() + 60
+            deadline = time.monotonic() + HANG_S * WAIT_SCALE
             while seen_dead is None:  # each quick death doubles the restart delay (1, 2, 4 s)
                 (old,) = _children(stack.server.pid)
                 os.kill(old, signal.SIGKILL)
@@ -151,17 +150,15 @@ class PrivateRedis:
         self.proc = subprocess.Popen(
             ["redis-server", "--port", str(self.port), "--bind", "127.0.0.1", "--save", "",
              "--appendonly", "yes", "--dir", str(self.folder)], stdout=subprocess.DEVNULL)
-        deadline = time.monotonic() + 10
-        while True:
+        def pong() -> bool:
             try:
                 with socket.create_connection(("127.0.0.1", self.port), 0.2) as s:
                     s.sendall(b"PING\r\n")
-                    if s.recv(16).startswith(b"+PONG"):
-                        return
+                    return s.recv(16).startswith(b"+PONG")
             except OSError:
-                pass
-            assert time.monotonic() < deadline, "redis-server did not start"
-            time.sleep(0.05)
+                return False
+
+        wait_until(pong, "redis-server started")
 
     def stop(self) -> None:
         if self.proc is not None and self.proc.poll() is None:
@@ -220,10 +217,8 @@ def test_a_redis_outage_is_503_with_the_envelope_and_the_connection_kept(
             assert c.get("/readyz").status_code == 503
             time.sleep(max(0.0, 4.0 - (time.monotonic() - outage_t0)))  # a 4 s outage
             redis.start()
-            deadline = time.monotonic() + 30
-            while c.get("/readyz").status_code != 200:
-                assert time.monotonic() < deadline, "not ready after Redis came back"
-                time.sleep(0.2)
+            wait_until(lambda: c.get("/readyz").status_code == 200,
+                       "ready after Redis came back", interval=0.2)
             job_id = c.post("/v1/synthesize", json={"phonemes": phonemes(),
                                                     "wait_s": 0}).json()["id"]
             assert wait_status(c, job_id, ("succeeded", "failed"))["status"] == "succeeded"

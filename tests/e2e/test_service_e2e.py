@@ -5,12 +5,11 @@ from __future__ import annotations
 import json
 import os
 import signal
-import time
 
 import pytest
 
 from tests.api.conftest import phonemes, tar_gz
-from tests.e2e.conftest import REDIS_URL, Stack, wait_status
+from tests.e2e.conftest import REDIS_URL, Stack, wait_status, wait_until
 
 pytestmark = pytest.mark.e2e
 
@@ -73,7 +72,7 @@ def test_worker_killed_mid_build_is_retried_by_another(redis_stack: Stack, redis
             "the build ended before the worker could be killed: make the corpus bigger"
         os.kill(pid, signal.SIGKILL)
         # no heartbeat for job_stale_s (2 s): re-queued and built by the surviving worker
-        job = wait_status(c, job_id, ("succeeded", "failed"), timeout=90)
+        job = wait_status(c, job_id, ("succeeded", "failed"))
         assert job["status"] == "succeeded", job
         assert job["attempts"] == 2
         survivor = redis_db.hget(f"animeme:job:{job_id}", "worker").decode()
@@ -96,15 +95,13 @@ def test_worker_lost_with_no_attempts_left_fails_with_reason(tmp_path, builtin_d
             wait_status(c, job_id, ("running", "succeeded", "failed"), interval=0.01)
             assert c.get(f"/v1/jobs/{job_id}").json()["status"] == "running"
             worker.kill()
-            job = wait_status(c, job_id, ("succeeded", "failed"), timeout=30)
+            job = wait_status(c, job_id, ("succeeded", "failed"))
             assert job["status"] == "failed"
             assert "worker lost" in job["error"] and "1 attempt" in job["error"]
             assert c.get("/v1/models/lost").status_code == 404  # nothing registered
             uploads = stack.data_dir / "models" / ".uploads"
-            deadline = time.monotonic() + 5  # the reaper removes the staged upload next
-            while list(uploads.glob("*")) and time.monotonic() < deadline:
-                time.sleep(0.05)
-            assert not list(uploads.glob("*"))
+            wait_until(lambda: not list(uploads.glob("*")),  # the reaper removes it next
+                       "the staged upload removed")
     finally:
         stack.stop()
 
@@ -142,9 +139,9 @@ def test_embedded_serve_runs_its_own_workers(tmp_path, builtin_dir) -> None:
         server_pid = stack.server.pid
         stack.kill_server()
         # its worker children go with it (no orphan consuming the queue)
-        time.sleep(1.0)
-        children = [p for p in os.listdir("/proc") if p.isdigit() and _ppid(int(p)) == server_pid]
-        assert not children
+        wait_until(lambda: not [p for p in os.listdir("/proc")
+                                if p.isdigit() and _ppid(int(p)) == server_pid],
+                   "the server's worker children gone")
         stack.start_server()  # restarted: jobs and models are still there
         with stack.client() as c:
             assert c.get(f"/v1/jobs/{job['id']}").json()["status"] == "succeeded"
