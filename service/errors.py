@@ -8,6 +8,7 @@ limit violation, ``job`` for a job without a result).
 
 from __future__ import annotations
 
+import re
 from typing import Any
 
 from fastapi import FastAPI, Request
@@ -58,8 +59,29 @@ class AuthError(AnimemeError):
         self.status_code = status_code
 
 
+ECHO_CHARS = 200      # longest run of a client's value an error message repeats
+MESSAGE_CHARS = 2000  # longest error message
+
+
+def cut(text: str, limit: int = ECHO_CHARS) -> str:
+    """``text`` up to ``limit`` characters, saying how long it was when cut."""
+    return text if len(text) <= limit else f"{text[:limit]}... ({len(text)} characters)"
+
+
+def cut_echoes(message: str) -> str:
+    """A message with every quoted run or unbroken word over ``ECHO_CHARS`` cut (they echo
+    what a client sent: a 3.9 MB `model` made a 7.8 MB reply), at most ``MESSAGE_CHARS``."""
+    if len(message) <= ECHO_CHARS:
+        return message
+    message = _LONG_RUN.sub(lambda m: cut(m.group(0)), message)
+    return cut(message, MESSAGE_CHARS)
+
+
+_LONG_RUN = re.compile("'[^']{%d,}'|\"[^\"]{%d,}\"|\\S{%d,}" % ((ECHO_CHARS + 1,) * 3))
+
+
 def error_body(exc: Exception, **extra: Any) -> dict[str, Any]:
-    return {"error": {"type": type(exc).__name__, "message": str(exc), **extra}}
+    return {"error": {"type": type(exc).__name__, "message": cut_echoes(str(exc)), **extra}}
 
 
 async def _animeme(request: Request, exc: AnimemeError) -> JSONResponse:
@@ -97,18 +119,26 @@ async def _validation(request: Request, exc: RequestValidationError) -> JSONResp
     for e in errors[:10]:
         where = _loc(tuple(e.get("loc", ())))
         value = e.get("input")
-        shown = "" if isinstance(value, (dict, list)) or value is None else f" (got {value!r})"
-        msgs.append(f"`{where}`: {e.get('msg')}{shown}")
-    body = {"error": {"type": "InvalidInput", "message": "; ".join(msgs),
+        shown = "" if isinstance(value, (dict, list)) or value is None else \
+            f" (got {cut(repr(value))})"
+        msgs.append(f"`{where}`: {cut(str(e.get('msg')))}{shown}")
+    body = {"error": {"type": "InvalidInput", "message": cut("; ".join(msgs), MESSAGE_CHARS),
                       "fields": [{"field": _loc(tuple(e.get("loc", ()))), "message": e.get("msg"),
-                                  "value": e.get("input") if not isinstance(e.get("input"), bytes)
-                                  else None} for e in errors[:10]]}}
+                                  "value": _echo(e.get("input"))} for e in errors[:10]]}}
     try:
         return JSONResponse(body, status_code=422)
     except (TypeError, ValueError):  # a non-JSON input value: drop the echoes
         for f in body["error"]["fields"]:
             f["value"] = None
         return JSONResponse(body, status_code=422)
+
+
+def _echo(value: Any) -> Any:
+    """A field's value as an error repeats it: short scalars as sent, a long string cut,
+    bytes and containers (which can be any size) not at all."""
+    if isinstance(value, str):
+        return cut(value)
+    return value if isinstance(value, (int, float, bool)) or value is None else None
 
 
 async def _http(request: Request, exc: StarletteHTTPException) -> JSONResponse:

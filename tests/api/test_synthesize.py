@@ -230,3 +230,18 @@ def test_request_body_limit_names_the_limit(tmp_path, builtin_dir) -> None:
         r = c.post("/v1/synthesize", json={"phonemes": phonemes() * 20})
         assert r.status_code == 413 and r.json()["error"]["limit"] == "max_request_bytes"
         assert c.post("/v1/synthesize", json={"phonemes": phonemes()}).status_code == 200
+
+
+@pytest.mark.parametrize("body", [
+    {"phonemes": phonemes(), "model": "m" * 1_000_000},           # unknown model name
+    {"text": "word " * 200_000},                                  # text over max_text_chars
+    {"phonemes": phonemes(), "fps": "x" * 1_000_000},             # wrong type, validated
+    {"phonemes": [{"phoneme": "q" * 1_000_000, "start": 0, "end": 0.2}]},   # unknown phone
+])
+def test_error_bodies_cut_what_they_echo(client: TestClient, body: dict) -> None:
+    """Issue 26 item 7: an error names the field and a few hundred characters of the value,
+    never the whole of it (a 3.9 MB `model` came back as a 7.8 MB 422, 1 MB of text as 2.1 MB)."""
+    r = client.post("/v1/synthesize", json=body)
+    assert 400 <= r.status_code < 500, r.text[:300]
+    assert len(r.content) < 4000, (r.status_code, len(r.content), r.text[:300])
+    assert r.json()["error"]["message"]
