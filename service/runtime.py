@@ -139,7 +139,8 @@ class Runtime:
         except Exception as e:
             checks["queue"] = f"failed: {type(e).__name__}: {e}"
         if self.settings.worker_status_file is not None:
-            checks["workers"] = embedded_workers_check(self.settings.worker_status_file)
+            checks["workers"] = embedded_workers_check(self.settings.worker_status_file,
+                                                       self.settings.data_dir)
         return checks
 
     async def wait(self, job_id: str, timeout: float) -> Any:
@@ -167,8 +168,18 @@ def _alive(pid: int) -> bool:
         return False
 
 
-def embedded_workers_check(status_file: Any) -> str:
-    """/readyz's view of the worker processes ``animeme serve`` supervises."""
+def _beat_age(data_dir: Any, pid: int) -> float | None:
+    """Seconds since worker ``pid`` last wrote its liveness file (None: never)."""
+    try:
+        return time.time() - float(tasks.beat_path(data_dir, pid).read_text())
+    except (OSError, ValueError):
+        return None
+
+
+def embedded_workers_check(status_file: Any, data_dir: Any) -> str:
+    """/readyz's view of the worker processes ``animeme serve`` supervises: alive means the
+    process exists and wrote its liveness file within ``BEAT_STALE_S`` (a stopped or hung
+    process stays in the table but is not ready)."""
     import json
 
     try:
@@ -178,6 +189,12 @@ def embedded_workers_check(status_file: Any) -> str:
     if not _alive(int(doc.get("supervisor_pid", 0))):
         return "failed: the worker supervisor is gone"
     slots = doc.get("workers", [])
+    for s in slots:
+        age = _beat_age(data_dir, int(s.get("pid", 0)))
+        if s.get("alive") and (age is None or age > tasks.BEAT_STALE_S):
+            s["last_exit"] = ("has not beaten yet" if age is None
+                              else f"sent no heartbeat for {age:.0f} s (hung or stopped)")
+            s["alive"] = False
     alive = [s for s in slots if s.get("alive") and _alive(int(s.get("pid", 0)))]
     restarts = sum(int(s.get("restarts", 0)) for s in slots)
     what = f"{len(alive)}/{doc.get('expected', len(slots))} embedded worker(s) alive, " \

@@ -10,8 +10,10 @@ with the reason, so no job stays ``running`` forever.
 from __future__ import annotations
 
 import logging
+import os
 import threading
 import time
+from pathlib import Path
 
 from worker.job_functions import build_result, cleanup_upload
 from worker.jobs import JobKind, outage_errors
@@ -162,11 +164,41 @@ def install_outage_log_filter() -> None:
         h.addFilter(f)
 
 
+BEAT_S = 1.0        # a worker process writes its liveness file this often
+BEAT_STALE_S = 5.0  # older than this: the process is hung or stopped (not ready)
+
+
+def beat_path(data_dir: Path, pid: int) -> Path:
+    """The liveness file of worker process ``pid`` (read by ``/readyz`` of ``animeme serve``)."""
+    return Path(data_dir) / "workers" / f"{pid}.alive"
+
+
+def start_beat(ctx: WorkerContext, stop: threading.Event) -> threading.Thread:
+    """A daemon thread writing the time to ``beat_path`` every ``BEAT_S`` until ``stop``:
+    a process that is stopped (SIGSTOP) or starved stops writing, so readiness comes from
+    heartbeats, not from the process existing. The file goes when the loop ends."""
+    path = beat_path(ctx.config.data_dir, os.getpid())
+    path.parent.mkdir(parents=True, exist_ok=True)
+
+    def loop() -> None:
+        while True:
+            path.write_text(f"{time.time():.3f}")
+            if stop.wait(BEAT_S):
+                break
+        path.unlink(missing_ok=True)
+
+    t = threading.Thread(target=loop, daemon=True, name="animeme-beat")
+    t.start()
+    return t
+
+
 def run_consumer(ctx: WorkerContext, threads: int) -> None:
-    """The ``animeme worker`` loop: a huey consumer with ``threads`` job threads, and the
-    reaper, until the process is told to stop (SIGINT: finish the running jobs; SIGTERM)."""
+    """The ``animeme worker`` loop: a huey consumer with ``threads`` job threads, the
+    reaper and the liveness beat, until the process is told to stop (SIGINT: finish the
+    running jobs; SIGTERM)."""
     stop = threading.Event()
     start_reaper(ctx, stop)
+    beat = start_beat(ctx, stop)
     consumer = ctx.huey.create_consumer(workers=threads, worker_type="thread", periodic=False,
                                         initial_delay=0.005, backoff=1.5, max_delay=0.1,
                                         check_worker_health=True)
@@ -174,3 +206,4 @@ def run_consumer(ctx: WorkerContext, threads: int) -> None:
         consumer.run()
     finally:
         stop.set()
+        beat.join(2 * BEAT_S)

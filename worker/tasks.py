@@ -11,11 +11,11 @@ from __future__ import annotations
 
 from worker.job_functions import (JobContext, JobLost, batch_job, build_job, existing_frame,
                                   find_corpus_root, synthesize_job)
-from worker.reaper import (OutageLogFilter, install_outage_log_filter, maintain, reap,
-                           resend_stranded, run_consumer, start_reaper)
+from worker.reaper import (BEAT_STALE_S, OutageLogFilter, beat_path, install_outage_log_filter,
+                           maintain, reap, resend_stranded, run_consumer, start_reaper)
 from worker.runner import Heartbeat, QueueConfig, WorkerContext, public_error, run_job
 
-__all__ = ["Heartbeat", "JobContext", "JobLost", "OutageLogFilter", "QueueConfig", "WorkerContext",
-           "batch_job", "build_job", "existing_frame", "find_corpus_root",
+__all__ = ["BEAT_STALE_S", "Heartbeat", "JobContext", "JobLost", "OutageLogFilter", "QueueConfig", "WorkerContext",
+           "batch_job", "beat_path", "build_job", "existing_frame", "find_corpus_root",
            "install_outage_log_filter", "maintain", "public_error", "reap", "resend_stranded",
            "run_consumer", "run_job", "start_reaper", "synthesize_job"]

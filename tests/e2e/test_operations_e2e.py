@@ -106,6 +106,28 @@ def test_a_killed_embedded_worker_is_reported_reaped_and_restarted(tmp_path, bui
         stack.stop()
 
 
+def test_a_stopped_embedded_worker_is_not_ready(tmp_path, builtin_dir) -> None:
+    """Issue 26 item 4: a worker process that exists but does nothing (SIGSTOP) made /readyz
+    answer 200 "1/1 alive" for 40 s while a job stayed queued. Readiness comes from the
+    worker's heartbeat: 503 within a few seconds, ready again once it runs (SIGCONT)."""
+    stack = Stack(tmp_path / "var", builtin_dir, None)
+    stack.data_dir.mkdir()
+    try:
+        stack.start_server("--workers", "1")
+        with stack.client() as c:
+            (worker,) = _children(stack.server.pid)
+            os.kill(worker, signal.SIGSTOP)
+            try:
+                r = wait_until(lambda: (r := c.get("/readyz")).status_code == 503 and r,
+                               "503 from /readyz for a stopped worker", bound_s=15)
+                assert "no heartbeat" in r.json()["checks"]["workers"], r.json()
+            finally:
+                os.kill(worker, signal.SIGCONT)
+            wait_until(lambda: c.get("/readyz").status_code == 200, "ready again")
+    finally:
+        stack.stop()
+
+
 def test_inline_requests_do_not_wait_for_a_busy_job_store(tmp_path, builtin_dir) -> None:
     """Another process holds the SQLite write lock (as a long purge did). A request that
     creates a job waits for it; inline synthesis, which never touches the store, must not."""
