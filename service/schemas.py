@@ -12,6 +12,8 @@ from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from animeme.params import FPS_MAX, LAM_MAX, METHODS
 
+FPS_MIN = 1.0  # slowest output frame rate the API takes (fps 1e-300 made a 1-frame reply)
+
 MODEL_REF = r"^[A-Za-z0-9][A-Za-z0-9._-]{0,63}(@[A-Za-z0-9]+)?$"
 Method = Literal[METHODS]  # type: ignore[valid-type]
 # animeme_formats.outputs.OUTPUT_FORMATS, spelled here so that the app starts without numpy
@@ -62,8 +64,8 @@ class SynthesisRequest(BaseModel):
     model: str = Field("default", pattern=MODEL_REF,
                        description="`default`, `name` (newest version) or `name@version`.")
     method: Method = "cstv"
-    fps: float = Field(60.0, gt=0, le=FPS_MAX, description="Output frame rate; the server's "
-                       "`max_fps` may be lower.")
+    fps: float = Field(60.0, ge=FPS_MIN, le=FPS_MAX, description="Output frame rate; the "
+                       "server's `max_fps` may be lower.")
     output: Output = "curves"
     frames: Frames = Field(
         "full", description="How the curves reply carries the frames: `full` the (T, C) channel "

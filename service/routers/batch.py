@@ -23,7 +23,8 @@ from service.errors import LimitExceeded
 from service.routers.jobs import job_response
 from service.runtime import Runtime, RuntimeDep
 from animeme.params import FPS_MAX, LAM_MAX
-from service.schemas import MODEL_REF, ChannelSet, ErrorResponse, Frames, JobStatusResponse, Method, Output
+from service.schemas import (FPS_MIN, MODEL_REF, ChannelSet, ErrorResponse, Frames, JobStatusResponse, Method,
+                             Output)
 from service.uploads import ArchiveLimits, extract
 from worker.jobs import JobKind
 
@@ -77,7 +78,7 @@ async def synthesize_batch(
                                                  "transcript; folders allowed")],
     model: Annotated[str, Form(pattern=MODEL_REF)] = "default",
     method: Annotated[Method, Form()] = "cstv",
-    fps: Annotated[float, Form(gt=0, le=FPS_MAX)] = 60.0,
+    fps: Annotated[float, Form(ge=FPS_MIN, le=FPS_MAX)] = 60.0,
     output: Annotated[Output, Form(description="each line's result")] = "curves",
     lam: Annotated[float | None, Form(ge=0, le=LAM_MAX)] = None,
     blinks: Annotated[bool | None, Form(description="as in `POST /v1/synthesize`")] = None,

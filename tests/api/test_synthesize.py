@@ -245,3 +245,11 @@ def test_error_bodies_cut_what_they_echo(client: TestClient, body: dict) -> None
     assert 400 <= r.status_code < 500, r.text[:300]
     assert len(r.content) < 4000, (r.status_code, len(r.content), r.text[:300])
     assert r.json()["error"]["message"]
+
+
+@pytest.mark.parametrize("fps", [1e-300, 0.5])
+def test_fps_below_one_frame_a_second_is_refused(client: TestClient, fps: float) -> None:
+    """Issue 26 item 8: ``fps: 1e-300`` was accepted (a one-frame reply)."""
+    r = client.post("/v1/synthesize", json={"phonemes": phonemes(), "fps": fps})
+    assert r.status_code == 422 and "`fps`" in r.json()["error"]["message"], r.text
+    assert "greater than or equal to 1" in r.json()["error"]["message"]

@@ -251,6 +251,29 @@ def test_a_redis_outage_is_503_with_the_envelope_and_the_connection_kept(
         redis.stop()
 
 
+def test_readyz_answers_in_a_second_or_two_while_redis_hangs(tmp_path, builtin_dir) -> None:
+    """Issue 26 item 8: with Redis hung (SIGSTOP: connections open, no answers) /readyz took
+    10 s (the store's socket timeout); its probe has its own 1 s timeout."""
+    redis = PrivateRedis(tmp_path)
+    redis.start()
+    stack = Stack(tmp_path / "var", builtin_dir, redis.url)
+    stack.data_dir.mkdir()
+    try:
+        stack.start_server("--workers", "0")
+        with stack.client() as c:
+            os.kill(redis.proc.pid, signal.SIGSTOP)
+            try:
+                t0 = time.monotonic()
+                r = c.get("/readyz")
+                took = time.monotonic() - t0
+            finally:
+                os.kill(redis.proc.pid, signal.SIGCONT)
+            assert r.status_code == 503 and took < 4.0, (r.status_code, took)
+    finally:
+        stack.stop()
+        redis.stop()
+
+
 def test_redis_results_are_compressed_capped_oldest_first_and_queued_jobs_indexed(redis_db):
     from worker.jobs import RedisJobStore, ResultExpired
 

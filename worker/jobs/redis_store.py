@@ -25,6 +25,8 @@ from worker.jobs.store import (
 from worker.queue import KEY_PREFIX
 
 
+PROBE_TIMEOUT_S = 1.0
+
 # KEYS of every script: [job hash, running set, queued zset, result key, results zset,
 # result sizes hash, result bytes counter]; see RedisJobStore._keys.
 _CLAIM = """
@@ -118,6 +120,9 @@ class RedisJobStore(JobStore):
         import redis  # lazy: the embedded backend does not need it
 
         self.r = redis.Redis.from_url(url, socket_timeout=10, socket_connect_timeout=2)
+        # /readyz pings through this one: a hung Redis is "not ready" in 1 s, not in 10
+        self._probe = redis.Redis.from_url(url, socket_timeout=PROBE_TIMEOUT_S,
+                                           socket_connect_timeout=PROBE_TIMEOUT_S)
         self.prefix = prefix
         self.ttl = int(ttl_s)
         self.result_ttl = max(1, int(min(ttl_s, result_ttl_s or ttl_s)))
@@ -236,10 +241,11 @@ class RedisJobStore(JobStore):
         return {JobStatus.running.value: int(self.r.scard(self._running))}
 
     def ping(self) -> None:
-        self.r.ping()
+        self._probe.ping()
 
     def close(self) -> None:
         self.r.close()
+        self._probe.close()
 
 
 def _enc(v: Any) -> str:
