@@ -4,6 +4,7 @@ restarted), a store write lock held while inline requests arrive."""
 
 from __future__ import annotations
 
+import contextlib
 import os
 import shutil
 import signal
@@ -13,6 +14,7 @@ import subprocess
 import threading
 import time
 from pathlib import Path
+from typing import Iterator
 
 import httpx
 import pytest
@@ -204,15 +206,27 @@ def _raw(sock: socket.socket, request: bytes) -> tuple[int, dict[str, str], byte
     return int(lines[0].split()[1]), headers, body
 
 
-def test_a_redis_outage_is_503_with_the_envelope_and_the_connection_kept(
-        tmp_path, builtin_dir, corpus_dir) -> None:
+@contextlib.contextmanager
+def _on_private_redis(tmp_path: Path, builtin_dir: Path,
+                      workers: int) -> Iterator[tuple[PrivateRedis, Stack]]:
+    """A redis-server of the test's own, ``animeme serve`` on it and ``workers`` workers."""
     redis = PrivateRedis(tmp_path)
     redis.start()
     stack = Stack(tmp_path / "var", builtin_dir, redis.url)
     stack.data_dir.mkdir()
     try:
         stack.start_server("--workers", "0")
-        stack.start_worker()
+        for _ in range(workers):
+            stack.start_worker()
+        yield redis, stack
+    finally:
+        stack.stop()
+        redis.stop()
+
+
+def test_a_redis_outage_is_503_with_the_envelope_and_the_connection_kept(
+        tmp_path, builtin_dir, corpus_dir) -> None:
+    with _on_private_redis(tmp_path, builtin_dir, workers=1) as (redis, stack):
         port = stack.port
         body = httpx.Request("POST", "/", json={"phonemes": phonemes(), "wait_s": 0}).read()
         post = (f"POST /v1/synthesize HTTP/1.1\r\nHost: 127.0.0.1:{port}\r\n"
@@ -246,32 +260,21 @@ def test_a_redis_outage_is_503_with_the_envelope_and_the_connection_kept(
             assert wait_status(c, job_id, ("succeeded", "failed"))["status"] == "succeeded"
         log = stack.log("worker0")
         assert log.count("Traceback") <= 1, log  # one line per outage, not a flood
-    finally:
-        stack.stop()
-        redis.stop()
 
 
 def test_readyz_answers_in_a_second_or_two_while_redis_hangs(tmp_path, builtin_dir) -> None:
     """Issue 26 item 8: with Redis hung (SIGSTOP: connections open, no answers) /readyz took
     10 s (the store's socket timeout); its probe has its own 1 s timeout."""
-    redis = PrivateRedis(tmp_path)
-    redis.start()
-    stack = Stack(tmp_path / "var", builtin_dir, redis.url)
-    stack.data_dir.mkdir()
-    try:
-        stack.start_server("--workers", "0")
-        with stack.client() as c:
-            os.kill(redis.proc.pid, signal.SIGSTOP)
-            try:
-                t0 = time.monotonic()
-                r = c.get("/readyz")
-                took = time.monotonic() - t0
-            finally:
-                os.kill(redis.proc.pid, signal.SIGCONT)
-            assert r.status_code == 503 and took < 4.0, (r.status_code, took)
-    finally:
-        stack.stop()
-        redis.stop()
+    with _on_private_redis(tmp_path, builtin_dir, workers=0) as (redis, stack), \
+            stack.client() as c:
+        os.kill(redis.proc.pid, signal.SIGSTOP)
+        try:
+            t0 = time.monotonic()
+            r = c.get("/readyz")
+            took = time.monotonic() - t0
+        finally:
+            os.kill(redis.proc.pid, signal.SIGCONT)
+        assert r.status_code == 503 and took < 4.0, (r.status_code, took)
 
 
 def test_redis_results_are_compressed_capped_oldest_first_and_queued_jobs_indexed(redis_db):
