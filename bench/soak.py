@@ -1,5 +1,7 @@
 """Soak: N clients for S seconds against a real ``animeme serve``, a share of them long
-(queued) jobs; then every job must be done, the store within its cap, and no error.
+(queued) jobs, a share text requests, and bursts of job reads; open files, RSS and the
+store's size sampled every 10 s; then every job must be done once, the store within its
+cap, the samples flat, and no error.
 
     OPENBLAS_NUM_THREADS=1 .venv/bin/python bench/soak.py                      # embedded
     .venv/bin/python bench/soak.py --backend redis --clients 50 --seconds 60 --long 0.2
@@ -8,8 +10,8 @@
 ``--backend redis`` starts a private ``redis-server`` on a free port and two ``animeme
 worker`` processes.
 
-Short requests (a 3 s utterance) are solved inline; long ones (15 s, over
-``INLINE_MAX_DURATION_S``) are jobs: the request waits for its result (``wait_s`` default)
+Short requests (a 3 s utterance) and text requests (a sentence) are solved inline; long ones
+(15 s, over ``INLINE_MAX_DURATION_S``) are jobs: the request waits for its result (``wait_s`` default)
 and, when answered 202, the client polls the job and reads ``/v1/jobs/{id}/result``. The
 server runs with a small result cap (``--cap-mb``) and a short maintenance period so the
 retention path runs under load. Prints figures; exits 1 when a check fails. Not part of
@@ -21,17 +23,23 @@ from __future__ import annotations
 import argparse
 import asyncio
 import json
+import os
 import random
 import sys
 import tempfile
+import threading
 import time
 from pathlib import Path
 
 import httpx
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-from bench.ops import Env, Redis, serve, stop  # noqa: E402
+from bench.ops import Env, Redis, children, serve, stop  # noqa: E402
 from bench.service import utterance  # noqa: E402
+
+SAMPLE_S = 10.0
+BURST_S, BURST_READS = 13.0, 60   # a burst of job reads every 13 s (anyio's idle threads go)
+TEXT = "Place the red ball at the end of the table, please, and bring the blue one back."
 
 
 def store_bytes(redis_url: str | None, data_dir: Path) -> dict[str, int]:
@@ -45,12 +53,64 @@ def store_bytes(redis_url: str | None, data_dir: Path) -> dict[str, int]:
     return {"jobs_db_bytes": sum(p.stat().st_size for p in files if p.exists())}
 
 
+def _proc_figures(pid: int) -> tuple[int, float]:
+    """(open files, RSS MB) of one process (0, 0 once it is gone)."""
+    try:
+        fds = len(os.listdir(f"/proc/{pid}/fd"))
+        rss = next(int(x.split()[1]) for x in open(f"/proc/{pid}/status")
+                   if x.startswith("VmRSS")) / 1024
+        return fds, rss
+    except (OSError, StopIteration):
+        return 0, 0.0
+
+
+def _tree(pids: list[int]) -> list[int]:
+    out, todo = [], list(pids)
+    while todo:
+        p = todo.pop()
+        out.append(p)
+        todo += children(p)
+    return out
+
+
+class Sampler:
+    """Every ``SAMPLE_S``: open files and RSS summed over the server's process tree (and the
+    Redis workers), and the store's size."""
+
+    def __init__(self, pids: list[int], redis_url: str | None, data: Path) -> None:
+        self.pids, self.redis_url, self.data = pids, redis_url, data
+        self.rows: list[dict] = []
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._run, daemon=True)
+
+    def sample(self, t0: float) -> None:
+        figs = [_proc_figures(p) for p in _tree(self.pids)]
+        self.rows.append({"t": round(time.monotonic() - t0), "files": sum(f for f, _ in figs),
+                          "rss_mb": round(sum(r for _, r in figs)),
+                          **store_bytes(self.redis_url, self.data)})
+
+    def _run(self) -> None:
+        t0 = time.monotonic()
+        self.sample(t0)
+        while not self._stop.wait(SAMPLE_S):
+            self.sample(t0)
+
+    def __enter__(self) -> "Sampler":
+        self._thread.start()
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self._stop.set()
+        self._thread.join()
+
+
 async def soak(url: str, clients: int, seconds: float, long_share: float, model: str,
-               seed: int = 0) -> dict:
+               text_share: float = 0.1, seed: int = 0) -> dict:
     short = json.dumps({"phonemes": utterance(3.0), "model": model}).encode()
     long = json.dumps({"phonemes": utterance(15.0), "model": model}).encode()
+    text = json.dumps({"text": TEXT, "model": model}).encode()
     rng = random.Random(seed)
-    stats = {"short": [], "long": [], "errors": {}, "jobs": []}
+    stats = {"short": [], "long": [], "text": [], "errors": {}, "jobs": [], "reads": 0}
     limits = httpx.Limits(max_connections=clients + 5, max_keepalive_connections=clients + 5)
     hdrs = {"content-type": "application/json"}
 
@@ -74,12 +134,28 @@ async def soak(url: str, clients: int, seconds: float, long_share: float, model:
                 error(f"result {r.status_code}")
             return r.status_code == 200
 
+        async def bursts() -> None:  # many reads of job records at once, then quiet
+            while time.perf_counter() < t_end:
+                await asyncio.sleep(BURST_S)
+                ids = stats["jobs"][-BURST_READS:]
+                if not ids:
+                    continue
+                rs = await asyncio.gather(*(c.get(f"/v1/jobs/{rng.choice(ids)}")
+                                            for _ in range(BURST_READS)), return_exceptions=True)
+                for r in rs:
+                    if isinstance(r, Exception) or r.status_code != 200:
+                        error(f"burst read {getattr(r, 'status_code', type(r).__name__)}")
+                stats["reads"] += len(rs)
+
         async def client() -> None:
             while time.perf_counter() < t_end:
-                is_long = rng.random() < long_share
+                draw = rng.random()
+                kind = "long" if draw < long_share else (
+                    "text" if draw < long_share + text_share else "short")
                 t0 = time.perf_counter()
                 try:
-                    r = await c.post("/v1/synthesize", content=long if is_long else short,
+                    r = await c.post("/v1/synthesize", content={"long": long, "text": text,
+                                                                "short": short}[kind],
                                      headers=hdrs)
                     if r.status_code == 202:
                         stats["jobs"].append(r.json()["id"])
@@ -94,17 +170,30 @@ async def soak(url: str, clients: int, seconds: float, long_share: float, model:
                     ok = False
                     error(type(e).__name__)
                 if ok:
-                    stats["long" if is_long else "short"].append(time.perf_counter() - t0)
+                    stats[kind].append(time.perf_counter() - t0)
 
         t0 = time.perf_counter()
-        await asyncio.gather(*(client() for _ in range(clients)))
+        await asyncio.gather(bursts(), *(client() for _ in range(clients)))
         stats["wall_s"] = time.perf_counter() - t0
         statuses: dict[str, int] = {}
-        for job_id in stats["jobs"]:
-            s = (await c.get(f"/v1/jobs/{job_id}")).json()["status"]
-            statuses[s] = statuses.get(s, 0) + 1
-        stats["job_statuses"] = statuses
+        doubled = 0
+        for job_id in stats["jobs"]:   # lost: not succeeded; doubled: run more than once
+            job = (await c.get(f"/v1/jobs/{job_id}")).json()
+            statuses[job["status"]] = statuses.get(job["status"], 0) + 1
+            doubled += job.get("attempts", 1) > 1
+        stats["job_statuses"], stats["doubled"] = statuses, doubled
+        stats["distinct_jobs"] = len(set(stats["jobs"]))
     return stats
+
+
+def flat(rows: list[dict], key: str, slack: float) -> bool:
+    """The last third of the samples stays within ``slack`` (relative) of the middle
+    third's peak: no growth once warm."""
+    n = len(rows)
+    if n < 6:
+        return True
+    mid = max(r[key] for r in rows[n // 3: 2 * n // 3])
+    return max(r[key] for r in rows[2 * n // 3:]) <= mid * (1 + slack) + 8
 
 
 def pct(xs: list[float], p: float) -> float:
@@ -118,6 +207,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--clients", type=int, default=50)
     ap.add_argument("--seconds", type=float, default=60)
     ap.add_argument("--long", type=float, default=0.2, help="share of long (queued) jobs")
+    ap.add_argument("--text", type=float, default=0.1, help="share of text requests")
     ap.add_argument("--model", default="grid-s1-arkit")
     ap.add_argument("--workers", type=int, default=2, help="worker processes")
     ap.add_argument("--api-workers", type=int, default=2)
@@ -144,27 +234,44 @@ def main(argv: list[str] | None = None) -> int:
             if redis:
                 workers = [env.spawn(["worker"], data, f"w{i}", **limits, **url_env)
                            for i in range(args.workers)]
-            res = asyncio.run(soak(url, args.clients, args.seconds, args.long, args.model))
-            time.sleep(6)  # one maintenance pass after the load
+            with Sampler([srv.pid] + [w.pid for w in workers],
+                         redis.url if redis else None, data) as sampler:
+                res = asyncio.run(soak(url, args.clients, args.seconds, args.long, args.model,
+                                       args.text))
+                time.sleep(6)  # one maintenance pass after the load
             size = store_bytes(redis.url if redis else None, data)
         finally:
             stop(srv, *workers)
             if redis:
                 redis.stop()
-    n_short, n_long = len(res["short"]), len(res["long"])
+    n_short, n_long, n_text = len(res["short"]), len(res["long"]), len(res["text"])
     print(f"soak: {args.repo}, backend {args.backend}, {args.clients} clients, {res['wall_s']:.1f} s, "
           f"{args.long:.0%} long (15 s, queued), model {args.model}")
     print(f"  short (3 s, inline): {n_short} ok, p50 {pct(res['short'], .5):.1f} ms, "
           f"p99 {pct(res['short'], .99):.1f} ms")
     print(f"  long (15 s, jobs):   {n_long} ok, p50 {pct(res['long'], .5):.1f} ms, "
           f"p99 {pct(res['long'], .99):.1f} ms; job statuses at the end {res['job_statuses']}")
-    print(f"  requests/s {(n_short + n_long) / res['wall_s']:.1f}; errors "
+    print(f"  text (inline):       {n_text} ok, p50 {pct(res['text'], .5):.1f} ms, "
+          f"p99 {pct(res['text'], .99):.1f} ms; {res['reads']} job reads in bursts of "
+          f"{BURST_READS} every {BURST_S:g} s")
+    print(f"  requests/s {(n_short + n_long + n_text) / res['wall_s']:.1f}; errors "
           f"{sum(res['errors'].values())} {res['errors'] or ''}")
+    print(f"  jobs: {len(res['jobs'])} accepted, {res['distinct_jobs']} distinct, "
+          f"{res['doubled']} run more than once")
     print(f"  store after the run: {size}; result cap {cap} bytes")
+    print("  samples every 10 s (t s: open files, RSS MB, store):")
+    for r in sampler.rows:
+        print("   ", " ".join(f"{k}={v}" for k, v in r.items()))
+    store_key = "redis_used_memory" if redis else "jobs_db_bytes"
+    steady = {k: flat(sampler.rows, k, slack) for k, slack in
+              (("files", 0.1), ("rss_mb", 0.15), (store_key, 0.25))}
     # the cap is on results; SQLite's file also holds the job records (kept JOB_TTL_S)
-    ok = (not res["errors"] and set(res["job_statuses"]) <= {"succeeded"}
+    ok = (not res["errors"] and set(res["job_statuses"]) <= {"succeeded"} and not res["doubled"]
+          and res["distinct_jobs"] == len(res["jobs"]) and all(steady.values())
           and size.get("result_bytes", size.get("jobs_db_bytes", 0)) <= cap + 8 * 2**20)
-    print("  checks:", "all jobs done, store within its cap, 0 errors" if ok else "FAILED")
+    print(f"  flat: {steady}")
+    print("  checks:", "all jobs done once, store within its cap, flat, 0 errors" if ok
+          else "FAILED")
     return 0 if ok else 1
 
 
