@@ -18,7 +18,7 @@ from fastapi import Depends, Request
 from model_store.registry import Registry
 from service.settings import Settings
 from worker import tasks
-from worker.jobs import JobStore, StoreUnavailable
+from worker.jobs import JobStore, ResultsFull, StoreUnavailable
 from worker.queue import queue_depth
 
 logger = logging.getLogger("animeme.service")
@@ -117,7 +117,13 @@ class Runtime:
     def create_job(self, kind: str, params: dict[str, Any]) -> Any:
         """Record a job and send its message (blocking: call it off the event loop). A
         message that cannot be sent is not lost: the reaper sends it once the queue is back
-        (``tasks.resend_stranded``)."""
+        (``tasks.resend_stranded``). ResultsFull (503) while results nobody has read fill
+        ``max_results_bytes``: the cap never drops those, so new work would overshoot it."""
+        unread = self.jobs.unread_bytes()
+        if unread >= self.settings.max_results_bytes:
+            raise ResultsFull(f"results nobody has read yet fill the store ({unread} bytes, "
+                              f"`max_results_bytes` {self.settings.max_results_bytes}): read "
+                              "them (GET /v1/jobs/{id}/result) or retry after Retry-After s")
         job = self.jobs.create(kind, params)
         try:
             self.ctx.enqueue(job.id)

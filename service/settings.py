@@ -51,7 +51,8 @@ class Settings(BaseSettings):
     result_ttl_s: float = Field(86400.0, gt=0, description="Results of finished jobs are kept "
                                 "this long (at most `job_ttl_s`); then 410.")
     max_results_bytes: int = Field(1 << 30, ge=0, description="Stored results (compressed) are "
-                                   "kept within this many bytes, the oldest dropped first.")
+                                   "kept within this many bytes, the oldest read ones dropped "
+                                   "first; unread ones filling it: new jobs answer 503.")
     job_maintain_s: float = Field(60.0, gt=0, description="How often retention and the result "
                                   "cap are applied (off the event loop, in small batches).")
 

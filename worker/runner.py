@@ -51,7 +51,8 @@ class WorkerContext:
         self.config = config
         self.jobs: JobStore = open_job_store(config.redis_url, config.data_dir,
                                              prefix=config.queue_name, ttl_s=config.ttl_s,
-                                             result_ttl_s=config.result_ttl_s)
+                                             result_ttl_s=config.result_ttl_s,
+                                             max_results_bytes=config.max_results_bytes)
         self.huey = q.make_huey(config.redis_url, config.data_dir, name=config.queue_name)
         self.task = q.register_task(self.huey, self._run)
         self.registry = Registry(config.model_dir, config.builtin_dir)

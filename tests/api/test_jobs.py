@@ -8,7 +8,7 @@ from fastapi.testclient import TestClient
 
 from service.app import create_app
 from tests.api.conftest import make_settings, phonemes, wait_job
-from worker.jobs import SqliteJobStore
+from worker.jobs import SqliteJobStore, compress
 
 
 def test_unknown_job_is_404(client: TestClient) -> None:
@@ -209,20 +209,21 @@ def test_a_build_killed_after_registering_ends_succeeded_once(tmp_path, builtin_
         assert reaper.maintain(ctx)["temp_files"] == 1 and not left.exists()
 
 
-def _stores(tmp_path):
-    """The SQLite store and, when the e2e Redis (db 7) answers, the Redis one."""
+def _stores(tmp_path, **kw):
+    """The SQLite store and, when the e2e Redis (db 7) answers, the Redis one (``kw``: their
+    shared constructor arguments)."""
     import pytest
 
     from tests.e2e.conftest import REDIS_URL
     from worker.jobs import RedisJobStore
 
-    yield SqliteJobStore(tmp_path / "jobs.db")
+    yield SqliteJobStore(tmp_path / "jobs.db", **kw)
     redis = pytest.importorskip("redis")
     try:
         redis.Redis.from_url(REDIS_URL).ping()
     except redis.ConnectionError:
         return
-    yield RedisJobStore(REDIS_URL, prefix=f"t26-{time.time_ns()}")
+    yield RedisJobStore(REDIS_URL, prefix=f"t26-{time.time_ns()}", **kw)
 
 
 def test_a_worker_back_from_a_store_outage_keeps_its_job(tmp_path) -> None:
@@ -267,3 +268,48 @@ def test_job_waits_follow_the_job_not_the_clock(monkeypatch) -> None:
     assert e2e.wait_job_done(moving)["status"] == "succeeded"
     with pytest.raises(AssertionError, match="job j stalled"):
         e2e.wait_job_done(lambda: {"id": "j", "status": "running", "progress": 0.5})
+
+
+def test_a_new_result_makes_room_under_the_cap_as_it_is_written(tmp_path) -> None:
+    """Issue 26 item 6: the cap overshot between maintenance passes (a 192 MB file for a
+    150 MB cap; Redis +63 MB for 20 MB). With the cap given to the store, each result drops
+    read ones (oldest first) as it is written; unread ones are never dropped for it."""
+    import os
+
+    one = len(compress(os.urandom(5000)))
+    for store in _stores(tmp_path, max_results_bytes=4 * one):
+        ids = []
+        for i in range(12):
+            job = store.create("synthesize", {})
+            store.claim(job.id, "w")
+            store.finish(job.id, "w", "application/octet-stream", os.urandom(5000))
+            ids.append(job.id)
+            if i < 10:   # the last two stay unread
+                store.result(job.id)
+            assert store.result_bytes() <= 4 * one, (type(store).__name__, i)
+        assert store.unread_bytes() == 2 * one
+        assert [len(store.result(j)[1]) for j in ids[-2:]] == [5000, 5000]
+        if hasattr(store, "r"):
+            store.r.delete(*store.r.keys(store.prefix + ":*"))
+
+
+def test_unread_results_are_kept_and_new_work_waits_for_room(tmp_path, builtin_dir) -> None:
+    """Issue 26 item 6: the cap evicted results nobody had read (10 of 70 first reads 410 on
+    SQLite, 47 of 50 on Redis). Unread results are kept; once they fill the cap a new job is
+    refused (503, Retry-After, ResultsFull) until some are read."""
+    s = make_settings(tmp_path, builtin_dir, max_results_bytes=20_000)
+    with TestClient(create_app(s, inprocess_workers=1)) as c:
+        ids = []
+        while True:
+            r = c.post("/v1/synthesize", json={"phonemes": phonemes(), "wait_s": 0})
+            if r.status_code != 202:
+                break
+            ids.append(r.json()["id"])
+            assert wait_job(c, ids[-1])["status"] == "succeeded"
+            assert len(ids) < 50, "never refused"
+        assert r.status_code == 503 and r.json()["error"]["type"] == "ResultsFull", r.text
+        assert int(r.headers["retry-after"]) > 0
+        c.app.state.runtime.jobs.maintain(ttl_s=1e6, result_ttl_s=1e6, max_results_bytes=0)
+        assert [c.get(f"/v1/jobs/{j}/result").status_code for j in ids] == [200] * len(ids)
+        r = c.post("/v1/synthesize", json={"phonemes": phonemes(), "wait_s": 0})
+        assert r.status_code == 202, r.text

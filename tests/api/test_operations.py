@@ -99,6 +99,8 @@ def test_results_are_dropped_by_age_and_cap_oldest_first(tmp_path, builtin_dir):
     for i, job_id in enumerate(ids):  # finished one second apart, ids[0] the oldest
         store._all("UPDATE jobs SET finished_at = ? WHERE id = ?",
                    (time.time() - 1000 + i, job_id))
+    for job_id in ids:  # the cap drops read results only (issue 26 item 6)
+        store.result(job_id)
     cap = 200_000  # room for about 20 of the 40
     done = store.maintain(ttl_s=1e6, result_ttl_s=1e6, max_results_bytes=cap)
     assert store.result_bytes() <= cap
@@ -118,7 +120,7 @@ def test_an_expired_result_is_410_naming_the_retention(tmp_path, builtin_dir):
     with TestClient(create_app(s, inprocess_workers=1)) as c:
         job_id = c.post("/v1/synthesize", json={"phonemes": phonemes(), "wait_s": 0}).json()["id"]
         assert wait_job(c, job_id)["status"] == "succeeded"
-        c.app.state.runtime.jobs.maintain(ttl_s=1e6, result_ttl_s=1e6, max_results_bytes=0)
+        c.app.state.runtime.jobs.maintain(ttl_s=1e6, result_ttl_s=0, max_results_bytes=0)
         r = c.get(f"/v1/jobs/{job_id}/result")
         assert r.status_code == 410, r.text
         assert "result_ttl_s" in r.json()["error"]["message"]

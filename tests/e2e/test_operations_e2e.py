@@ -292,6 +292,8 @@ def test_redis_results_are_compressed_capped_oldest_first_and_queued_jobs_indexe
     one = store.result_bytes() / 30
     assert one < 24_001 / 5  # stored compressed
     assert redis_db.ttl(f"animeme:job:{ids[0]}:result") <= 3600
+    for job_id in ids:  # the cap drops read results only (issue 26 item 6)
+        store.result(job_id)
     store.maintain(ttl_s=7 * 86400, result_ttl_s=3600, max_results_bytes=int(10.5 * one))
     kept = [j for j in ids if redis_db.exists(f"animeme:job:{j}:result")]
     assert kept == ids[-10:] and store.result_bytes() <= 10.5 * one

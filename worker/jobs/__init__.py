@@ -14,9 +14,12 @@ Records and results survive a restart of every process (SQLite file; Redis persi
 compressed bytes to a client that accepts gzip); ``maintain`` (run by the reaper thread, off
 the event loop, in short transactions of ``batch`` rows) forgets finished jobs after
 ``ttl_s``, drops results after ``result_ttl_s`` or, oldest first, once their total passes
-``max_results_bytes``, and gives the freed pages back to the file system (SQLite
-``auto_vacuum=INCREMENTAL``). Redis keys carry TTLs; the result cap uses a sorted set.
-A result dropped before its job record answers ``ResultExpired`` (410).
+``max_results_bytes`` (results already read only: an unread one stays until
+``result_ttl_s``; a new result makes room the same way as it is written), and gives the
+freed pages back to the file system (SQLite ``auto_vacuum=INCREMENTAL``). Redis keys carry
+TTLs; the result cap uses sorted sets. A result dropped before its job record answers
+``ResultExpired`` (410); when unread results fill the cap, new jobs are refused
+(``ResultsFull``, 503 with Retry-After).
 
 **No job is stranded.** Queued jobs are indexed (SQLite ``status``; Redis sorted set
 ``{prefix}:queued``) so the reaper can find one whose queue message was lost (a worker took
@@ -36,6 +39,7 @@ from worker.jobs.store import (
     JobStatus,
     JobStore,
     ResultExpired,
+    ResultsFull,
     StoreUnavailable,
     compress,
     new_job_id,
@@ -46,13 +50,16 @@ from worker.jobs.store import (
 from worker.queue import KEY_PREFIX
 
 __all__ = ["GZIP", "Job", "JobKind", "JobStatus", "JobStore", "RedisJobStore", "ResultExpired",
-           "SqliteJobStore", "StoreUnavailable", "compress", "new_job_id", "open_job_store",
+           "ResultsFull", "SqliteJobStore", "StoreUnavailable", "compress", "new_job_id", "open_job_store",
            "outage_errors", "unavailable_as", "worker_id"]
 
 
 def open_job_store(redis_url: str | None, data_dir: Path, *, prefix: str = KEY_PREFIX,
-                   ttl_s: float = 7 * 86400, result_ttl_s: float | None = None) -> JobStore:
-    """The job store of the configured backend."""
+                   ttl_s: float = 7 * 86400, result_ttl_s: float | None = None,
+                   max_results_bytes: int | None = None) -> JobStore:
+    """The job store of the configured backend (``max_results_bytes``: the cap a new result
+    makes room under as it is written; None: only ``maintain`` applies a cap)."""
     if redis_url:
-        return RedisJobStore(redis_url, prefix=prefix, ttl_s=ttl_s, result_ttl_s=result_ttl_s)
-    return SqliteJobStore(Path(data_dir) / "jobs.db")
+        return RedisJobStore(redis_url, prefix=prefix, ttl_s=ttl_s, result_ttl_s=result_ttl_s,
+                             max_results_bytes=max_results_bytes)
+    return SqliteJobStore(Path(data_dir) / "jobs.db", max_results_bytes=max_results_bytes)

@@ -28,7 +28,8 @@ from worker.queue import KEY_PREFIX
 PROBE_TIMEOUT_S = 1.0
 
 # KEYS of every script: [job hash, running set, queued zset, result key, results zset,
-# result sizes hash, result bytes counter]; see RedisJobStore._keys.
+# result sizes hash, result bytes counter, read results zset, unread bytes counter];
+# see RedisJobStore._keys.
 _CLAIM = """
 if redis.call('HGET', KEYS[1], 'status') ~= 'queued' then return 0 end
 redis.call('HSET', KEYS[1], 'status', 'running', 'stage', 'starting', 'worker', ARGV[1],
@@ -67,6 +68,15 @@ local size = string.len(ARGV[2])
 redis.call('ZADD', KEYS[5], ARGV[5], ARGV[7])
 redis.call('HSET', KEYS[6], ARGV[7], size)
 redis.call('INCRBY', KEYS[7], size)
+redis.call('INCRBY', KEYS[9], size)
+return 1
+"""
+# The first read of a stored result: from now on the cap may drop it. ARGV[1]: the job id.
+_READ = """
+local at = redis.call('ZSCORE', KEYS[5], ARGV[1])
+if not at or redis.call('ZSCORE', KEYS[8], ARGV[1]) then return 0 end
+redis.call('ZADD', KEYS[8], at, ARGV[1])
+redis.call('DECRBY', KEYS[9], tonumber(redis.call('HGET', KEYS[6], ARGV[1]) or '0'))
 return 1
 """
 _FAIL = """
@@ -88,21 +98,30 @@ redis.call('SREM', KEYS[2], ARGV[2])
 redis.call('ZADD', KEYS[3], ARGV[3], ARGV[2])
 return 1
 """
-# Drop results, oldest first, while they are older than ARGV[1] or their total passes
-# ARGV[2]; at most ARGV[3] of them. ARGV[4]: the job key prefix.
+# Drop results, oldest first: any older than ARGV[1] (unread ones too), then read ones
+# while their total passes ARGV[2] (an unread result is never dropped for the cap); at most
+# ARGV[3] of them. ARGV[4]: the job key prefix.
 _EVICT = """
-local n = 0
-while n < tonumber(ARGV[3]) do
-  local first = redis.call('ZRANGE', KEYS[5], 0, 0, 'WITHSCORES')
-  if #first == 0 then break end
-  local total = tonumber(redis.call('GET', KEYS[7]) or '0')
-  if tonumber(first[2]) >= tonumber(ARGV[1]) and total <= tonumber(ARGV[2]) then break end
-  local id = first[1]
+local function drop(id)
   local size = tonumber(redis.call('HGET', KEYS[6], id) or '0')
+  if redis.call('ZREM', KEYS[8], id) == 0 then redis.call('DECRBY', KEYS[9], size) end
   redis.call('ZREM', KEYS[5], id)
   redis.call('HDEL', KEYS[6], id)
   redis.call('DECRBY', KEYS[7], size)
   redis.call('DEL', ARGV[4] .. id .. ':result')
+end
+local n = 0
+while n < tonumber(ARGV[3]) do
+  local first = redis.call('ZRANGE', KEYS[5], 0, 0, 'WITHSCORES')
+  if #first == 0 or tonumber(first[2]) >= tonumber(ARGV[1]) then break end
+  drop(first[1])
+  n = n + 1
+end
+while n < tonumber(ARGV[3]) do
+  if tonumber(redis.call('GET', KEYS[7]) or '0') <= tonumber(ARGV[2]) then break end
+  local first = redis.call('ZRANGE', KEYS[8], 0, 0)
+  if #first == 0 then break end
+  drop(first[1])
   n = n + 1
 end
 return n
@@ -116,7 +135,7 @@ class RedisJobStore(JobStore):
     ``{prefix}:results:sizes`` and the total in ``{prefix}:results:bytes``."""
 
     def __init__(self, url: str, prefix: str = KEY_PREFIX, ttl_s: float = 7 * 86400,
-                 result_ttl_s: float | None = None) -> None:
+                 result_ttl_s: float | None = None, max_results_bytes: int | None = None) -> None:
         import redis  # lazy: the embedded backend does not need it
 
         self.r = redis.Redis.from_url(url, socket_timeout=10, socket_connect_timeout=2)
@@ -132,6 +151,8 @@ class RedisJobStore(JobStore):
         self._fail = self.r.register_script(_FAIL)
         self._requeue = self.r.register_script(_REQUEUE)
         self._evict = self.r.register_script(_EVICT)
+        self._read = self.r.register_script(_READ)
+        self.max_results_bytes = max_results_bytes
 
     def _k(self, job_id: str) -> str:
         return f"{self.prefix}:job:{job_id}"
@@ -143,7 +164,8 @@ class RedisJobStore(JobStore):
     def _keys(self, job_id: str) -> list[str]:
         p = self.prefix
         return [self._k(job_id), self._running, f"{p}:queued", self._k(job_id) + ":result",
-                f"{p}:results", f"{p}:results:sizes", f"{p}:results:bytes"]
+                f"{p}:results", f"{p}:results:sizes", f"{p}:results:bytes",
+                f"{p}:results:read", f"{p}:results:unread"]
 
     def create(self, kind: str, params: dict[str, Any]) -> Job:
         job = Job(id=new_job_id(), kind=kind, params=params, created_at=time.time())
@@ -171,10 +193,14 @@ class RedisJobStore(JobStore):
             worker, time.time(), "" if progress is None else progress, stage or "", job_id]))
 
     def finish(self, job_id, worker, media_type, body, summary=None) -> bool:
-        return bool(self._finish(
+        done = bool(self._finish(
             keys=self._keys(job_id),
             args=[worker, compress(body), media_type, json.dumps(summary or {}), time.time(),
                   self.ttl, job_id, self.result_ttl]))
+        if done and self.max_results_bytes is not None:  # the cap, as the result is written
+            self._evict(keys=self._keys(""), args=[0, int(self.max_results_bytes), 1000,
+                                                   f"{self.prefix}:job:"])
+        return done
 
     def fail(self, job_id, error, worker=None, error_type=None) -> bool:
         return bool(self._fail(keys=self._keys(job_id),
@@ -187,6 +213,7 @@ class RedisJobStore(JobStore):
             self._k(job_id), "result_encoding")
         if body is None:
             raise no_result(job)
+        self._read(keys=self._keys(job_id), args=[job_id])
         return job.media_type or "application/octet-stream", body, (
             encoding.decode() if encoding else None)
 
@@ -196,6 +223,9 @@ class RedisJobStore(JobStore):
 
     def result_bytes(self) -> int:
         return int(self.r.get(f"{self.prefix}:results:bytes") or 0)
+
+    def unread_bytes(self) -> int:
+        return int(self.r.get(f"{self.prefix}:results:unread") or 0)
 
     def maintain(self, ttl_s, result_ttl_s, max_results_bytes, batch=200, pause_s=0.005):
         # records expire by their TTL; results by theirs, and here by age and the cap

@@ -43,8 +43,10 @@ class SqliteJobStore(JobStore):
     271 -> 521 MB over a long probe of ``GET /v1/jobs``).
     """
 
-    def __init__(self, path: Path | str, pool_size: int = 8) -> None:
+    def __init__(self, path: Path | str, pool_size: int = 8,
+                 max_results_bytes: int | None = None) -> None:
         self.path = Path(path)
+        self.max_results_bytes = max_results_bytes
         self.path.parent.mkdir(parents=True, exist_ok=True)
         self._pool_size = pool_size
         self._pool: list[sqlite3.Connection] = []   # idle connections
@@ -57,11 +59,11 @@ class SqliteJobStore(JobStore):
                 "progress REAL, stage TEXT, error TEXT, error_type TEXT, params TEXT, "
                 "summary TEXT, media_type TEXT, attempts INTEGER, worker TEXT, created_at REAL, "
                 "started_at REAL, finished_at REAL, heartbeat_at REAL, result_bytes INTEGER, "
-                "result_encoding TEXT)"
+                "result_encoding TEXT, result_read_at REAL)"
             )
             cols = {row[1] for row in db.execute("PRAGMA table_info(jobs)")}
             for col, kind in (("error_type", "TEXT"), ("result_bytes", "INTEGER"),
-                              ("result_encoding", "TEXT")):
+                              ("result_encoding", "TEXT"), ("result_read_at", "REAL")):
                 if col not in cols:  # a job database of an earlier version
                     db.execute(f"ALTER TABLE jobs ADD COLUMN {col} {kind}")
             db.execute("CREATE INDEX IF NOT EXISTS jobs_status ON jobs (status, created_at)")
@@ -178,7 +180,32 @@ class SqliteJobStore(JobStore):
             if n == 1:
                 db.execute("INSERT OR REPLACE INTO results (id, body) VALUES (?, ?)",
                            (job_id, stored))
+                if self.max_results_bytes is not None:
+                    self._drop_read(db, self.max_results_bytes)
         return n == 1
+
+    @staticmethod
+    def _drop_read(db: sqlite3.Connection, cap: int, batch: int = 200) -> int:
+        """Drop results that were read, oldest first, until all results fit ``cap`` (or no
+        read one is left): an unread result is never dropped for the cap. In ``db``'s
+        transaction; returns how many were dropped."""
+        excess = db.execute("SELECT COALESCE(SUM(result_bytes), 0) FROM jobs "
+                            "WHERE result_bytes > 0").fetchone()[0] - cap
+        if excess <= 0:
+            return 0
+        take, freed = [], 0
+        for job_id, size in db.execute(
+                "SELECT id, result_bytes FROM jobs WHERE result_bytes > 0 AND result_read_at "
+                "IS NOT NULL ORDER BY finished_at LIMIT ?", (batch,)).fetchall():
+            if freed >= excess:
+                break
+            take.append(job_id)
+            freed += size
+        if take:
+            marks = ",".join("?" * len(take))
+            db.execute(f"DELETE FROM results WHERE id IN ({marks})", take)
+            db.execute(f"UPDATE jobs SET result_bytes=0 WHERE id IN ({marks})", take)
+        return len(take)
 
     def fail(self, job_id, error, worker=None, error_type=None) -> bool:
         sql = ("UPDATE jobs SET status='failed', stage='failed', error=?, error_type=?, "
@@ -191,11 +218,18 @@ class SqliteJobStore(JobStore):
 
     def result_raw(self, job_id: str) -> tuple[str, bytes, str | None]:
         job = self.get(job_id)
-        row = self._one("SELECT r.body, j.result_encoding FROM results r JOIN jobs j "
-                        "ON j.id = r.id WHERE r.id=?", (job_id,))
+        row = self._one("SELECT r.body, j.result_encoding, j.result_read_at FROM results r "
+                        "JOIN jobs j ON j.id = r.id WHERE r.id=?", (job_id,))
         if row is None:
             raise no_result(job)
+        if row[2] is None:  # the first read: from now on the cap may drop it
+            self._update("UPDATE jobs SET result_read_at=? WHERE id=?", (time.time(), job_id))
         return job.media_type or "application/octet-stream", bytes(row[0]), row[1]
+
+    def unread_bytes(self) -> int:
+        row = self._one("SELECT COALESCE(SUM(result_bytes), 0) FROM jobs "
+                        "WHERE result_bytes > 0 AND result_read_at IS NULL")
+        return int(row[0])
 
     def reap(self, stale_s, max_attempts, settle=None) -> list[tuple[str, str]]:
         now = time.time()
@@ -248,25 +282,15 @@ class SqliteJobStore(JobStore):
                                "LIMIT ?", (now - result_ttl_s, batch), records=False):
             done["results"] += n
             time.sleep(pause_s)
-        excess = self.result_bytes() - max_results_bytes
-        while excess > 0:  # oldest first, until the results fit the cap
-            rows = self._all("SELECT id, result_bytes FROM jobs WHERE result_bytes > 0 "
-                             "ORDER BY finished_at LIMIT ?", (batch,))
-            take, freed = [], 0
-            for job_id, size in rows:
-                if freed >= excess:
-                    break
-                take.append(job_id)
-                freed += size
-            if not take:
-                break
-            marks = ",".join("?" * len(take))
-            done["results"] += self._batch(f"SELECT id FROM jobs WHERE id IN ({marks})",
-                                           tuple(take), records=False)
-            excess -= freed
+        while n := self._cap_batch(max_results_bytes, batch):  # read ones, oldest first
+            done["results"] += n
             time.sleep(pause_s)
         self._give_back_pages(batch * 16, pause_s)
         return done
+
+    def _cap_batch(self, cap: int, batch: int) -> int:
+        with self._transaction() as db:
+            return self._drop_read(db, cap, batch)
 
     def _give_back_pages(self, pages: int, pause_s: float) -> None:
         """Return free pages to the file system, ``pages`` at a time (incremental vacuum);

@@ -64,6 +64,14 @@ class StoreUnavailable(AnimemeError):
     retry_after = 2
 
 
+class ResultsFull(AnimemeError):
+    """Results nobody has read yet fill ``max_results_bytes``: no new job until some are
+    read or expire (``result_ttl_s``); retry later."""
+
+    status_code = 503
+    retry_after = 30
+
+
 class ResultExpired(JobNotFound):
     """The job succeeded but its result was dropped (retention time or size cap)."""
 
@@ -152,6 +160,10 @@ class JobStore:
         """Bytes of stored results (what ``max_results_bytes`` caps)."""
         ...
 
+    def unread_bytes(self) -> int:
+        """Bytes of stored results not read yet (the cap never drops those)."""
+        ...
+
     def maintain(self, ttl_s: float, result_ttl_s: float, max_results_bytes: int,
                  batch: int = 200, pause_s: float = 0.005) -> dict[str, int]:
         """Apply retention and the result cap in short batches; {"jobs": n, "results": n}."""
@@ -182,7 +194,8 @@ def lost_message(worker: str | None, stale_s: float, attempts: int) -> str:
 def guard(cls: type) -> type:
     """Every store operation of ``cls`` raises StoreUnavailable (503) during an outage."""
     for name in ("create", "get", "claim", "heartbeat", "finish", "fail", "result_raw",
-                 "reap", "queued_before", "counts", "result_bytes", "maintain", "ping"):
+                 "reap", "queued_before", "counts", "result_bytes", "unread_bytes", "maintain",
+                 "ping"):
         fn = cls.__dict__.get(name)
         if fn is None:
             continue
