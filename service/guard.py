@@ -7,7 +7,8 @@ attacker's own host name. So, in open mode as with keys:
 - every request's ``Host`` (port left out) must be one of ``Settings.hosts`` (400 otherwise:
   a rebound name never matches the loopback names);
 - a state-changing request (POST, PUT, PATCH, DELETE) that carries ``Origin`` must come
-  from the service's own origin (the Origin's host:port is the request's Host) or from one
+  from the service's own origin (the Origin's host:port is the request's Host, its scheme
+  the request's: uvicorn's ``--proxy-headers`` behind a TLS proxy) or from one
   of ``allowed_origins`` (403 otherwise; ``Origin: null`` too). Without ``Origin``, a
   ``Sec-Fetch-Site: cross-site`` is refused as well. curl and backends send neither header
   and are not affected; the demo page is same-origin.
@@ -48,7 +49,8 @@ class HostOriginMiddleware:
         headers = {k.decode("latin-1"): v.decode("latin-1") for k, v in scope["headers"]}
         host = headers.get("host", "")
         why = self._host_problem(host) or (
-            self._origin_problem(headers, host) if scope["method"] in UNSAFE_METHODS else None)
+            self._origin_problem(headers, host, scope.get("scheme", "http"))
+            if scope["method"] in UNSAFE_METHODS else None)
         if why is None:
             await self.app(scope, receive, send)
             return
@@ -65,7 +67,8 @@ class HostOriginMiddleware:
         return 400, HostNotAllowed(f"the Host header {host[:100]!r} is not served here "
                                    "(setting `allowed_hosts`)", 400)
 
-    def _origin_problem(self, headers: dict[str, str], host: str) -> tuple[int, Exception] | None:
+    def _origin_problem(self, headers: dict[str, str], host: str,
+                        scheme: str) -> tuple[int, Exception] | None:
         origin = headers.get("origin")
         if origin is None:
             if headers.get("sec-fetch-site", "").lower() == "cross-site":
@@ -73,7 +76,9 @@ class HostOriginMiddleware:
                                              "state here (setting `allowed_origins`)", 403)
             return None
         o = origin.strip().rstrip("/").lower()
-        if o in self.origins or (o != "null" and urlsplit(o).netloc == host.strip().lower()):
+        parts = urlsplit(o)   # same origin: scheme, host and port (an http page is not https)
+        if o in self.origins or (o != "null" and parts.netloc == host.strip().lower()
+                                 and parts.scheme == scheme.lower()):
             return None
         return 403, OriginNotAllowed(f"requests from the origin {origin[:100]!r} may not change "
                                      "state here (setting `allowed_origins`)", 403)

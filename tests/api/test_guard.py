@@ -62,6 +62,17 @@ def test_curl_backends_and_the_demo_page_still_work(tmp_path, builtin_dir) -> No
         assert r.status_code == 403
 
 
+def test_the_origin_check_compares_the_scheme(tmp_path, builtin_dir) -> None:
+    """Issue 26 item 8: an Origin of the same host and port but another scheme (an https
+    page posting to the plain-http service, or the reverse) is another origin."""
+    body = {"phonemes": phonemes()}
+    with _client(tmp_path, builtin_dir) as c:
+        other = LOCAL.replace("http://", "https://", 1)
+        r = c.post("/v1/synthesize", json=body, headers={"Origin": other})
+        assert r.status_code == 403 and r.json()["error"]["type"] == "OriginNotAllowed", r.text[:200]
+        assert c.post("/v1/synthesize", json=body, headers={"Origin": LOCAL}).status_code == 200
+
+
 def test_allowed_origins_and_hosts_settings(tmp_path, builtin_dir) -> None:
     body = {"phonemes": phonemes()}
     with _client(tmp_path, builtin_dir, allowed_hosts=["api.example", "localhost"],
