@@ -22,6 +22,7 @@ from fastapi.exceptions import RequestValidationError
 from fastapi.routing import APIRoute
 from pydantic import ValidationError
 from starlette.datastructures import UploadFile
+from starlette.exceptions import HTTPException as StarletteHTTPException
 from starlette.routing import Match
 from starlette.types import Scope
 
@@ -41,10 +42,10 @@ _FORM_FIELDS = sorted(set(SynthesisRequest.model_fields) - {"audio", "phonemes",
 MULTIPART_DOC: dict[str, Any] = {"requestBody": {"content": {"multipart/form-data": {"schema": {
     "type": "object", "required": ["audio"],
     "description": "A recorded voice line as the file part `audio`, with the JSON body's other "
-                   "fields as form fields (`transcript`, `model`, `method`, `fps`, `output`, "
-                   "`lam`, `inventory`, `wait_s`). The file part may be up to the server's "
-                   "`max_audio_bytes`; the JSON form (base64 `audio`) stays within "
-                   "`max_request_bytes`.",
+                   "fields as form fields (" + ", ".join(f"`{f}`" for f in _FORM_FIELDS) +
+                   ", each at most once; another field, a second file or more fields: 422). "
+                   "The file part may be up to the server's `max_audio_bytes`; the JSON form "
+                   "(base64 `audio`) stays within `max_request_bytes`.",
     "properties": {"audio": {"type": "string", "format": "binary",
                              "description": "WAV, FLAC, MP3, OGG/Opus or a video file"},
                    "transcript": {"type": "string", "maxLength": 5000},
@@ -71,22 +72,32 @@ def is_multipart(scope: Scope) -> bool:
                for k, v in scope.get("headers", []))
 
 
+def _form_parts(form: Any, max_bytes: int) -> tuple[UploadFile, dict[str, Any]]:
+    """The ``audio`` file part and the other fields of a parsed form; 422/413 naming them."""
+    upload = form.get("audio")
+    if not isinstance(upload, UploadFile):
+        raise InvalidInput("a multipart synthesis request needs the file part `audio` "
+                           "(a WAV, FLAC, MP3, OGG/Opus or video file)")
+    unknown = sorted(k for k in form.keys() if k != "audio" and k not in _FORM_FIELDS)
+    if unknown:
+        raise InvalidInput(f"unknown form field(s) {', '.join(unknown)}; allowed: audio, "
+                           f"{', '.join(_FORM_FIELDS)}")
+    if upload.size is not None and upload.size > max_bytes:
+        raise LimitExceeded("max_audio_bytes", f"`audio` is {upload.size} bytes; the limit "
+                            f"`max_audio_bytes` is {max_bytes}", 413)
+    return upload, {k: v for k, v in form.items() if k != "audio" and v != ""}  # "": not given
+
+
 async def read_form(request: Request, max_bytes: int) -> tuple[SynthesisRequest, bytes]:
     """The multipart form -> (validated request, the audio's bytes); 422/413 naming the part."""
-    async with request.form(max_files=1, max_fields=len(_FORM_FIELDS) + 1) as form:
-        upload = form.get("audio")
-        if not isinstance(upload, UploadFile):
-            raise InvalidInput("a multipart synthesis request needs the file part `audio` "
-                               "(a WAV, FLAC, MP3, OGG/Opus or video file)")
-        unknown = sorted(k for k in form.keys() if k != "audio" and k not in _FORM_FIELDS)
-        if unknown:
-            raise InvalidInput(f"unknown form field(s) {', '.join(unknown)}; allowed: audio, "
-                               f"{', '.join(_FORM_FIELDS)}")
-        fields = {k: v for k, v in form.items() if k != "audio" and v != ""}  # "": not given
-        if upload.size is not None and upload.size > max_bytes:
-            raise LimitExceeded("max_audio_bytes", f"`audio` is {upload.size} bytes; the limit "
-                                f"`max_audio_bytes` is {max_bytes}", 413)
-        data = await upload.read(max_bytes + 1)
+    try:
+        async with request.form(max_files=1, max_fields=len(_FORM_FIELDS) + 1) as form:
+            upload, fields = _form_parts(form, max_bytes)
+            data = await upload.read(max_bytes + 1)
+    except StarletteHTTPException as exc:  # Starlette's 400 for too many fields or files
+        raise InvalidInput(f"the multipart form: {exc.detail} (it takes the file part `audio` "
+                           f"and at most {len(_FORM_FIELDS)} fields: "
+                           f"{', '.join(_FORM_FIELDS)})") from None
     if len(data) > max_bytes:
         raise LimitExceeded("max_audio_bytes", f"`audio` is larger than {max_bytes} bytes "
                             "(limit `max_audio_bytes`)", 413)

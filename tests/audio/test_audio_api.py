@@ -168,3 +168,18 @@ def _zip(members: dict[str, bytes]) -> bytes:
         for k, v in members.items():
             zf.writestr(k, v)
     return buf.getvalue()
+
+
+def test_a_form_with_too_many_fields_is_a_422_naming_the_fields(api):
+    """Issue 26 item 8: a multipart request with more fields than the form takes answered
+    Starlette's bare 400, which the API description does not list; now a 422 InvalidInput
+    naming the fields the form takes, as the description says."""
+    c, _ = api
+    data = {"transcript": ["x"] * 30}
+    r = c.post("/v1/synthesize", files={"audio": ("line.wav", wav(np.zeros(1600, np.int16)))},
+               data=data)
+    assert r.status_code == 422 and r.json()["error"]["type"] == "InvalidInput", r.text[:300]
+    assert "at most" in r.json()["error"]["message"] and "transcript" in r.json()["error"]["message"]
+    doc = c.get("/openapi.json").json()["paths"]["/v1/synthesize"]["post"]
+    form = doc["requestBody"]["content"]["multipart/form-data"]["schema"]["description"]
+    assert "more fields: 422" in form and "422" in doc["responses"]
