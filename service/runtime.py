@@ -95,12 +95,13 @@ class Runtime:
         self._threads = []
 
     def _consume(self) -> None:
-        """A minimal huey consumer loop (no signal handling: it runs off the main thread)."""
-        huey = self.ctx.huey
+        """A minimal huey consumer loop (no signal handling: it runs off the main thread) over
+        the main queue, then the build queue."""
         delay = 0.002
         while not self._stop.is_set():
             try:
-                task = huey.dequeue()
+                huey, task = next(((h, t) for h in (self.ctx.huey, self.ctx.build_huey)
+                                   if (t := h.dequeue()) is not None), (None, None))
             except Exception:
                 logger.exception("dequeue failed")
                 task = None
@@ -126,7 +127,7 @@ class Runtime:
                               "them (GET /v1/jobs/{id}/result) or retry after Retry-After s")
         job = self.jobs.create(kind, params)
         try:
-            self.ctx.enqueue(job.id)
+            self.ctx.enqueue(job.id, kind)
         except StoreUnavailable as e:
             logger.warning("job %s recorded but not sent (%s); the reaper will send it", job.id, e)
         return job

@@ -16,6 +16,9 @@ from typing import Any, Callable
 # queue name, which defaults to the same word).
 KEY_PREFIX = "animeme"
 TASK_NAME = "animeme.run_job"
+# Builds have a queue of their own (``{queue name}-builds``) and consumer threads of their
+# own in every worker process: a build (minutes) never holds up a queued synthesis.
+BUILD_QUEUE_SUFFIX = "-builds"
 
 
 def make_huey(redis_url: str | None, data_dir: Path | str, name: str = KEY_PREFIX) -> Any:

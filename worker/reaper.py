@@ -31,7 +31,7 @@ def reap(ctx: WorkerContext) -> list[tuple[str, str]]:
     for job_id, action in done:
         logger.warning("job %s: worker lost, %s", job_id, action)
         if action == "requeued":
-            ctx.enqueue(job_id)
+            ctx.enqueue(job_id, ctx.jobs.get(job_id).kind)
         else:
             job = ctx.jobs.get(job_id)
             cleanup_upload(job.params, ctx)
@@ -66,7 +66,7 @@ def resend_stranded(ctx: WorkerContext) -> list[tuple[str, str]]:
     for job_id in old:
         if job_id not in pending:
             logger.warning("job %s: queued with no message in the queue; sent again", job_id)
-            ctx.enqueue(job_id)
+            ctx.enqueue(job_id, ctx.jobs.get(job_id).kind)
             out.append((job_id, "resent"))
     return out
 
@@ -193,17 +193,22 @@ def start_beat(ctx: WorkerContext, stop: threading.Event) -> threading.Thread:
 
 
 def run_consumer(ctx: WorkerContext, threads: int) -> None:
-    """The ``animeme worker`` loop: a huey consumer with ``threads`` job threads, the
-    reaper and the liveness beat, until the process is told to stop (SIGINT: finish the
-    running jobs; SIGTERM)."""
+    """The ``animeme worker`` loop: a huey consumer with ``threads`` job threads, one more
+    for the build queue (a build never holds up a synthesis), the reaper and the liveness
+    beat, until the process is told to stop (SIGINT: finish the running jobs; SIGTERM)."""
     stop = threading.Event()
     start_reaper(ctx, stop)
     beat = start_beat(ctx, stop)
     consumer = ctx.huey.create_consumer(workers=threads, worker_type="thread", periodic=False,
                                         initial_delay=0.005, backoff=1.5, max_delay=0.1,
                                         check_worker_health=True)
+    builds = ctx.build_huey.create_consumer(workers=1, worker_type="thread", periodic=False,
+                                            initial_delay=0.05, backoff=1.5, max_delay=0.5,
+                                            check_worker_health=True)
+    builds.start()  # its threads; the main consumer's run() owns the signals
     try:
         consumer.run()
     finally:
+        builds.stop(graceful=True)
         stop.set()
         beat.join(2 * BEAT_S)

@@ -55,20 +55,25 @@ class WorkerContext:
                                              max_results_bytes=config.max_results_bytes)
         self.huey = q.make_huey(config.redis_url, config.data_dir, name=config.queue_name)
         self.task = q.register_task(self.huey, self._run)
+        self.build_huey = q.make_huey(config.redis_url, config.data_dir,
+                                      name=config.queue_name + q.BUILD_QUEUE_SUFFIX)
+        self.build_task = q.register_task(self.build_huey, self._run)
         self.registry = Registry(config.model_dir, config.builtin_dir)
         self.job_observers: list[Callable[[str, str, float], None]] = []
 
     def _run(self, job_id: str) -> None:
         run_job(self, job_id)
 
-    def enqueue(self, job_id: str) -> None:
+    def enqueue(self, job_id: str, kind: str) -> None:
+        """Send job ``job_id``'s message: to the build queue for a build, else the main one."""
         with unavailable_as("queue"):
-            self.task(job_id)
+            (self.build_task if kind == JobKind.build.value else self.task)(job_id)
 
     def pending_ids(self) -> set[str]:
-        """Job ids of the messages waiting in the queue."""
+        """Job ids of the messages waiting in the queues."""
         with unavailable_as("queue"):
-            return {str(t.args[0]) for t in self.huey.pending() if t.args}
+            return {str(t.args[0]) for h in (self.huey, self.build_huey)
+                    for t in h.pending() if t.args}
 
     def uploads_dir(self) -> Path:
         return self.config.model_dir / ".uploads"

@@ -106,8 +106,7 @@ async def synthesize_batch(
     params = opts.to_params() | {"upload": key, "model": ref, "max_s": s.max_audio_s,
                                  "lines": n, "filename": file.filename, "owner": caller.owner}
     try:
-        job = rt.jobs.create(JobKind.batch.value, params)
-        rt.ctx.enqueue(job.id)
+        job = await run_in_threadpool(rt.create_job, JobKind.batch.value, params)
     except BaseException:
         shutil.rmtree(Path(s.models_path / ".uploads" / key), ignore_errors=True)
         raise

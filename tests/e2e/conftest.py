@@ -50,15 +50,15 @@ def wait_job_done(read: Callable[[], dict], statuses: tuple[str, ...] = ("succee
     progress stayed the same for ``STALL_S * WAIT_SCALE`` seconds (a hang, not a slow box)."""
     last, since = None, time.monotonic()
     while True:
-        job = read()
-        if job["status"] in statuses:
+        job = read()   # an error reply (a 503 of a busy store) is not the job: read again
+        if job.get("status") in statuses:
             return job
-        state = (job["status"], job.get("stage"), job.get("progress"), job.get("attempts"))
+        state = (job.get("status"), job.get("stage"), job.get("progress"), job.get("attempts"))
         if state != last:
             last, since = state, time.monotonic()
         elif time.monotonic() - since > STALL_S * WAIT_SCALE:
             raise AssertionError(f"job {job.get('id')} stalled {STALL_S * WAIT_SCALE:g} s "
-                                 f"as {job['status']}: {job}")
+                                 f"as {job.get('status')}: {str(job)[:500]}")
         time.sleep(interval)
 
 

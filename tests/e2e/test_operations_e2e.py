@@ -130,6 +130,28 @@ def test_a_stopped_embedded_worker_is_not_ready(tmp_path, builtin_dir) -> None:
         stack.stop()
 
 
+def test_a_build_does_not_hold_up_queued_synthesis(tmp_path, builtin_dir, corpus_dir) -> None:
+    """Issue 26 item 4: with the default single embedded worker, a queued 15 s utterance
+    waited 22 s behind a build. Builds have their own queue and consumer thread: the
+    synthesis queued after the build starts finishes before the build does."""
+    stack = Stack(tmp_path / "var", builtin_dir, None)
+    stack.data_dir.mkdir()
+    try:
+        stack.start_server("--workers", "1")
+        with stack.client() as c:
+            build = c.post("/v1/models", data={"name": "spk"},
+                           files={"file": ("c.tgz", tar_gz(corpus_dir))}).json()["id"]
+            wait_status(c, build, ("running", "succeeded", "failed"))
+            job = c.post("/v1/synthesize", json={"phonemes": phonemes(15.0), "wait_s": 0,
+                                                 "model": "grid-s1-arkit"}).json()["id"]
+            synth = wait_status(c, job, ("succeeded", "failed"))
+            built = wait_status(c, build, ("succeeded", "failed"))
+            assert synth["status"] == built["status"] == "succeeded", (synth, built)
+            assert synth["finished_at"] < built["finished_at"], (synth, built)
+    finally:
+        stack.stop()
+
+
 def test_inline_requests_do_not_wait_for_a_busy_job_store(tmp_path, builtin_dir) -> None:
     """Another process holds the SQLite write lock (as a long purge did). A request that
     creates a job waits for it; inline synthesis, which never touches the store, must not."""
