@@ -18,7 +18,7 @@ from fastapi import Depends, Request
 from model_store.registry import Registry
 from service.settings import Settings
 from worker import tasks
-from worker.jobs import JobStore, StoreUnavailable
+from worker.jobs import JobStore, ResultsFull, StoreUnavailable
 from worker.queue import queue_depth
 
 logger = logging.getLogger("animeme.service")
@@ -95,12 +95,13 @@ class Runtime:
         self._threads = []
 
     def _consume(self) -> None:
-        """A minimal huey consumer loop (no signal handling: it runs off the main thread)."""
-        huey = self.ctx.huey
+        """A minimal huey consumer loop (no signal handling: it runs off the main thread) over
+        the main queue, then the build queue."""
         delay = 0.002
         while not self._stop.is_set():
             try:
-                task = huey.dequeue()
+                huey, task = next(((h, t) for h in (self.ctx.huey, self.ctx.build_huey)
+                                   if (t := h.dequeue()) is not None), (None, None))
             except Exception:
                 logger.exception("dequeue failed")
                 task = None
@@ -117,10 +118,16 @@ class Runtime:
     def create_job(self, kind: str, params: dict[str, Any]) -> Any:
         """Record a job and send its message (blocking: call it off the event loop). A
         message that cannot be sent is not lost: the reaper sends it once the queue is back
-        (``tasks.resend_stranded``)."""
+        (``tasks.resend_stranded``). ResultsFull (503) while results nobody has read fill
+        ``max_results_bytes``: the cap never drops those, so new work would overshoot it."""
+        unread = self.jobs.unread_bytes()
+        if unread >= self.settings.max_results_bytes:
+            raise ResultsFull(f"results nobody has read yet fill the store ({unread} bytes, "
+                              f"`max_results_bytes` {self.settings.max_results_bytes}): read "
+                              "them (GET /v1/jobs/{id}/result) or retry after Retry-After s")
         job = self.jobs.create(kind, params)
         try:
-            self.ctx.enqueue(job.id)
+            self.ctx.enqueue(job.id, kind)
         except StoreUnavailable as e:
             logger.warning("job %s recorded but not sent (%s); the reaper will send it", job.id, e)
         return job
@@ -139,7 +146,8 @@ class Runtime:
         except Exception as e:
             checks["queue"] = f"failed: {type(e).__name__}: {e}"
         if self.settings.worker_status_file is not None:
-            checks["workers"] = embedded_workers_check(self.settings.worker_status_file)
+            checks["workers"] = embedded_workers_check(self.settings.worker_status_file,
+                                                       self.settings.data_dir)
         return checks
 
     async def wait(self, job_id: str, timeout: float) -> Any:
@@ -167,8 +175,18 @@ def _alive(pid: int) -> bool:
         return False
 
 
-def embedded_workers_check(status_file: Any) -> str:
-    """/readyz's view of the worker processes ``animeme serve`` supervises."""
+def _beat_age(data_dir: Any, pid: int) -> float | None:
+    """Seconds since worker ``pid`` last wrote its liveness file (None: never)."""
+    try:
+        return time.time() - float(tasks.beat_path(data_dir, pid).read_text())
+    except (OSError, ValueError):
+        return None
+
+
+def embedded_workers_check(status_file: Any, data_dir: Any) -> str:
+    """/readyz's view of the worker processes ``animeme serve`` supervises: alive means the
+    process exists and wrote its liveness file within ``BEAT_STALE_S`` (a stopped or hung
+    process stays in the table but is not ready)."""
     import json
 
     try:
@@ -178,6 +196,12 @@ def embedded_workers_check(status_file: Any) -> str:
     if not _alive(int(doc.get("supervisor_pid", 0))):
         return "failed: the worker supervisor is gone"
     slots = doc.get("workers", [])
+    for s in slots:
+        age = _beat_age(data_dir, int(s.get("pid", 0)))
+        if s.get("alive") and (age is None or age > tasks.BEAT_STALE_S):
+            s["last_exit"] = ("has not beaten yet" if age is None
+                              else f"sent no heartbeat for {age:.0f} s (hung or stopped)")
+            s["alive"] = False
     alive = [s for s in slots if s.get("alive") and _alive(int(s.get("pid", 0)))]
     restarts = sum(int(s.get("restarts", 0)) for s in slots)
     what = f"{len(alive)}/{doc.get('expected', len(slots))} embedded worker(s) alive, " \

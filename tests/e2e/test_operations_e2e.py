@@ -4,6 +4,7 @@ restarted), a store write lock held while inline requests arrive."""
 
 from __future__ import annotations
 
+import contextlib
 import os
 import shutil
 import signal
@@ -13,12 +14,14 @@ import subprocess
 import threading
 import time
 from pathlib import Path
+from typing import Iterator
 
 import httpx
 import pytest
 
 from tests.api.conftest import phonemes, tar_gz
-from tests.e2e.conftest import REDIS_URL, Stack, free_port, wait_status
+from tests.e2e.conftest import (HANG_S, REDIS_URL, WAIT_SCALE, Stack, free_port, wait_status,
+                                wait_until)
 
 pytestmark = pytest.mark.e2e
 
@@ -38,15 +41,13 @@ def test_a_job_taken_by_a_worker_that_is_stopped_and_killed_is_not_stranded(
             os.kill(w.pid, signal.SIGSTOP)
             job_id = c.post("/v1/synthesize", json={"phonemes": phonemes(),
                                                     "wait_s": 0}).json()["id"]
-            deadline = time.monotonic() + 10
-            while redis_db.llen("huey.redis.animeme") > 0:  # the stopped worker took it
-                assert time.monotonic() < deadline, "the message was never taken"
-                time.sleep(0.05)
+            wait_until(lambda: redis_db.llen("huey.redis.animeme") == 0,  # the stopped worker
+                       "the message taken by the stopped worker")
             os.kill(w.pid, signal.SIGKILL)
             w.wait()
             assert c.get(f"/v1/jobs/{job_id}").json()["status"] == "queued"
             stack.start_worker()
-            job = wait_status(c, job_id, ("succeeded", "failed"), timeout=30)
+            job = wait_status(c, job_id, ("succeeded", "failed"))
             assert job["status"] == "succeeded", job
     finally:
         stack.stop()
@@ -81,7 +82,7 @@ def test_a_killed_embedded_worker_is_reported_reaped_and_restarted(tmp_path, bui
         with stack.client() as c:
             assert "1/1 embedded worker(s) alive" in c.get("/readyz").json()["checks"]["workers"]
             seen_dead, killed = None, []
-            deadline = time.monotonic() + 60
+            deadline = time.monotonic() + HANG_S * WAIT_SCALE
             while seen_dead is None:  # each quick death doubles the restart delay (1, 2, 4 s)
                 (old,) = _children(stack.server.pid)
                 os.kill(old, signal.SIGKILL)
@@ -103,6 +104,50 @@ def test_a_killed_embedded_worker_is_reported_reaped_and_restarted(tmp_path, bui
             job_id = c.post("/v1/synthesize", json={"phonemes": phonemes(),
                                                     "wait_s": 0}).json()["id"]
             assert wait_status(c, job_id, ("succeeded", "failed"))["status"] == "succeeded"
+    finally:
+        stack.stop()
+
+
+def test_a_stopped_embedded_worker_is_not_ready(tmp_path, builtin_dir) -> None:
+    """Issue 26 item 4: a worker process that exists but does nothing (SIGSTOP) made /readyz
+    answer 200 "1/1 alive" for 40 s while a job stayed queued. Readiness comes from the
+    worker's heartbeat: 503 within a few seconds, ready again once it runs (SIGCONT)."""
+    stack = Stack(tmp_path / "var", builtin_dir, None)
+    stack.data_dir.mkdir()
+    try:
+        stack.start_server("--workers", "1")
+        with stack.client() as c:
+            (worker,) = _children(stack.server.pid)
+            os.kill(worker, signal.SIGSTOP)
+            try:
+                r = wait_until(lambda: (r := c.get("/readyz")).status_code == 503 and r,
+                               "503 from /readyz for a stopped worker", bound_s=15)
+                assert "no heartbeat" in r.json()["checks"]["workers"], r.json()
+            finally:
+                os.kill(worker, signal.SIGCONT)
+            wait_until(lambda: c.get("/readyz").status_code == 200, "ready again")
+    finally:
+        stack.stop()
+
+
+def test_a_build_does_not_hold_up_queued_synthesis(tmp_path, builtin_dir, corpus_dir) -> None:
+    """Issue 26 item 4: with the default single embedded worker, a queued 15 s utterance
+    waited 22 s behind a build. Builds have their own queue and consumer thread: the
+    synthesis queued after the build starts finishes before the build does."""
+    stack = Stack(tmp_path / "var", builtin_dir, None)
+    stack.data_dir.mkdir()
+    try:
+        stack.start_server("--workers", "1")
+        with stack.client() as c:
+            build = c.post("/v1/models", data={"name": "spk"},
+                           files={"file": ("c.tgz", tar_gz(corpus_dir))}).json()["id"]
+            wait_status(c, build, ("running", "succeeded", "failed"))
+            job = c.post("/v1/synthesize", json={"phonemes": phonemes(15.0), "wait_s": 0,
+                                                 "model": "grid-s1-arkit"}).json()["id"]
+            synth = wait_status(c, job, ("succeeded", "failed"))
+            built = wait_status(c, build, ("succeeded", "failed"))
+            assert synth["status"] == built["status"] == "succeeded", (synth, built)
+            assert synth["finished_at"] < built["finished_at"], (synth, built)
     finally:
         stack.stop()
 
@@ -151,17 +196,15 @@ class PrivateRedis:
         self.proc = subprocess.Popen(
             ["redis-server", "--port", str(self.port), "--bind", "127.0.0.1", "--save", "",
              "--appendonly", "yes", "--dir", str(self.folder)], stdout=subprocess.DEVNULL)
-        deadline = time.monotonic() + 10
-        while True:
+        def pong() -> bool:
             try:
                 with socket.create_connection(("127.0.0.1", self.port), 0.2) as s:
                     s.sendall(b"PING\r\n")
-                    if s.recv(16).startswith(b"+PONG"):
-                        return
+                    return s.recv(16).startswith(b"+PONG")
             except OSError:
-                pass
-            assert time.monotonic() < deadline, "redis-server did not start"
-            time.sleep(0.05)
+                return False
+
+        wait_until(pong, "redis-server started")
 
     def stop(self) -> None:
         if self.proc is not None and self.proc.poll() is None:
@@ -185,15 +228,27 @@ def _raw(sock: socket.socket, request: bytes) -> tuple[int, dict[str, str], byte
     return int(lines[0].split()[1]), headers, body
 
 
-def test_a_redis_outage_is_503_with_the_envelope_and_the_connection_kept(
-        tmp_path, builtin_dir, corpus_dir) -> None:
+@contextlib.contextmanager
+def _on_private_redis(tmp_path: Path, builtin_dir: Path,
+                      workers: int) -> Iterator[tuple[PrivateRedis, Stack]]:
+    """A redis-server of the test's own, ``animeme serve`` on it and ``workers`` workers."""
     redis = PrivateRedis(tmp_path)
     redis.start()
     stack = Stack(tmp_path / "var", builtin_dir, redis.url)
     stack.data_dir.mkdir()
     try:
         stack.start_server("--workers", "0")
-        stack.start_worker()
+        for _ in range(workers):
+            stack.start_worker()
+        yield redis, stack
+    finally:
+        stack.stop()
+        redis.stop()
+
+
+def test_a_redis_outage_is_503_with_the_envelope_and_the_connection_kept(
+        tmp_path, builtin_dir, corpus_dir) -> None:
+    with _on_private_redis(tmp_path, builtin_dir, workers=1) as (redis, stack):
         port = stack.port
         body = httpx.Request("POST", "/", json={"phonemes": phonemes(), "wait_s": 0}).read()
         post = (f"POST /v1/synthesize HTTP/1.1\r\nHost: 127.0.0.1:{port}\r\n"
@@ -220,18 +275,28 @@ def test_a_redis_outage_is_503_with_the_envelope_and_the_connection_kept(
             assert c.get("/readyz").status_code == 503
             time.sleep(max(0.0, 4.0 - (time.monotonic() - outage_t0)))  # a 4 s outage
             redis.start()
-            deadline = time.monotonic() + 30
-            while c.get("/readyz").status_code != 200:
-                assert time.monotonic() < deadline, "not ready after Redis came back"
-                time.sleep(0.2)
+            wait_until(lambda: c.get("/readyz").status_code == 200,
+                       "ready after Redis came back", interval=0.2)
             job_id = c.post("/v1/synthesize", json={"phonemes": phonemes(),
                                                     "wait_s": 0}).json()["id"]
             assert wait_status(c, job_id, ("succeeded", "failed"))["status"] == "succeeded"
         log = stack.log("worker0")
         assert log.count("Traceback") <= 1, log  # one line per outage, not a flood
-    finally:
-        stack.stop()
-        redis.stop()
+
+
+def test_readyz_answers_in_a_second_or_two_while_redis_hangs(tmp_path, builtin_dir) -> None:
+    """Issue 26 item 8: with Redis hung (SIGSTOP: connections open, no answers) /readyz took
+    10 s (the store's socket timeout); its probe has its own 1 s timeout."""
+    with _on_private_redis(tmp_path, builtin_dir, workers=0) as (redis, stack), \
+            stack.client() as c:
+        os.kill(redis.proc.pid, signal.SIGSTOP)
+        try:
+            t0 = time.monotonic()
+            r = c.get("/readyz")
+            took = time.monotonic() - t0
+        finally:
+            os.kill(redis.proc.pid, signal.SIGCONT)
+        assert r.status_code == 503 and took < 4.0, (r.status_code, took)
 
 
 def test_redis_results_are_compressed_capped_oldest_first_and_queued_jobs_indexed(redis_db):
@@ -249,6 +314,8 @@ def test_redis_results_are_compressed_capped_oldest_first_and_queued_jobs_indexe
     one = store.result_bytes() / 30
     assert one < 24_001 / 5  # stored compressed
     assert redis_db.ttl(f"animeme:job:{ids[0]}:result") <= 3600
+    for job_id in ids:  # the cap drops read results only (issue 26 item 6)
+        store.result(job_id)
     store.maintain(ttl_s=7 * 86400, result_ttl_s=3600, max_results_bytes=int(10.5 * one))
     kept = [j for j in ids if redis_db.exists(f"animeme:job:{j}:result")]
     assert kept == ids[-10:] and store.result_bytes() <= 10.5 * one

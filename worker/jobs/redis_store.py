@@ -25,8 +25,11 @@ from worker.jobs.store import (
 from worker.queue import KEY_PREFIX
 
 
+PROBE_TIMEOUT_S = 1.0
+
 # KEYS of every script: [job hash, running set, queued zset, result key, results zset,
-# result sizes hash, result bytes counter]; see RedisJobStore._keys.
+# result sizes hash, result bytes counter, read results zset, unread bytes counter];
+# see RedisJobStore._keys.
 _CLAIM = """
 if redis.call('HGET', KEYS[1], 'status') ~= 'queued' then return 0 end
 redis.call('HSET', KEYS[1], 'status', 'running', 'stage', 'starting', 'worker', ARGV[1],
@@ -36,17 +39,25 @@ redis.call('SADD', KEYS[2], ARGV[3])
 redis.call('ZREM', KEYS[3], ARGV[3])
 return 1
 """
-_HEARTBEAT = """
-if redis.call('HGET', KEYS[1], 'status') ~= 'running' then return 0 end
+# A job re-queued while its worker could not reach the store (an outage past stale_s) and
+# not claimed since still names that worker: its heartbeat or result takes it back.
+_RECLAIM = """
+local s = redis.call('HGET', KEYS[1], 'status')
+if s ~= 'running' and s ~= 'queued' then return 0 end
 if redis.call('HGET', KEYS[1], 'worker') ~= ARGV[1] then return 0 end
+if s == 'queued' then
+  redis.call('HSET', KEYS[1], 'status', 'running')
+  redis.call('SADD', KEYS[2], ARGV[5])
+  redis.call('ZREM', KEYS[3], ARGV[5])
+end
+"""
+_HEARTBEAT = _RECLAIM + """
 redis.call('HSET', KEYS[1], 'heartbeat_at', ARGV[2])
 if ARGV[3] ~= '' then redis.call('HSET', KEYS[1], 'progress', ARGV[3]) end
 if ARGV[4] ~= '' then redis.call('HSET', KEYS[1], 'stage', ARGV[4]) end
 return 1
 """
-_FINISH = """
-if redis.call('HGET', KEYS[1], 'status') ~= 'running' then return 0 end
-if redis.call('HGET', KEYS[1], 'worker') ~= ARGV[1] then return 0 end
+_FINISH = _RECLAIM.replace("ARGV[5]", "ARGV[7]") + """
 redis.call('SET', KEYS[4], ARGV[2], 'EX', ARGV[8])
 redis.call('HSET', KEYS[1], 'status', 'succeeded', 'progress', '1', 'stage', 'done',
            'media_type', ARGV[3], 'summary', ARGV[4], 'finished_at', ARGV[5],
@@ -57,6 +68,15 @@ local size = string.len(ARGV[2])
 redis.call('ZADD', KEYS[5], ARGV[5], ARGV[7])
 redis.call('HSET', KEYS[6], ARGV[7], size)
 redis.call('INCRBY', KEYS[7], size)
+redis.call('INCRBY', KEYS[9], size)
+return 1
+"""
+# The first read of a stored result: from now on the cap may drop it. ARGV[1]: the job id.
+_READ = """
+local at = redis.call('ZSCORE', KEYS[5], ARGV[1])
+if not at or redis.call('ZSCORE', KEYS[8], ARGV[1]) then return 0 end
+redis.call('ZADD', KEYS[8], at, ARGV[1])
+redis.call('DECRBY', KEYS[9], tonumber(redis.call('HGET', KEYS[6], ARGV[1]) or '0'))
 return 1
 """
 _FAIL = """
@@ -73,26 +93,35 @@ return 1
 _REQUEUE = """
 if redis.call('HGET', KEYS[1], 'status') ~= 'running' then return 0 end
 if redis.call('HGET', KEYS[1], 'worker') ~= ARGV[1] then return 0 end
-redis.call('HSET', KEYS[1], 'status', 'queued', 'stage', 'retrying', 'worker', '')
+redis.call('HSET', KEYS[1], 'status', 'queued', 'stage', 'retrying')  -- worker: see _RECLAIM
 redis.call('SREM', KEYS[2], ARGV[2])
 redis.call('ZADD', KEYS[3], ARGV[3], ARGV[2])
 return 1
 """
-# Drop results, oldest first, while they are older than ARGV[1] or their total passes
-# ARGV[2]; at most ARGV[3] of them. ARGV[4]: the job key prefix.
+# Drop results, oldest first: any older than ARGV[1] (unread ones too), then read ones
+# while their total passes ARGV[2] (an unread result is never dropped for the cap); at most
+# ARGV[3] of them. ARGV[4]: the job key prefix.
 _EVICT = """
-local n = 0
-while n < tonumber(ARGV[3]) do
-  local first = redis.call('ZRANGE', KEYS[5], 0, 0, 'WITHSCORES')
-  if #first == 0 then break end
-  local total = tonumber(redis.call('GET', KEYS[7]) or '0')
-  if tonumber(first[2]) >= tonumber(ARGV[1]) and total <= tonumber(ARGV[2]) then break end
-  local id = first[1]
+local function drop(id)
   local size = tonumber(redis.call('HGET', KEYS[6], id) or '0')
+  if redis.call('ZREM', KEYS[8], id) == 0 then redis.call('DECRBY', KEYS[9], size) end
   redis.call('ZREM', KEYS[5], id)
   redis.call('HDEL', KEYS[6], id)
   redis.call('DECRBY', KEYS[7], size)
   redis.call('DEL', ARGV[4] .. id .. ':result')
+end
+local n = 0
+while n < tonumber(ARGV[3]) do
+  local first = redis.call('ZRANGE', KEYS[5], 0, 0, 'WITHSCORES')
+  if #first == 0 or tonumber(first[2]) >= tonumber(ARGV[1]) then break end
+  drop(first[1])
+  n = n + 1
+end
+while n < tonumber(ARGV[3]) do
+  if tonumber(redis.call('GET', KEYS[7]) or '0') <= tonumber(ARGV[2]) then break end
+  local first = redis.call('ZRANGE', KEYS[8], 0, 0)
+  if #first == 0 then break end
+  drop(first[1])
   n = n + 1
 end
 return n
@@ -106,10 +135,13 @@ class RedisJobStore(JobStore):
     ``{prefix}:results:sizes`` and the total in ``{prefix}:results:bytes``."""
 
     def __init__(self, url: str, prefix: str = KEY_PREFIX, ttl_s: float = 7 * 86400,
-                 result_ttl_s: float | None = None) -> None:
+                 result_ttl_s: float | None = None, max_results_bytes: int | None = None) -> None:
         import redis  # lazy: the embedded backend does not need it
 
         self.r = redis.Redis.from_url(url, socket_timeout=10, socket_connect_timeout=2)
+        # /readyz pings through this one: a hung Redis is "not ready" in 1 s, not in 10
+        self._probe = redis.Redis.from_url(url, socket_timeout=PROBE_TIMEOUT_S,
+                                           socket_connect_timeout=PROBE_TIMEOUT_S)
         self.prefix = prefix
         self.ttl = int(ttl_s)
         self.result_ttl = max(1, int(min(ttl_s, result_ttl_s or ttl_s)))
@@ -119,6 +151,8 @@ class RedisJobStore(JobStore):
         self._fail = self.r.register_script(_FAIL)
         self._requeue = self.r.register_script(_REQUEUE)
         self._evict = self.r.register_script(_EVICT)
+        self._read = self.r.register_script(_READ)
+        self.max_results_bytes = max_results_bytes
 
     def _k(self, job_id: str) -> str:
         return f"{self.prefix}:job:{job_id}"
@@ -130,7 +164,8 @@ class RedisJobStore(JobStore):
     def _keys(self, job_id: str) -> list[str]:
         p = self.prefix
         return [self._k(job_id), self._running, f"{p}:queued", self._k(job_id) + ":result",
-                f"{p}:results", f"{p}:results:sizes", f"{p}:results:bytes"]
+                f"{p}:results", f"{p}:results:sizes", f"{p}:results:bytes",
+                f"{p}:results:read", f"{p}:results:unread"]
 
     def create(self, kind: str, params: dict[str, Any]) -> Job:
         job = Job(id=new_job_id(), kind=kind, params=params, created_at=time.time())
@@ -154,14 +189,18 @@ class RedisJobStore(JobStore):
         return self.get(job_id) if ok else None
 
     def heartbeat(self, job_id, worker, progress=None, stage=None) -> bool:
-        return bool(self._hb(keys=[self._k(job_id)], args=[
-            worker, time.time(), "" if progress is None else progress, stage or ""]))
+        return bool(self._hb(keys=self._keys(job_id), args=[
+            worker, time.time(), "" if progress is None else progress, stage or "", job_id]))
 
     def finish(self, job_id, worker, media_type, body, summary=None) -> bool:
-        return bool(self._finish(
+        done = bool(self._finish(
             keys=self._keys(job_id),
             args=[worker, compress(body), media_type, json.dumps(summary or {}), time.time(),
                   self.ttl, job_id, self.result_ttl]))
+        if done and self.max_results_bytes is not None:  # the cap, as the result is written
+            self._evict(keys=self._keys(""), args=[0, int(self.max_results_bytes), 1000,
+                                                   f"{self.prefix}:job:"])
+        return done
 
     def fail(self, job_id, error, worker=None, error_type=None) -> bool:
         return bool(self._fail(keys=self._keys(job_id),
@@ -174,6 +213,7 @@ class RedisJobStore(JobStore):
             self._k(job_id), "result_encoding")
         if body is None:
             raise no_result(job)
+        self._read(keys=self._keys(job_id), args=[job_id])
         return job.media_type or "application/octet-stream", body, (
             encoding.decode() if encoding else None)
 
@@ -183,6 +223,9 @@ class RedisJobStore(JobStore):
 
     def result_bytes(self) -> int:
         return int(self.r.get(f"{self.prefix}:results:bytes") or 0)
+
+    def unread_bytes(self) -> int:
+        return int(self.r.get(f"{self.prefix}:results:unread") or 0)
 
     def maintain(self, ttl_s, result_ttl_s, max_results_bytes, batch=200, pause_s=0.005):
         # records expire by their TTL; results by theirs, and here by age and the cap
@@ -197,7 +240,7 @@ class RedisJobStore(JobStore):
                 self.r.zrem(f"{self.prefix}:queued", job_id)
         return done
 
-    def reap(self, stale_s: float, max_attempts: int) -> list[tuple[str, str]]:
+    def reap(self, stale_s, max_attempts, settle=None) -> list[tuple[str, str]]:
         now = time.time()
         out = []
         for raw in self.r.smembers(self._running):
@@ -212,7 +255,9 @@ class RedisJobStore(JobStore):
                 continue
             if (job.heartbeat_at or 0) >= now - stale_s:
                 continue
-            if job.attempts < max_attempts:
+            if settle is not None and settle(job_id, job.worker):
+                out.append((job_id, "settled"))
+            elif job.attempts < max_attempts:
                 if self._requeue(keys=self._keys(job_id),
                                  args=[job.worker or "", job_id, now]):
                     out.append((job_id, "requeued"))
@@ -226,10 +271,11 @@ class RedisJobStore(JobStore):
         return {JobStatus.running.value: int(self.r.scard(self._running))}
 
     def ping(self) -> None:
-        self.r.ping()
+        self._probe.ping()
 
     def close(self) -> None:
         self.r.close()
+        self._probe.close()
 
 
 def _enc(v: Any) -> str:

@@ -15,7 +15,7 @@ import sqlite3
 import threading
 import uuid
 from dataclasses import dataclass, field
-from typing import Any, Iterator
+from typing import Any, Callable, Iterator
 
 from animeme.errors import AnimemeError, JobNotFound
 
@@ -62,6 +62,14 @@ class StoreUnavailable(AnimemeError):
 
     status_code = 503
     retry_after = 2
+
+
+class ResultsFull(AnimemeError):
+    """Results nobody has read yet fill ``max_results_bytes``: no new job until some are
+    read or expire (``result_ttl_s``); retry later."""
+
+    status_code = 503
+    retry_after = 30
 
 
 class ResultExpired(JobNotFound):
@@ -112,6 +120,9 @@ def worker_id() -> str:
     return f"{os.uname().nodename}:{os.getpid()}:{threading.get_ident()}"
 
 
+Settle = Callable[[str, "str | None"], bool]
+
+
 class JobStore:
     """Interface; see SqliteJobStore and RedisJobStore."""
 
@@ -133,7 +144,13 @@ class JobStore:
         media, body, encoding = self.result_raw(job_id)
         return media, gzip.decompress(body) if encoding == GZIP else body
 
-    def reap(self, stale_s: float, max_attempts: int) -> list[tuple[str, str]]: ...
+    def reap(self, stale_s: float, max_attempts: int,
+             settle: "Settle | None" = None) -> list[tuple[str, str]]:
+        """Running jobs without a heartbeat for ``stale_s``: ``settle(job_id, worker)`` is
+        asked first (True: it recorded the job's final state, e.g. a build that registered
+        its version before its worker died: ``"settled"``), else re-queued while attempts
+        are left (``"requeued"``), else failed (``"failed"``)."""
+        ...
     def queued_before(self, cutoff: float, limit: int = 1000) -> list[str]:
         """Ids of jobs queued since before ``cutoff`` (candidates for a lost message)."""
         ...
@@ -141,6 +158,10 @@ class JobStore:
     def counts(self) -> dict[str, int]: ...
     def result_bytes(self) -> int:
         """Bytes of stored results (what ``max_results_bytes`` caps)."""
+        ...
+
+    def unread_bytes(self) -> int:
+        """Bytes of stored results not read yet (the cap never drops those)."""
         ...
 
     def maintain(self, ttl_s: float, result_ttl_s: float, max_results_bytes: int,
@@ -173,7 +194,8 @@ def lost_message(worker: str | None, stale_s: float, attempts: int) -> str:
 def guard(cls: type) -> type:
     """Every store operation of ``cls`` raises StoreUnavailable (503) during an outage."""
     for name in ("create", "get", "claim", "heartbeat", "finish", "fail", "result_raw",
-                 "reap", "queued_before", "counts", "result_bytes", "maintain", "ping"):
+                 "reap", "queued_before", "counts", "result_bytes", "unread_bytes", "maintain",
+                 "ping"):
         fn = cls.__dict__.get(name)
         if fn is None:
             continue
