@@ -109,3 +109,24 @@ def test_no_import_cycle_between_modules() -> None:
     for m in sorted(graph):
         if m not in state:
             visit(m, [m])
+
+
+LINE_LIMIT = 400
+# Generated or vendored files the limit does not apply to (the demo's bundle is built by esbuild
+# from web/src).
+GENERATED = {"service/static/app.js"}
+
+
+def _source_files() -> list[str]:
+    out = subprocess.run(["git", "ls-files", "*.py", "*.js", "*.mjs", "*.sh"], capture_output=True,
+                         text=True, cwd=REPO, check=True).stdout.split()
+    return [f for f in out if f not in GENERATED and "node_modules/" not in f and (REPO / f).is_file()]
+
+
+def test_no_source_module_is_over_the_line_limit() -> None:
+    """Files split along their seams (issue 21): no tracked source file, tests and benchmarks
+    included, holds more than ``LINE_LIMIT`` lines."""
+    files = _source_files()
+    assert "animeme/synthesis.py" in files and "tests/unit/test_layout.py" in files
+    long = {f: n for f in files if (n := len((REPO / f).read_text(errors="replace").splitlines())) > LINE_LIMIT}
+    assert not long, f"over {LINE_LIMIT} lines (split them along their seams): {long}"
