@@ -16,11 +16,11 @@ pytestmark = pytest.mark.capture
 
 @pytest.fixture(scope="module")
 def floored(tmp_path_factory):
-    """The default points model with a held-out floor stored, as ``build --heldout`` writes it."""
+    """The shipped points model with a held-out floor stored, as ``build --heldout`` writes it."""
     from model_store.format import save_model
     from model_store.registry import Registry
 
-    _, m = Registry().load("default")
+    _, m = Registry().load("grid-s1")
     path = tmp_path_factory.mktemp("m") / "grid-s1.h5"
     save_model(replace(m, meta=MappingProxyType({**m.meta, "evaluation": {"basis": {"lve_mm": 0.331}}})), path)
     return path
