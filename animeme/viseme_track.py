@@ -21,7 +21,6 @@ its bounded simplex. ``tests/unit/test_viseme_track.py`` holds the result equal 
 from __future__ import annotations
 
 import numpy as np
-from scipy.linalg import cho_solve_banded, cholesky_banded
 
 from animeme.solver import _k_bands
 
@@ -94,6 +93,8 @@ def track(P: np.ndarray, Y: np.ndarray, own: np.ndarray, lo: np.ndarray, hi: np.
     B = Y @ P.T
     B[np.arange(T), own] += beta
     rho = ADMM_RHO * (float(np.mean(np.diag(P @ P.T))) + beta) + 1e-9
+    from scipy.linalg import cho_solve_banded, cholesky_banded  # only where visemes are asked for
+
     cb = cholesky_banded(_normal_bands(P, beta, lam, T, k, rho), lower=False, check_finite=False)
     Z = project_simplex(np.full((T, V), 1.0 / V) if start is None else start, lo, hi)
     U = np.zeros((T, V))
