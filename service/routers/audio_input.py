@@ -135,6 +135,12 @@ def _pool() -> ProcessPoolExecutor:
         return _POOL
 
 
+def _drop_pool() -> None:
+    global _POOL
+    with _POOL_LOCK:
+        _POOL = None
+
+
 def _align_in_process(audio: bytes, facts: _ModelFacts, transcript: str | None, max_s: float):
     from animeme_formats.audio import audio_to_segments
 
@@ -153,15 +159,21 @@ async def from_audio(audio: bytes, transcript: str | None, rt: "Runtime",
         raise LimitExceeded("max_audio_bytes", f"`audio` is {len(audio)} bytes; the limit "
                             f"`max_audio_bytes` is {s.max_audio_bytes}", 413)
     facts = _ModelFacts(tuple(model.phones), dict(model.durations))
+    loop = asyncio.get_running_loop()
     try:
-        res = await asyncio.get_running_loop().run_in_executor(
-            _pool(), _align_in_process, audio, facts, transcript, s.max_audio_s)
+        try:
+            res = await loop.run_in_executor(_pool(), _align_in_process, audio, facts, transcript,
+                                             s.max_audio_s)
+        except BrokenProcessPool:
+            # the aligner process is gone (killed, or ended with the thread that started it:
+            # the parent-death signal follows that thread); a fresh one takes the line
+            _drop_pool()
+            res = await loop.run_in_executor(_pool(), _align_in_process, audio, facts, transcript,
+                                             s.max_audio_s)
     except AudioTooLong as exc:
         raise LimitExceeded("max_audio_s", f"`audio` lasts {exc.seconds:.1f} s or more; the "
                             f"limit `max_audio_s` is {s.max_audio_s:g} s") from None
     except BrokenProcessPool:
-        global _POOL
-        with _POOL_LOCK:
-            _POOL = None  # the next request starts a fresh aligner process
+        _drop_pool()  # the next request starts a fresh aligner process
         raise
     return list(res.segments), {"audio_input": res.summary()}

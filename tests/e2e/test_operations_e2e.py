@@ -54,12 +54,17 @@ def test_a_job_taken_by_a_worker_that_is_stopped_and_killed_is_not_stranded(
 
 
 def _children(pid: int) -> list[int]:
+    """The worker processes of the server ``pid``: its children, less multiprocessing's resource
+    tracker (which the spawn context may start beside them)."""
     out = []
     for p in os.listdir("/proc"):
         if p.isdigit():
             try:
                 with open(f"/proc/{p}/stat") as f:
-                    if int(f.read().rsplit(")", 1)[1].split()[1]) == pid:
+                    if int(f.read().rsplit(")", 1)[1].split()[1]) != pid:
+                        continue
+                with open(f"/proc/{p}/cmdline", "rb") as f:
+                    if b"resource_tracker" not in f.read():
                         out.append(int(p))
             except (OSError, ValueError, IndexError):
                 pass
