@@ -210,20 +210,24 @@ def test_a_build_killed_after_registering_ends_succeeded_once(tmp_path, builtin_
 
 
 def _stores(tmp_path, **kw):
-    """The SQLite store and, when the e2e Redis (db 7) answers, the Redis one (``kw``: their
-    shared constructor arguments)."""
+    """The SQLite store and, when the local Redis answers, the Redis one (``kw``: their shared
+    constructor arguments). Not the e2e tests' database: they run beside this group and flush
+    theirs between tests (``tests/e2e/conftest.redis_db``), which emptied this test's keys."""
+    import os
+
     import pytest
 
     from tests.e2e.conftest import REDIS_URL
     from worker.jobs import RedisJobStore
 
+    url = os.environ.get("ANIMEME_API_REDIS_URL", REDIS_URL.rsplit("/", 1)[0] + "/8")
     yield SqliteJobStore(tmp_path / "jobs.db", **kw)
     redis = pytest.importorskip("redis")
     try:
-        redis.Redis.from_url(REDIS_URL).ping()
+        redis.Redis.from_url(url).ping()
     except redis.ConnectionError:
         return
-    yield RedisJobStore(REDIS_URL, prefix=f"t26-{time.time_ns()}", **kw)
+    yield RedisJobStore(url, prefix=f"t26-{time.time_ns()}", **kw)
 
 
 def test_a_worker_back_from_a_store_outage_keeps_its_job(tmp_path) -> None:
@@ -244,7 +248,7 @@ def test_a_worker_back_from_a_store_outage_keeps_its_job(tmp_path) -> None:
         assert store.get(mine.id).status == "succeeded", type(store).__name__
         assert not store.heartbeat(taken.id, "A") and not store.finish(taken.id, "A", "x", b"")
         assert store.get(taken.id).worker == "B"
-        if hasattr(store, "r"):  # Redis db 7: remove this test's keys
+        if hasattr(store, "r"):  # remove this test's keys
             store.r.delete(*store.r.keys(store.prefix + ":*"))
 
 
