@@ -205,8 +205,7 @@ def build_inventory(occ: Occurrences, label_map: Callable[[str], str] | None = N
     keys = {lvl: LEVEL_OBJECTS[lvl].keys_of(ph, pv, nx) for lvl in PAPER_LEVELS}
     tables = {lvl: _level(keys[lvl], occ.coef, traj) for lvl in PAPER_LEVELS}
     extra = [lv for lv in LEVELS if lv in levels] if label_map is None else []
-    classes = {lv: _level(LEVEL_OBJECTS[lv].keys_of(ph, pv, nx), occ.coef, traj)
-               for lv in extra if lv in CLASS_LEVELS} or None
+    classes = {lv: LEVEL_OBJECTS[lv].fit(ph, pv, nx, occ.coef, traj) for lv in extra if lv in CLASS_LEVELS} or None
     names, groups = _group(ph)
     fcount = np.array([len(g) for g in groups], dtype=np.int64)
     flat = Flat(tuple(names), fcount, *_mean_var(occ.pose, groups))

@@ -58,13 +58,11 @@ class CompiledInventory:
         tri = [(name[a], name[b], name[c]) for a, b, c in zip(ctx.prev.tolist(), ctx.ph.tolist(), ctx.next.tolist())]
         return tri, [tuple(name[i] for i in row) for row in ctx.outer.tolist()]
 
-    def first_hit(self, ctx: Contexts, levels, min_count: int, sel=None, model=None):
-        """Coefficients and V of the first of ``levels`` found for each context (``sel``: only
-        those phones; the additive level's targets need ``model``)."""
-        sub = ctx if sel is None else Contexts(ctx.ph[sel], ctx.prev[sel], ctx.next[sel],
-                                               ctx.outer[sel], ctx.cls)
-        which, rows = self.choose(sub, levels, min_count)
-        return self.stats(sub, levels, which, rows, model)
+    def first_hit(self, ctx: Contexts, levels, min_count: int, model=None):
+        """Coefficients and V of the first of ``levels`` found for each context (the additive
+        level's targets need ``model``)."""
+        which, rows = self.choose(ctx, levels, min_count)
+        return self.stats(ctx, levels, which, rows, model)
 
     def choose(self, ctx: Contexts, levels, min_count: int) -> tuple[np.ndarray, np.ndarray]:
         """(L,) index into ``levels`` of each context's first level found, and its row there
