@@ -31,7 +31,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-from animeme.phones import BILABIALS, VOWELS
+from animeme.phones import BILABIALS, REDUCED, VOWELS
 
 SHAPES = "ABCDEFGHX"
 ANY = SHAPES
@@ -90,7 +90,7 @@ def shape_sets(phone: str, d: int, prev_d: int) -> list[Rule]:
     }
     for p in ("CH", "JH", "TH", "DH", "S", "Z", "SH", "ZH"):
         table[p] = lambda: single("BF")
-    return table[phone]()
+    return table[REDUCED.get(phone, phone)]()       # Rhubarb knows no stress
 
 
 def closest(reference: str, shapes: str) -> str:

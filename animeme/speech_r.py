@@ -5,7 +5,8 @@ and the synthesised one (jawOpen, and the mean over the mouth channels the model
 share that move in the utterance); averaged over utterances. Beside the methods, a rule that
 needs no model, the baseline a learned model must beat (``vowel_rule``): each vowel's frames get
 its openness (``RULE_OPENNESS``) times min(1, duration / 120 ms), consonants 0, smoothed by a
-Gaussian of 1.5 frames. Every figure is computed from captured truth; the rule never reads the
+Gaussian of 1.5 frames (a reduced vowel, ``animeme.phones.REDUCED``, counts as its full
+vowel: the rule knows no stress). Every figure is computed from captured truth; the rule never reads the
 model, and nothing here is fitted.
 """
 
@@ -17,7 +18,7 @@ import numpy as np
 
 from animeme.corpus import Corpus, Utterance
 from animeme.model import Model
-from animeme.phones import SIL, SP
+from animeme.phones import REDUCED, SIL, SP
 from animeme.synthesis import synthesize
 
 # openness of each vowel for the rule (a phonetics textbook's vowel chart; r ignores the scale)
@@ -47,6 +48,7 @@ def vowel_rule(u: Utterance) -> np.ndarray:
     t = np.arange(u.n_frames) / u.fps
     y = np.zeros(u.n_frames)
     for p, s, e in u.phones:
+        p = REDUCED.get(p, p)
         if p in RULE_OPENNESS:
             y[(t >= s) & (t < e)] = RULE_OPENNESS[p] * min(1.0, (e - s) / RULE_FULL_S)
     return _gaussian(y, RULE_SMOOTH_FRAMES)

@@ -36,7 +36,7 @@ Sources and the choices they leave open:
 from __future__ import annotations
 
 from animeme.errors import InvalidInput
-from animeme.phones import PHONES
+from animeme.phones import PHONES, REDUCED
 
 POLLY: dict[str, str] = {
     "AA": "a", "AE": "a", "AH": "@", "AO": "O", "AW": "a", "AY": "a", "EH": "E", "ER": "E",
@@ -71,6 +71,10 @@ RHUBARB: dict[str, str] = {
     "SIL": "X", "SP": "X",
 }
 
+# the reduced vowels show as their full vowels do (Polly's schemes have the schwa: "@")
+for _m in (POLLY, AZURE, RHUBARB):
+    _m.update({r: _m[f] for r, f in REDUCED.items()})
+POLLY.update({"AX": "@", "AXR": "@"})
 SCHEMES: dict[str, dict[str, str]] = {"polly": POLLY, "azure": AZURE, "rhubarb": RHUBARB}
 
 # Labels a vendor may write that are spellings of one of the scheme's visemes.
@@ -142,6 +146,7 @@ NEAREST: dict[str, tuple[str, ...]] = {
     "SH": ("ZH", "CH", "JH", "S"), "T": ("D", "N"), "TH": ("DH", "F", "T"),
     "UH": ("UW", "OW", "AH"), "UW": ("UH", "W", "OW"), "V": ("F",), "W": ("UW", "R"),
     "Y": ("IY", "IH"), "Z": ("S",), "ZH": ("SH", "JH", "CH", "Z"), "SIL": ("SP",), "SP": ("SIL",),
+    "AX": ("AH", "IX", "EH"), "IX": ("IH", "AX", "IY"), "AXR": ("ER", "R", "AX"),
 }
 
 
@@ -150,7 +155,10 @@ NEAREST: dict[str, tuple[str, ...]] = {
 # other stand-in (a vowel for a vowel, IY for the glide Y, AH for HH) is only near, and cstv then
 # lets the neighbours shape the phone (``Params.missing_var``).
 LOOK_ALIKE: tuple[frozenset[str], ...] = tuple(frozenset(g.split()) for g in (
-    "P B M", "F V", "TH DH", "T D N", "S Z", "CH JH SH ZH", "K G NG", "SIL SP"))
+    "P B M", "F V", "TH DH", "T D N", "S Z", "CH JH SH ZH", "K G NG", "SIL SP",
+    # a reduced vowel and its full vowel: a model built before the reduced vowels animates the
+    # schwa as the AH it was told before (the same curves as then)
+    "AH AX", "IH IX", "ER AXR"))
 
 
 def looks_alike(phone: str, stand_in: str) -> bool:
@@ -194,5 +202,5 @@ OCULUS: dict[str, str] = {
     "CH": "CH", "JH": "CH", "SH": "CH", "ZH": "CH", "S": "SS", "Z": "SS", "N": "nn", "L": "nn",
     "R": "RR", "ER": "RR", "AA": "aa", "AE": "aa", "AH": "aa", "AW": "aa", "AY": "aa",
     "EH": "E", "EY": "E", "IH": "I", "IY": "I", "Y": "I", "AO": "O", "OW": "O", "OY": "O",
-    "UH": "U", "UW": "U", "W": "U",
+    "UH": "U", "UW": "U", "W": "U", "AX": "aa", "IX": "I", "AXR": "RR",
 }

@@ -15,7 +15,9 @@ alignment. Recognition (no transcript) is pocketsphinx's phone-loop search (``al
 with the en-us phone language model) or word decoding with the general en-us language model
 followed by forced alignment of the words it heard.
 
-The result is ARPAbet without stress (``animeme.phones.normalize_phone``), ``SIL`` at both ends,
+The result is ARPAbet (``animeme.phones.normalize_phone``), an aligned word's unstressed vowels
+as the reduced vowels of its CMUdict pronunciation (``animeme_audio.stress``: the schwa of "a"
+is AX; recognition has no words and says AH), ``SIL`` at both ends,
 interior pauses as ``SP``, segments tiling ``[0, duration]`` exactly.
 
 Confidence of an alignment is the acoustic log-likelihood per frame of the forced path
@@ -34,6 +36,7 @@ import numpy as np
 
 from animeme.errors import CaptureError
 from animeme.phones import SIL, SP, normalize_phone
+from animeme_audio.stress import full_vowels, reduce_vowels
 
 SAMPLE_RATE = 16000
 FRAME_S = 0.01  # pocketsphinx frame shift
@@ -128,7 +131,7 @@ class PhoneAligner:
     def _add_words(self, words: list[str], pronounce) -> None:
         """Add ``words`` (not in the dictionary) with ``pronounce(word)``'s phones."""
         for w in words:
-            phones = " ".join(p for p in pronounce(w) if p not in (SIL, SP))
+            phones = " ".join(full_vowels(p for p in pronounce(w) if p not in (SIL, SP)))
             if not phones:
                 raise AlignmentFailed(f"no pronunciation for the word {w!r}")
             self.decoder.add_word(w, phones, True)
@@ -216,7 +219,7 @@ class PhoneAligner:
         if len(out_words) != len(words):
             raise AlignmentFailed(
                 f"pocketsphinx aligned {len(out_words)} of {len(words)} words")
-        return Alignment(tile_phones(phones, duration), out_words, prons, score=score,
+        return Alignment(reduce_vowels(tile_phones(phones, duration), out_words), out_words, prons, score=score,
                          frames=len(raw) // (2 * int(SAMPLE_RATE * FRAME_S)))
 
     def _recognizer(self):

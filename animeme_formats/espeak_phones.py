@@ -14,7 +14,8 @@ from dataclasses import dataclass
 import numpy as np
 
 # eSpeak NG en-us phoneme mnemonics (the names phoneme events carry, stress marks removed)
-# -> ARPAbet. Multi-phone mnemonics (r-coloured vowels, syllabic consonants) map to several
+# -> ARPAbet, the reduced vowels (schwa "@", r-coloured "3", reduced "I2") as AX, AXR, IX
+# (``animeme.phones.REDUCED``). Multi-phone mnemonics (r-coloured vowels, syllabic consonants) map to several
 # phones that share the mnemonic's duration. An empty tuple is a modifier with no sound of its
 # own (";" palatalisation): its time goes to the phone before it. "SIL"/"SP" are pauses.
 ESPEAK_TO_ARPABET: dict[str, tuple[str, ...]] = {
@@ -24,19 +25,19 @@ ESPEAK_TO_ARPABET: dict[str, tuple[str, ...]] = {
     "D": ("DH",), "s": ("S",), "z": ("Z",), "S": ("SH",), "Z": ("ZH",), "h": ("HH",),
     "tS": ("CH",), "dZ": ("JH",), "m": ("M",), "n": ("N",), "N": ("NG",), "l": ("L",),
     "l/": ("L",), "r": ("R",), "r-": ("R",), "w": ("W",), "j": ("Y",), "x": ("K",),
-    "?": ("T",), "n-": ("AH", "N"), "m-": ("AH", "M"), "@L": ("AH", "L"), "l-": ("AH", "L"),
+    "?": ("T",), "n-": ("AX", "N"), "m-": ("AX", "M"), "@L": ("AX", "L"), "l-": ("AX", "L"),
     "w#": ("W",), "z/": ("Z",), "s/": ("S",),
     # vowels
     "a": ("AE",), "aa": ("AE",), "A:": ("AA",), "A": ("AA",), "0": ("AA",), "V": ("AH",),
-    "@": ("AH",), "@-": ("AH",), "@2": ("AH",), "@5": ("AH",), "a#": ("AH",), "a2": ("AH",),
-    "3": ("ER",), "3:": ("ER",), "E": ("EH",), "e": ("EH",), "eI": ("EY",), "I": ("IH",),
-    "I2": ("IH",), "I#": ("IH",), "i": ("IY",), "i:": ("IY",), "O:": ("AO",), "O": ("AO",),
+    "@": ("AX",), "@-": ("AX",), "@2": ("AX",), "@5": ("AX",), "a#": ("AX",), "a2": ("AX",),
+    "3": ("AXR",), "3:": ("ER",), "E": ("EH",), "e": ("EH",), "eI": ("EY",), "I": ("IH",),
+    "I2": ("IX",), "I#": ("IX",), "i": ("IY",), "i:": ("IY",), "O:": ("AO",), "O": ("AO",),
     "O2": ("AO",), "oU": ("OW",), "o": ("OW",), "OI": ("OY",), "u:": ("UW",), "u": ("UW",),
     "U": ("UH",), "aI": ("AY",), "aU": ("AW",),
     # r-coloured vowels and triphthongs
     "A@": ("AA", "R"), "e@": ("EH", "R"), "i@": ("IH", "R"), "i@3": ("IH", "R"),
-    "O@": ("AO", "R"), "o@": ("AO", "R"), "U@": ("UH", "R"), "aI@": ("AY", "ER"),
-    "aI3": ("AY", "ER"), "aU@": ("AW", "ER"),
+    "O@": ("AO", "R"), "o@": ("AO", "R"), "U@": ("UH", "R"), "aI@": ("AY", "AXR"),
+    "aI3": ("AY", "AXR"), "aU@": ("AW", "AXR"),
     # modifiers and pauses
     ";": (), "_": ("SP",), "_:": ("SIL",), "_!": ("SP",), "_^": ("SP",), "_|": ("SP",),
 }

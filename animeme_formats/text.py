@@ -31,6 +31,7 @@ ENGINES = ("auto", "espeak-ng", "cmudict")
 DEFAULT_DURATIONS: dict[str, float] = {
     **dict.fromkeys("AA AE AO AW AY EY OW OY".split(), 0.120),
     **dict.fromkeys("AH EH IH UH ER".split(), 0.075),
+    **dict.fromkeys("AX IX AXR".split(), 0.050),       # reduced vowels are shorter
     **dict.fromkeys("IY UW".split(), 0.100),
     **dict.fromkeys("P B T D K G".split(), 0.065),
     **dict.fromkeys("CH JH".split(), 0.090),

@@ -19,7 +19,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from animeme.phones import ARPABET, BILABIALS, SIL, SP, VOWELS
+from animeme.phones import ARPABET, BILABIALS, REDUCED, SIL, SP
+from animeme.phones import VOWELS as _ALL_VOWELS
 from animeme.corpus import Corpus, Utterance, point_channels
 
 SPEAKER_SEED = 20070101
@@ -39,6 +40,9 @@ LEXICON: dict[str, str] = {
     "moon": "M UW N", "pie": "P AY", "toy": "T OY", "wave": "W EY V", "bird": "B ER D",
     "put": "P UH T", "beam": "B IY M", "cheese": "CH IY Z", "azure": "AE ZH ER", "hot": "HH AA T",
 }
+
+
+VOWELS = _ALL_VOWELS - set(REDUCED)   # the virtual speaker's words name full vowels only
 
 
 def _speaker() -> dict:
@@ -116,14 +120,20 @@ LIP_POINTS = list(range(0, 20))   # outer ring 0-11, inner ring 12-19
 CLOSURE_PAIR = [12, 16]           # inner upper / inner lower lip
 
 
-def _sentence(rng: np.random.Generator) -> tuple[str, list[tuple[str, float, float]]]:
+# The lexicon's unstressed vowels (CMUdict: AH0, ER0): a corpus with ``reduced`` names them as
+# the reduced vowels (``animeme.phones.REDUCED``) and moves them as planted.
+UNSTRESSED: dict[str, str] = {"seven": "S EH V AX N", "apple": "AE P AX L", "mother": "M AH DH AXR",
+                              "father": "F AA DH AXR", "measure": "M EH ZH AXR", "azure": "AE ZH AXR"}
+
+
+def _sentence(rng: np.random.Generator, reduced: bool = False) -> tuple[str, list[tuple[str, float, float]]]:
     spk = speaker()
     words = list(rng.choice(list(LEXICON), size=int(rng.integers(3, 8))))
     rate = rng.uniform(0.85, 1.15)
     phones: list[tuple[str, float]] = [(SIL, rng.uniform(0.15, 0.4))]
     for k, w in enumerate(words):
-        for p in LEXICON[w].split():
-            phones.append((p, spk["dur"][p] * rate * rng.lognormal(0, 0.12)))
+        for p in (UNSTRESSED.get(w, LEXICON[w]) if reduced else LEXICON[w]).split():
+            phones.append((p, spk["dur"][REDUCED.get(p, p)] * rate * rng.lognormal(0, 0.12)))
         if k < len(words) - 1 and rng.random() < 0.2:
             phones.append((SP, spk["dur"][SP] * rate))
     phones.append((SIL, rng.uniform(0.15, 0.4)))
@@ -134,10 +144,12 @@ def _sentence(rng: np.random.Generator) -> tuple[str, list[tuple[str, float, flo
     return " ".join(words), out
 
 
-def _articulators(phones: list[tuple[str, float, float]], fps: float, n: int) -> np.ndarray:
-    """(n, N_ART) articulator trajectory for the phone sequence."""
+def _articulators(phones: list[tuple[str, float, float]], fps: float, n: int,
+                  reduced: float = 1.0) -> np.ndarray:
+    """(n, N_ART) articulator trajectory for the phone sequence; a reduced vowel is its full
+    vowel with the jaw's opening times ``reduced``."""
     spk = speaker()
-    idx = spk["idx"]
+    idx = {**spk["idx"], **{r: spk["idx"][f] for r, f in REDUCED.items()}}
     t = np.arange(n) / fps
     target = np.zeros((n, N_ART))
     for i, (p, s, e) in enumerate(phones):
@@ -149,6 +161,8 @@ def _articulators(phones: list[tuple[str, float, float]], fps: float, n: int) ->
         prev = idx[phones[i - 1][0]] if i > 0 else idx[SIL]
         nxt = idx[phones[i + 1][0]] if i + 1 < len(phones) else idx[SIL]
         pose = spk["onset"][j] * (1 - tau) + spk["offset"][j] * tau
+        if p in REDUCED:
+            pose = pose * np.array([reduced] + [1.0] * (N_ART - 1))
         pose = pose + spk["carry"][prev, j] * (spk["offset"][prev] - pose) * (1 - tau) ** 2
         pose = pose + spk["antic"][j, nxt] * (spk["onset"][nxt] - pose) * tau ** 2
         target[sel] = pose
@@ -173,18 +187,21 @@ def synthetic_corpus(
     fps: float = FPS,
     noise: float | None = None,
     face: bool = False,
+    reduced: float | None = None,
 ) -> Corpus:
     """A corpus from the virtual speaker; ``seed`` picks the utterances, not the speaker.
-    ``face`` (weights only): also the upper-face channels ``FACE_CHANNELS``."""
+    ``face`` (weights only): also the upper-face channels ``FACE_CHANNELS``. ``reduced``: the
+    unstressed vowels of ``UNSTRESSED`` are named AX/AXR and open the jaw this share of their
+    full vowel's (1: named, no effect; None: named as full vowels, corpora before it)."""
     if kind not in ("points", "weights"):
         raise ValueError("`kind` must be 'points' or 'weights'")
     rng = np.random.default_rng(seed)
     spk = speaker()
     utts = []
     for k in range(n_utterances):
-        transcript, phones = _sentence(rng)
+        transcript, phones = _sentence(rng, reduced is not None)
         n = int(np.floor(phones[-1][2] * fps)) + 1
-        art = _articulators(phones, fps, n)
+        art = _articulators(phones, fps, n, 1.0 if reduced is None else float(reduced))
         if kind == "points":
             pts = spk["base"][None] + np.einsum("ta,apc->tpc", art, spk["modes"])
             pts[:, :, 1] -= 1.5 * art[:, :1] ** 2                        # a little nonlinearity

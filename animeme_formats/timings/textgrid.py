@@ -14,7 +14,8 @@ from animeme.errors import InvalidInput
 from animeme.phones import normalize_phone
 from animeme_formats.timings.events import Triples
 
-# Montreal Forced Aligner's IPA phones (english_us_mfa and friends) -> ARPAbet. Diacritics
+# Montreal Forced Aligner's IPA phones (english_us_mfa and friends) -> ARPAbet, the schwas as
+# the reduced vowels (``animeme.phones.REDUCED``: ə, ɐ -> AX, ɚ -> AXR). Diacritics
 # (length, aspiration, palatalisation, syllabicity) are stripped before the lookup.
 IPA_TO_ARPABET: dict[str, tuple[str, ...]] = {
     "p": ("P",), "b": ("B",), "t": ("T",), "d": ("D",), "k": ("K",), "g": ("G",), "ɡ": ("G",),
@@ -26,7 +27,7 @@ IPA_TO_ARPABET: dict[str, tuple[str, ...]] = {
     "i": ("IY",), "ɪ": ("IH",), "e": ("EY",), "ej": ("EY",), "eɪ": ("EY",), "ɛ": ("EH",),
     "æ": ("AE",), "a": ("AA",), "ɑ": ("AA",), "ɒ": ("AA",), "ɔ": ("AO",), "o": ("OW",),
     "ow": ("OW",), "oʊ": ("OW",), "əw": ("OW",), "ʊ": ("UH",), "u": ("UW",), "ʉ": ("UW",),
-    "ʌ": ("AH",), "ə": ("AH",), "ɐ": ("AH",), "ɚ": ("ER",), "ɝ": ("ER",), "aj": ("AY",),
+    "ʌ": ("AH",), "ə": ("AX",), "ɐ": ("AX",), "ɚ": ("AXR",), "ɝ": ("ER",), "aj": ("AY",),
     "aɪ": ("AY",), "aw": ("AW",), "aʊ": ("AW",), "ɔj": ("OY",), "ɔɪ": ("OY",),
     # British (english_uk_mfa): nurse vowel, centring diphthongs (their first part), GOAT
     "ɜ": ("ER",), "ɪə": ("IH",), "eə": ("EH",), "ɛə": ("EH",), "ʊə": ("UH",), "əʊ": ("OW",),

@@ -24,7 +24,7 @@ def test_curves_from_default_model(client: TestClient) -> None:
     assert all(len(f) == len(out["channels"]) for f in out["frames"])
     pts = client.post("/v1/synthesize", json={"phonemes": phonemes(0.9), "model": "grid-s1"}).json()
     assert len(pts["channels"]) == 72  # the points model stays, by name: 24 points x 3
-    assert [p["phoneme"] for p in out["phonemes"]][:3] == ["SIL", "HH", "AH"]
+    assert [p["phoneme"] for p in out["phonemes"]][:3] == ["SIL", "HH", "AX"]   # AH0: the schwa
 
 
 def test_model_method_fps_and_version(client: TestClient) -> None:

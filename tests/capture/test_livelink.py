@@ -92,7 +92,7 @@ def test_take_with_mfa_textgrid(tmp_path):
     write_mfa_textgrid(tmp_path / "hello.TextGrid", 1.0, WORDS, PHONES)
     u = load_take(tmp_path / "hello.csv")
     assert u.fps == 60.0 and u.X.shape == (60, 52)
-    assert [p for p, _, _ in u.phones] == ["SIL", "HH", "AH", "L", "OW", "SIL"]
+    assert [p for p, _, _ in u.phones] == ["SIL", "HH", "AX", "L", "OW", "SIL"]   # AH0: the schwa
     assert u.phones[-1][2] == pytest.approx(1.0) and u.words == [("hello", 0.2, 0.7)]
     assert u.transcript == "hello"
 

@@ -15,7 +15,7 @@ from animeme_formats.normalize import PAUSE_LONG, PAUSE_SHORT, normalize_text, n
 from animeme_formats.text import DEFAULT_DURATIONS, EDGE_SIL_S
 
 needs_espeak = pytest.mark.skipif(not espeak.available(), reason="libespeak-ng1 not installed")
-AFRAID = "D OW N T B IY AH F R EY D".split()
+AFRAID = "D OW N T B IY AX F R EY D".split()   # afraid: AH0, the schwa
 
 
 def _speech(segs):
@@ -111,7 +111,7 @@ def test_fallback_without_a_model_uses_generic_durations():
     r = text_to_segments("Hello, zorblat!", engine="cmudict")
     assert r.oov == ["zorblat"]
     labels = [s.phoneme for s in r.segments]
-    assert labels[:5] == ["SIL", "HH", "AH", "L", "OW"] and "SP" in labels
+    assert labels[:5] == ["SIL", "HH", "AX", "L", "OW"] and "SP" in labels
     assert labels[-1] == "SIL"
     assert r.segments[1].end - r.segments[1].start == pytest.approx(DEFAULT_DURATIONS["HH"])
 

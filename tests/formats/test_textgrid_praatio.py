@@ -29,7 +29,7 @@ def test_a_textgrid_praatio_writes_reads_back(tmp_path, fmt):
     _write(path, fmt)
     segs, inventory = read_timings(path)
     assert inventory == "phones"
-    assert [s.phoneme for s in segs] == ["SIL", "HH", "AH", "L", "OW", "SP"]
+    assert [s.phoneme for s in segs] == ["SIL", "HH", "AX", "L", "OW", "SP"]   # AH0: the schwa
     assert [(s.start, s.end) for s in segs] == [(0.0, 0.25)] + [(a, b) for a, b, _ in PHONES]
 
 

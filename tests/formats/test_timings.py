@@ -213,8 +213,8 @@ def test_textgrid_short_format_ipa_and_utf16(tmp_path):
 
 
 @pytest.mark.parametrize("label,phone", [
-    ("AH0", "AH"), ("ey1", "EY"), ("tʃ", "CH"), ("dʒ", "JH"), ("ɾ", "D"), ("ɑː", "AA"),
-    ("tʰ", "T"), ("n̩", "N"), ("ɚ", "ER"), ("ɜː", "ER"), ("aj", "AY"), ("əʊ", "OW"), ("", "SIL"),
+    ("AH0", "AX"), ("AH1", "AH"), ("ey1", "EY"), ("tʃ", "CH"), ("dʒ", "JH"), ("ɾ", "D"), ("ɑː", "AA"),
+    ("tʰ", "T"), ("n̩", "N"), ("ɚ", "AXR"), ("ə", "AX"), ("ɜː", "ER"), ("aj", "AY"), ("əʊ", "OW"), ("", "SIL"),
     ("spn", "SP"), ("<eps>", "SIL"),
 ])
 def test_textgrid_phone_labels(label, phone):
