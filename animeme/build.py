@@ -14,6 +14,7 @@ from collections.abc import Sequence
 
 from animeme.assemble import Prepared, Progress, assemble, prepare
 from animeme.avatar import BLINK_CHANNELS, AvatarLayer, choose_speech, measure_blinks
+from animeme.choice import REDUCTION
 from animeme.corpus import Corpus
 from animeme.errors import InvalidInput
 from animeme.model import Model
@@ -23,7 +24,7 @@ from animeme.tuning import LEADS, explained_variance, tune
 
 def build(corpus: Corpus, n_basis: int | None = None, lam: float | None = None,
           name: str = "model", leads: Sequence[float] = LEADS,
-          progress: Progress | None = None) -> Model:
+          progress: Progress | None = None, prior_blend: float | None = None) -> Model:
     """Prepare, tune on held-out training utterances, assemble.
 
     Parameters
@@ -34,7 +35,13 @@ def build(corpus: Corpus, n_basis: int | None = None, lam: float | None = None,
         then keeps its ``Params`` default).
     leads : audio-visual lead candidates (s) for tuning.
     progress : ``progress(stage, fraction)`` callback.
+    prior_blend : the additive intercepts' share of the phonetic prior, instead of the one
+        tuning chose on the corpus's own unseen words (tuning still runs and records what they
+        said). The shipped ARKit model takes 1: the free-English protocol's choice, other
+        speakers than the corpus's (docs/method.md, "Free English").
     """
+    if prior_blend is not None and (isinstance(prior_blend, bool) or not 0 <= prior_blend <= 1):
+        raise InvalidInput(f"`prior_blend` must be a number from 0 to 1, got {prior_blend!r}")
     if lam is not None and (isinstance(lam, bool) or not lam >= 0):
         raise InvalidInput(f"`lam` (lambda) must be a number >= 0 or 'auto', got {lam!r}")
     note = progress or (lambda stage, frac: None)
@@ -46,6 +53,11 @@ def build(corpus: Corpus, n_basis: int | None = None, lam: float | None = None,
         params, table = tune(prep, leads=leads, progress=note)
     else:
         params, table = Params(lam={m: lam for m in SOLVED_METHODS}), {"note": f"lambda fixed at {lam}"}
+    # lexical stress as the protocol of other speakers chose it (``choice.CONTRIBUTIONS``)
+    params = (params or Params()).replace(reduction=REDUCTION)
+    if prior_blend is not None:
+        params = params.replace(prior_blend=float(prior_blend))
+        table = {**table, "fixed": {"prior_blend": float(prior_blend)}}
     note("assemble", 0.95)
     model = assemble(prep, params, name=name, meta={"tuning": table})
     note("done", 1.0)

@@ -11,7 +11,9 @@ coefficients and V, and for cstv the two contributions beyond the animeme target
   (``visemes.looks_alike``) its V is multiplied by ``missing_var`` (``missing_scale``), and with
   ``missing_context = "skip"`` it is no one's context;
 - **duration** (``Params.duration_gain``): each phone's coefficients move along its duration
-  slope by how much longer or shorter than usual it is (``animeme.duration``).
+  slope by how much longer or shorter than usual it is (``animeme.duration``);
+- **reduction** (``Params.reduction``): a reduced vowel (``animeme.phones.REDUCED``, the
+  unstressed AX, IX, AXR) moves its target toward the neutral face (``reduce_vowels``).
 
 citv reads the phone level alone, flat and dominance the flat (Ezzat) table.
 """
@@ -27,7 +29,7 @@ from animeme.codes import Contexts, encode
 from animeme.compiled import KEY_SLOTS, CompiledInventory, compiled
 from animeme.model import Model
 from animeme.params import MISSING_CONTEXTS
-from animeme.phones import SIL
+from animeme.phones import REDUCED, SIL
 from animeme.visemes import SCHEMES, looks_alike
 
 # The contributions to cstv's targets beyond the animemes: the Params fields each reads and the
@@ -43,7 +45,13 @@ CONTRIBUTIONS = {
     # GRID, the free-English protocol judged it worse (mouth-channel r, GRID held out 0.701 ->
     # 0.680, CREMA-D 0.387 -> 0.367): kept at 0, available to a caller (docs/method.md)
     "duration": {"params": ("duration_gain",), "stages": ()},
+    # not tuned either: GRID s1's command-voice schwas open as far as his AH ("again", "seven":
+    # jawOpen 0.190 against 0.187), so his held-out utterances cannot ask for it; other speakers
+    # reduce them (CREMA-D: 0.062). New builds take REDUCTION, chosen by the free-English
+    # protocol (docs/method.md, "Lexical stress")
+    "reduction": {"params": ("reduction",), "stages": ()},
 }
+REDUCTION = 0.4
 
 
 def silence_unit(inventory: str) -> str:
@@ -124,12 +132,30 @@ def choose(model: Model, phones, subs: dict, method: str, inventory: str) -> Cho
     if method == "cstv" and gain and c.duration is not None:          # how far each phone reaches
         d = np.array([p[2] - p[1] for p in phones])
         coef = coef + c.duration.term(ctx.ph, d, gain).reshape(coef.shape)
+    if method == "cstv" and model.params.reduction:
+        coef = reduce_vowels(model, names, subs, coef)
     out = Choice([levels[i] for i in which.tolist()], coef, var)
     if method == "cstv":
         if model.params.closure_weight > 0:
             out.keys = keyposes(c, ctx, levels, which, min_count)
         out.v_scale = missing_scale(model, subs, len(names))
     return out
+
+
+def reduce_vowels(model: Model, names, subs: dict, coef: np.ndarray) -> np.ndarray:
+    """``coef`` (L, 6, N) with every reduced vowel asked for (``names``, or the phone a stand-in
+    replaced: ``subs``) moved ``Params.reduction`` of the way to the neutral face: its mean
+    trajectory ``n + (1 - k) (mu - n)``, n the neutral face in basis weights (a quintic's
+    constant term carries n)."""
+    asked = [subs[i][0] if i in subs else p for i, p in enumerate(names)]
+    rows = [i for i, p in enumerate(asked) if p in REDUCED]
+    if not rows:
+        return coef
+    k = float(model.params.reduction)
+    coef = np.array(coef, dtype=np.float64)
+    coef[rows] *= 1.0 - k
+    coef[rows, 0] += k * model.neutral_weights
+    return coef
 
 
 def keyposes(c: CompiledInventory, ctx: Contexts, levels, which: np.ndarray, min_count: int):

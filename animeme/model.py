@@ -66,6 +66,11 @@ class Model:
                 for k, m, s, c in zip(inv.dur_keys, inv.dur_mean, inv.dur_std, inv.dur_count)}
 
     @cached_property
+    def neutral_weights(self) -> np.ndarray:
+        """(N,) the neutral face in basis weights: the least-squares weights of ``neutral``."""
+        return np.linalg.lstsq(self.B.T, np.asarray(self.neutral, dtype=np.float64) - self.x0, rcond=None)[0]
+
+    @cached_property
     def _B32(self) -> tuple[np.ndarray, np.ndarray]:
         return self.x0.astype(np.float32), self.B.astype(np.float32)
 

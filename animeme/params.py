@@ -89,6 +89,9 @@ class SynthesisParams:
         models before it) or as nothing (``"skip"``: they see each other across it).
     duration_gain : cstv adds this times the duration term (``animeme.duration``: how far a
         phone reaches with its length) to each phone's target (0: off, models before it).
+    reduction : cstv moves a reduced vowel's target (``animeme.phones.REDUCED``: the unstressed
+        AX, IX, AXR) this share of the way to the neutral face (0: as the corpus shows it,
+        models before it; ``animeme.choice.REDUCTION`` for new builds).
     """
 
     lam: Mapping[str, float] = field(default_factory=_lams)
@@ -107,6 +110,7 @@ class SynthesisParams:
     missing_var: float = 1.0
     missing_context: str = "stand-in"
     duration_gain: float = 0.0
+    reduction: float = 0.0
 
     def __post_init__(self) -> None:
         if self.missing_context not in MISSING_CONTEXTS:
@@ -123,7 +127,7 @@ _TABLE = frozenset(f.name for f in dataclasses.fields(TableParams))
 _ORDER = ("lam", "var_floor", "av_lead_s", "dominance_theta", "dominance_c", "solve_rate", "diff_order",
           "min_count", "shrink", "d_power", "closure_weight", "closure_hold_s", "contexts", "additive_ridge",
           "additive_var", "additive_blend", "missing_var", "missing_context", "duration_gain",
-          "prior_phones", "prior_blend")
+          "prior_phones", "prior_blend", "reduction")
 _SYNTHESIS = frozenset(f.name for f in dataclasses.fields(SynthesisParams))
 
 

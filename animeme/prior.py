@@ -3,8 +3,8 @@
 GRID's 51 words give some phones one or two contexts (JH only before EY, AE mostly in "at")
 and none at all to others (ER, NG, SH, UH, OY, ZH); shrinking such a phone toward the corpus
 mean, or standing in a neighbour of it, loses what phonetics already knows. Each phone here has
-a few features (``FEATURES``: jaw openness, lip rounding, lip spreading, and its place class,
-``phones.PHONE_CLASS``); a weighted ridge regression over the phones the corpus has (weight: the
+a few features (jaw openness, lip rounding, lip spreading, reduced, and whether the lips close:
+``features``); a weighted ridge regression over the phones the corpus has (weight: the
 square root of their count) maps features to a phone's statistics (the phone level's mean
 coefficients and V, its flat pose and variance, the additive level's intercept), so every phone
 of the set gets a prior in the model's own basis: the corpus says how openness or rounding look
@@ -25,7 +25,7 @@ import dataclasses
 
 import numpy as np
 
-from animeme.phones import PHONE_CLASS, PHONES, SIL, SP
+from animeme.phones import PHONE_CLASS, PHONES, REDUCED, SIL, SP
 from animeme.tables import _GRID_PHI, Flat, Level
 
 # jaw openness (0 closed .. 3 open), lip rounding and spreading (0 .. 1), from the phonetics
@@ -34,19 +34,30 @@ OPENNESS = {"IY": 0.0, "IH": 1.0, "EY": 1.5, "EH": 2.0, "AE": 3.0, "AA": 3.0, "A
             "OW": 1.5, "UH": 1.0, "UW": 0.0, "ER": 1.0, "AY": 2.5, "AW": 3.0, "OY": 2.0,
             "P": 0.0, "B": 0.0, "M": 0.0, "F": 0.3, "V": 0.3, "TH": 0.6, "DH": 0.6, "T": 0.5,
             "D": 0.5, "N": 0.5, "S": 0.3, "Z": 0.3, "L": 0.8, "SH": 0.4, "ZH": 0.4, "CH": 0.4,
-            "JH": 0.4, "K": 1.0, "G": 1.0, "NG": 1.0, "HH": 1.5, "W": 0.5, "Y": 0.6, "R": 0.8}
+            "JH": 0.4, "K": 1.0, "G": 1.0, "NG": 1.0, "HH": 1.5, "W": 0.5, "Y": 0.6, "R": 0.8,
+            "AX": 1.0, "IX": 0.7, "AXR": 0.8}
 ROUNDING = {"UW": 1.0, "UH": 0.7, "OW": 1.0, "AO": 0.7, "OY": 0.7, "W": 1.0, "SH": 0.5, "ZH": 0.5,
-            "CH": 0.5, "JH": 0.5, "R": 0.5, "ER": 0.5, "AW": 0.4}
-SPREADING = {"IY": 1.0, "IH": 0.7, "EY": 0.7, "EH": 0.5, "AE": 0.5, "Y": 0.7, "S": 0.4, "Z": 0.4}
-_CLASSES = sorted(set(PHONE_CLASS.values()) - {"sil"})
+            "CH": 0.5, "JH": 0.5, "R": 0.5, "ER": 0.5, "AW": 0.4, "AXR": 0.4}
+SPREADING = {"IY": 1.0, "IH": 0.7, "EY": 0.7, "EH": 0.5, "AE": 0.5, "Y": 0.7, "S": 0.4, "Z": 0.4,
+             "IX": 0.4}
+# Of the places of articulation only the lips' closure: the other classes (alveolar, back, the
+# vowel classes) let the regression copy what one corpus's speaker does with a class (GRID s1's
+# jaw stays as open on T, S, K as on his vowels: 0.24, 0.21, 0.27 against EY 0.30, IY 0.19),
+# and a phone the corpus lacks, or a context it never had, then speaks as he does, not as
+# English does. Without them (the free-English protocol, CREMA-D jawOpen r at prior_blend 1:
+# all classes 0.656, the vowel classes 0.696, none 0.730, bilabial only 0.727; GRID s1 held
+# out 0.870 in every case) the features say how open, round or spread a phone is, and the
+# corpus says how that looks on its face.
+_CLASSES = ["bilabial"]
 PRIOR_RIDGE = 0.1        # on every feature but the intercept, in units of the weighted counts
 SPEECH = tuple(p for p in PHONES if p not in (SIL, SP))
 
 
 def features(phone: str) -> np.ndarray:
-    """(F,) the phone's feature row: 1, openness, rounding, spreading, its class one-hot."""
-    return np.array([1.0, OPENNESS.get(phone, 0.0), ROUNDING.get(phone, 0.0), SPREADING.get(phone, 0.0)]
-                    + [float(PHONE_CLASS.get(phone) == c) for c in _CLASSES])
+    """(F,) the phone's feature row: 1, openness, rounding, spreading, reduced (a reduced vowel:
+    what a corpus's schwa shows of stress reaches the reduced vowels it lacks), its class one-hot."""
+    return np.array([1.0, OPENNESS.get(phone, 0.0), ROUNDING.get(phone, 0.0), SPREADING.get(phone, 0.0),
+                     float(phone in REDUCED)] + [float(PHONE_CLASS.get(phone) == c) for c in _CLASSES])
 
 
 def regress(keys, values: np.ndarray, count: np.ndarray, ridge: float = PRIOR_RIDGE):

@@ -71,6 +71,13 @@ STAGES: tuple[tuple[str, tuple, bool | str], ...] = tuple(
 ADDITIVE_STAGES = frozenset(name for name, _, _ in LEVEL_OBJECTS["additive"].stages)
 GENERALISING = ADDITIVE_STAGES | {"contexts"}
 GENERALISE_SLACK = 1.005
+# Stages whose later candidates lean further on phonetics than on the corpus (the prior's share,
+# ascending). One corpus's unseen words cannot tell them apart (GRID s1's word folds: prior_blend
+# 0, 0.5 and 1 within 0.2 % of each other), but other speakers can (the free-English protocol:
+# CREMA-D jawOpen r 0.66 -> 0.73 from 0 to 1, docs/method.md): among the candidates whose
+# median relative score is within PRIOR_TIE of the best, the one leaning furthest is kept.
+PRIOR_LEANING = frozenset({"prior_blend"})
+PRIOR_TIE = 1.005
 # The additive stages come before ``contexts`` and are scored with the additive level consulted
 # (``ADDITIVE_PROBE``), so the contexts stage compares the paper's rule with a tuned additive level.
 ADDITIVE_PROBE = "additive"
@@ -160,17 +167,21 @@ def _unseen_score(model: Model, prep: Prepared, val: Sequence[int], lam: float) 
     return total / frames if frames else None
 
 
-def _pick_generalising(rows: Sequence[dict], key: str = "word") -> int:
+def _pick_generalising(rows: Sequence[dict], key: str = "word", lean: bool = False) -> int:
     """Index of the chosen row of a generalising stage: among the rows whose random-part
     ``err`` is within GENERALISE_SLACK of the first row's, the lowest median over folds of
-    ``{key}_unseen`` relative to the first row's on the same fold (ties: the lowest mean).
+    ``{key}_unseen`` relative to the first row's on the same fold (ties: the lowest mean);
+    ``lean`` (a ``PRIOR_LEANING`` stage): the last of them within PRIOR_TIE of that median.
     Adds ``{key}_rel`` (the median) and ``{key}_rel_mean`` to every row."""
     first = np.asarray(rows[0][f"{key}_unseen"], dtype=np.float64)
     for r in rows:
         rel = np.asarray(r[f"{key}_unseen"], dtype=np.float64) / first
         r[f"{key}_rel"], r[f"{key}_rel_mean"] = float(np.median(rel)), float(np.mean(rel))
     ok = [j for j, r in enumerate(rows) if r["err"] <= GENERALISE_SLACK * rows[0]["err"]]
-    return min(ok, key=lambda j: (rows[j][f"{key}_rel"], rows[j][f"{key}_rel_mean"]))
+    best = min(ok, key=lambda j: (rows[j][f"{key}_rel"], rows[j][f"{key}_rel_mean"]))
+    if lean:
+        return max(j for j in ok if rows[j][f"{key}_rel"] <= PRIOR_TIE * rows[best][f"{key}_rel"])
+    return best
 
 
 def _with(model: Model, **params) -> Model:
@@ -250,7 +261,7 @@ def tune(prep: Prepared, lambdas=LAMBDAS, leads=LEADS, stages=STAGES,
             step += 1
             note("tune", 0.1 + 0.6 * step / n_steps)
         if key:
-            row, m, wm = rows[_pick_generalising([r[0] for r in rows], key)]
+            row, m, wm = rows[_pick_generalising([r[0] for r in rows], key, name in PRIOR_LEANING)]
         else:
             row, m, wm = min(rows, key=lambda r: r[0]["err"])
         fbases = {key: wm} if key else {}

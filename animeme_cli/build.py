@@ -21,6 +21,8 @@ def register(sub) -> None:
     b.add_argument("--leads", default=None, help="audio-visual lead candidates in s, e.g. 0,0.02,0.04")
     b.add_argument("--heldout", default=None, help="score this held-out corpus and store the figures in the model")
     b.add_argument("--attribution", default=None, help="data attribution stored in the model")
+    b.add_argument("--prior-blend", default=None,
+                   help="the additive intercepts' share of the phonetic prior (0-1) instead of the tuned one")
     b.set_defaults(func=run)
 
 
@@ -36,7 +38,9 @@ def run(args) -> int:
     name = args.name or Path(args.output).stem
     bar, note = progress_bar(f"build {name}")
     try:
-        model = build(corpus, n_basis=args.basis, lam=lam, name=name, leads=leads, progress=note)
+        blend = None if args.prior_blend is None else to_float(args.prior_blend, "--prior-blend")
+        model = build(corpus, n_basis=args.basis, lam=lam, name=name, leads=leads, progress=note,
+                      prior_blend=blend)
     finally:
         bar.close()
     extra = {}

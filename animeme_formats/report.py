@@ -125,7 +125,8 @@ def _choices(model: Model) -> list[str]:
         f"- a phone the corpus lacks: " + ("its row from the phonetic prior (`animeme.prior`)" if p.prior_phones
                                            else f"a stand-in; one that does not look alike gets variance x "
                                                 f"{p.missing_var:g} (cstv), its neighbours' context `{p.missing_context}`")
-        + f"; additive intercepts blended {p.prior_blend:g} toward the prior; duration term x {p.duration_gain:g}",
+        + f"; additive intercepts blended {p.prior_blend:g} toward the prior; duration term x {p.duration_gain:g}; "
+        f"reduced vowels (AX, IX, AXR) {p.reduction:g} of the way to the neutral face",
         f"- dominance baseline: theta {p.dominance_theta}, c {p.dominance_c}",
         f"- training utterances {len(model.train_ids)}, frames {model.meta.get('train_frames')}, "
         f"basis fit residual RMS {model.meta.get('fit_residual_rms', float('nan')):.3f}",
@@ -194,11 +195,9 @@ def write_report(pairs: Sequence[tuple[Model, Corpus]], out_dir: str | Path,
         lines += [f"![Figure 1 analogue for {model.name}]({fig.name})", "",
                   f"*Figure 1 analogue: {'basis weight 0' if model.kind == 'points' else model.channels[dim]} "
                   f"over held-out utterance {u.id} (\"{u.transcript}\"), captured against each method.*", ""]
-    kept = _kept_section(out_dir / page)              # the report-contexts section stays
     old = (out_dir / page).read_text() if (out_dir / page).is_file() else ""
-    tail = old[old.index(KEEP):] if KEEP in old else ""   # and bench/audio.py's, after KEEP
-    if SECTION_BEGIN in tail:
-        kept = ""
+    tail = old[old.index(KEEP):] if KEEP in old else ""   # bench/audio.py's sections, after KEEP, stay
+    kept = _kept_section(out_dir / page, tail)        # and the other commands' sections, once
     parts = "".join(f"\n{x.rstrip()}\n" for x in (kept, tail) if x)
     (out_dir / page).write_text("\n".join(lines) + "\n" + parts)
     (out_dir / (Path(page).stem + ".json")).write_text(json.dumps(results, indent=1))
@@ -391,9 +390,10 @@ def replace_section(page: str | Path, lines: Sequence[str], begin: str = SECTION
 KEPT_SECTIONS = ((SECTION_BEGIN, SECTION_END), (FREE_BEGIN, FREE_END))
 
 
-def _kept_section(page: Path) -> str:
+def _kept_section(page: Path, tail: str = "") -> str:
     """The sections of an existing page other commands wrote (``KEPT_SECTIONS``; ``write_report``
-    keeps them), or ''."""
+    keeps them) that ``tail`` (the part of the page kept as it is) does not hold, or ''."""
     text = page.read_text() if page.is_file() else ""
-    kept = [text[text.index(b):text.index(e) + len(e)] for b, e in KEPT_SECTIONS if b in text and e in text]
+    kept = [text[text.index(b):text.index(e) + len(e)] for b, e in KEPT_SECTIONS
+            if b in text and e in text and b not in tail]
     return "\n\n".join(kept)

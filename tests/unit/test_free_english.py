@@ -138,3 +138,48 @@ def test_report_free_english_rewrites_only_its_section(synthetic_weights_model, 
     assert "| synthetic |" in text and (tmp_path / "figures" / "free-english-jaw.png").stat().st_size > 1000
     data = json.loads((tmp_path / "evaluation-free-english.json").read_text())
     assert data["synthetic"]["n_utterances"] == 6 and -1 <= data["synthetic"]["jaw"]["cstv"] <= 1
+    # `animeme report` rewrites the page above KEEP and keeps the section once, wherever it was
+    from animeme_formats.report import KEEP, write_report
+    from model_store.corpus import load_corpus
+    section = text[text.index("<!-- free-english:begin"):]
+    page.write_text(f"# Evaluation\n\n{KEEP}\n\nby hand\n\n{section}")
+    write_report([(synthetic_weights_model, load_corpus(corpus))], tmp_path)
+    again = page.read_text()
+    assert again.count("free-english:begin") == 1 and "by hand" in again and "# Held-out evaluation" in again
+
+
+def _jaw_on(corpus_or_curves, utts, phone: str) -> float:
+    """Mean jawOpen over the frames of ``phone`` in ``utts`` (curves: one (T,) array per utterance)."""
+    vals = []
+    for u, y in zip(utts, corpus_or_curves):
+        t = np.arange(u.n_frames) / u.fps
+        for p, s, e in u.phones:
+            if p == phone:
+                vals.append(y[(t >= s) & (t < e)])
+    return float(np.concatenate(vals).mean())
+
+
+def test_a_planted_stress_effect_is_recovered_by_the_build_and_none_is_found_where_none_was() -> None:
+    """Lexical stress as the reduced vowels (``animeme.phones.REDUCED``): a virtual speaker whose
+    schwas (AX of "seven", "apple") open the jaw 30 % of their full AH, and one whose schwas are
+    named AX but move as AH. The built model's AX follows the captured truth of unseen
+    utterances in both: reduced where it was planted, as open as AH where it was not."""
+    from animeme.assemble import build_untuned
+    from animeme.synthesis import synthesize
+    from model_store.synthetic import synthetic_corpus
+
+    got = {}
+    for reduced in (0.3, 1.0):
+        model = build_untuned(synthetic_corpus(150, seed=21, kind="weights", reduced=reduced), name="stress")
+        test = synthetic_corpus(60, seed=22, kind="weights", reduced=reduced)
+        utts = [u for u in test.utterances if any(p[0] == "AX" for p in u.phones)]
+        j = list(model.channels).index("jawOpen")
+        truth = _jaw_on([u.X[:, 0] for u in utts], utts, "AX")
+        synth = _jaw_on([synthesize(model, u.phones, fps=u.fps, n_frames=u.n_frames).values[:, j]
+                         for u in utts], utts, "AX")
+        assert "AX" in model.phones
+        assert synth == pytest.approx(truth, rel=0.2)               # the model's AX follows the face
+        got[reduced] = (truth, synth)
+    (t_planted, s_planted), (t_absent, s_absent) = got[0.3], got[1.0]
+    assert t_planted < 0.6 * t_absent                               # the plant shows in the truth
+    assert s_planted < 0.6 * s_absent                               # and the build learned it
