@@ -25,6 +25,19 @@ class InvalidInput(AnimemeError, ValueError):
     status_code = 422
 
 
+class LimitExceeded(InvalidInput):
+    """A request goes past a configured limit (a service setting); ``limit`` names the setting."""
+
+    def __init__(self, limit: str, message: str, status_code: int | None = None) -> None:
+        super().__init__(message)
+        self.limit = limit
+        if status_code is not None:
+            self.status_code = status_code
+
+    def details(self) -> dict:
+        return {"limit": self.limit}
+
+
 class CorpusError(InvalidInput):
     """A corpus on disk (or being ingested) is malformed; the message names the utterance."""
 

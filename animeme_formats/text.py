@@ -83,6 +83,17 @@ class TextResult:
                 "oov": list(self.oov),
                 "words": [{"word": w, "start": round(s, 4), "end": round(e, 4)} for w, s, e in self.words]}
 
+    def attach(self) -> dict[str, Any]:
+        """What a curves reply carries about its text (``outputs.curves_document``'s attach):
+        ``text`` (the summary), ``text_path`` and, from eSpeak NG, ``audio`` (the WAV, base64)."""
+        import base64
+
+        out: dict[str, Any] = {"text": self.summary(), "text_path": self.path}
+        if self.wav_bytes:
+            out["audio"] = {"media_type": "audio/wav",
+                            "base64": base64.b64encode(self.wav_bytes).decode()}
+        return out
+
 
 def min_duration_s(text: str) -> float:
     """A lower bound of the seconds ``text`` takes to speak, in about a millisecond for 5,000

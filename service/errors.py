@@ -16,20 +16,9 @@ from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
-from animeme.errors import AnimemeError, InvalidInput, redact_paths
-
-
-class LimitExceeded(InvalidInput):
-    """A request goes past a configured limit; ``limit`` names the setting."""
-
-    def __init__(self, limit: str, message: str, status_code: int | None = None) -> None:
-        super().__init__(message)
-        self.limit = limit
-        if status_code is not None:
-            self.status_code = status_code
-
-    def details(self) -> dict:
-        return {"limit": self.limit}
+# LimitExceeded is defined beside the method's errors (a queued text job raises it in the
+# worker) and re-exported here, where the routes import it from
+from animeme.errors import AnimemeError, InvalidInput, LimitExceeded, redact_paths  # noqa: F401
 
 
 class UnsupportedMedia(InvalidInput):

@@ -38,15 +38,38 @@ class JobContext(Protocol):
 def synthesize_job(ctx: JobContext, params: dict[str, Any]) -> tuple[str, bytes, dict[str, Any]]:
     """Run one queued synthesis request; returns (media type, body, summary).
 
-    ``params``: ``phonemes`` (list of dicts), ``model`` (a pinned ``name@version``),
-    ``attach``, and the ``animeme_formats.pipeline.Options`` fields the API validated before
+    ``params``: ``phonemes`` (list of dicts) or ``text`` (a long text, timed here:
+    ``timed_text``), ``model`` (a pinned ``name@version``), ``attach``, and the ``animeme_formats.pipeline.Options`` fields the API validated before
     queueing (``method``, ``fps``, ``output``, ``lam``, ``inventory``, ``blinks``, ``seed``,
     ``intensity``, ``channels``; defaults if absent: a job queued before they existed).
     """
     ref, model = ctx.registry.load(params["model"])
-    segments = parse_phonemes(params["phonemes"], normalize=params["inventory"] == "phones")
-    out = run(model, ref, segments, Options.from_params(params), params.get("attach"))
+    opts = Options.from_params(params)
+    if params.get("text") is not None:  # a long text: timed here, not in the API
+        segments, attach = timed_text(params, model, opts)
+    else:
+        segments = parse_phonemes(params["phonemes"], normalize=params["inventory"] == "phones")
+        attach = params.get("attach")
+    out = run(model, ref, segments, opts, attach)
     return out.media_type, out.body, out.summary
+
+
+def timed_text(params: dict[str, Any], model: Any, opts: Options) -> tuple[list, dict]:
+    """The phones of a queued text (``params["text"]``: ``text``, ``engine``, ``voice``) and
+    what its reply carries (the speech as a WAV): the API queued the text untimed, so that
+    neither eSpeak NG's seconds nor the WAV sit in the API process or the job record. The
+    request's size limits (``params["limits"]``) are checked here, once the phones are known."""
+    from animeme_formats.limits import as_limits, segment_limits
+    from animeme_formats.text import text_to_segments
+
+    t = params["text"]
+    res = text_to_segments(t["text"], model, engine=t.get("engine", "auto"),
+                           voice=t.get("voice", "en-us"))
+    segments = list(res.segments)
+    if params.get("limits"):
+        segment_limits(as_limits(params["limits"]), segments, "`text` gives", opts.fps,
+                       len(model.channels))
+    return segments, res.attach()
 
 # ---- voice-line batches ------------------------------------------------------------------
 def batch_job(ctx: JobContext, params: dict[str, Any],

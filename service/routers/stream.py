@@ -25,9 +25,9 @@ from fastapi.concurrency import run_in_threadpool
 
 from animeme.errors import AnimemeError, InvalidInput, ModelNotFound
 from animeme.segments import parse_phonemes, segments_from_triples
+from animeme_formats.limits import size_limits
 from service.auth import admit
 from service.errors import LimitExceeded
-from service.routers.synthesize import size_limits
 
 router = APIRouter(tags=["stream"])
 log = logging.getLogger(__name__)

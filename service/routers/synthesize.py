@@ -10,9 +10,10 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
+import asyncio
 import base64
-import math
 import time
+from concurrent.futures import ThreadPoolExecutor
 
 from fastapi import APIRouter, Request, Response
 from fastapi.concurrency import run_in_threadpool
@@ -20,6 +21,7 @@ from fastapi.responses import JSONResponse
 
 from animeme.errors import InvalidInput, ModelNotFound, error_class
 from animeme.segments import parse_phonemes
+from animeme_formats.limits import job_limits, segment_limits
 from service.auth import SynthesizeScope
 from service.backpressure import check_backlog
 from service.errors import LimitExceeded
@@ -40,40 +42,26 @@ RESULT_TYPES = {"application/json": {"schema": {"type": "object", "description":
                 "model/gltf-binary": {"schema": {"type": "string", "format": "binary"}}}
 
 
-def check_limits(req: SynthesisRequest, rt: Runtime, segments: list,
-                 n_channels: int = 0) -> tuple[float, float]:
-    """Raise LimitExceeded naming the setting; return (duration, wait)."""
+def request_limits(req: SynthesisRequest, rt: Runtime) -> float:
+    """``max_fps`` and ``max_wait_s`` (what needs no phones); return the wait."""
     s = rt.settings
-    n = len(segments)
-    what = ("`phonemes` has" if req.phonemes is not None else "`text` gives"
-            if req.text is not None else "`audio` gives")
-    duration = max(seg.end for seg in segments)
-    size_limits(s, n, f"{what} {n} phonemes", duration, f"the utterance lasts {duration:g} s")
     if req.fps > s.max_fps:
         raise LimitExceeded("max_fps", f"`fps` {req.fps:g} is above the limit `max_fps` "
                             f"({s.max_fps:g})")
-    frames = max(1, math.ceil(duration * req.fps - 1e-9))  # what the synthesis will make
-    if frames * n_channels > s.max_output_values:
-        raise LimitExceeded("max_output_values", f"the result would hold {frames} frames x "
-                            f"{n_channels} channels = {frames * n_channels} values; the limit "
-                            f"`max_output_values` is {s.max_output_values} (lower `fps`, split "
-                            "the utterance, or use a model with fewer channels)")
     wait = s.default_wait_s if req.wait_s is None else req.wait_s
     if wait > s.max_wait_s:
         raise LimitExceeded("max_wait_s", f"`wait_s` {wait:g} is above the limit `max_wait_s` "
                             f"({s.max_wait_s:g} s)")
-    return duration, wait
+    return wait
 
 
-def size_limits(s, n: int, count: str, duration: float, lasts: str) -> None:
-    """``max_phonemes`` and ``max_duration_s`` (a request's, or a stream's so far): raise
-    LimitExceeded naming the setting; ``count``/``lasts`` say what was sent."""
-    if n > s.max_phonemes:
-        raise LimitExceeded("max_phonemes", f"{count}; the limit `max_phonemes` is "
-                            f"{s.max_phonemes}")
-    if duration > s.max_duration_s:
-        raise LimitExceeded("max_duration_s", f"{lasts}; the limit `max_duration_s` is "
-                            f"{s.max_duration_s:g} s")
+def check_limits(req: SynthesisRequest, rt: Runtime, segments: list,
+                 n_channels: int = 0) -> tuple[float, float]:
+    """Raise LimitExceeded naming the setting; return (duration, wait)."""
+    what = ("`phonemes` has" if req.phonemes is not None else "`text` gives"
+            if req.text is not None else "`audio` gives")
+    wait = request_limits(req, rt)
+    return segment_limits(rt.settings, segments, what, req.fps, n_channels), wait
 
 
 async def synthesize_multipart(request: Request, rt: RuntimeDep,
@@ -119,6 +107,16 @@ async def synthesize(req: SynthesisRequest, rt: RuntimeDep, caller: SynthesizeSc
     return await _synthesize(req, rt, caller, audio, request)
 
 
+# eSpeak NG for texts the API times itself (short ones: ``_times_here``) runs in a pool of
+# its own, so a burst of texts never takes the threads every other request's store reads use;
+# eSpeak NG is serialised by its lock anyway (docs/service.md, Text)
+_TEXT_POOL = ThreadPoolExecutor(max_workers=2, thread_name_prefix="animeme-text")
+# a reply of more values than this (frames x channels) is solved and encoded off the event
+# loop: a 3 s ARKit reply (9,360 values, ~2.5 ms) stays on it, the points model's 258,120
+# (20 ms, 2.4 MB of JSON) would stall every other request for that long
+INLINE_ON_LOOP_VALUES = 20_000
+
+
 async def _synthesize(req: SynthesisRequest, rt: Runtime, caller, audio: bytes | None,
                       request: Request) -> Response:
     try:
@@ -131,27 +129,53 @@ async def _synthesize(req: SynthesisRequest, rt: Runtime, caller, audio: bytes |
     # before any job is queued
     params = req.model_dump(exclude={"wait_s", "text", "engine", "voice", "audio", "transcript"})
     params["model"] = ref
-    if req.text is not None or audio is not None:
-        if audio is not None:
-            segments, params["attach"] = await audio_input.from_audio(audio, req.transcript, rt, model)
-        else:
-            segments, params["attach"] = await _from_text(req, rt, model)
-        params["phonemes"] = [{"phoneme": g.phoneme, "start": g.start, "end": g.end}
-                              for g in segments]
+    headers = {"X-Animeme-Model": ref}
+    wait = request_limits(req, rt)
+    if req.text is not None:
+        if not _times_here(req, rt, wait):  # a job: the worker times it (no WAV in the record)
+            return await _queued(rt, caller, _text_job(req, rt, params), wait, request, headers)
+        segments, attach = await _from_text(req, model)
+        if max(g.end for g in segments) > rt.settings.inline_max_duration_s:
+            check_limits(req, rt, segments, len(model.channels))  # 422 now if it can be
+            return await _queued(rt, caller, _text_job(req, rt, params), wait, request, headers)
+        params["attach"] = attach
+    elif audio is not None:
+        segments, params["attach"] = await audio_input.from_audio(audio, req.transcript, rt, model)
     else:
         segments = parse_phonemes(params["phonemes"], normalize=req.inventory == "phones")
     duration, wait = check_limits(req, rt, segments, len(model.channels))
-    headers = {"X-Animeme-Model": ref}
     if wait > 0 and duration <= rt.settings.inline_max_duration_s:
-        t0 = time.perf_counter()
-        outcome = "failed"
-        try:
-            out = pipeline.run(model, ref, segments, opts, params.get("attach"))
-            outcome = "succeeded"
-        finally:
-            rt.metrics.jobs.labels(JobKind.synthesize.value, "inline", outcome).observe(
-                time.perf_counter() - t0)
-        return Response(out.body, media_type=out.media_type, headers=headers)
+        return await _inline(rt, model, ref, segments, opts, params.get("attach"), headers)
+    if audio is not None:
+        params["phonemes"] = [{"phoneme": g.phoneme, "start": g.start, "end": g.end}
+                              for g in segments]
+    return await _queued(rt, caller, params, wait, request, headers)
+
+
+async def _inline(rt: Runtime, model: Model, ref: str, segments: list, opts, attach,
+                  headers: dict[str, str]) -> Response:
+    """Solve and render in the API process: on the event loop when the reply is small, in
+    a thread when it is large (many frames x channels, or it carries speech audio)."""
+    from animeme_formats import pipeline
+
+    t0 = time.perf_counter()
+    outcome = "failed"
+    frames = max(g.end for g in segments) * opts.fps
+    try:
+        if attach or frames * len(model.channels) > INLINE_ON_LOOP_VALUES:
+            out = await run_in_threadpool(pipeline.run, model, ref, segments, opts, attach)
+        else:
+            out = pipeline.run(model, ref, segments, opts, attach)
+        outcome = "succeeded"
+    finally:
+        rt.metrics.jobs.labels(JobKind.synthesize.value, "inline", outcome).observe(
+            time.perf_counter() - t0)
+    return Response(out.body, media_type=out.media_type, headers=headers)
+
+
+async def _queued(rt: Runtime, caller, params: dict, wait: float, request: Request,
+                  headers: dict[str, str]) -> Response:
+    """Record the job, wait up to ``wait`` s for it, answer its result or 202."""
     await run_in_threadpool(check_backlog, rt, JobKind.synthesize.value)
     job = await run_in_threadpool(rt.create_job, JobKind.synthesize.value,
                                   params | {"owner": caller.owner})
@@ -169,10 +193,11 @@ async def _synthesize(req: SynthesisRequest, rt: Runtime, caller, audio: bytes |
     return JSONResponse(job_response(job).model_dump(), status_code=202, headers=headers)
 
 
-async def _from_text(req: SynthesisRequest, rt: Runtime, model: Model) -> tuple[list, dict]:
-    """Timed phones for ``req.text`` and what the curves reply carries about them."""
-    from animeme_formats import text_to_segments  # eSpeak NG is loaded by Runtime's warm-up
-
+def _times_here(req: SynthesisRequest, rt: Runtime, wait: float) -> bool:
+    """Whether the API times ``req.text`` itself: only a text that may be answered inline
+    (``wait_s > 0`` and not certainly longer than ``inline_max_duration_s``). Raises
+    LimitExceeded for a text over ``max_text_chars`` or certainly over ``max_duration_s``,
+    before any TTS: refusing must cost nothing."""
     from animeme_formats.text import MAX_LETTERS_PER_S, min_duration_s
 
     s = rt.settings
@@ -180,14 +205,25 @@ async def _from_text(req: SynthesisRequest, rt: Runtime, model: Model) -> tuple[
         raise LimitExceeded("max_text_chars", f"`text` has {len(req.text or '')} characters; "
                             f"the limit `max_text_chars` is {s.max_text_chars}")
     least = min_duration_s(req.text or "")
-    if least > s.max_duration_s:  # before any TTS: refusing must cost nothing
+    if least > s.max_duration_s:
         raise LimitExceeded("max_duration_s", f"`text` takes at least {least:.0f} s to speak "
                             f"(its letters at {MAX_LETTERS_PER_S:g} per second); the limit "
                             f"`max_duration_s` is {s.max_duration_s:g} s")
-    res = await run_in_threadpool(text_to_segments, req.text, model, engine=req.engine,
-                                  voice=req.voice)
-    attach: dict = {"text": res.summary(), "text_path": res.path}
-    if res.wav_bytes:
-        attach["audio"] = {"media_type": "audio/wav",
-                           "base64": base64.b64encode(res.wav_bytes).decode()}
-    return list(res.segments), attach
+    return wait > 0 and least <= s.inline_max_duration_s
+
+
+def _text_job(req: SynthesisRequest, rt: Runtime, params: dict) -> dict:
+    """A text's job parameters: the text itself, timed by the worker
+    (``worker.job_functions.timed_text``), with the size limits it checks there."""
+    return params | {"text": {"text": req.text, "engine": req.engine, "voice": req.voice},
+                     "limits": job_limits(rt.settings)}
+
+
+async def _from_text(req: SynthesisRequest, model: Model) -> tuple[list, dict]:
+    """Timed phones for ``req.text`` and what the curves reply carries about them, in the
+    text pool (``_TEXT_POOL``)."""
+    from animeme_formats import text_to_segments  # eSpeak NG is loaded by Runtime's warm-up
+
+    res = await asyncio.get_running_loop().run_in_executor(
+        _TEXT_POOL, lambda: text_to_segments(req.text, model, engine=req.engine, voice=req.voice))
+    return list(res.segments), res.attach()
