@@ -2,9 +2,12 @@
 
 Rejected with a clear error, before anything is written outside a fresh staging folder:
 an unknown file type (by content, not by name), absolute or ``..`` member paths, links and
-device files, too many members (counted from the headers before any file is written), more unpacked bytes than ``max_unpacked_bytes`` (counted
-while writing, so a lying header does not help) and a compression ratio above
-``max_compression_ratio`` (a zip bomb). The size of the upload itself is limited by
+device files, too many members (counted from the headers before any file is written), more
+unpacked bytes than ``max_unpacked_bytes`` and a compression ratio above
+``max_compression_ratio`` (a zip or tar.gz bomb): both judged on the sizes the headers
+declare, added up header by header before the data after each is inflated (a 1 MB tar.gz of
+1 GiB stops at its first header), and again on the bytes written (a lying header does not
+help). The size of the upload itself is limited by
 ``BodyLimitMiddleware`` while the body is received.
 """
 
@@ -19,7 +22,7 @@ import tarfile
 import zipfile
 from dataclasses import dataclass
 from pathlib import Path, PurePosixPath
-from typing import IO, Iterator
+from typing import IO, Callable, Iterator
 
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
@@ -181,10 +184,15 @@ _OPENERS = {"tar": open, "tar.gz": gzip.open, "tar.bz2": bz2.open, "tar.xz": lzm
 _EXTENDED = frozenset(b"xgLK")  # pax and GNU long-name headers: part of the next member
 
 
-def count_tar_members(archive: Path, kind: str, stop_after: int) -> int:
+def count_tar_members(archive: Path, kind: str, stop_after: int,
+                      declared: Callable[[int], None] | None = None) -> int:
     """Members of a tar archive, counted from its 512-byte headers alone (about 10x faster
-    than ``tarfile``, which builds a TarInfo per member); stops once past ``stop_after``."""
-    n = 0
+    than ``tarfile``, which builds a TarInfo per member); stops once past ``stop_after``.
+
+    ``declared(total)`` is told the bytes the members so far say they hold, at each header,
+    before the data after it is read (for a compressed tar: inflated): it raises to stop a
+    bomb at its limit, not after inflating all of it."""
+    n = total = 0
     with _OPENERS[kind](archive, "rb") as f:
         while n <= stop_after:
             head = f.read(512)
@@ -198,6 +206,9 @@ def count_tar_members(archive: Path, kind: str, stop_after: int) -> int:
                 raise tarfile.ReadError(f"bad size field in the header of member {n + 1}") from None
             if head[156] not in _EXTENDED:
                 n += 1
+                total += size
+                if declared is not None:
+                    declared(total)
             f.seek((size + 511) // 512 * 512, 1)
     return n
 
@@ -205,7 +216,7 @@ def count_tar_members(archive: Path, kind: str, stop_after: int) -> int:
 def _extract_tar(archive: Path, dest: Path, budget: _Budget, kind: str = "tar") -> int:
     n = 0
     declared = 0
-    budget.count(count_tar_members(archive, kind, budget.limits.max_members))
+    budget.count(count_tar_members(archive, kind, budget.limits.max_members, budget.declared))
     with tarfile.open(archive, mode="r:*") as tf:
         members = []
         for member in tf:  # first every header (no data is written): count, types, sizes
