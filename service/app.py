@@ -17,6 +17,7 @@ from service import errors
 from service.guard import HostOriginMiddleware
 from service.lifecycle import SERVE_PID_ENV, die_with_parent
 from service.metrics import MetricsMiddleware
+from service.methods import MethodsMiddleware
 from service.routers import batch, health, jobs, models, stream, synthesize
 from service.runtime import Runtime
 from service.settings import Settings, get_settings
@@ -66,6 +67,7 @@ def create_app(settings: Settings | None = None, *, inprocess_workers: int = 0) 
         "/v1/synthesize": ("max_request_bytes", settings.max_request_bytes),
         "/v1/synthesize/batch": ("max_batch_bytes", settings.max_batch_bytes)},
         multipart={"/v1/synthesize": ("max_audio_bytes", settings.max_audio_bytes + 2**20)})
+    app.add_middleware(MethodsMiddleware, description=app.openapi)
     app.add_middleware(HostOriginMiddleware, hosts=settings.hosts,
                        origins=settings.allowed_origins)
     app.add_middleware(GZipMiddleware, minimum_size=GZIP_MIN_BYTES,
