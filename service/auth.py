@@ -1,4 +1,7 @@
-"""API keys with scopes (``synthesize``, ``admin``; admin includes synthesize).
+"""API keys with scopes: ``synthesize`` (synthesis, streaming, batches) and ``admin`` (model
+uploads and deletes; sees every job and a version's build details). Neither includes the
+other: a key that should do both has both (``KEY:synthesize+admin``). Reading jobs, models
+and metrics takes either.
 
 Keys come from ``ANIMEME_API_KEYS``; a request sends ``Authorization: Bearer KEY`` or
 ``X-API-Key: KEY``. With no keys configured the service is open, and ``animeme serve``
@@ -49,9 +52,9 @@ def key_owner(key: str) -> str:
     return hashlib.sha256(key.encode()).hexdigest()[:16]
 
 
-def require(scope: str):
-    """A dependency that admits a request whose key has ``scope`` (or ``admin``) and
-    returns its ``Caller``."""
+def require(*scopes: str):
+    """A dependency that admits a request whose key has one of ``scopes`` and returns its
+    ``Caller``."""
 
     async def check(
         request: Request,
@@ -59,13 +62,13 @@ def require(scope: str):
         cred: Annotated[HTTPAuthorizationCredentials | None, Security(bearer)] = None,
     ) -> Caller:
         given = key or (cred.credentials if cred is not None else None)
-        return admit(request.app.state.runtime.settings, given, scope)
+        return admit(request.app.state.runtime.settings, given, *scopes)
 
     return check
 
 
-def admit(settings, given: str | None, scope: str) -> Caller:
-    """The ``Caller`` of key ``given`` if it has ``scope`` (or ``admin``); AuthError (401/403)
+def admit(settings, given: str | None, *scopes: str) -> Caller:
+    """The ``Caller`` of key ``given`` if it has one of ``scopes``; AuthError (401/403)
     otherwise. Open mode admits everyone. (HTTP routes: ``require``; ``/v1/stream`` calls it
     with the key of its handshake's headers.)"""
     if settings.open_mode:
@@ -73,13 +76,16 @@ def admit(settings, given: str | None, scope: str) -> Caller:
     if not given:
         raise AuthError("missing API key: send `Authorization: Bearer KEY` or "
                         "`X-API-Key: KEY`", 401)
-    scopes = _lookup(settings.api_keys, given)
-    if scopes is None:
+    has = _lookup(settings.api_keys, given)
+    if has is None:
         raise AuthError("unknown API key", 401)
-    if scope not in scopes and "admin" not in scopes:
-        raise AuthError(f"this API key lacks the `{scope}` scope (it has: "
-                        f"{', '.join(scopes) or 'none'})", 403)
-    return Caller(key_owner(given), admin="admin" in scopes)
+    if not set(scopes) & set(has):
+        need = " or ".join(f"`{s}`" for s in scopes)
+        hint = ("; `admin` does not include `synthesize`: a key for both has "
+                "`synthesize+admin`" if "admin" in has else "")
+        raise AuthError(f"this API key lacks the {need} scope (it has: "
+                        f"{', '.join(has) or 'none'}){hint}", 403)
+    return Caller(key_owner(given), admin="admin" in has)
 
 
 async def optional_caller(
@@ -97,5 +103,6 @@ async def optional_caller(
 
 
 SynthesizeScope = Annotated[Caller, Depends(require("synthesize"))]
+ReadScope = Annotated[Caller, Depends(require("synthesize", "admin"))]  # jobs, models, metrics
 AdminScope = Annotated[Caller, Depends(require("admin"))]
 OptionalCaller = Annotated[Caller | None, Depends(optional_caller)]

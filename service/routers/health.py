@@ -11,7 +11,7 @@ from fastapi.concurrency import run_in_threadpool
 from fastapi.responses import JSONResponse
 from prometheus_client import CONTENT_TYPE_LATEST
 
-from service.auth import OptionalCaller, SynthesizeScope
+from service.auth import OptionalCaller, ReadScope
 from service.runtime import RuntimeDep
 from service.schemas import HealthResponse, ReadyResponse
 
@@ -35,6 +35,6 @@ async def readyz(rt: RuntimeDep, caller: OptionalCaller) -> JSONResponse:
 
 @router.get("/metrics", response_class=Response,
             responses={200: {"content": {"text/plain": {}}, "description": "Prometheus text"}})
-async def metrics(rt: RuntimeDep, _: SynthesizeScope) -> Response:
+async def metrics(rt: RuntimeDep, _: ReadScope) -> Response:
     body = await run_in_threadpool(rt.metrics.render)
     return Response(body, media_type=CONTENT_TYPE_LATEST)

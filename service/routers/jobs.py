@@ -6,7 +6,7 @@ from fastapi import APIRouter, Request, Response
 from fastapi.concurrency import run_in_threadpool
 
 from animeme.errors import JobNotFound
-from service.auth import Caller, SynthesizeScope
+from service.auth import Caller, ReadScope
 from service.errors import JobNotReady
 from service.runtime import JobStoreDep
 from service.schemas import ErrorResponse, JobStatusResponse
@@ -35,7 +35,7 @@ def owned_job(jobs: JobStore, job_id: str, caller: Caller) -> Job:
 
 @router.get("/{job_id}", response_model=JobStatusResponse,
             responses={404: {"model": ErrorResponse}})
-async def get_job(job_id: str, jobs: JobStoreDep, caller: SynthesizeScope) -> JobStatusResponse:
+async def get_job(job_id: str, jobs: JobStoreDep, caller: ReadScope) -> JobStatusResponse:
     return job_response(await run_in_threadpool(owned_job, jobs, job_id, caller))
 
 
@@ -46,7 +46,7 @@ async def get_job(job_id: str, jobs: JobStoreDep, caller: SynthesizeScope) -> Jo
                        409: {"model": ErrorResponse, "description": "Not finished, or failed"},
                        410: {"model": ErrorResponse, "description": "Succeeded, but the result "
                              "is no longer kept (`result_ttl_s`, `max_results_bytes`)"}})
-async def get_result(job_id: str, jobs: JobStoreDep, caller: SynthesizeScope,
+async def get_result(job_id: str, jobs: JobStoreDep, caller: ReadScope,
                      request: Request) -> Response:
     job = await run_in_threadpool(owned_job, jobs, job_id, caller)
     if job.status != "succeeded":

@@ -14,7 +14,7 @@ from fastapi.responses import JSONResponse
 
 from animeme.errors import InvalidInput
 from model_store.registry import NAME_RE, ModelVersion, Registry, check_name
-from service.auth import AdminScope, Caller, SynthesizeScope
+from service.auth import AdminScope, Caller, ReadScope
 from service.backpressure import check_backlog
 from service.errors import LimitExceeded
 from service.routers.jobs import job_response
@@ -58,7 +58,7 @@ def _default(registry: Registry) -> ModelVersion | None:
 
 
 @router.get("", response_model=ModelListResponse)
-async def list_models(registry: RegistryDep, caller: SynthesizeScope) -> ModelListResponse:
+async def list_models(registry: RegistryDep, caller: ReadScope) -> ModelListResponse:
     default = _default(registry)
     versions = await run_in_threadpool(registry.list)
     return ModelListResponse(default=default.ref if default else registry.default_ref(),
@@ -66,7 +66,7 @@ async def list_models(registry: RegistryDep, caller: SynthesizeScope) -> ModelLi
 
 
 @router.get("/{ref}", response_model=ModelResponse, responses={404: {"model": ErrorResponse}})
-async def get_model(ref: str, registry: RegistryDep, caller: SynthesizeScope) -> ModelResponse:
+async def get_model(ref: str, registry: RegistryDep, caller: ReadScope) -> ModelResponse:
     """``name`` lists its versions; ``name@version`` (or ``default``) shows that one."""
     if not re.match(MODEL_REF, ref):
         raise InvalidInput(f"`model` {ref!r} is not a model reference (`name`, "

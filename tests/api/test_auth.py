@@ -1,4 +1,4 @@
-"""API keys and scopes: synthesize for synthesis and reads, admin for upload and delete."""
+"""API keys and scopes: synthesize for synthesis, admin for upload and delete, either for reads."""
 
 from __future__ import annotations
 
@@ -46,9 +46,25 @@ def test_bearer_and_header_keys_work(secured: TestClient) -> None:
                         headers={"Authorization": "Bearer synth-key"}).status_code == 200
     assert secured.post("/v1/synthesize", json=body,
                         headers={"X-API-Key": "synth-key"}).status_code == 200
-    # admin includes synthesize
-    assert secured.post("/v1/synthesize", json=body,
-                        headers={"X-API-Key": "admin-key"}).status_code == 200
+
+
+def test_scopes_are_separate_as_documented(secured: TestClient) -> None:
+    """docs/service.md: an admin-only key cannot synthesize (nor batch nor stream); it reads
+    jobs, models and metrics, as a synthesize key does."""
+    admin = {"X-API-Key": "admin-key"}
+    r = secured.post("/v1/synthesize", json={"phonemes": phonemes()}, headers=admin)
+    assert r.status_code == 403, r.text
+    assert "`synthesize` scope" in r.json()["error"]["message"]
+    r = secured.post("/v1/synthesize/batch", headers=admin,
+                     files={"file": ("l.zip", b"PK\x05\x06" + b"\0" * 18)})
+    assert r.status_code == 403, r.text
+    with secured.websocket_connect("/v1/stream", headers=admin) as ws:
+        msg = ws.receive_json()  # then closed with 1008
+    assert msg["type"] == "error" and "`synthesize` scope" in msg["error"]["message"], msg
+    for path in ("/v1/models", "/v1/models/grid-s1", "/metrics"):
+        for key in ("admin-key", "synth-key"):
+            assert secured.get(path, headers={"X-API-Key": key}).status_code == 200, (path, key)
+    assert secured.get("/v1/jobs/abc", headers=admin).status_code == 404  # admitted
 
 
 def test_admin_scope_needed_for_upload_and_delete(secured: TestClient) -> None:
