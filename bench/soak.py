@@ -8,7 +8,9 @@ cap, the samples flat, and no error.
     .venv/bin/python bench/soak.py --repo /work/main --python /work/main/.venv/bin/python
 
 ``--backend redis`` starts a private ``redis-server`` on a free port and two ``animeme
-worker`` processes.
+worker`` processes. Its store figure is the service's own keys (``MEMORY USAGE`` of each
+``animeme:*`` key): the results' (what the cap bounds, judged flat) and the rest; Redis's
+``used_memory`` is printed beside it but not judged (buffers, allocator slack, clients).
 
 Short requests (a 3 s utterance) and text requests (a sentence) are solved inline; long ones
 (15 s, over ``INLINE_MAX_DURATION_S``) are jobs: the request waits for its result (``wait_s`` default)
@@ -22,6 +24,7 @@ from __future__ import annotations
 
 import argparse
 import asyncio
+import contextlib
 import json
 import os
 import random
@@ -36,6 +39,7 @@ import httpx
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from bench.ops import Env, Redis, children, serve, stop  # noqa: E402
 from bench.service import utterance  # noqa: E402
+from worker.queue import KEY_PREFIX  # noqa: E402
 
 SAMPLE_S = 10.0
 BURST_S, BURST_READS = 13.0, 60   # a burst of job reads every 13 s (anyio's idle threads go)
@@ -43,14 +47,35 @@ TEXT = "Place the red ball at the end of the table, please, and bring the blue o
 
 
 def store_bytes(redis_url: str | None, data_dir: Path) -> dict[str, int]:
+    """The store's size. Redis: the service's own keys (``animeme:*``, by ``MEMORY USAGE``)
+    split into the results (``animeme:job:*:result``, what ``max_results_bytes`` caps) and
+    the rest (job records, indexes, queue), beside the server's whole ``used_memory`` (which
+    also holds Redis's own buffers, allocator slack and what its clients cost: not the
+    store's). SQLite: the job database's files and the results' own bytes in them."""
     if redis_url:
         import redis
 
         r = redis.Redis.from_url(redis_url)
-        return {"redis_used_memory": int(r.info("memory")["used_memory"]),
-                "result_bytes": int(r.get("animeme:results:bytes") or 0)}
+        keys = list(r.scan_iter(match=f"{KEY_PREFIX}:*", count=1000))
+        pipe = r.pipeline(transaction=False)
+        for k in keys:
+            pipe.memory_usage(k, samples=0)
+        sizes = dict(zip(keys, pipe.execute()))
+        results = sum(v or 0 for k, v in sizes.items() if k.endswith(b":result"))
+        return {"results_mem": results, "other_keys_mem": sum(v or 0 for v in sizes.values())
+                - results, "n_keys": len(keys),
+                "result_bytes": int(r.get(f"{KEY_PREFIX}:results:bytes") or 0),
+                "redis_used_memory": int(r.info("memory")["used_memory"])}
     files = [data_dir / n for n in ("jobs.db", "jobs.db-wal")]
-    return {"jobs_db_bytes": sum(p.stat().st_size for p in files if p.exists())}
+    out = {"jobs_db_bytes": sum(p.stat().st_size for p in files if p.exists())}
+    if (data_dir / "jobs.db").exists():
+        import sqlite3
+
+        with contextlib.closing(sqlite3.connect(f"file:{data_dir / 'jobs.db'}?mode=ro",
+                                                uri=True, timeout=10)) as db:
+            out["result_bytes"] = int(db.execute("SELECT COALESCE(SUM(LENGTH(body)), 0) FROM "
+                                                 "results").fetchone()[0])
+    return out
 
 
 def _proc_figures(pid: int) -> tuple[int, float]:
@@ -262,7 +287,8 @@ def main(argv: list[str] | None = None) -> int:
     print("  samples every 10 s (t s: open files, RSS MB, store):")
     for r in sampler.rows:
         print("   ", " ".join(f"{k}={v}" for k, v in r.items()))
-    store_key = "redis_used_memory" if redis else "jobs_db_bytes"
+    # Redis: the results' own memory (what the cap bounds), not the server's used_memory
+    store_key = "results_mem" if redis else "jobs_db_bytes"
     steady = {k: flat(sampler.rows, k, slack) for k, slack in
               (("files", 0.1), ("rss_mb", 0.15), (store_key, 0.25))}
     # the cap is on results; SQLite's file also holds the job records (kept JOB_TTL_S)
