@@ -3,7 +3,9 @@
 Short requests (``duration <= inline_max_duration_s``, and ``wait_s > 0``) are solved in
 the API process: a queue round trip costs more than the solve itself (docs/service.md).
 Longer ones, or ``wait_s: 0``, become jobs; the request then waits up to ``wait_s`` for
-the result and answers 202 with ``Location: /v1/jobs/{id}`` if it is not ready.
+the result and answers 202 with ``Location: /v1/jobs/{id}`` if it is not ready. A text that
+will be a job is queued untimed and timed by the worker (``_times_here``): eSpeak NG's
+seconds and the WAV stay out of the API process and the job record.
 """
 
 from __future__ import annotations
