@@ -37,6 +37,7 @@ from animeme.choice import choose, context_levels, near, silence_unit
 from animeme.errors import InvalidInput
 from animeme.model import Model
 from animeme.params import FPS_MAX
+from animeme.phones import BILABIALS
 from animeme.segments import Segment
 from animeme.solver import _k_bands, pbsv
 from animeme.synthesis import TAU0_S, _check_lam, _check_units, _clip
@@ -136,14 +137,19 @@ class Stream:
     method : one of ``STREAM_METHODS``.
     lookahead_s : frame K is sent once the input reaches ``K / fps + lookahead_s``.
     lam : lambda override, as for ``synthesize``.
-    context_phones : how many phones must follow a frame's look-ahead before it is sent (1:
-        a phone's animeme has its right neighbour; None: all the phones its context reads,
-        ``reach``; 0: the look-ahead alone). More waits longer and errs less (docs/service.md).
+    context_phones : how many phones must follow the phone that owns a frame (and those whose
+        data the frame reads) before it is sent. None: all the phones its context reads,
+        ``reach`` (the frame's data are final: only the smoothing beyond the look-ahead is
+        missing); 1: its animeme has the right neighbour; 0: the look-ahead alone. Fewer
+        waits less and errs more (docs/service.md has the table).
+    final_ahead : the share of the look-ahead after a frame over which the data must be final
+        too before it is sent (0: the frame's own; 1: all; the rest is provisional, taken from
+        the phones so far; docs/service.md has the error and latency of each).
     """
 
     def __init__(self, model: Model, fps: float = 60.0, method: str = "cstv",
                  lookahead_s: float = 0.15, lam: float | None = None,
-                 context_phones: int | None = 1) -> None:
+                 context_phones: int | None = None, final_ahead: float = 0.5) -> None:
         if method not in STREAM_METHODS:
             raise InvalidInput(f"`method` must be one of {', '.join(STREAM_METHODS)} for a stream; "
                                f"got {method!r}")
@@ -173,6 +179,7 @@ class Stream:
         levels = context_levels(model, "phones") if method == "cstv" else ("phone",)
         self.reach = OUTER_DEPTH + 1 if "additive" in levels else 1
         self.gate = self.reach if context_phones is None else int(context_phones)
+        self.final_ahead = float(final_ahead)
         self.margin = int(np.ceil(float(p.closure_hold_s) * self.rate)) + 2   # keypose spill
         self.base = 0                     # global index of self.phones[0]
         self.phones: list[tuple[str, float, float]] = []
@@ -180,6 +187,7 @@ class Stream:
         self.levels: dict[int, str] = {}
         self.end = 0.0                    # the tiling's end: how far the input reaches
         self.F = 0                        # first grid frame whose data are not final
+        self.F_send = 0                   # ... under ``context_phones`` (F with all of them)
         self.ab = np.zeros((0, 2, self.dims.size))
         self.sent = 0                     # output frames sent
         self.done = False
@@ -244,20 +252,36 @@ class Stream:
         e = self.phones[q - 1 - self.base][2] - self.lead
         return max(0, int(np.ceil(e * self.rate - 1e-9)))
 
-    def _final_phones(self, ended: bool) -> int:
-        """How many phones (globally) have final statistics: those followed by ``reach`` phones
-        that are someone's context (a skipped missing phone is no one's)."""
+    def _final_phones(self, ended: bool, need: int) -> int:
+        """How many phones (globally) have final statistics when each reads ``need`` phones
+        ahead: those followed by ``need`` phones that are someone's context (a skipped missing
+        phone is no one's)."""
         L = self.n_phones
         if ended:
             return L
         skip = set(near(self.subs)) if (self.method == "cstv"
                                         and self.model.params.missing_context == "skip") else set()
-        need, q = self.reach, L
+        q = L
         while q > self.base and need > 0:
             q -= 1
             if q not in skip:
                 need -= 1
         return max(q, self.base)
+
+    def _final_frame(self, nf: int) -> int:
+        """First grid frame whose data may change while phones ``nf ..`` may: the first frame
+        phone nf owns, earlier by a bilabial's closure keypose held +-closure_hold_s from its
+        start (keyposes are the bilabials', ``animeme.choice.keyposes``), less 2 (a phone too
+        short to own a frame adds its target to the nearest one, ``animeme.targets``)."""
+        j = self._owner_start(nf)
+        hold = float(self.model.params.closure_hold_s)
+        for u, s, _ in self.phones[nf - self.base:]:
+            if s - self.lead - hold > j / self.rate:
+                break
+            if u in BILABIALS:
+                j = min(j, int(np.floor((s - self.lead - hold) * self.rate)))
+                break
+        return max(j - 2, 0)
 
     def _horizon(self, ended: bool) -> int:
         """Grid frames with data: those owned by the phones so far (all J frames at the end)."""
@@ -285,8 +309,12 @@ class Stream:
         keep = self.ab[: self.F - P]
         new = np.stack([a[:, self.dims], b[:, self.dims]], axis=1)[self.F - j0:]
         self.ab = np.concatenate([keep, new])
-        nf = self._final_phones(ended)
-        self.F = H if ended else max(self.F, min(self._owner_start(nf) - self.margin, H))
+        if ended:
+            self.F = self.F_send = H
+        else:
+            self.F = max(self.F, min(self._final_frame(self._final_phones(False, self.reach)), H))
+            self.F_send = (self.F if self.gate >= self.reach else
+                           min(self._final_frame(self._final_phones(False, self.gate)), H))
         self._prune(min(q_lo, self._owner(int(self.sent / self.fps * self.rate)) - 1))
 
     def _owner(self, j: int) -> int:
@@ -297,7 +325,7 @@ class Stream:
 
     def _prune(self, q_lo: int) -> None:
         """Forget phones no future frame's data can depend on (memory bounded by the lag)."""
-        keep_from = max(self.base, min(q_lo, self.n_phones - 1 - self.gate) - 1)
+        keep_from = max(self.base, min(q_lo, self.n_phones - 1 - self.reach) - 1)
         self.phones = self.phones[keep_from - self.base:]
         self.base = keep_from
         self.subs = {g: v for g, v in self.subs.items() if g >= keep_from}
@@ -309,10 +337,12 @@ class Stream:
         if ended:
             n_out = max(1, int(np.ceil(self.end * self.fps - 1e-9)))
         else:
-            reach = self._known() - self.lookahead
+            reach = self.end - self.lookahead                        # the input's look-ahead
             n_out = int(np.floor(reach * self.fps + 1e-9)) + 1 if reach >= 0 else 0
-            H = self.solver.P + self.ab.shape[0]
-            n_out = min(n_out, int(np.floor((H - 1) / self.rate * self.fps + 1e-9)) + 1)
+            # and the data final (under context_phones) over ``final_ahead`` of the look-ahead
+            # after the frame (the resampling reads grid frames i and i + 1)
+            ready = (self.F_send - 2) / self.rate - self.final_ahead * self.lookahead
+            n_out = min(n_out, int(np.floor(ready * self.fps + 1e-9)) + 1 if ready >= 0 else 0)
         if n_out <= self.sent:
             return None
         P = self.solver.P
@@ -326,12 +356,6 @@ class Stream:
         self.sent = n_out
         self._advance(P)
         return out
-
-    def _known(self) -> float:
-        """How far the input reaches for sending: the end of the last phone followed by
-        ``gate`` phones (its animeme then has the right neighbours it reads)."""
-        i = len(self.phones) - 1 - self.gate
-        return self.phones[i][2] if i >= 0 else 0.0
 
     def _resample(self, y: np.ndarray, P: int, t_out: np.ndarray) -> np.ndarray:
         """Linear interpolation of grid rows ``P ..`` at ``t_out`` (``synthesis._resampler``)."""

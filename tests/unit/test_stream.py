@@ -63,11 +63,24 @@ def test_error_within_the_documented_bound(model, lookahead, bound):
 
 
 def test_frames_leave_under_the_lookahead(model):
-    st = Stream(model, lookahead_s=0.15)
-    assert st.push(PHONES[:3]) is not None     # input to 0.45 s, SIL/B final: frames to 0.05 s
-    fr = st.push(PHONES[3:5])                  # input to 0.7 s; frames to (0.55 - 0.15) s
-    assert fr.start > 0 and fr.times[-1] <= 0.55 - 0.15 + 1e-9
-    assert fr.times[-1] > 0.55 - 0.15 - 1 / 60
+    st = Stream(model, lookahead_s=0.15)       # this model's levels read one phone each way
+    assert st.push(PHONES[:3]) is not None     # input to 0.45 s, SIL/B final: frames to 0.14 s
+    fr = st.push(PHONES[3:5])                  # input to 0.7 s; IY (0.55 s) lacks its neighbour
+    # sent: frames whose data are final over half the look-ahead after them (less the two grid
+    # frames a phone without one of its own may touch) and whose input reaches the look-ahead
+    assert fr.start > 0 and fr.times[-1] <= 0.55 - 0.075 + 1e-9
+    assert fr.times[-1] > 0.55 - 0.075 - 5 / 60
+    assert st.push(PHONES[5:6]).times[-1] >= 0.55     # S arrived: IY's data are final
+
+
+def test_a_bilabial_holds_back_its_keypose_span(model):
+    # M (0.45 s) without its right neighbour: its closure keypose may reach back closure_hold_s
+    st = Stream(model, lookahead_s=0.15, final_ahead=0.0)
+    st.push(PHONES[:4])
+    hold = model.params.closure_hold_s
+    assert st.F_send / st.rate <= 0.45 - hold
+    st.push(PHONES[4:5])
+    assert st.F_send / st.rate > 0.45          # IY came: only IY's own frames wait
 
 
 def test_memory_is_bounded_by_the_lookahead(model):
@@ -103,11 +116,13 @@ def test_waiting_for_more_context_errs_less(model):
     want = synthesize(model, PHONES, fps=60).values
     span = np.maximum(np.ptp(want, axis=0), 1e-3)
 
-    def err(ctx):
-        got = model.decode(streamed(model, PHONES, lookahead_s=0.15, context_phones=ctx))
+    def err(ctx, final_ahead=0.5):
+        got = model.decode(streamed(model, PHONES, lookahead_s=0.15, context_phones=ctx,
+                                    final_ahead=final_ahead))
         return np.max(np.abs(got - want) / span)
 
-    assert err(2) < err(1) < err(0)
+    assert err(None) < err(0)                  # this model's context reads one phone ahead
+    assert err(None, 1.0) < err(None, 0.5) < err(None, 0.0)
 
 
 def test_shipped_weights_model_streams_as_offline():
