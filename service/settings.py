@@ -110,10 +110,14 @@ class Settings(BaseSettings):
     max_stream_message_bytes: int = Field(256 * 1024, ge=1, description="Largest message a "
                                           "stream client may send.")
     stream_context_phones: Annotated[int, Field(ge=0, le=8)] | Literal["all"] = Field(
-        1, description="Phones that must follow a streamed frame's look-ahead before it is "
-        "sent (`all`: every phone its context reads; docs/service.md, Streaming).")
+        "all", description="Phones that must follow the phone owning a streamed frame before it "
+        "is sent (`all`: every phone its context reads; docs/service.md, Streaming).")
+    stream_final_ahead: float = Field(0.5, ge=0, le=1, description="Share of the look-ahead "
+                                      "after a streamed frame whose data must be final too.")
     stream_idle_timeout_s: float = Field(30.0, gt=0, description="A stream that sends nothing "
                                          "this long is closed (1008).")
+    stream_send_timeout_s: float = Field(10.0, gt=0, description="A stream whose client reads "
+                                         "none of its frames this long is dropped (1008).")
 
     @field_validator("api_keys", mode="before")
     @classmethod

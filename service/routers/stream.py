@@ -5,12 +5,22 @@ any number of ``phonemes`` / ``words`` / ``text`` continuing the timeline, then 
 server answers ``frames`` messages as frames become final under ``lookahead_ms``
 (``animeme.stream.Stream``) and ``done``. A bad message gets ``error`` and close code 1008, a
 server fault 1011. Auth, scopes and the limits are ``/v1/synthesize``'s (the key in the
-handshake's ``X-API-Key`` or ``Authorization: Bearer`` header; ``max_duration_s``,
-``max_phonemes``, ``max_fps``, ``max_text_chars``), plus ``max_streams``,
-``max_stream_message_bytes`` and ``stream_idle_timeout_s``.
+handshake's ``X-API-Key`` or ``Authorization: Bearer`` header, or, for a browser page that
+cannot set headers, ``api_key`` in ``start``; ``max_duration_s``, ``max_phonemes``, ``max_fps``,
+``max_text_chars``), plus ``max_streams``, ``max_stream_message_bytes``,
+``stream_idle_timeout_s`` and ``stream_send_timeout_s``.
 
-Back-pressure: one loop per socket reads a message, solves and sends; a send waits while the
-client's socket buffer is full, so a slow reader stops the loop reading and nothing piles up.
+One loop per socket reads a message, works it out and sends. The work (parsing, the solve, the
+avatar layer, JSON) runs in a worker thread, one stream's message at a time per process
+(``STEP_THREADS``), so the event loop keeps reading and writing the other sockets; a message's
+work is bounded by ``max_stream_message_bytes``.
+
+Back-pressure: a send waits while the socket's write buffer is full (the websockets protocol's
+64 KiB high-water mark above the kernel's buffers), and meanwhile the loop reads no input: a
+slow reader slows its own stream and nothing piles up in the server. A client that reads
+nothing for ``stream_send_timeout_s`` is dropped: its stream is freed, the socket closed 1008
+(reason "slow reader"; a client that reads nothing never sees it: the websockets protocol's
+keepalive ping then aborts the connection), and ``/metrics`` counts the outcome ``slow_reader``.
 """
 
 from __future__ import annotations
@@ -19,22 +29,24 @@ import asyncio
 import logging
 from typing import Any
 
+import anyio
 import orjson
 from fastapi import APIRouter, WebSocket, WebSocketDisconnect
-from fastapi.concurrency import run_in_threadpool
 
 from animeme.errors import AnimemeError, InvalidInput, ModelNotFound
 from animeme.segments import parse_phonemes, segments_from_triples
 from service.auth import admit
-from service.errors import LimitExceeded
+from service.errors import AuthError, LimitExceeded
 from service.routers.synthesize import size_limits
 
 router = APIRouter(tags=["stream"])
 log = logging.getLogger(__name__)
 
 START_FIELDS = {"type", "model", "fps", "lookahead_ms", "method", "channels", "intensity",
-                "blinks", "seed"}
+                "blinks", "seed", "api_key"}
 INPUT_TYPES = ("phonemes", "words", "text", "end")
+STEP_THREADS = 1          # per process: the GIL runs one stream's work at a time anyway
+CLOSE_TIMEOUT_S = 2.0     # a close frame the client does not read: give up, abort
 
 
 class Session:
@@ -69,22 +81,33 @@ class Session:
         self.stream = Stream(self.model, fps=fps, method=self.opts.method,
                              lookahead_s=look / 1000.0,
                              context_phones=None if s.stream_context_phones == "all"
-                             else s.stream_context_phones)
+                             else s.stream_context_phones,
+                             final_ahead=s.stream_final_ahead)
         self.settings, self.sent_channels, self.n_frames, self.n_phones = s, False, 0, 0
 
+    def step(self, msg: dict) -> tuple[bytes | None, int]:
+        """One input message's work: its segments, the solve, the ``frames`` message of the
+        frames now final (None when there are none) and how many frames it holds."""
+        if msg["type"] == "end":
+            frames = self.stream.finish()
+        else:
+            frames = self.stream.push(self.segments(msg))
+        out = self.message(frames)
+        return out, 0 if out is None else len(frames.times)
+
     # ---- inputs -> segments ----------------------------------------------------------------
-    async def segments(self, msg: dict) -> list:
+    def segments(self, msg: dict) -> list:
         kind = msg["type"]
         if kind == "phonemes":
             segs = parse_phonemes(msg.get("phonemes"))
         elif kind == "words":
             segs = words_to_segments(msg.get("words"))
         else:
-            segs = await self._text(msg.get("text"))
+            segs = self._text(msg.get("text"))
         self._check_limits(segs)
         return segs
 
-    async def _text(self, text: Any) -> list:
+    def _text(self, text: Any) -> list:
         """``text`` timed by eSpeak NG, placed after the last input."""
         from animeme_formats import text_to_segments
         from animeme.segments import Segment
@@ -94,7 +117,7 @@ class Session:
         if len(text) > self.settings.max_text_chars:
             raise LimitExceeded("max_text_chars", f"`text` has {len(text)} characters; the limit "
                                 f"`max_text_chars` is {self.settings.max_text_chars}")
-        res = await run_in_threadpool(text_to_segments, text, self.model)
+        res = text_to_segments(text, self.model)
         t0 = self.stream.end
         return [Segment(g.phoneme, g.start + t0, g.end + t0) for g in res.segments]
 
@@ -164,15 +187,20 @@ def _read(raw: str | bytes | None, limit: int) -> dict:
     return msg
 
 
+class SlowReader(AnimemeError):
+    """The client read none of its frames for ``stream_send_timeout_s``."""
+
+
 async def _error(ws: WebSocket, exc: Exception, code: int) -> None:
     body = {"type": "error", "error": {"type": type(exc).__name__, "message": str(exc)}}
     if isinstance(exc, LimitExceeded):
         body["error"]["limit"] = exc.limit
     try:
-        await ws.send_text(orjson.dumps(body).decode())
-        await ws.close(code)
-    except (WebSocketDisconnect, RuntimeError):
-        pass                            # the client is gone already
+        with anyio.fail_after(CLOSE_TIMEOUT_S):       # a client that does not read: give up
+            await ws.send_text(orjson.dumps(body).decode())
+            await ws.close(code, reason=str(exc)[:120])
+    except (WebSocketDisconnect, RuntimeError, TimeoutError):
+        pass                            # the client is gone already, or does not read
 
 
 async def _receive(ws: WebSocket, rt) -> dict:
@@ -187,15 +215,44 @@ async def _receive(ws: WebSocket, rt) -> dict:
     return _read(m.get("text"), s.max_stream_message_bytes)
 
 
+async def _send(ws: WebSocket, rt, text: str) -> None:
+    """Send, waiting while the socket's buffers are full, at most ``stream_send_timeout_s``."""
+    limit = rt.settings.stream_send_timeout_s
+    try:
+        with anyio.fail_after(limit):
+            await ws.send_text(text)
+    except TimeoutError:
+        raise SlowReader(f"slow reader: no frames read for {limit:g} s "
+                         f"(`stream_send_timeout_s`)") from None
+
+
+def handshake_key(ws: WebSocket) -> str | None:
+    """The API key of the handshake's ``X-API-Key`` or ``Authorization: Bearer`` header."""
+    bearer = ws.headers.get("authorization", "")
+    return ws.headers.get("x-api-key") or (bearer[7:] if bearer.lower().startswith("bearer ")
+                                           else None)
+
+
+def admit_start(settings, given: str | None, msg: dict) -> None:
+    """Admit a stream by its handshake's key, else by ``start``'s ``api_key``."""
+    key = msg.pop("api_key", None)
+    if given is not None or settings.open_mode:
+        return
+    if not isinstance(key, str) or not key:
+        raise AuthError("missing API key: send it in the handshake's `X-API-Key` or "
+                        "`Authorization: Bearer` header, or as `api_key` in `start` (a "
+                        "browser page cannot set headers)", 401)
+    admit(settings, key, "synthesize")
+
+
 @router.websocket("/v1/stream")
 async def stream(ws: WebSocket) -> None:
     rt = ws.app.state.runtime
     m = rt.metrics
-    h = ws.headers
-    bearer = h.get("authorization", "")
-    given = h.get("x-api-key") or (bearer[7:] if bearer.lower().startswith("bearer ") else None)
+    given = handshake_key(ws)
     try:
-        admit(rt.settings, given, "synthesize")
+        if given is not None:              # a header key is checked before anything is read
+            admit(rt.settings, given, "synthesize")
     except AnimemeError as e:
         await ws.accept()
         await _error(ws, e, 1008)
@@ -205,9 +262,16 @@ async def stream(ws: WebSocket) -> None:
     m.streams_open.inc()
     outcome = "failed"
     try:
-        outcome = await _serve(ws, rt)
+        outcome = await _serve(ws, rt, given)
     except WebSocketDisconnect:
         outcome = "disconnected"
+    except SlowReader as e:               # an error message would wait behind the unread frames
+        outcome = "slow_reader"
+        with anyio.move_on_after(CLOSE_TIMEOUT_S):     # then the socket is the protocol's to
+            try:                                       # abort (its keepalive ping times out)
+                await ws.close(1008, reason=str(e)[:120])
+            except (WebSocketDisconnect, RuntimeError):
+                pass
     except AnimemeError as e:
         await _error(ws, e, 1011 if e.status_code >= 500 else 1008)
         outcome = "refused"
@@ -219,37 +283,42 @@ async def stream(ws: WebSocket) -> None:
         m.streams.labels(outcome).inc()
 
 
-async def _serve(ws: WebSocket, rt) -> str:
+def _step_limiter(state) -> anyio.CapacityLimiter:
+    """The app's limiter of stream work in threads (per app, not per module: tests build many)."""
+    if not hasattr(state, "stream_steps"):
+        state.stream_steps = anyio.CapacityLimiter(STEP_THREADS)
+    return state.stream_steps
+
+
+async def _serve(ws: WebSocket, rt, given: str | None) -> str:
     """The message loop of one socket; returns the outcome for ``/metrics``."""
-    state = ws.app.state                     # per app, not per module: tests build many
+    state = ws.app.state
     if not hasattr(state, "streams"):
         state.streams = set()
     if len(state.streams) >= rt.settings.max_streams:
         raise LimitExceeded("max_streams", f"{len(state.streams)} streams are open; the limit "
                             f"`max_streams` is {rt.settings.max_streams}")
     state.streams.add(ws)
+    limiter = _step_limiter(state)
     try:
         msg = await _receive(ws, rt)
         if msg["type"] != "start":
             raise InvalidInput(f"the first message must be `start`, got {msg['type']!r}")
-        session = await run_in_threadpool(Session, rt, msg)   # may load the model
+        admit_start(rt.settings, given, msg)
+        session = await anyio.to_thread.run_sync(Session, rt, msg)     # may load the model
         while True:
             msg = await _receive(ws, rt)
             kind = msg["type"]
             if kind not in INPUT_TYPES:
                 raise InvalidInput(f"`type` {kind!r} is unknown here; allowed: "
                                    f"{', '.join(INPUT_TYPES)}")
-            if kind == "end":
-                frames = session.stream.finish()
-            else:
-                frames = session.stream.push(await session.segments(msg))
-            out = session.message(frames)
+            out, n = await anyio.to_thread.run_sync(session.step, msg, limiter=limiter)
             if out is not None:
-                await ws.send_text(out.decode())
-                rt.metrics.stream_frames.inc(len(frames.times))
+                await _send(ws, rt, out.decode())
+                rt.metrics.stream_frames.inc(n)
             if kind == "end":
-                await ws.send_text(orjson.dumps({"type": "done",
-                                                 "n_frames": session.n_frames}).decode())
+                await _send(ws, rt, orjson.dumps({"type": "done",
+                                                  "n_frames": session.n_frames}).decode())
                 await ws.close(1000)
                 return "succeeded"
     finally:

@@ -165,9 +165,11 @@ def until_closed(ws) -> list[dict]:
         return out
 
 
-def metric(stack: Stack, name: str) -> dict[str, float]:
+def metric(stack: Stack, name: str, key: str | None = None) -> dict[str, float]:
     with stack.client() as c:
-        text = c.get("/metrics").text
+        r = c.get("/metrics", headers={"X-API-Key": key} if key else {})
+    assert r.status_code == 200, r.text
+    text = r.text
     out = {}
     for line in text.splitlines():
         if line.startswith(name):
@@ -199,8 +201,13 @@ def test_same_auth_as_synthesize(tmp_path, builtin_dir):
     stack = Stack(d, builtin_dir, None, ANIMEME_API_KEYS="k1:synthesize")
     stack.start_server("--workers", "0")
     try:
-        for headers, status in (({}, "missing API key"), ({"X-API-Key": "nope"}, "unknown")):
+        cases = (({}, {}, "missing API key"),                            # no key anywhere
+                 ({"X-API-Key": "nope"}, None, "unknown"),               # refused at once
+                 ({}, {"api_key": "nope"}, "unknown"))                   # refused at `start`
+        for headers, start, status in cases:
             with connect(ws_url(stack), additional_headers=headers) as ws:
+                if start is not None:
+                    ws.send(json.dumps({"type": "start", "model": "grid-s1-arkit"} | start))
                 err = json.loads(ws.recv(timeout=10))
                 with pytest.raises(websockets.ConnectionClosed) as closed:
                     ws.recv(timeout=10)
@@ -208,13 +215,15 @@ def test_same_auth_as_synthesize(tmp_path, builtin_dir):
             assert closed.value.rcvd.code == 1008
         msgs, _ = run_stream_with(stack, {"Authorization": "Bearer k1"})
         assert msgs[-1]["type"] == "done"
+        msgs, _ = run_stream_with(stack, {}, api_key="k1")      # a browser's way: in `start`
+        assert msgs[-1]["type"] == "done" and msgs[0]["type"] == "frames"
     finally:
         stack.stop()
 
 
-def run_stream_with(stack: Stack, headers: dict) -> tuple[list[dict], int]:
+def run_stream_with(stack: Stack, headers: dict, **start) -> tuple[list[dict], int]:
     with connect(ws_url(stack), additional_headers=headers) as ws:
-        ws.send(json.dumps({"type": "start", "model": "grid-s1-arkit"}))
+        ws.send(json.dumps({"type": "start", "model": "grid-s1-arkit"} | start))
         ws.send(json.dumps(chunks(PHONES, 10)[0]))
         ws.send(json.dumps({"type": "end"}))
         return [json.loads(m) for m in ws], 0
