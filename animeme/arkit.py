@@ -8,6 +8,8 @@ capitalised (``EyeBlinkLeft``). MediaPipe gives 51 of the 52 (no ``tongueOut``) 
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 
 ARKIT_NAMES: tuple[str, ...] = tuple("""
@@ -65,14 +67,20 @@ def _stem(name: str) -> str:
 def arkit_gains(channels, source: str | None) -> list[float]:
     """Per channel, the factor that puts a capture's scores on ARKit's scale (1 for a
     channel not in the tables, and for every channel of a capture that is not MediaPipe's)."""
-    if not str(source or "").lower().startswith("mediapipe"):
-        return [1.0] * len(channels)
+    return list(_gains(tuple(channels), str(source or "").lower().startswith("mediapipe")))
+
+
+@lru_cache(maxsize=64)
+def _gains(channels: tuple[str, ...], mediapipe: bool) -> tuple[float, ...]:
+    """``arkit_gains`` once per model's channels (a stream asks it per message)."""
+    if not mediapipe:
+        return (1.0,) * len(channels)
     out = []
     for c in channels:
         s = _stem(c)
         g = ARKIT_SPEECH_PEAK[s] / MEDIAPIPE_P99[s] if s in MEDIAPIPE_P99 else 1.0
         out.append(float(min(max(g, 1.0), MAX_GAIN)))
-    return out
+    return tuple(out)
 
 
 # ------------------------------------------------------------------ sealed lips on P, B, M
