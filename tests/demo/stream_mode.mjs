@@ -1,6 +1,7 @@
 // The demo's streaming mode in real headless Chromium: press Stream, watch the frames arrive
 // while the words are still being sent, take a screenshot mid-sentence, wait for the end.
-// Usage: node tests/demo/stream_mode.mjs URL ARTIFACT_DIR  -> one JSON object on stdout.
+// Usage: node tests/demo/stream_mode.mjs URL ARTIFACT_DIR [API_KEY]  -> one JSON object on stdout
+// (the key as a user types it into the page: the tab's sessionStorage, before the page loads).
 // The assertions live in tests/demo/test_stream_mode.py.
 
 import fs from 'node:fs';
@@ -8,7 +9,7 @@ import os from 'node:os';
 import path from 'node:path';
 import { chromium } from 'playwright-core';
 
-const [url, artifacts] = process.argv.slice(2);
+const [url, artifacts, apiKey] = process.argv.slice(2);
 fs.mkdirSync(artifacts, { recursive: true });
 const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), 'animeme-chromium-'));
 const out = { console: [], pageErrors: [] };
@@ -20,6 +21,7 @@ const context = await chromium.launchPersistentContext(userDataDir, {
     '--disable-background-networking', '--disable-component-update', '--disable-sync'],
 });
 try {
+  if (apiKey) await context.addInitScript((k) => sessionStorage.setItem('animeme-api-key', k), apiKey);
   const page = context.pages()[0] || await context.newPage();
   page.on('console', (m) => { if (m.type() === 'error') out.console.push(m.text()); });
   page.on('pageerror', (e) => out.pageErrors.push(String(e)));

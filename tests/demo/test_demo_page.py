@@ -118,6 +118,12 @@ def server(tmp_path_factory: pytest.TempPathFactory):
     if os.environ.get("ANIMEME_DEMO_URL"):  # a server already running (e.g. stub_server.py)
         yield os.environ["ANIMEME_DEMO_URL"].rstrip("/")
         return
+    yield from run_server(tmp_path_factory)
+
+
+def run_server(tmp_path_factory: pytest.TempPathFactory, **extra_env: str):
+    """A real ``animeme serve`` with the demo's models (``extra_env`` added, e.g. API keys):
+    yields its URL, stops it after."""
     exe = Path(sys.executable).with_name("animeme")
     _need(exe.exists(), "the `animeme` console script")
     port = _free_port()
@@ -126,6 +132,7 @@ def server(tmp_path_factory: pytest.TempPathFactory):
            if k not in ("ANIMEME_REDIS_URL", "ANIMEME_API_KEYS", "ANIMEME_MODEL_DIR",
                         "ANIMEME_BUILTIN_MODEL_DIR", "PROMETHEUS_MULTIPROC_DIR")}
     env.update(OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1", ANIMEME_DATA_DIR=str(data / "var"))
+    env.update(extra_env)
     builtin = _builtin_models(tmp_path_factory.mktemp("builtin"))
     if builtin is not None:
         env["ANIMEME_BUILTIN_MODEL_DIR"] = str(builtin)

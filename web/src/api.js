@@ -72,6 +72,11 @@ export function setApiKey(key) {
   apiKey = (key || '').trim();
 }
 
+/** The key set by setApiKey ('' for none): the streaming socket sends it in `start`. */
+export function getApiKey() {
+  return apiKey;
+}
+
 async function call(url, init, what) {
   let res;
   const headers = { ...(init && init.headers), ...(apiKey ? { 'x-api-key': apiKey } : {}) };

@@ -2,9 +2,10 @@
 // "Stream" sends the sentence word by word, as a chatbot's TTS would (each word a `text`
 // message, timed by eSpeak NG after the last), and drives a face with the frames as they
 // arrive: the face moves while words are still being sent, before the sentence ends.
+// A browser's WebSocket cannot set headers: with an API key set, it goes in `start`'s `api_key`.
 // main.js only calls setupStreaming(); everything else of the mode lives here.
 
-import { glbBytesOf, synthesize } from './api.js';
+import { getApiKey, glbBytesOf, synthesize } from './api.js';
 import { CurvesPlot } from './curves.js';
 import { FaceView } from './face.js';
 
@@ -68,6 +69,14 @@ class StreamPanel {
     const f = this.frames[k];
     for (const { mesh, i, j } of this.map) mesh.morphTargetInfluences[i] = f[j];
     this.view.render();
+    // what the face shows, read back from its morph targets (the tests: it moves mid-sentence)
+    const st = window.animemeDemo.stream;
+    if (st) {
+      let s = 0;
+      for (const { mesh, i } of this.map) s += mesh.morphTargetInfluences[i];
+      st.faceMin = Math.min(st.faceMin ?? s, s);
+      st.faceMax = Math.max(st.faceMax ?? s, s);
+    }
     if (this.plot.data) this.plot.setTime(t);
   }
 
@@ -95,7 +104,8 @@ function run(panel, text, status) {
       status(`Streaming: ${panel.log.textContent}`);
     };
     ws.onopen = async () => {
-      ws.send(JSON.stringify({ type: 'start', model: MODEL, fps: FPS, lookahead_ms: LOOKAHEAD_MS, method: 'cstv', channels: 'model', blinks: null }));
+      const key = getApiKey();
+      ws.send(JSON.stringify({ type: 'start', model: MODEL, fps: FPS, lookahead_ms: LOOKAHEAD_MS, method: 'cstv', channels: 'model', blinks: null, ...(key ? { api_key: key } : {}) }));
       for (const w of words) {
         ws.send(JSON.stringify({ type: 'text', text: w }));
         st.sent += 1;
