@@ -10,10 +10,11 @@ cannot set headers, ``api_key`` in ``start``; ``max_duration_s``, ``max_phonemes
 ``max_text_chars``), plus ``max_streams``, ``max_stream_message_bytes``,
 ``stream_idle_timeout_s`` and ``stream_send_timeout_s``.
 
-One loop per socket reads a message, works it out and sends. The work (parsing, the solve, the
-avatar layer, JSON) runs in a worker thread, one stream's message at a time per process
-(``STEP_THREADS``), so the event loop keeps reading and writing the other sockets; a message's
-work is bounded by ``max_stream_message_bytes``.
+One loop per socket reads a message, works it out and sends. The work of a small message (up to
+``INLINE_BYTES``: ~50 phones, a few ms of parsing, solve, avatar layer and JSON) runs on the
+event loop, where a worker thread's hand-off costs 5-10 % more CPU; a larger one, and
+every ``text`` (eSpeak NG), runs in a worker thread, one stream's message at a time per process
+(``STEP_THREADS``), so the loop keeps reading and writing the other sockets meanwhile.
 
 Back-pressure: a send waits while the socket's write buffer is full (the websockets protocol's
 64 KiB high-water mark above the kernel's buffers), and meanwhile the loop reads no input: a
@@ -46,6 +47,7 @@ START_FIELDS = {"type", "model", "fps", "lookahead_ms", "method", "channels", "i
                 "blinks", "seed", "api_key"}
 INPUT_TYPES = ("phonemes", "words", "text", "end")
 STEP_THREADS = 1          # per process: the GIL runs one stream's work at a time anyway
+INLINE_BYTES = 4096       # smaller messages (~50 phones, a few ms of work) run on the loop
 CLOSE_TIMEOUT_S = 2.0     # a close frame the client does not read: give up, abort
 
 
@@ -203,7 +205,8 @@ async def _error(ws: WebSocket, exc: Exception, code: int) -> None:
         pass                            # the client is gone already, or does not read
 
 
-async def _receive(ws: WebSocket, rt) -> dict:
+async def _receive(ws: WebSocket, rt) -> tuple[dict, int]:
+    """The next message and its size in bytes."""
     s = rt.settings
     try:
         m = await asyncio.wait_for(ws.receive(), s.stream_idle_timeout_s)
@@ -212,7 +215,8 @@ async def _receive(ws: WebSocket, rt) -> dict:
                             f"{s.stream_idle_timeout_s:g} s (`stream_idle_timeout_s`)") from None
     if m["type"] == "websocket.disconnect":
         raise WebSocketDisconnect(m.get("code", 1000))
-    return _read(m.get("text"), s.max_stream_message_bytes)
+    text = m.get("text")
+    return _read(text, s.max_stream_message_bytes), len(text or "")
 
 
 async def _send(ws: WebSocket, rt, text: str) -> None:
@@ -301,18 +305,21 @@ async def _serve(ws: WebSocket, rt, given: str | None) -> str:
     state.streams.add(ws)
     limiter = _step_limiter(state)
     try:
-        msg = await _receive(ws, rt)
+        msg, _ = await _receive(ws, rt)
         if msg["type"] != "start":
             raise InvalidInput(f"the first message must be `start`, got {msg['type']!r}")
         admit_start(rt.settings, given, msg)
         session = await anyio.to_thread.run_sync(Session, rt, msg)     # may load the model
         while True:
-            msg = await _receive(ws, rt)
+            msg, size = await _receive(ws, rt)
             kind = msg["type"]
             if kind not in INPUT_TYPES:
                 raise InvalidInput(f"`type` {kind!r} is unknown here; allowed: "
                                    f"{', '.join(INPUT_TYPES)}")
-            out, n = await anyio.to_thread.run_sync(session.step, msg, limiter=limiter)
+            if kind == "text" or size > INLINE_BYTES:
+                out, n = await anyio.to_thread.run_sync(session.step, msg, limiter=limiter)
+            else:                  # a few ms at most: a thread's hand-off costs 5-10 % more
+                out, n = session.step(msg)
             if out is not None:
                 await _send(ws, rt, out.decode())
                 rt.metrics.stream_frames.inc(n)
