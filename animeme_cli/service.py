@@ -18,6 +18,8 @@ import subprocess
 import sys
 from typing import Any
 
+WS_MAX_FACTOR = 4   # the WebSocket protocol's message cap, in max_stream_message_bytes
+
 logger = logging.getLogger("animeme.service")
 
 
@@ -264,7 +266,10 @@ def cmd_serve(args: argparse.Namespace) -> int:
         uvicorn.run("service.app:app_factory", factory=True, host=args.host, port=args.port,
                     workers=args.api_workers or settings.api_workers,
                     access_log=args.access_log, log_level="info",
-                    loop="auto", http="auto", timeout_graceful_shutdown=10)
+                    loop="auto", http="auto", timeout_graceful_shutdown=10,
+                    # a WS /v1/stream message over 4x its limit is refused by the protocol (close
+                    # 1009) before it is read whole; up to that, the route's error names the limit
+                    ws_max_size=WS_MAX_FACTOR * settings.max_stream_message_bytes)
     finally:
         if supervisor is not None:
             supervisor.stop()

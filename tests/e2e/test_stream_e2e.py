@@ -144,6 +144,12 @@ def test_bad_start_and_limits(server):
         ws.send(json.dumps({"type": "text", "text": "a" * 5000}))
         err = json.loads(ws.recv(timeout=10))
     assert err["error"]["limit"] == "max_stream_message_bytes"
+    with connect(ws_url(server)) as ws:                # over 4x the limit: never read whole
+        ws.send(json.dumps({"type": "start", "model": "grid-s1-arkit"}))
+        ws.send(json.dumps({"type": "text", "text": "a" * 5 * 4096}))
+        with pytest.raises(websockets.ConnectionClosed) as closed:
+            ws.recv(timeout=10)
+    assert closed.value.rcvd.code == 1009              # the protocol's "message too big"
     with connect(ws_url(server)) as ws:                # the stream's duration (20 s here)
         ws.send(json.dumps({"type": "start", "model": "grid-s1-arkit"}))
         ws.send(json.dumps(chunks([("AA", 0.0, 12.0)], 1)[0]))
