@@ -18,8 +18,9 @@ streamable:
   dimension (``FixedLag``). Frames leave the state once they were sent and their data are
   final. Each chunk solves the short banded system from the state's first frame to the newest
   input (the system truncated there: the exact least-squares estimate given the data so far)
-  and sends the output frames that the look-ahead covers. Cost per frame is constant and memory
-  is bounded by the look-ahead plus the newest phones, not by the utterance.
+  and sends the output frames that are ready: the input reaches the look-ahead after them and
+  their data are final (under ``context_phones``) over ``final_ahead`` of it. Cost per frame is
+  constant and memory is bounded by the look-ahead plus the newest phones, not by the utterance.
 
 ``synthesize``'s grid, tiling, stand-ins, clipping and resampling are used as they are, so the
 streamed frames converge to the offline result as the look-ahead grows (``bench/stream.py``
