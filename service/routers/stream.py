@@ -12,9 +12,10 @@ cannot set headers, ``api_key`` in ``start``; ``max_duration_s``, ``max_phonemes
 
 One loop per socket reads a message, works it out and sends. The work of a small message (up to
 ``INLINE_BYTES``: ~50 phones, a few ms of parsing, solve, avatar layer and JSON) runs on the
-event loop, where a worker thread's hand-off costs 5-10 % more CPU; a larger one, and
-every ``text`` (eSpeak NG), runs in a worker thread, one stream's message at a time per process
-(``STEP_THREADS``), so the loop keeps reading and writing the other sockets meanwhile.
+event loop, where a worker thread's hand-off costs more CPU (7.9 against 6.9 ms per
+stream-second at 50 streams); a larger one, and every ``text`` (eSpeak NG), runs in a worker
+thread, one stream's message at a time per process (``STEP_THREADS``), so the loop keeps reading
+and writing the other sockets meanwhile.
 
 Back-pressure: a send waits while the socket's write buffer is full (the websockets protocol's
 64 KiB high-water mark above the kernel's buffers), and meanwhile the loop reads no input: a
@@ -318,7 +319,7 @@ async def _serve(ws: WebSocket, rt, given: str | None) -> str:
                                    f"{', '.join(INPUT_TYPES)}")
             if kind == "text" or size > INLINE_BYTES:
                 out, n = await anyio.to_thread.run_sync(session.step, msg, limiter=limiter)
-            else:                  # a few ms at most: a thread's hand-off costs 5-10 % more
+            else:                  # a few ms at most; a thread's hand-off costs ~15 % more
                 out, n = session.step(msg)
             if out is not None:
                 await _send(ws, rt, out.decode())
