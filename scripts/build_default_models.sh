@@ -16,8 +16,10 @@ bash scripts/bootstrap.sh
 $A ingest-video "$SHARED/corpora/grid-s1" -o "$C" --jobs 2 --split "$SPLIT"
 $A build "${C}_train" --kind points -o model_store/models/grid-s1.h5 --name grid-s1 \
     --leads="$LEADS" --heldout "${C}_heldout" --attribution "$ATTR"
+# the ARKit model drives other people's avatars: its contexts the corpus never had lean on the
+# phonetic prior fully (the free-English protocol's choice, docs/method.md "Free English")
 $A build "${C}_train" --kind weights -o model_store/models/grid-s1-arkit.h5 --name grid-s1-arkit \
-    --leads="$LEADS" --heldout "${C}_heldout" --attribution "$ATTR"
+    --leads="$LEADS" --heldout "${C}_heldout" --attribution "$ATTR" --prior-blend 1
 $A report --pair model_store/models/grid-s1.h5="${C}_heldout" \
           --pair model_store/models/grid-s1-arkit.h5="${C}_heldout" -o docs
 # Words the model never saw (issue 11): the committed unseen-words split, a model built from its
@@ -35,9 +37,14 @@ $A info model_store/models/grid-s1-arkit.h5
 # unseen-words split's training part, and the protocol's section of docs/evaluation.md (the plot
 # draws the model before issue 22, taken from git, beside this one).
 $A ingest-video "$SHARED/corpora/crema-d-1001" -o var/corpora/crema-d-1001 --split none
-$A build "${U}_train" --kind weights -o var/models/grid-s1-unseen-arkit.h5 --name grid-s1-unseen-arkit --leads="$LEADS"
+$A build "${U}_train" --kind weights -o var/models/grid-s1-unseen-arkit.h5 --name grid-s1-unseen-arkit --leads="$LEADS" \
+    --prior-blend 1
 git show deb5763:model_store/models/grid-s1-arkit.h5 > var/models/grid-s1-arkit-deb5763.h5
+git show b770918:model_store/models/grid-s1-arkit.h5 > var/models/grid-s1-arkit-b770918.h5
 $A report-free-english --pair crema-d-1001=model_store/models/grid-s1-arkit.h5=var/corpora/crema-d-1001 \
+    --pair "crema-d-1001, before (deb5763)=var/models/grid-s1-arkit-deb5763.h5=var/corpora/crema-d-1001" \
+    --pair "crema-d-1001, before (b770918)=var/models/grid-s1-arkit-b770918.h5=var/corpora/crema-d-1001" \
     --pair grid-s1-unseen-words=var/models/grid-s1-unseen-arkit.h5="${U}_heldout" \
     --pair grid-s1-heldout=model_store/models/grid-s1-arkit.h5="${C}_heldout" \
+    --pair "grid-s1-heldout, before (deb5763)=var/models/grid-s1-arkit-deb5763.h5=${C}_heldout" \
     --plot crema-d-1001 --before var/models/grid-s1-arkit-deb5763.h5 -o docs/evaluation.md
