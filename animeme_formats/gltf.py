@@ -69,8 +69,9 @@ class _Blob:
         return len(self.accessors) - 1
 
 
-def to_glb(synthesis: Any, model: Any) -> bytes:
-    """The GLB for ``synthesis`` of ``model`` (see the module docstring for the layout)."""
+def to_glb(synthesis: Any, model: Any, extras: dict | None = None) -> bytes:
+    """The GLB for ``synthesis`` of ``model`` (see the module docstring for the layout);
+    ``extras`` are added to ``asset.extras`` (the render adds the phones)."""
     if model.kind == "points":
         base, targets, names, faces = _point_mesh(model)
         W = np.asarray(synthesis.weights, dtype=np.float64)
@@ -89,7 +90,7 @@ def to_glb(synthesis: Any, model: Any) -> bytes:
         raise InvalidInput("synthesis times and frames differ in length")
     return _assemble(base, faces, targets, names, times, W, {
         "generator": "animeme", "model": model.name, "method": synthesis.method,
-        "fps": synthesis.fps, "units": units, "kind": model.kind,
+        "fps": synthesis.fps, "units": units, "kind": model.kind, **(extras or {}),
     })
 
 

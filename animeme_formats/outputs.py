@@ -118,6 +118,15 @@ def curves_document(synthesis: Any, model_ref: str, attach: dict[str, Any] | Non
     return doc | (attach or {})
 
 
+def glb_extras(synthesis: Any, attach: dict[str, Any] | None) -> dict[str, Any]:
+    """What a GLB's ``asset.extras`` carries besides its model, method, fps and units: the
+    phones with their times (a player labels its timeline with them, and re-times another
+    model's request from them) and the ``attach`` summaries (``text``, ``text_path``,
+    ``audio_input``), never the speech audio itself (its own resource: ``GET /v1/speech``)."""
+    return {"phonemes": synthesis.segments} | {k: v for k, v in (attach or {}).items()
+                                                if k != "audio"}
+
+
 def render(synthesis: Any, model_ref: str, fmt: str = "curves",
            attach: dict[str, Any] | None = None, frames: str = "full") -> tuple[bytes, str]:
     """Serialise a synthesis for a user: ``(body, media_type)``.
@@ -137,7 +146,7 @@ def render(synthesis: Any, model_ref: str, fmt: str = "curves",
     if fmt == "glb":
         from animeme_formats.gltf import to_glb  # pygltflib only when asked for
 
-        return to_glb(synthesis, synthesis.model), MEDIA_TYPES["glb"]
+        return to_glb(synthesis, synthesis.model, glb_extras(synthesis, attach)), MEDIA_TYPES["glb"]
     raise InvalidInput(f"`output` {fmt!r} is not one of: {', '.join(OUTPUT_FORMATS)}")
 
 

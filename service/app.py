@@ -17,7 +17,7 @@ from service import errors
 from service.guard import HostOriginMiddleware
 from service.lifecycle import SERVE_PID_ENV, die_with_parent
 from service.metrics import MetricsMiddleware
-from service.routers import batch, health, jobs, models, stream, synthesize
+from service.routers import batch, health, jobs, models, speech, stream, synthesize
 from service.runtime import Runtime
 from service.settings import Settings, get_settings
 from service.uploads import BodyLimitMiddleware
@@ -58,8 +58,8 @@ def create_app(settings: Settings | None = None, *, inprocess_workers: int = 0) 
                   lifespan=lifespan)
     app.state.runtime = runtime
     errors.install(app)
-    for r in (synthesize.router, batch.router, jobs.router, models.router, health.router,
-              stream.router):
+    for r in (synthesize.router, speech.router, batch.router, jobs.router, models.router,
+              health.router, stream.router):
         app.include_router(r)
     app.add_middleware(BodyLimitMiddleware, limits={
         "/v1/models": ("max_upload_bytes", settings.max_upload_bytes),

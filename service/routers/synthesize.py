@@ -25,6 +25,7 @@ from service.backpressure import check_backlog
 from service.errors import LimitExceeded
 from service.routers import audio_input
 from service.routers.jobs import job_response, stored_result
+from service.routers.speech import speak_text
 from service.runtime import Runtime, RuntimeDep
 from service.schemas import ErrorResponse, JobStatusResponse, SynthesisRequest
 from worker.jobs import JobKind
@@ -171,21 +172,7 @@ async def _synthesize(req: SynthesisRequest, rt: Runtime, caller, audio: bytes |
 
 async def _from_text(req: SynthesisRequest, rt: Runtime, model: Model) -> tuple[list, dict]:
     """Timed phones for ``req.text`` and what the curves reply carries about them."""
-    from animeme_formats import text_to_segments  # eSpeak NG is loaded by Runtime's warm-up
-
-    from animeme_formats.text import MAX_LETTERS_PER_S, min_duration_s
-
-    s = rt.settings
-    if len(req.text or "") > s.max_text_chars:
-        raise LimitExceeded("max_text_chars", f"`text` has {len(req.text or '')} characters; "
-                            f"the limit `max_text_chars` is {s.max_text_chars}")
-    least = min_duration_s(req.text or "")
-    if least > s.max_duration_s:  # before any TTS: refusing must cost nothing
-        raise LimitExceeded("max_duration_s", f"`text` takes at least {least:.0f} s to speak "
-                            f"(its letters at {MAX_LETTERS_PER_S:g} per second); the limit "
-                            f"`max_duration_s` is {s.max_duration_s:g} s")
-    res = await run_in_threadpool(text_to_segments, req.text, model, engine=req.engine,
-                                  voice=req.voice)
+    res = await speak_text(req.text or "", req.engine, req.voice, rt, model)
     attach: dict = {"text": res.summary(), "text_path": res.path}
     if res.wav_bytes:
         attach["audio"] = {"media_type": "audio/wav",
