@@ -121,11 +121,23 @@ def _glb_checks(body: bytes, syn, n_targets: int, names=None):
 
 
 def _floats(g, acc_index, shape):
+    """An accessor's floats as glTF defines them: its view (zeros without one), then its
+    sparse substitutions (the stand-in's targets)."""
     acc = g.accessors[acc_index]
-    view = g.bufferViews[acc.bufferView]
+    width = 3 if acc.type == "VEC3" else 1
     blob = g.binary_blob()
-    raw = blob[view.byteOffset + (acc.byteOffset or 0): view.byteOffset + view.byteLength]
-    return np.frombuffer(raw, dtype=np.float32, count=acc.count * (3 if acc.type == "VEC3" else 1)).reshape(shape)
+
+    def read(view_index, dtype, count):
+        view = g.bufferViews[view_index]
+        return np.frombuffer(blob[view.byteOffset: view.byteOffset + view.byteLength], dtype=dtype,
+                             count=count)
+
+    out = (np.zeros(acc.count * width, dtype=np.float32) if acc.bufferView is None else
+           read(acc.bufferView, np.float32, acc.count * width).copy()).reshape(acc.count, width)
+    if acc.sparse is not None:
+        idx = read(acc.sparse.indices.bufferView, np.uint16, acc.sparse.count)
+        out[idx] = read(acc.sparse.values.bufferView, np.float32, acc.sparse.count * width).reshape(-1, width)
+    return out.reshape(shape)
 
 
 def test_glbs_pass_the_khronos_validator(tmp_path, points_model, weights_model):
