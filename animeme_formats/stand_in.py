@@ -1,6 +1,6 @@
 """The weights models' GLB stand-in face: a smooth head with lips, a mouth and eyes with lids.
 
-Small on purpose (about 1,100 vertices; the targets stored sparse, only the vertices each
+Small on purpose (about 1,300 vertices; the targets stored sparse, only the vertices each
 moves): it shows what an ARKit-named curve does, it is not an avatar. Units metres, +y up,
 facing +z. Parts (one glTF primitive each, one material each, all in one mesh so that one
 ``weights`` animation drives them): the head (an ellipsoid), an upper and a lower lip that
@@ -39,17 +39,19 @@ class Part:
     targets: tuple[np.ndarray, ...]
 
 
-def ellipsoid(r: tuple[float, float, float], c: tuple[float, float, float], rings: int):
-    """Positions, unit normals and triangles of an ellipsoid with ``rings`` latitude bands."""
-    lat = np.linspace(0.0, np.pi, rings + 1)
-    lon = np.linspace(0.0, 2.0 * np.pi, 2 * rings + 1)
+def ellipsoid(r: tuple[float, float, float], c: tuple[float, float, float], rings: int,
+              top: bool = False):
+    """Positions, unit normals and triangles of an ellipsoid with ``rings`` latitude bands
+    (``top``: its upper half only, open at y = c_y)."""
+    lat = np.linspace(0.0, np.pi / 2 if top else np.pi, rings + 1)
+    lon = np.linspace(np.pi, 3.0 * np.pi, 2 * (rings if not top else 2 * rings) + 1)  # seam at the back
     th, ph = np.meshgrid(lat, lon, indexing="ij")
     u = np.stack([np.sin(th) * np.sin(ph), np.cos(th), np.sin(th) * np.cos(ph)], axis=-1)
     u = u.reshape(-1, 3)
     radii = np.asarray(r, dtype=np.float64)
     n = u / radii
     n /= np.linalg.norm(n, axis=1, keepdims=True)
-    grid = np.arange(len(u)).reshape(rings + 1, 2 * rings + 1)
+    grid = np.arange(len(u)).reshape(len(lat), len(lon))
     q0, q1, q2, q3 = grid[:-1, :-1], grid[1:, :-1], grid[1:, 1:], grid[:-1, 1:]
     tris = np.concatenate([np.stack([q0, q1, q2], -1).reshape(-1, 3),
                            np.stack([q0, q2, q3], -1).reshape(-1, 3)])
@@ -58,12 +60,11 @@ def ellipsoid(r: tuple[float, float, float], c: tuple[float, float, float], ring
 
 
 def _lip(upper: bool):
-    """A lip: half a flattened ellipsoid whose flat inner side lies on the mouth line."""
-    P, N, F = ellipsoid((MOUTH_W + 0.002, 0.0055, 0.007), (0.0, 0.0, 0.0), 8)
+    """A lip: half a flattened ellipsoid, open along the mouth line (the lower lip mirrored)."""
+    P, N, F = ellipsoid((MOUTH_W + 0.002, 0.0065, 0.0075), (0.0, 0.0, 0.0), 6, top=True)
     sign = 1.0 if upper else -1.0
-    N[:, 1] = np.abs(N[:, 1]) * sign
-    N /= np.linalg.norm(N, axis=1, keepdims=True)
-    P[:, 1] = sign * np.abs(P[:, 1]) + MOUTH_Y
+    N[:, 1] *= sign
+    P[:, 1] = sign * P[:, 1] + MOUTH_Y
     P[:, 2] += -0.006 - 0.006 * (P[:, 0] / MOUTH_W) ** 2          # follows the head's curve
     return P, N, F
 

@@ -365,7 +365,7 @@ def test_api_error_is_shown_in_words(seen: dict) -> None:
 def test_requests_through_the_job_queue_are_followed(seen: dict) -> None:
     q = seen["phases"]["queue"]
     assert q["state"] == "done" and q["error"] is None, q
-    assert q["jobsFollowed"] >= 2, q  # the curves and the GLB were 202s, polled to their result
+    assert q["jobsFollowed"] >= 1, q  # the GLB was a 202, polled to its result (the speech is GET /v1/speech)
     assert q["spread"]["a"] > MOVES, q
 
 

@@ -138,8 +138,8 @@ async function followJob(location, what, onProgress) {
  * POST /v1/synthesize. `request` is {text} or {phonemes}, plus model, method, fps, output.
  * Returns {kind: "json", json} or {kind: "binary", bytes: ArrayBuffer, contentType, headers}.
  */
-export async function synthesize(request, { what = 'Synthesis', onProgress } = {}) {
-  const init = {
+export async function synthesize(request, { what = 'Synthesis', onProgress, audio = null } = {}) {
+  const init = audio ? { method: 'POST', headers: { accept: '*/*' }, body: voiceForm(request, audio) } : {
     method: 'POST',
     headers: { 'content-type': 'application/json', accept: '*/*' },
     body: JSON.stringify(request),
@@ -155,6 +155,38 @@ export async function synthesize(request, { what = 'Synthesis', onProgress } = {
   const contentType = res.headers.get('content-type') || '';
   if (contentType.includes('json')) return { kind: 'json', json: await res.json(), headers: res.headers };
   return { kind: 'binary', bytes: await res.arrayBuffer(), contentType, headers: res.headers };
+}
+
+/** A voice line's multipart form: the file part `audio`, the request's fields as form fields. */
+function voiceForm(request, audio) {
+  const form = new FormData();
+  form.append('audio', audio.file, audio.name || 'line');
+  for (const [k, v] of Object.entries(request)) if (v !== undefined && v !== null && v !== '') form.append(k, String(v));
+  return form;
+}
+
+const OPUS = typeof Audio !== 'undefined' && new Audio().canPlayType('audio/ogg; codecs="opus"') !== '';
+
+/**
+ * GET /v1/speech: the speech of `text` (the audio the text path timed its phones with), as
+ * Ogg Opus where the browser plays it (a tenth of the WAV), else WAV. Returns {url (blob:),
+ * bytes, path (the engine)}.
+ */
+export async function fetchSpeech(text, { voice = 'en-us' } = {}) {
+  const q = new URLSearchParams({ text, voice, format: OPUS ? 'opus' : 'wav' });
+  const res = await call(`/v1/speech?${q}`, {}, 'Speech audio');
+  if (!res.ok) throw await errorFrom(res, 'Speech audio');
+  const blob = await res.blob();
+  return { url: URL.createObjectURL(blob), bytes: blob.size, path: res.headers.get('x-animeme-text-path') };
+}
+
+/** The `asset.extras` of a GLB (the service's: model, method, fps, phonemes, text_path...). */
+export function glbExtras(bytes) {
+  const view = new DataView(bytes);
+  if (bytes.byteLength < 20 || view.getUint32(0, true) !== 0x46546c67) throw new ApiError('The service answered a GLB request with bytes that are not a GLB');
+  const length = view.getUint32(12, true);
+  const json = JSON.parse(new TextDecoder().decode(new Uint8Array(bytes, 20, length)));
+  return (json.asset && json.asset.extras) || {};
 }
 
 const b64ToBytes = (b64) => Uint8Array.from(atob(b64), (c) => c.charCodeAt(0));

@@ -1,6 +1,7 @@
 // AvatarView drives a user's avatar by name from the service's curves: its morph targets, or a
 // VRM's expressions (VRM 0.x blendShapeMaster, VRM 1.0 VRMC_vrm), with ARKit or Oculus viseme names.
 
+import { Box3, Vector3 } from 'three';
 import { VRMUtils } from '@pixiv/three-vrm';
 import { FaceView } from './face.js';
 import { idleBlink, idleSway } from './idle.js';
@@ -54,6 +55,59 @@ export function autoMode(kinds) {
   return kinds.visemes || (kinds.vrmVowels && !kinds.arkitMouth) ? 'visemes' : 'arkit';
 }
 
+// A head bone as rigs name it: "Head", "mixamorig:Head", "J_Bip_C_Head", "head" (not "HeadTop_End").
+const HEAD_BONE = /(^|[^a-z])head$/i;
+
+/** World-space box of the vertices that `mesh`'s morph targets move (the face), or an empty box. */
+function movedBox(mesh) {
+  const box = new Box3();
+  const targets = mesh.geometry.morphAttributes.position || [];
+  const n = mesh.geometry.attributes.position.count;
+  const moved = new Uint8Array(n);
+  for (const t of targets) {
+    for (let i = 0; i < n; i++) {
+      if (!moved[i] && Math.abs(t.getX(i)) + Math.abs(t.getY(i)) + Math.abs(t.getZ(i)) > 1e-5) moved[i] = 1;
+    }
+  }
+  const saved = Array.from(mesh.morphTargetInfluences);
+  mesh.morphTargetInfluences.fill(0); // the rest pose, skinned as it is shown
+  const v = new Vector3();
+  for (let i = 0; i < n; i++) if (moved[i]) box.expandByPoint(mesh.getVertexPosition(i, v).applyMatrix4(mesh.matrixWorld));
+  saved.forEach((x, i) => { mesh.morphTargetInfluences[i] = x; });
+  return box;
+}
+
+/**
+ * The box to frame on an avatar: the head. What its morph targets move (the face; on a
+ * full-body avatar, the same whether the head is a mesh of its own or part of one body mesh),
+ * grown to the whole head with a margin (what moves is about half the head's height). Without morphs that
+ * move anything, a head bone's neighbourhood; failing that the morph meshes.
+ */
+export function headBox(root, meshes) {
+  const face = new Box3();
+  for (const m of meshes) face.union(movedBox(m));
+  const all = new Box3().setFromObject(root);
+  const morphs = new Box3();
+  for (const m of meshes) morphs.expandByObject(m);
+  if (!face.isEmpty()) {
+    const size = face.getSize(new Vector3());
+    // never more than the morph meshes (a head of its own whose targets move most of it)
+    const h = Math.min(Math.max(size.y / 0.45, size.x * 1.4), 1.1 * morphs.getSize(new Vector3()).y);
+    const c = face.getCenter(new Vector3());
+    c.y += 0.05 * h; // the face sits in the head's lower part
+    return new Box3().setFromCenterAndSize(c, new Vector3(h * 0.85, h, Math.max(size.z, h * 0.8)));
+  }
+  let head = null;
+  root.traverse((o) => { if (!head && o.isBone && HEAD_BONE.test(o.name)) head = o; });
+  if (head && !all.isEmpty()) {
+    const h = 0.14 * all.getSize(new Vector3()).y;
+    const c = head.getWorldPosition(new Vector3());
+    c.y += 0.4 * h;
+    return new Box3().setFromCenterAndSize(c, new Vector3(h, h, h));
+  }
+  return morphs;
+}
+
 export class AvatarView extends FaceView {
   prepareMaterials() {
     // A user's avatar keeps its own materials.
@@ -76,11 +130,10 @@ export class AvatarView extends FaceView {
   async load(bytes) {
     this.baseRotation = undefined; // the sway turns about the new avatar's own orientation
     const meshes = await super.load(bytes);
-    // A full-body avatar would show a tiny face: frame the meshes that carry morph targets
-    // (head, teeth, eyes), which is where the speech shows.
+    // A full-body avatar would show a tiny face (or a T-pose): frame the head.
     if (meshes.length) {
       this.root.updateMatrixWorld(true);
-      this.frame(meshes);
+      this.frameBox(headBox(this.root, meshes));
     }
     // Its own animations (if any) are not ours to play.
     if (this.mixer) this.mixer.stopAllAction();

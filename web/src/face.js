@@ -120,6 +120,11 @@ export class FaceView {
   frame(objects = [this.root]) {
     const box = new Box3();
     for (const o of objects) box.expandByObject(o);
+    this.frameBox(box);
+  }
+
+  /** Put the camera in front of `box` (world space), `box` filling the view. */
+  frameBox(box) {
     if (box.isEmpty()) return;
     const size = box.getSize(new Vector3());
     const centre = box.getCenter(new Vector3());
@@ -145,7 +150,16 @@ export class FaceView {
     const dict = mesh && mesh.morphTargetDictionary;
     const names = new Array(n).fill(0).map((_, i) => `w${i}`);
     if (dict) for (const [k, i] of Object.entries(dict)) if (i < n) names[i] = k;
+    // A points model's GLB says in words what each basis target moves (mesh.extras.targetLabels).
+    const meshDef = this.gltf && this.gltf.parser.json.meshes && this.gltf.parser.json.meshes[0];
+    const labels = meshDef && meshDef.extras && meshDef.extras.targetLabels;
+    if (Array.isArray(labels)) labels.forEach((l, i) => { if (i < n) names[i] = l; });
     return { times: track.times, values: track.values, n, names };
+  }
+
+  /** How many morph targets the face has (every primitive of its mesh shares them). */
+  targetCount() {
+    return this.meshes && this.meshes.length ? this.meshes[0].morphTargetInfluences.length : 0;
   }
 
   get duration() {

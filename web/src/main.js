@@ -1,128 +1,20 @@
 // The demo page: wires the form to the API, the views and the audio clock.
 // Built by `npm run build:web` into service/static/app.js (committed; the service needs no node).
 
-import { ApiError, audioOf, curvesOf, glbBytesOf, listModels, phonemesOf, setApiKey, synthesize } from './api.js';
+import { ApiError, curvesOf, fetchSpeech, glbBytesOf, glbExtras, phonemesOf, setApiKey, synthesize } from './api.js';
 import { AvatarView } from './avatar.js';
 import { setupDrop } from './drop.js';
 import { FaceView } from './face.js';
+import { fillMethods, isWeightsModel, loadModels, models } from './models.js';
+import { play, startClock, stop } from './playback.js';
 import { setupStreaming } from './stream.js';
+import { isAudioFile, setVoiceLine, setupVoice, voiceLine } from './voice.js';
 import { AVATAR_MODEL, FPS, clearError, demo, panels, resetDownloads, say, setDownload, showError, ui, words } from './page.js';
 
-let models = [];
 let last = null; // the last spoken request and its answers
 let avatarBytes = null;
 const avatarCache = new Map(); // request JSON -> {curves, segments}, oldest first
 const AVATAR_CACHE = 8;
-
-// ---- models -----------------------------------------------------------------------------------
-
-function methodsFor(modelName) {
-  const m = models.find((x) => x.name === modelName) ?? models.find((x) => x.isDefault);
-  // The API's methods (service/schemas.py `Method`) unless the model lists its own.
-  return (m && m.methods) || ['cstv', 'citv', 'flat', 'dominance'];
-}
-
-function fillMethods() {
-  const keep = ui.method.value;
-  const methods = methodsFor(ui.model.value);
-  ui.method.replaceChildren(...methods.map((m) => new Option(m, m)));
-  ui.method.value = methods.includes(keep) ? keep : methods.includes('cstv') ? 'cstv' : methods[0];
-}
-
-async function loadModels() {
-  try {
-    models = await listModels();
-    demo.models = models;
-  } catch (e) {
-    showError(`${words(e)}\nThe page will still try the service's default model.`);
-    say('Could not list the models.');
-    return;
-  }
-  const names = [...new Set(models.map((m) => m.name))];
-  const opts = names.map((n) => {
-    const vs = models.filter((m) => m.name === n);
-    const latest = vs[vs.length - 1];
-    const version = latest.version == null ? null : /^\d+$/.test(String(latest.version)) ? `v${latest.version}` : String(latest.version);
-    const bits = [latest.kind, version, vs.some((m) => m.isDefault) ? 'default' : null].filter(Boolean);
-    return new Option(bits.length ? `${n} (${bits.join(', ')})` : n, n);
-  });
-  if (!names.length) {
-    say('The service lists no models yet.');
-    return;
-  }
-  ui.model.replaceChildren(...opts);
-  const def = models.find((m) => m.isDefault);
-  ui.model.value = def ? def.name : names[0];
-  fillMethods();
-  say(`${names.length} model${names.length === 1 ? '' : 's'} available. Type a sentence and press Speak.`);
-}
-
-// ---- playback ---------------------------------------------------------------------------------
-
-const clock = {
-  t0: 0,
-  duration: 0,
-  audio: null,
-  playing: false,
-  idleFrom: null, // performance.now() when the face last stopped speaking
-  now() {
-    if (!this.playing) return demo.clock.t;
-    const a = this.audio;
-    let t;
-    if (a && !a.paused && !a.ended && a.currentTime > 0) t = a.currentTime;
-    else t = (performance.now() - this.t0) / 1000;
-    if (a && a.ended) t = Math.max(t, this.duration);
-    return t;
-  },
-};
-
-function activeViews() {
-  return Object.values(panels).filter((p) => p.view && !p.fig.hidden);
-}
-
-async function play() {
-  const views = activeViews();
-  clock.duration = Math.max(0, ...views.map((p) => p.view.duration));
-  clock.audio = null;
-  demo.clock.source = 'timer';
-  if (last && last.audioUrl) {
-    ui.audio.src = last.audioUrl;
-    ui.audio.currentTime = 0;
-    try {
-      await ui.audio.play();
-      clock.audio = ui.audio;
-      demo.clock.source = 'audio';
-    } catch (e) {
-      ui.audioNote.textContent = `The browser would not play the speech (${e.message}); the face moves on a timer instead.`;
-    }
-  }
-  clock.t0 = performance.now();
-  clock.playing = true;
-  demo.clock.playing = true;
-  demo.state = 'playing';
-}
-
-function tick() {
-  const t = clock.now();
-  if (clock.playing && t >= clock.duration + 0.05 && (!clock.audio || clock.audio.ended || clock.audio.paused)) {
-    clock.playing = false;
-    demo.clock.playing = false;
-    demo.state = 'done';
-  }
-  demo.clock.t = Math.min(t, clock.duration || t);
-  // After a line the avatar idles (blinks, a slight sway) instead of freezing on its last frame.
-  if (clock.playing) clock.idleFrom = null;
-  else if (clock.idleFrom == null) clock.idleFrom = performance.now();
-  const idle = clock.idleFrom == null ? 0 : (performance.now() - clock.idleFrom) / 1000;
-  for (const p of Object.values(panels)) {
-    if (!p.view || p.fig.hidden) continue;
-    if (p.view.setIdle) p.view.setIdle(idle);
-    p.view.setTime(demo.clock.t);
-    p.view.render();
-    if (p.plot.data) p.plot.setTime(demo.clock.t);
-  }
-  requestAnimationFrame(tick);
-}
 
 // ---- speaking ---------------------------------------------------------------------------------
 
@@ -130,14 +22,9 @@ function tick() {
 const WAIT_S = new URLSearchParams(window.location.search).get('wait_s');
 
 function baseRequest() {
-  const req = { text: ui.text.value.trim(), model: ui.model.value || 'default', fps: FPS };
+  const req = { model: ui.model.value || 'default', fps: FPS };
   if (WAIT_S !== null && WAIT_S !== '' && Number.isFinite(Number(WAIT_S))) req.wait_s = Number(WAIT_S);
   return req;
-}
-
-function isWeightsModel(name) {
-  const m = models.find((x) => x.name === name) ?? (name === 'default' ? models.find((x) => x.isDefault) : null);
-  return Boolean(m && m.kind === 'weights');
 }
 
 /**
@@ -165,59 +52,83 @@ async function loadFace(panel, bytes, label, segments) {
   const track = panel.view.weightsTrack();
   if (track) panel.plot.set(track, segments);
   panel.title.textContent = label;
-  const n = meshes[0].morphTargetInfluences.length;
+  const n = panel.view.targetCount();
   panel.sub.textContent = `${n} morph targets · ${track ? track.times.length : '?'} frames · ${panel.view.duration.toFixed(2)} s`;
+}
+
+/** The phones a GLB carries (asset.extras), as a `phonemes` request field. */
+const timedPhones = (extras) => (extras.phonemes || []).map((p) => ({ phoneme: p.phoneme, start: p.start, end: p.end }));
+
+/**
+ * A voice line: aligned once (its first GLB); the other faces and the avatar are asked for by
+ * the phones that GLB carries, and the line plays as its own audio.
+ */
+async function speakLine(line, req, methods, progress) {
+  const opts = { what: `Synthesis (${line.label})`, onProgress: progress, audio: line };
+  const first = glbBytesOf(await synthesize({ ...req, method: methods[0], output: 'glb', ...(line.transcript ? { transcript: line.transcript } : {}) }, opts));
+  const extras = glbExtras(first);
+  const source = { phonemes: timedPhones(extras) };
+  const rest = methods.slice(1).map((m) => synthesize({ ...req, ...source, method: m, output: 'glb' }, { what: `Synthesis (GLB, ${m})` }));
+  const [avatar, ...glbs] = await Promise.all([avatarBytes ? avatarCurves(source) : null, ...rest]);
+  const a = extras.audio_input || {};
+  const how = a.path === 'aligned' ? `aligned with the transcript${a.confidence != null ? ` (confidence ${Number(a.confidence).toFixed(2)})` : ''}` : 'its phones recognised (no transcript)';
+  return { source, avatar, extras, glbs: [first, ...glbs.map(glbBytesOf)], audioUrl: line.url, note: `Speech: your voice line “${line.label}”, ${how}.` };
+}
+
+/** A typed sentence: the faces' GLBs and the speech (GET /v1/speech) side by side. */
+async function speakText(text, req, methods, progress) {
+  const source = { text };
+  const glbPs = methods.map((m, i) => synthesize({ ...req, ...source, method: m, output: 'glb' }, { what: `Synthesis (GLB, ${m})`, onProgress: i ? undefined : progress }));
+  // No speech (a server without eSpeak NG) leaves the face on a timer, with the reason.
+  const speechP = fetchSpeech(text).catch((e) => ({ error: e }));
+  const [speech, avatar, ...glbs] = await Promise.all([speechP, avatarBytes ? avatarCurves(source) : null, ...glbPs]);
+  const g = glbs.map(glbBytesOf);
+  const extras = glbExtras(g[0]);
+  const note = speech.url
+    ? `Speech: timings and audio from ${speech.path || extras.text_path || 'the service'} (${Math.round(speech.bytes / 1024)} kB).`
+    : `The service returned no speech audio for this sentence (${speech.error ? speech.error.message : 'none'}); timings from ${extras.text_path || 'the service'}, the face moves in silence on a timer.`;
+  return { source, avatar, extras, glbs: g, audioUrl: speech.url || null, note };
 }
 
 async function speak() {
   clearError();
-  const req = baseRequest();
-  if (!req.text) {
-    showError('Type a sentence first.');
+  const line = voiceLine();
+  const text = ui.text.value.trim();
+  if (!line && !text) {
+    showError('Type a sentence first (or give a voice line).');
     return;
   }
+  const base = baseRequest();
   const compare = ui.compare.checked;
   const methods = compare ? ['cstv', 'flat'] : [ui.method.value || 'cstv'];
   ui.speak.disabled = true;
   ui.replay.disabled = true;
   demo.state = 'loading';
-  clock.playing = false;
-  ui.audio.pause();
+  stop();
   resetDownloads();
-  say(`Synthesising “${req.text}” with ${req.model} (${methods.join(' and ')})…`);
+  say(`Synthesising ${line ? `your voice line “${line.label}”` : `“${text}”`} with ${base.model} (${methods.join(' and ')})…`);
   try {
     const progress = (job) => say(`Job ${job.status}${job.stage ? ` (${job.stage})` : ''}${job.progress != null ? ` ${Math.round(job.progress * 100)}%` : ''}…`);
-    const fields = avatarFields(req.model);
-    const curvesP = synthesize({ ...req, ...fields, method: methods[0], output: 'curves' }, { what: 'Synthesis (curves)', onProgress: progress });
-    const glbPs = methods.map((m) => synthesize({ ...req, ...fields, method: m, output: 'glb' }, { what: `Synthesis (GLB, ${m})` }));
-    const avatarP = avatarBytes ? avatarCurves(req.text) : Promise.resolve(null);
-    // Wait for all of them together, so that a failure of one is never left unhandled.
-    const [curves, avatarAnswer, ...glbs] = await Promise.all([curvesP, avatarP, ...glbPs]);
-    const json = curves.kind === 'json' ? curves.json : {};
-    const audio = audioOf(json, curves.headers);
-    const segments = phonemesOf(json);
-    last = { req: { ...req, ...fields }, methods, json, audioUrl: audio ? audio.url : null, glbs: glbs.map(glbBytesOf) };
-    await loadFace(panels.a, last.glbs[0], `${req.model} · ${methods[0]}`, segments);
-    setDownload(ui.dlGlb, last.glbs[0], `animeme-${methods[0]}.glb`);
+    const req = { ...base, ...avatarFields(base.model) };
+    const got = line ? await speakLine(line, req, methods, progress) : await speakText(text, req, methods, progress);
+    const segments = timedPhones(got.extras);
+    last = { req, source: got.source, methods, audioUrl: got.audioUrl, glbs: got.glbs };
+    await loadFace(panels.a, got.glbs[0], `${base.model} · ${methods[0]}`, segments);
+    setDownload(ui.dlGlb, got.glbs[0], `animeme-${methods[0]}.glb`);
     if (compare) {
-      await loadFace(panels.b, last.glbs[1], `${req.model} · ${methods[1]}`, segments);
-      setDownload(ui.dlGlbB, last.glbs[1], `animeme-${methods[1]}.glb`);
+      await loadFace(panels.b, got.glbs[1], `${base.model} · ${methods[1]}`, segments);
+      setDownload(ui.dlGlbB, got.glbs[1], `animeme-${methods[1]}.glb`);
       ui.dlGlbB.hidden = false;
     } else {
       panels.b.fig.hidden = true;
       ui.dlGlbB.hidden = true;
     }
     ui.dlCsv.disabled = false;
-    if (avatarAnswer) await driveAvatar(avatarAnswer);
-    // The response's `text` block says which path timed the phones (worker/formats/text.py).
-    const textInfo = json.text && typeof json.text === 'object' ? json.text : {};
-    const path = textInfo.path ?? json.text_path ?? (json.tts && json.tts.engine) ?? null;
-    ui.audioNote.textContent = audio
-      ? `Speech: ${path ? `timings and audio from ${typeof path === 'string' ? path : JSON.stringify(path)}` : 'the service\'s synthesised WAV'}.`
-      : `The service returned no speech audio for this request${path ? ` (timings from ${path})` : ''}, so the face moves in silence on a timer.`;
-    say(`Speaking “${req.text}”: ${panels.a.view.duration.toFixed(2)} s${segments ? `, ${segments.length} phones` : ''}.`);
+    if (got.avatar) await driveAvatar(got.avatar);
+    ui.audioNote.textContent = got.note;
+    say(`Speaking ${line ? `“${line.label}”` : `“${text}”`}: ${panels.a.view.duration.toFixed(2)} s, ${segments.length} phones.`);
     ui.replay.disabled = false;
-    await play();
+    await play(last.audioUrl);
   } catch (e) {
     demo.state = 'error';
     showError(words(e));
@@ -229,7 +140,8 @@ async function speak() {
 
 // ---- the user's avatar ------------------------------------------------------------------------
 
-async function avatarCurves(text) {
+/** The avatar's curves for `source` ({text} or {phonemes}), from the model avatars speak with. */
+async function avatarCurves(source) {
   if (models.length && !models.some((m) => m.name === AVATAR_MODEL)) {
     throw new ApiError(`Your avatar needs the ${AVATAR_MODEL} model, and this service does not have it (it has: ${[...new Set(models.map((m) => m.name))].join(', ')}).`);
   }
@@ -238,7 +150,7 @@ async function avatarCurves(text) {
   // The visemes come after the model's own channels with channels: "both"; the model's
   // non-mouth channels (the blinks) are driven with them.
   const channels = mode === 'arkit' ? {} : { channels: 'both' };
-  const req = { ...baseRequest(), text, model: AVATAR_MODEL, method, output: 'curves', ...avatarFields(AVATAR_MODEL), ...channels };
+  const req = { ...baseRequest(), ...source, model: AVATAR_MODEL, method, output: 'curves', ...avatarFields(AVATAR_MODEL), ...channels };
   // The same request gives the same curves (blinks are seeded): another avatar dropped on the same
   // sentence, or a control set back, reuses them instead of asking again.
   const key = JSON.stringify(req);
@@ -277,9 +189,9 @@ async function redriveAvatar() {
   clearError();
   try {
     demo.state = 'loading';
-    clock.playing = false;
-    await driveAvatar(await avatarCurves(last.req.text));
-    await play();
+    stop();
+    await driveAvatar(await avatarCurves(last.source));
+    await play(last.audioUrl);
   } catch (e) {
     demo.state = 'error';
     showError(words(e));
@@ -290,7 +202,7 @@ async function loadAvatar(file) {
   clearError();
   const p = panels.avatar;
   if (!/\.(glb|vrm)$/i.test(file.name) && file.type !== 'model/gltf-binary') {
-    showError(`“${file.name}” is not a .glb or .vrm file: drop a binary glTF avatar whose morph targets (or VRM expressions) have ARKit or Oculus viseme names.`);
+    showError(`“${file.name}” is not a .glb or .vrm file, nor audio: drop a binary glTF avatar whose morph targets (or VRM expressions) have ARKit or Oculus viseme names, or a voice line (WAV, MP3, OGG, FLAC, M4A, WebM).`);
     return;
   }
   try {
@@ -316,15 +228,17 @@ async function loadAvatar(file) {
     avatarBytes = bytes;
     demo.state = 'avatar-loaded';
     const text = ui.text.value.trim();
-    if (!text) {
+    const line = voiceLine();
+    if (!text && !line) {
       say(`Loaded ${file.name}. Type a sentence and press Speak.`);
       return;
     }
     say(`Loaded ${file.name} (${targets.length} morph targets); synthesising its curves…`);
-    if (last && last.req.text === text) {
-      await driveAvatar(await avatarCurves(text));
-      say(`Your avatar speaks “${text}” with ${AVATAR_MODEL}: ${demo.avatar.matched.length} targets matched by name.`);
-      await play();
+    // what was last spoken, if it is still what the page would speak: the avatar joins it
+    if (last && (line ? last.audioUrl === line.url : last.source.text === text)) {
+      await driveAvatar(await avatarCurves(last.source));
+      say(`Your avatar speaks ${line ? `“${line.label}”` : `“${text}”`} with ${AVATAR_MODEL}: ${demo.avatar.matched.length} targets matched by name.`);
+      await play(last.audioUrl);
     } else {
       await speak();
     }
@@ -341,7 +255,7 @@ async function downloadCsv() {
   if (!last) return;
   clearError();
   try {
-    const ans = await synthesize({ ...last.req, method: last.methods[0], output: 'csv' }, { what: 'CSV export' });
+    const ans = await synthesize({ ...last.req, ...last.source, method: last.methods[0], output: 'csv' }, { what: 'CSV export' });
     const body = ans.kind === 'binary' ? ans.bytes : JSON.stringify(ans.json);
     const url = URL.createObjectURL(new Blob([body], { type: 'text/csv' }));
     const a = document.createElement('a');
@@ -362,7 +276,7 @@ ui.form.addEventListener('submit', (e) => {
   e.preventDefault();
   speak();
 });
-ui.replay.addEventListener('click', () => play());
+ui.replay.addEventListener('click', () => play(last && last.audioUrl));
 ui.model.addEventListener('change', fillMethods);
 // The key lives for this tab only (sessionStorage), never in the page's address.
 ui.apiKey.value = sessionStorage.getItem('animeme-api-key') || '';
@@ -391,9 +305,14 @@ for (const el of [ui.intensity, ui.blinks, ui.drive]) el.addEventListener('chang
 window.addEventListener('resize', () => {
   for (const p of Object.values(panels)) if (p.view) p.view.resize();
 });
-setupDrop(ui.avatarFile, loadAvatar);
+// A dropped audio file is a voice line; anything else is taken for an avatar.
+setupDrop(ui.avatarFile, (file) => (isAudioFile(file) ? setVoiceLine(file) : loadAvatar(file)));
+setupVoice({ file: ui.voiceFile, record: ui.record, clear: ui.voiceClear, name: ui.voiceName, transcript: ui.transcript, text: ui.text }, {
+  changed: (line) => { demo.voiceLine = line ? line.label : null; },
+  showError,
+});
 panels.a.plot.draw();
 panels.a.view = new FaceView(panels.a.gl);
-requestAnimationFrame(tick);
+startClock();
 setupStreaming({ form: ui.form, status: say, showError });
 loadModels().then(() => { demo.state = 'ready'; });

@@ -30,6 +30,11 @@ export const ui = {
   intensity: $('#intensity'),
   intensityValue: $('#intensity-value'),
   drive: $('#avatar-drive'),
+  voiceFile: $('#voice-file'),
+  record: $('#record'),
+  voiceClear: $('#voice-clear'),
+  voiceName: $('#voice-name'),
+  transcript: $('#transcript'),
 };
 
 function makePanel(id) {
@@ -54,6 +59,7 @@ export const demo = {
   panels,
   clock: { t: 0, playing: false, source: 'none' },
   avatar: { name: null, targets: [], expressions: [], extensions: [], matched: [], unmatched: [] },
+  voiceLine: null, // the voice line's name while one is set
   avatarDrives: 0, // how many times curves were bound to an avatar (the tests wait on it)
   api: stats,
   influences(key) {
