@@ -28,14 +28,21 @@ LINES = {"4 s": "Don't be afraid, the bear is friendly. It only wants the honey.
 MODELS = ("grid-s1", "grid-s1-arkit")
 
 
-def _wire(client, method: str, url: str, **kw) -> int:
+def _wire(client, method: str, url: str, **kw) -> tuple[int, int]:
+    """(bytes on the wire with gzip asked for, bytes of the body once decoded)."""
+    import gzip
+
     with client.stream(method, url, headers={"accept-encoding": "gzip"}, **kw) as r:
         assert r.status_code == 200, r.read()[:300]
-        return sum(len(c) for c in r.iter_raw())
+        raw = b"".join(r.iter_raw())
+        gz = r.headers.get("content-encoding") == "gzip"
+        return len(raw), len(gzip.decompress(raw)) if gz else len(raw)
 
 
 def child(after: bool) -> dict:
     """Wire bytes and seconds of one Speak per (model, line), as this checkout's page asks."""
+    here = Path(__file__).resolve().parent          # bench/service.py is not the service
+    sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != here]
     from fastapi.testclient import TestClient
 
     from service.app import create_app
@@ -80,11 +87,15 @@ def main() -> None:
     for key in next(iter(runs.values()))[0]:
         row = f"{key:22s}"
         for rs in runs.values():
-            b = rs[0][key]["bytes"]
+            b = {k: v[0] for k, v in rs[0][key]["bytes"].items()}
             what = " + ".join(f"{k} {v / 1024:.0f}" for k, v in b.items())
             best = min(r[key]["s"] for r in rs)
             row += f"{f'{sum(b.values()) / 1024:.0f} ({what})':>30s}{best:7.2f}"
         print(row)
+    print("the same, the bodies' own sizes (no gzip):")
+    for key in next(iter(runs.values()))[0]:
+        print(f"{key:22s}" + "".join(
+            f"{sum(v[1] for v in rs[0][key]['bytes'].values()) / 1024:>30.0f}{'':7s}" for rs in runs.values()))
 
 
 if __name__ == "__main__":

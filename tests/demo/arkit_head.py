@@ -45,9 +45,14 @@ def _sphere(r: tuple[float, float, float], c: tuple[float, float, float], n: int
 
 
 def _lip(upper: bool):
-    """A lip: a flattened half-ellipsoid bar 50 mm wide whose inner edge lies at y = 0."""
-    P, N, F = _sphere((0.025, 0.006, 0.008), (0.0, 0.0, 0.0), 12)
-    P[:, 1] = np.abs(P[:, 1]) * (1 if upper else -1)         # the inner side flat at y = 0
+    """A lip: a flattened half-ellipsoid bar 50 mm wide, open along its inner edge at y = 0
+    (one surface: folding a whole ellipsoid made two coincident ones, striped on screen)."""
+    from animeme_formats.stand_in import ellipsoid
+
+    P, N, F = ellipsoid((0.025, 0.006, 0.008), (0.0, 0.0, 0.0), 6, top=True)
+    if not upper:
+        P[:, 1] *= -1
+        N[:, 1] *= -1
     P[:, 2] += 0.0 - 0.004 * (P[:, 0] / 0.025) ** 2           # follows the face's curve
     return P, N, F
 
