@@ -12,7 +12,7 @@ import time
 
 import numpy as np
 
-TEXT = "Place blue at B nine now, and bring the map of the old bay back."
+TEXT = "Place blue at B nine now, and bring the map of the old bay back to me soon."
 
 
 def main() -> None:
@@ -37,24 +37,25 @@ def main() -> None:
         return real(*args, **kw)
 
     dr.track = spy
-    Y = dr._speech(syn) if hasattr(dr, "_speech") else None
-    out = dr.drive(syn, channels="visemes")
+    dr.drive(syn, channels="visemes")
     dr.track = real
     args, kw = calls[-1]
     T = args[1].shape[0]
-    solve, whole = [], []
+    solve, cpu, whole = [], [], []
     for _ in range(a.repeat):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         W = real(*args, **kw)
         solve.append(time.perf_counter() - t0)
+        cpu.append(time.process_time() - c0)
         t0 = time.perf_counter()
         dr.drive(syn, channels="visemes")
         whole.append(time.perf_counter() - t0)
     print(f"load {os.getloadavg()[0]:.2f}; {syn.duration:.2f} s line, {T} frames, "
           f"{vt.track.iterations} ADMM iterations")
-    print(f"track: median {1000 * np.median(solve):.1f} ms, best {1000 * min(solve):.1f} ms; "
+    print(f"track: median {1000 * np.median(solve):.1f} ms, best {1000 * min(solve):.1f} ms "
+          f"(CPU time median {1000 * np.median(cpu):.1f} ms); "
           f"drive(channels='visemes'): median {1000 * np.median(whole):.1f} ms")
-    print("same result as the drive's:", bool(np.allclose(W, real(*args, **kw))), out.values.shape, Y)
+    print(f"rows on the simplex: {bool(np.allclose(W.sum(axis=1), 1.0))}")
 
 
 if __name__ == "__main__":

@@ -5,7 +5,8 @@ Against the real `animeme serve` of tests/demo/test_demo_page.py, tests/demo/voi
 drives headless Chromium: Speak on a typed sentence (the faces' GLBs and GET /v1/speech, no
 curves reply), then a real voice line (espeak-ng's WAV of a sentence) dropped on the page
 with its transcript, side by side, then a full-body T-pose avatar (tests/demo/body_fixture.py)
-dropped while the line is set, then the points model. Screenshots: tests/artifacts/demo/.
+dropped while the line is set, then the points model, then a line recorded from Chromium's
+fake microphone (playing the same WAV). Screenshots: tests/artifacts/demo/.
 """
 
 from __future__ import annotations
@@ -97,3 +98,16 @@ def test_the_points_plot_names_its_curves_in_words(seen: dict) -> None:
     legend = p["legend"]
     assert len(legend) >= 4 and not [n for n in legend if n.startswith(("basis", "w"))], legend
     assert "jaw open/close" in legend, legend
+
+
+def test_a_recorded_line_is_spoken_with_its_audio(seen: dict) -> None:
+    """The Record button (MediaRecorder on Chromium's fake microphone, which plays the WAV):
+    the recording becomes the voice line, its phones are recognised (no transcript) and the
+    face speaks it to the recording's own audio."""
+    r = seen["phases"]["record"]
+    assert r["line"].startswith("recording."), r
+    assert r["state"] == "done" and r["error"] is None, r
+    assert r["spread"]["a"] > MOVES and r["audioSrc"] == "blob:" and r["clockSource"] == "audio", r
+    assert "recognised" in r["note"], r["note"]
+    forms = [q for q in _posts(r["requests"]) if q["type"] == "multipart/form-data"]
+    assert len(forms) == 1, r["requests"]

@@ -129,8 +129,35 @@ try {
     return p.shown.map((r) => p.names[r.i]);
   });
   await page.locator('#view-a').screenshot({ path: path.join(artifacts, 'points-legend.png') });
+  await context.close();
+
+  // 5. Recording: Chromium's fake microphone plays the WAV; 2.5 s are recorded (MediaRecorder),
+  // spoken without a transcript (phone recognition), and played back as the page's audio.
+  const mic = await chromium.launchPersistentContext(fs.mkdtempSync(path.join(os.tmpdir(), 'animeme-mic-')), {
+    executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
+    headless: true,
+    viewport: { width: 1400, height: 900 },
+    args: ['--headless', '--no-sandbox', '--disable-gpu', '--no-first-run', '--autoplay-policy=no-user-gesture-required',
+      '--use-fake-ui-for-media-stream', '--use-fake-device-for-media-stream', `--use-file-for-fake-audio-capture=${fx.wav}`],
+  });
+  const rec = await mic.newPage();
+  watch(rec);
+  await rec.goto(url);
+  await rec.waitForFunction(() => window.animemeDemo && window.animemeDemo.state === 'ready', null, { timeout: 30000 });
+  await rec.selectOption('#model', 'grid-s1-arkit');
+  await rec.click('#record');
+  await rec.waitForFunction(() => document.querySelector('#record').textContent.includes('Stop'), null, { timeout: 10000 });
+  await rec.waitForTimeout(2500);
+  await rec.click('#record');
+  await rec.waitForFunction(() => window.animemeDemo.voiceLine, null, { timeout: 10000 });
+  const recorded = await rec.evaluate(() => window.animemeDemo.voiceLine);
+  await settle();
+  await rec.click('#speak');
+  out.phases.record = await sample(rec, ['a']);
+  out.phases.record.line = recorded;
+  out.phases.record.requests = await settle();
+  await mic.close();
 } catch (e) {
   out.crash = String(e.stack || e);
 }
 console.log(JSON.stringify(out));
-await context.close();
