@@ -86,11 +86,22 @@ def year_words(n: int) -> list[str]:
     return number_words(hi) + (["oh"] if lo < 10 else []) + number_words(lo)
 
 
+MAX_CARDINAL_DIGITS = 15   # up to hundreds of trillions read as a number; longer, digit by digit
+
+
+def _int_words(digits: str) -> list[str]:
+    """A run of digits as it is read: a cardinal, or its digits when it is longer than
+    ``MAX_CARDINAL_DIGITS`` (a serial number; Python also refuses ``int()`` of 4,300 digits)."""
+    if len(digits) > MAX_CARDINAL_DIGITS:
+        return [_ONES[int(d)] for d in digits]
+    return number_words(int(digits))
+
+
 def _decimal_words(text: str) -> list[str]:
     if re.fullmatch(r"1[1-9]\d\d|20\d\d", text):
         return year_words(int(text))  # a bare 4-digit number in 1100-2099 is most often a year
     whole, _, frac = text.replace(",", "").partition(".")
-    words = number_words(int(whole))
+    words = _int_words(whole)
     if frac:
         words += ["point"] + [_ONES[int(d)] for d in frac]
     return words
@@ -99,8 +110,8 @@ def _decimal_words(text: str) -> list[str]:
 def _money_words(text: str) -> list[str]:
     one, many, sub_one, sub_many = _CURRENCY[text[0]]
     whole, _, frac = text[1:].replace(",", "").partition(".")
-    units, sub = int(whole), int((frac + "00")[:2]) if frac else 0
-    words = number_words(units) + [one if units == 1 else many]
+    units, sub = int(whole[-MAX_CARDINAL_DIGITS - 1:]), int((frac + "00")[:2]) if frac else 0
+    words = _int_words(whole) + [one if units == 1 else many]
     if sub:
         words += number_words(sub) + [sub_one if sub == 1 else sub_many]
     return words
@@ -133,7 +144,8 @@ def normalize_text(text: str) -> list[str]:
         elif kind == "time":
             out += _time_words(tok)
         elif kind == "ordinal":
-            out += ordinal_words(int(tok[:-2]))
+            digits = tok[:-2]
+            out += ordinal_words(int(digits)) if len(digits) <= MAX_CARDINAL_DIGITS else _int_words(digits)
         elif kind == "number":
             out += _decimal_words(tok)
         elif kind == "numabbr":

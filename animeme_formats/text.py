@@ -21,7 +21,8 @@ from animeme.errors import InvalidInput
 from animeme_formats import espeak
 from animeme_formats._segments import make_segments
 from animeme_formats.lexicon import pronounce
-from animeme_formats.normalize import PAUSE_LONG, PAUSE_SHORT, normalize_text, spoken_text
+from animeme_formats.normalize import (MAX_CARDINAL_DIGITS, PAUSE_LONG, PAUSE_SHORT,
+                                       normalize_text, spoken_text)
 
 MAX_TEXT_CHARS = 5000
 ENGINES = ("auto", "espeak-ng", "cmudict")
@@ -45,6 +46,7 @@ DEFAULT_DURATIONS: dict[str, float] = {
 MAX_LETTERS_PER_S = 25.0
 MAX_WORD_LETTERS = 24
 _WORD = re.compile(r"[A-Za-z]+")
+_LONG_DIGITS = re.compile(r"\d{%d,}" % (MAX_CARDINAL_DIGITS + 1))
 EDGE_SIL_S = (0.15, 0.25)  # silence added before and after the utterance (both paths)
 MAX_PAUSE_S = {"SP": 0.30, "SIL": 0.60}  # model SIL statistics include long utterance edges
 
@@ -87,10 +89,14 @@ class TextResult:
 def min_duration_s(text: str) -> float:
     """A lower bound of the seconds ``text`` takes to speak, in about a millisecond for 5,000
     characters (no TTS, no dictionary): its ASCII letters, at most ``MAX_WORD_LETTERS`` per
-    word, at ``MAX_LETTERS_PER_S``. Digits and symbols count nothing (they only add words),
-    so the bound holds for them too; it lets a service refuse an over-long text before
-    eSpeak NG spends seconds on it."""
-    return sum(min(len(w), MAX_WORD_LETTERS) for w in _WORD.findall(text)) / MAX_LETTERS_PER_S
+    word, at ``MAX_LETTERS_PER_S``. Symbols and digits count nothing (they only add words),
+    so the bound holds for them too, except a run of more than ``MAX_CARDINAL_DIGITS``
+    digits: it is read digit by digit, each a word of at least 3 letters ("one", "six"), and
+    counts so (5,000 zeros would otherwise pass as 0 s and keep eSpeak NG busy for minutes).
+    It lets a service refuse an over-long text before eSpeak NG spends seconds on it."""
+    letters = sum(min(len(w), MAX_WORD_LETTERS) for w in _WORD.findall(text))
+    digits = sum(len(r) for r in _LONG_DIGITS.findall(text))
+    return (letters + 3 * digits) / MAX_LETTERS_PER_S
 
 
 def warm() -> str:

@@ -59,3 +59,11 @@ def test_glb_reply_carries_the_phones_and_the_text_path(client: TestClient) -> N
     extras = _glb_json(glb.content)["asset"]["extras"]
     assert extras["phonemes"] == curves["phonemes"]
     assert extras["text_path"] == "espeak-ng" and "audio" not in extras
+
+
+def test_five_thousand_digits_are_refused_before_any_tts(client: TestClient) -> None:
+    """The API fuzz test's find: 4,999 zeros were a 500 (int() of 4,300+ digits); now they
+    are read digit by digit, and refused by the duration bound first."""
+    for r in (client.get("/v1/speech", params={"text": "0" * 4999}),
+              client.post("/v1/synthesize", json={"text": "0" * 4999})):
+        assert r.status_code == 422 and "max_duration_s" in r.text, r.text

@@ -1,7 +1,8 @@
 """A stand-in for `animeme serve` for working on the demo page without models.
 
 Serves service/static at / and answers /v1/models and /v1/synthesize in the documented shapes
-(issues 4 and 5) with made-up curves, a GLB from glb_fixtures and a tone as the "speech".
+(issues 4 and 5) with made-up curves, a GLB from glb_fixtures and a tone as the "speech"
+(in the curves reply, and as GET /v1/speech).
 Run: `python tests/demo/stub_server.py [PORT]`. The demo test uses the real service instead.
 """
 
@@ -84,6 +85,11 @@ class Handler(SimpleHTTPRequestHandler):
             status = {"id": job_id, "status": "succeeded", "progress": 1.0, "stage": "done",
                       "result_url": f"/v1/jobs/{job_id}/result"}
             return self._send(200, json.dumps(status).encode(), "application/json")
+        if self.path.startswith("/v1/speech?"):     # the tone, as long as the made-up curves
+            from urllib.parse import parse_qs, urlsplit
+
+            text = parse_qs(urlsplit(self.path).query).get("text", [""])[0]
+            return self._send(200, base64.b64decode(_wav(0.3 + 0.07 * len(text))), "audio/wav")
         return super().do_GET()
 
     def _answer(self, req: dict, code: int, body: bytes, ctype: str) -> None:

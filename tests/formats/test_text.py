@@ -250,6 +250,27 @@ def test_min_duration_refuses_5000_characters_cheaply():
     print(f"min_duration_s of 5,000 characters: {1e3 * (time.perf_counter() - t0):.2f} ms")
 
 
+def test_a_long_digit_run_is_read_digit_by_digit_and_bounded():
+    """A number longer than MAX_CARDINAL_DIGITS is read digit by digit (Python's int() refuses
+    4,300 digits: the API fuzz test's 4,999 zeros were a 500), and the bound counts its words,
+    so 5,000 digits are refused before any TTS."""
+    from animeme_formats.normalize import MAX_CARDINAL_DIGITS, normalize_text
+    from animeme_formats.text import min_duration_s
+
+    digits = "31415926535897932384"
+    assert len(digits) > MAX_CARDINAL_DIGITS
+    assert normalize_text(f"call {digits} now") == ["call", "three", "one", "four", "one", "five",
+                                                    "nine", "two", "six", "five", "three", "five",
+                                                    "eight", "nine", "seven", "nine", "three",
+                                                    "two", "three", "eight", "four", "now"]
+    assert normalize_text("$" + "9" * 5000)[-1] == "dollars" and len(normalize_text("7" * 5000 + "th")) == 5000
+    assert normalize_text("1042") == ["one", "thousand", "forty", "two"]     # cardinals as before
+    assert min_duration_s("0" * 4999) > 120                                   # refused at once
+    if espeak.available():
+        spoken = text_to_segments(f"call {digits} now").segments[-1].end
+        assert min_duration_s(f"call {digits} now") <= spoken
+
+
 def test_priority_lock_hands_over_smallest_first():
     import threading
     import time
