@@ -12,7 +12,7 @@ Point models (landmarks in mm)
     into the landmark list), else from a Delaunay triangulation of the frontal (x, y) projection.
 Weight models
     A small stand-in head (``animeme_formats.stand_in``: lips, a mouth, eyes with lids; one
-    primitive per part, targets stored sparse), one morph target per
+    primitive per part, targets stored sparse, made once per channel list), one morph target per
     channel named by the channel - ARKit's spelling (``jawOpen``) when the channel is an ARKit
     blendshape - whose displacement moves the stand-in roughly as that blendshape moves a face.
     The animation is the synthesis' channel values, so its ``weights`` channel drives any
@@ -27,6 +27,7 @@ frame, and ``asset.extras`` records the model, method, fps and units.
 
 from __future__ import annotations
 
+import functools
 from typing import Any
 
 import numpy as np
@@ -75,20 +76,53 @@ class _Blob:
         self.accessors.append(acc)
         return len(self.accessors) - 1
 
-    def add_sparse_vec3(self, d: np.ndarray) -> int:
-        """A morph target's (V, 3) displacement: only the vertices it moves (a sparse accessor
-        over zeros; none at all for a target that leaves the part where it is)."""
-        d = d.astype(np.float32)
-        moved = np.flatnonzero(np.abs(d).max(axis=1) >= SPARSE_BELOW_M)
-        d[np.setdiff1d(np.arange(len(d)), moved)] = 0.0
-        acc = gl.Accessor(componentType=gl.FLOAT, count=len(d), type="VEC3", byteOffset=None,
-                          min=[float(v) for v in d.min(axis=0)], max=[float(v) for v in d.max(axis=0)])
-        if len(moved):
-            acc.sparse = gl.Sparse(count=len(moved), indices=gl.AccessorSparseIndices(
-                bufferView=self.view(moved.astype(np.uint16)), componentType=gl.UNSIGNED_SHORT),
-                values=gl.AccessorSparseValues(bufferView=self.view(np.ascontiguousarray(d[moved]))))
-        self.accessors.append(acc)
-        return len(self.accessors) - 1
+    def add_sparse_targets(self, sparse: tuple, count: int) -> list[int]:
+        """One part's morph-target accessors, from ``_sparse_parts``: a sparse accessor over
+        zeros per target that moves the part (their indices in one view, their values in
+        another), one shared all-zero accessor for the targets that leave it where it is."""
+        moving = [e for e in sparse if e is not None]
+        views = [self.view(np.concatenate([e[k] for e in moving])) for k in (0, 1)] if moving else []
+        zero, out, offsets = None, [], [0, 0]
+        for e in sparse:
+            if e is None:
+                if zero is None:
+                    self.accessors.append(gl.Accessor(componentType=gl.FLOAT, count=count, type="VEC3",
+                                                      byteOffset=None, min=[0.0] * 3, max=[0.0] * 3))
+                    zero = len(self.accessors) - 1
+                out.append(zero)
+                continue
+            idx, vals, lo, hi = e
+            self.accessors.append(gl.Accessor(
+                componentType=gl.FLOAT, count=count, type="VEC3", byteOffset=None, min=lo, max=hi,
+                sparse=gl.Sparse(count=len(idx), indices=gl.AccessorSparseIndices(
+                    bufferView=views[0], byteOffset=offsets[0], componentType=gl.UNSIGNED_SHORT),
+                    values=gl.AccessorSparseValues(bufferView=views[1], byteOffset=offsets[1]))))
+            offsets[0] += idx.nbytes
+            offsets[1] += vals.nbytes
+            out.append(len(self.accessors) - 1)
+        return out
+
+
+@functools.lru_cache(maxsize=8)
+def _sparse_parts(names: tuple[str, ...]) -> tuple[tuple, ...]:
+    """Per stand-in part, per target: None (it does not move the part) or the vertices it
+    moves by ``SPARSE_BELOW_M`` or more, their float32 displacements and the min/max of the
+    whole (zero-filled) target. Made once per channel list: a GLB per request only copies it."""
+    out = []
+    for part in stand_in_face(names):
+        row = []
+        for d in part.targets:
+            d = d.astype(np.float32)
+            moved = np.flatnonzero(np.abs(d).max(axis=1) >= SPARSE_BELOW_M)
+            if not len(moved):
+                row.append(None)
+                continue
+            kept = np.zeros_like(d)
+            kept[moved] = d[moved]
+            row.append((moved.astype(np.uint16), np.ascontiguousarray(d[moved]),
+                        [float(v) for v in kept.min(axis=0)], [float(v) for v in kept.max(axis=0)]))
+        out.append(tuple(row))
+    return tuple(out)
 
 
 def to_glb(synthesis: Any, model: Any, extras: dict | None = None) -> bytes:
@@ -119,14 +153,14 @@ def to_glb(synthesis: Any, model: Any, extras: dict | None = None) -> bytes:
     })
 
 
-def _primitive(blob: _Blob, part: Part) -> gl.Primitive:
+def _primitive(blob: _Blob, part: Part, sparse: tuple | None) -> gl.Primitive:
     """One part: dense targets for a points model's face (every basis vector moves most
     points), sparse ones for the stand-in's parts (normals given: it is shaded smooth)."""
     attrs = gl.Attributes(POSITION=blob.add(part.P.astype(np.float32), "VEC3",
                                             target=_ARRAY_BUFFER, minmax=True))
     if part.N is not None:
         attrs.NORMAL = blob.add(part.N.astype(np.float32), "VEC3", target=_ARRAY_BUFFER)
-        tgt = [{"POSITION": blob.add_sparse_vec3(d)} for d in part.targets]
+        tgt = [{"POSITION": i} for i in blob.add_sparse_targets(sparse, len(part.P))]
     else:
         tgt = [{"POSITION": blob.add(d.astype(np.float32), "VEC3", target=_ARRAY_BUFFER,
                                      minmax=True)} for d in part.targets]
@@ -139,7 +173,8 @@ def _primitive(blob: _Blob, part: Part) -> gl.Primitive:
 def _assemble(parts: list[Part], names: list[str], labels: list[str] | None,
               times: np.ndarray, W: np.ndarray, extras: dict) -> bytes:
     blob = _Blob()
-    prims = [_primitive(blob, p) for p in parts]
+    sparse = _sparse_parts(tuple(names)) if parts[0].N is not None else [None] * len(parts)
+    prims = [_primitive(blob, p, sp) for p, sp in zip(parts, sparse)]
     t_in = blob.add(times, "SCALAR", minmax=True)
     w_out = blob.add(W.astype(np.float32).reshape(-1), "SCALAR")
     mesh = gl.Mesh(name="face", primitives=prims, weights=[0.0] * len(names),
