@@ -42,6 +42,7 @@ def test_jobs_and_results_survive_an_api_restart(tmp_path, builtin_dir) -> None:
 def _claim_as_dead_worker(s, job_id: str) -> None:
     store = SqliteJobStore(s.data_dir / "jobs.db")
     assert store.claim(job_id, "deadhost:1:1") is not None  # a worker took it, then died
+    assert store.get(job_id).status == "running"             # as the next API will find it
 
 
 def test_lost_worker_job_is_retried(tmp_path, builtin_dir) -> None:
@@ -54,7 +55,8 @@ def test_lost_worker_job_is_retried(tmp_path, builtin_dir) -> None:
     assert ctx.huey.dequeue() is not None
     _claim_as_dead_worker(s, job_id)
     with TestClient(create_app(s, inprocess_workers=1)) as c:
-        assert c.get(f"/v1/jobs/{job_id}").json()["status"] == "running"
+        # its record says running (checked above: on a loaded machine the reaper may already
+        # have retried it by the time the app answers, job_stale_s being 0.6 s)
         done = wait_job(c, job_id)
         assert done["status"] == "succeeded", done
         assert done["attempts"] == 2

@@ -38,6 +38,11 @@ def test_a_job_taken_by_a_worker_that_is_stopped_and_killed_is_not_stranded(
         with stack.client() as c:
             r = c.post("/v1/synthesize", json={"phonemes": phonemes(), "wait_s": 0})
             assert wait_status(c, r.json()["id"], ("succeeded",))  # the worker is up
+            # stop it inside its blocking pop (a loaded machine may still find it recording
+            # the first job's result, and a stopped worker outside the pop takes nothing)
+            db = str(redis_db.connection_pool.connection_kwargs.get("db", 0))
+            wait_until(lambda: any("b" in cl.get("flags", "") and cl.get("db") == db
+                                   for cl in redis_db.client_list()), "the worker blocked in its pop")
             os.kill(w.pid, signal.SIGSTOP)
             job_id = c.post("/v1/synthesize", json={"phonemes": phonemes(),
                                                     "wait_s": 0}).json()["id"]
