@@ -25,7 +25,8 @@ ChannelSet = Literal["model", "visemes", "both"]  # animeme.drive.CHANNEL_SETS, 
 
 
 class PhonemeItem(BaseModel):
-    """One timed phone: ARPAbet (stress digits optional), SIL or SP; seconds."""
+    """One timed phone: ARPAbet (stress digits optional; the unstressed AH0, IH0, ER0 are the
+    reduced vowels AX, IX, AXR, which may also be named so), SIL or SP; seconds."""
 
     model_config = ConfigDict(strict=True, extra="forbid")
 
