@@ -19,6 +19,7 @@ import sys
 from typing import Any
 
 WS_MAX_FACTOR = 4   # the WebSocket protocol's message cap, in max_stream_message_bytes
+KEEP_ALIVE_S = 75     # as nginx's keepalive_timeout; idle connections are cheap, reconnect races are not
 
 logger = logging.getLogger("animeme.service")
 
@@ -267,6 +268,10 @@ def cmd_serve(args: argparse.Namespace) -> int:
                     workers=args.api_workers or settings.api_workers,
                     access_log=args.access_log, log_level="info",
                     loop="auto", http="auto", timeout_graceful_shutdown=10,
+                    # an idle keep-alive connection is closed after KEEP_ALIVE_S, not uvicorn's 5 s:
+                    # a client reusing one the moment the server closes it gets a ReadError (5 of
+                    # 77,000 requests in a 20-minute soak whose bursts left connections idle 5-13 s)
+                    timeout_keep_alive=KEEP_ALIVE_S,
                     # a WS /v1/stream message over 4x its limit is refused by the protocol (close
                     # 1009) before it is read whole; up to that, the route's error names the limit
                     ws_max_size=WS_MAX_FACTOR * settings.max_stream_message_bytes)
