@@ -29,7 +29,7 @@ from animeme.phones import PHONE_CLASS, PHONES, REDUCED, SIL, SP
 from animeme.tables import _GRID_PHI, Flat, Level
 
 # jaw openness (0 closed .. 3 open), lip rounding and spreading (0 .. 1), from the phonetics
-# textbooks' vowel chart and consonant places; classes add the place of articulation
+# textbooks' vowel chart and consonant places; ``_CLASSES`` adds whether the lips close
 OPENNESS = {"IY": 0.0, "IH": 1.0, "EY": 1.5, "EH": 2.0, "AE": 3.0, "AA": 3.0, "AH": 2.0, "AO": 2.5,
             "OW": 1.5, "UH": 1.0, "UW": 0.0, "ER": 1.0, "AY": 2.5, "AW": 3.0, "OY": 2.0,
             "P": 0.0, "B": 0.0, "M": 0.0, "F": 0.3, "V": 0.3, "TH": 0.6, "DH": 0.6, "T": 0.5,
@@ -55,7 +55,8 @@ SPEECH = tuple(p for p in PHONES if p not in (SIL, SP))
 
 def features(phone: str) -> np.ndarray:
     """(F,) the phone's feature row: 1, openness, rounding, spreading, reduced (a reduced vowel:
-    what a corpus's schwa shows of stress reaches the reduced vowels it lacks), its class one-hot."""
+    what a corpus's schwa shows of stress reaches the reduced vowels it lacks), and a one-hot of
+    the classes in ``_CLASSES`` (the lips' closure)."""
     return np.array([1.0, OPENNESS.get(phone, 0.0), ROUNDING.get(phone, 0.0), SPREADING.get(phone, 0.0),
                      float(phone in REDUCED)] + [float(PHONE_CLASS.get(phone) == c) for c in _CLASSES])
 
