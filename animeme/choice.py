@@ -27,6 +27,7 @@ import numpy as np
 from animeme.animemes import CONTEXTS, PAPER_LEVELS
 from animeme.codes import Contexts, encode
 from animeme.compiled import KEY_SLOTS, CompiledInventory, compiled
+from animeme.levels import LEVEL_OBJECTS
 from animeme.model import Model
 from animeme.params import MISSING_CONTEXTS
 from animeme.phones import REDUCED, SIL
@@ -116,9 +117,12 @@ def request_contexts(model: Model, names, subs: dict, method: str, inventory: st
     return c, c.contexts(names, skip)
 
 
-def choose(model: Model, phones, subs: dict, method: str, inventory: str) -> Choice:
+def choose(model: Model, phones, subs: dict, method: str, inventory: str,
+           open_end: bool = False) -> Choice:
     """Every phone's statistics by the context rule (``phones``: (unit, start, end), every unit in
-    the inventory; ``subs``: the stand-ins, {position: (asked, used)})."""
+    the inventory; ``subs``: the stand-ins, {position: (asked, used)}). ``open_end``: the phones
+    after the last are not known yet (a stream's provisional frames): a context that reaches
+    past the end reads them as unknown (``unknown_right``), not as the utterance's end."""
     names = [p[0] for p in phones]
     c, ctx = request_contexts(model, names, subs, method, inventory)
     if method in ("flat", "dominance"):
@@ -128,6 +132,8 @@ def choose(model: Model, phones, subs: dict, method: str, inventory: str) -> Cho
     min_count = model.params.min_count
     which, rows = c.choose(ctx, levels, min_count)
     coef, var = c.stats(ctx, levels, which, rows, model)
+    if open_end and method == "cstv":
+        which, coef, var = unknown_right(model, c, ctx, subs, levels, which, rows, coef, var)
     gain = float(model.params.duration_gain)
     if method == "cstv" and gain and c.duration is not None:          # how far each phone reaches
         d = np.array([p[2] - p[1] for p in phones])
@@ -140,6 +146,48 @@ def choose(model: Model, phones, subs: dict, method: str, inventory: str) -> Cho
             out.keys = keyposes(c, ctx, levels, which, min_count)
         out.v_scale = missing_scale(model, subs, len(names))
     return out
+
+
+def reads_right(level: str) -> bool:
+    """Whether ``level``'s statistics depend on the phones after the one they name."""
+    return level == "additive" or bool({"next", "cnext"} & set(LEVEL_OBJECTS[level].slots))
+
+
+def unknown_right(model: Model, c: CompiledInventory, ctx, subs: dict, levels, which, rows, coef, var):
+    """The statistics of phones whose right context reaches past the last phone known (a
+    stream's newest; ``choose``'s ``open_end``), read as not known rather than as silence: the
+    phone right before the end takes the first of the model's levels that reads no right
+    context, the additive level in its right-blind form (each term on the phones after it at
+    its expectation over the corpus's units, ``AdditiveLevel.right_blind``); a phone at the
+    additive level whose farther right phones (next2, next3) lie past the end takes those terms'
+    expectations. Returns ``which`` (the blind level's index into ``levels``), coef and var."""
+    L = ctx.ph.size
+    skip = near(subs) if model.params.missing_context == "skip" else []
+    keep = np.setdiff1d(np.arange(L), np.asarray(skip, dtype=np.int64))
+    ahead = keep.size - np.searchsorted(keep, np.arange(L), side="right")   # kept phones after each
+    coef, var, which = np.array(coef), np.array(var), which.copy()
+    add = c.levels.get("additive")
+    if "additive" in levels and add is not None and add.slopes is not None:
+        w = float(model.params.additive_blend)
+        at = np.flatnonzero((which == levels.index("additive")) & (ahead >= 1))
+        for j in range(1, add.slopes.shape[0], 2):                 # next2, next3: sides 1, 3
+            far = at[ahead[at] < (j + 1) // 2 + 1]                  # next_{d} past the end
+            if far.size:
+                dev = add.expected[j] - add.slopes[j][ctx.outer[far, j]]
+                coef[far] += w * dev.reshape((far.size,) + coef.shape[1:])
+    last = np.flatnonzero(ahead == 0)
+    blind = [lv for lv in levels if lv == "additive" or not reads_right(lv)]
+    sub = Contexts(ctx.ph[last], ctx.prev[last], ctx.next[last], ctx.outer[last], ctx.cls)
+    bw, brows = c.choose(sub, blind, int(model.params.min_count))
+    for i, name in enumerate(blind):
+        sel = np.flatnonzero(bw == i)
+        if sel.size == 0:
+            continue
+        lv = LEVEL_OBJECTS[name]
+        get = lv.right_blind if name == "additive" else lv.targets
+        coef[last[sel]], var[last[sel]] = get(c.levels[name], sub, sel, brows[sel], model, c)
+        which[last[sel]] = levels.index(name)
+    return which, coef, var
 
 
 def reduce_vowels(model: Model, names, subs: dict, coef: np.ndarray) -> np.ndarray:

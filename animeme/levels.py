@@ -145,7 +145,11 @@ class AdditiveLevel(ContextLevel):
             r = table.find(q)
             hit = np.flatnonzero(r >= 0)
             out[hit] += flat6(src)[r[hit]]
-        slopes = None
+        slopes = expected = None
+        count = np.zeros(U)                     # how often each unit occurs: the expectations' weights
+        rows = _flat_rows(inv.flat, sym)[:U]
+        count[rows >= 0] = inv.flat.count[rows[rows >= 0]]
+        share = count / max(count.sum(), 1.0)
         if a.slopes is not None:                # per side, every unit's flat pose times its slopes
             k = len(a.slopes.keys) // N
             pose = np.zeros((U, N))
@@ -155,7 +159,10 @@ class AdditiveLevel(ContextLevel):
             IL += np.repeat(slopes[0], U, axis=0)       # the left neighbour's pose: row p U + h
             R += np.tile(slopes[1], (U, 1))             # the right neighbour's: row h U + n
             slopes = slopes[2:]                         # the phones beyond them
-        return _AdditiveCompiled(inter, IL, R, slopes, a)
+            # each side's term for a phone not known: its expectation over the corpus's units
+            expected = np.einsum("u,juc->jc", share, slopes)
+        R_expected = np.einsum("n,hnc->hc", share, R.reshape(U, U, -1))   # per phone, over its next
+        return _AdditiveCompiled(inter, IL, R, slopes, a, expected, R_expected)
 
     def find(self, compiled, ctx: Contexts, min_count: int) -> np.ndarray:
         rows = compiled.intercept.find(ctx.ph)
@@ -181,6 +188,26 @@ class AdditiveLevel(ContextLevel):
             coef = w * coef + (1.0 - w) * fb[pv * U + ph].reshape(coef.shape)
         return coef, var
 
+    def right_blind(self, compiled, ctx: Contexts, sel, rows, model, inv_c):
+        """``targets`` with the right neighbour and the phones beyond it not known yet (a
+        stream's newest phone, ``animeme.choice.choose``'s ``open_end``): each term that reads
+        them at its expectation over the corpus's units."""
+        a = compiled.tables
+        ph, pv = ctx.ph[sel], ctx.prev[sel]
+        U = compiled.n_units
+        coef = compiled.IL[pv * U + ph] + compiled.R_expected[ph]
+        if compiled.slopes is not None:
+            for j, P in enumerate(compiled.slopes):
+                coef += P[ctx.outer[sel, j]] if j % 2 == 0 else compiled.expected[j]
+        N = a.intercept.coef.shape[2]
+        coef = coef.reshape(len(sel), N_COEF, N)
+        var = np.asarray(a.intercept.var[rows], dtype=np.float64) * float(model.params.additive_var)
+        w = float(model.params.additive_blend)
+        if w != 1.0:
+            fb = compiled.fallback(inv_c, int(model.params.min_count))
+            coef = w * coef + (1.0 - w) * fb[pv * U + ph].reshape(coef.shape)
+        return coef, var
+
 
 @dataclass(frozen=True)
 class _AdditiveCompiled:
@@ -190,6 +217,10 @@ class _AdditiveCompiled:
     slopes: np.ndarray | None       # (k - 2, U, 6N): the slopes of the phones beyond the
     #                                 neighbours (prev2, next2, ...) times every unit's flat pose
     tables: Additive
+    # for phones not known yet: each farther side's term (k - 2, 6N) and per phone R (U, 6N),
+    # expected over the corpus's units (weighted by how often each occurs)
+    expected: np.ndarray | None = None
+    R_expected: np.ndarray | None = None
     _fallback: dict = field(default_factory=dict, compare=False)
 
     @property

@@ -302,7 +302,7 @@ class Stream:
         j0 = self._owner_start(q_lo)
         local = self.phones[q_lo - self.base:]
         subs = {g - q_lo: v for g, v in self.subs.items() if g >= q_lo}
-        choice = choose(self.model, local, subs, self.method, "phones")
+        choice = choose(self.model, local, subs, self.method, "phones", open_end=not ended)
         for i, lv in enumerate(choice.levels):
             self.levels[q_lo + i] = lv
         t = np.arange(j0, H) / self.rate

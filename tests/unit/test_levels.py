@@ -157,3 +157,105 @@ def test_a_default_build_fits_no_class_levels_and_with_params_keeps_its_tables(s
     for change in ({"shrink": 3.0}, {"av_lead_s": 0.02}, {"additive_ridge": 1.0}):
         with pytest.raises(InvalidInput, match=next(iter(change))):
             synthetic_model.with_params(synthetic_model.params.replace(**change))
+
+
+@pytest.mark.parametrize("which", ["synthetic", "with classes"])
+def test_right_blind_additive_is_the_reference_prediction_expected_over_the_phones_after(models, which) -> None:
+    """A stream's newest phone does not know what follows it (``choice.unknown_right``): its
+    additive target is the reference prediction averaged over the right neighbour and the two
+    phones beyond it, each drawn independently with the corpus's unit frequencies (the flat
+    table's counts); the target is linear in each of them, so three one-phone averages give it."""
+    model = models[which]
+    inv = model.inventories["phones"]
+    if inv.additive is None or inv.additive.slopes is None:
+        pytest.skip("no additive level with pose slopes")
+    m = model.with_params(model.params.replace(additive_blend=1.0, additive_var=1.0))
+    c = compiled(inv, "SIL")
+    rng = np.random.default_rng(8)
+    units = list(inv.units)
+    flat = dict(zip(inv.flat.keys, inv.flat.count.tolist()))
+    share = np.array([flat.get(u, 0) for u in units], dtype=np.float64)
+    share /= share.sum()
+    pairs = [(units[rng.integers(len(units))], ph) for ph in rng.choice(inv.additive.intercept.keys, 40)]
+    left = [(units[rng.integers(len(units))], units[rng.integers(len(units))]) for _ in pairs]
+    base = "SIL"
+    want = []
+    for (prev, ph), (p2, p3) in zip(pairs, left):
+        ref = lambda nxt, n2, n3: inv.additive.predict([(prev, ph, nxt)], inv.flat, [(p2, n2, p3, n3)]).coef[0]  # noqa: E731
+        at_base = ref(base, base, base)
+        e = at_base.copy()
+        for side in range(3):                   # next, next2, next3 in turn
+            args = lambda u: [u if k == side else base for k in range(3)]  # noqa: E731
+            e += sum(w * (ref(*args(u)) - at_base) for w, u in zip(share, units))
+        want.append(e)
+    ctx = _contexts_of(c, [(prev, ph, base) for prev, ph in pairs])
+    ids = c.sym.ids
+    ctx.outer[:] = [[ids[p2], c.edge, ids[p3], c.edge] for p2, p3 in left]
+    level = LEVEL_OBJECTS["additive"]
+    rows = level.find(c.levels["additive"], ctx, 1)
+    coef, _ = level.right_blind(c.levels["additive"], ctx, np.arange(len(pairs)), rows, m, c)
+    want = np.array(want)
+    np.testing.assert_allclose(coef, want, rtol=1e-9, atol=1e-9 * np.abs(want).max())
+
+
+def test_a_streams_newest_phone_reads_its_right_context_as_unknown(models) -> None:
+    """``choose(open_end=True)``: the last phone takes the first level that reads no right
+    context (the paper rule's biphone, else the phone: the reference rule over those levels),
+    not its triphone with silence after it; the phones before it are as closed."""
+    model = models["synthetic"]
+    inv = model.inventories["phones"]
+    m = model.with_params(model.params.replace(contexts="paper"))
+    tri = [_split(k) for k in inv.triphone.keys if not k.endswith("+SIL") and "SIL" not in k]
+    rng = np.random.default_rng(2)
+    checked = 0
+    for prev, ph, nxt in (tri[i] for i in rng.permutation(len(tri))[:30]):
+        phones = [("SIL", 0.0, 0.2), (prev, 0.2, 0.3), (ph, 0.3, 0.4)]
+        closed = choose(m, phones, {}, "cstv", "phones")
+        opened = choose(m, phones, {}, "cstv", "phones", open_end=True)
+        ref = fallback(inv.levels, context_keys(prev, ph, "SIL"), m.params.min_count, ("biphone", "phone"))
+        table = inv.levels[ref[0]]
+        np.testing.assert_array_equal(opened.coef[2], table.coef[ref[1]])
+        assert opened.levels[2] == ref[0]
+        np.testing.assert_array_equal(opened.coef[:2], closed.coef[:2])
+        checked += closed.levels[2] == "triphone"        # closed: the triphone with SIL after
+    assert checked > 0
+
+
+def test_the_phones_beyond_a_streams_end_enter_the_additive_target_at_their_expectation(models) -> None:
+    """The phone two before a stream's end knows its neighbour but not next2 and next3: its
+    additive target is the closed choice's averaged over each (the corpus's unit frequencies);
+    the phone three before knows next2 and averages next3 only."""
+    model = models["with classes"]
+    inv = model.inventories["phones"]
+    if inv.additive is None or inv.additive.slopes is None:
+        pytest.skip("no additive level with pose slopes")
+    m = model.with_params(model.params.replace(contexts="additive", additive_blend=0.5))
+    units = [u for u in inv.units if u != "SIL"]
+    flat = dict(zip(inv.flat.keys, inv.flat.count.tolist()))
+    all_units = list(inv.units)
+    share = np.array([flat.get(u, 0) for u in all_units], dtype=np.float64)
+    share /= share.sum()
+    rng = np.random.default_rng(11)
+    done = 0
+    for _ in range(12):
+        names = ["SIL"] + [units[i] for i in rng.integers(len(units), size=4)]
+        ph = [(u, 0.1 * i, 0.1 * (i + 1)) for i, u in enumerate(names)]
+        opened = choose(m, ph, {}, "cstv", "phones", open_end=True)
+
+        def closed(extra):
+            return choose(m, ph + [(u, 0.5 + 0.1 * k, 0.6 + 0.1 * k) for k, u in enumerate(extra)],
+                          {}, "cstv", "phones")
+
+        base = closed(["SIL", "SIL"])
+        for pos, sides in ((3, (0, 1)), (2, (0,))):       # the extra phones are pos 3's next2, next3; pos 2's next3
+            if base.levels[pos] != "additive":
+                continue
+            want = base.coef[pos].copy()
+            for side in sides:
+                for w, u in zip(share, all_units):
+                    extra = ["SIL", "SIL"]
+                    extra[side] = u
+                    want += w * (closed(extra).coef[pos] - base.coef[pos])
+            np.testing.assert_allclose(opened.coef[pos], want, rtol=1e-9, atol=1e-9 * np.abs(want).max())
+            done += 1
+    assert done >= 4

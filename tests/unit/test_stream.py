@@ -63,7 +63,7 @@ def test_error_within_the_documented_bound(model, lookahead, bound):
 
 
 def test_frames_leave_under_the_lookahead(model):
-    st = Stream(model, lookahead_s=0.15)       # this model's levels read one phone each way
+    st = Stream(model, lookahead_s=0.15, final_ahead=0.5)   # this model's levels read one phone each way
     assert st.push(PHONES[:3]) is not None     # input to 0.45 s, SIL/B final: frames to 0.14 s
     fr = st.push(PHONES[3:5])                  # input to 0.7 s; IY (0.55 s) lacks its neighbour
     # sent: frames whose data are final over half the look-ahead after them (less the two grid
