@@ -45,11 +45,26 @@ router = APIRouter(tags=["stream"])
 log = logging.getLogger(__name__)
 
 START_FIELDS = {"type", "model", "fps", "lookahead_ms", "method", "channels", "intensity",
-                "blinks", "seed", "api_key"}
+                "blinks", "seed", "api_key", "context_phones", "final_ahead"}
+CONTEXT_PHONES_MAX = 8
 INPUT_TYPES = ("phonemes", "words", "text", "end")
 STEP_THREADS = 1          # per process: the GIL runs one stream's work at a time anyway
 INLINE_BYTES = 4096       # smaller messages (~50 phones, a few ms of work) run on the loop
 CLOSE_TIMEOUT_S = 2.0     # a close frame the client does not read: give up, abort
+
+
+def _sending_rule(msg: dict, s) -> tuple[int | None, float]:
+    """``start``'s ``context_phones`` and ``final_ahead`` (when a frame is sent; the server's
+    ``stream_context_phones`` and ``stream_final_ahead`` where absent) as ``Stream`` takes them."""
+    ctx = msg.get("context_phones", s.stream_context_phones)
+    if ctx != "all" and (isinstance(ctx, bool) or not isinstance(ctx, int)
+                         or not 0 <= ctx <= CONTEXT_PHONES_MAX):
+        raise InvalidInput(f"`context_phones` must be \"all\" or an integer from 0 to "
+                           f"{CONTEXT_PHONES_MAX}, got {ctx!r}")
+    ahead = msg.get("final_ahead", s.stream_final_ahead)
+    if isinstance(ahead, bool) or not isinstance(ahead, (int, float)) or not 0 <= ahead <= 1:
+        raise InvalidInput(f"`final_ahead` must be a number from 0 to 1, got {ahead!r}")
+    return (None if ctx == "all" else ctx), float(ahead)
 
 
 class Session:
@@ -81,11 +96,9 @@ class Session:
         self.opts = pipeline.check(self.model, pipeline.Options(
             method=msg.get("method", "cstv"), fps=fps, blinks=False, seed=msg.get("seed", 0),
             intensity=msg.get("intensity", 1.0), channels=msg.get("channels", "model")))
+        ctx, ahead = _sending_rule(msg, s)
         self.stream = Stream(self.model, fps=fps, method=self.opts.method,
-                             lookahead_s=look / 1000.0,
-                             context_phones=None if s.stream_context_phones == "all"
-                             else s.stream_context_phones,
-                             final_ahead=s.stream_final_ahead)
+                             lookahead_s=look / 1000.0, context_phones=ctx, final_ahead=ahead)
         self.settings, self.sent_channels, self.n_frames, self.n_phones = s, False, 0, 0
 
     def step(self, msg: dict) -> tuple[bytes | None, int]:

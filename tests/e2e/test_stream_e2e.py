@@ -98,6 +98,38 @@ def test_chunked_phonemes_equal_offline_within_bound(server):
     assert msgs[-1] == {"type": "done", "n_frames": len(want)}
 
 
+def frames_held_back(stack: Stack, inputs: list[dict], **start) -> tuple[int, int]:
+    """Send start and the inputs, read until the server has been quiet for 1.5 s, then end:
+    how many frames were still held back before ``end``, and how many there were in all."""
+    with connect(ws_url(stack)) as ws:
+        ws.send(json.dumps({"type": "start", "model": "grid-s1-arkit", "fps": 60,
+                            "lookahead_ms": 150} | start))
+        got = []
+        for msg in inputs:
+            ws.send(json.dumps(msg))
+        while True:
+            try:
+                got.append(json.loads(ws.recv(timeout=1.5)))
+            except TimeoutError:
+                break
+        before = sum(len(m["frames"]) for m in got if m["type"] == "frames")
+        ws.send(json.dumps({"type": "end"}))
+        done = [json.loads(raw) for raw in ws][-1]
+    assert done["type"] == "done"
+    return done["n_frames"] - before, done["n_frames"]
+
+
+def test_a_stream_may_choose_to_wait_for_less_context(server):
+    """``context_phones`` / ``final_ahead`` in ``start`` (docs/service.md, "When a frame is
+    sent"): waiting for one phone after a frame's own and none of the look-ahead's data holds
+    back fewer frames before ``end`` than the default rule, and the stream still ends whole."""
+    inputs = chunks(PHONES, 2)
+    held_default, n = frames_held_back(server, inputs)
+    held_low, n_low = frames_held_back(server, inputs, context_phones=1, final_ahead=0)
+    assert n_low == n == len(offline(server, PHONES)["frames"])
+    assert 0 < held_low < held_default
+
+
 def test_visemes_channels_stream(server):
     msgs, _ = run_stream(server, chunks(PHONES, 3), channels="both", intensity=0.5)
     ref = offline(server, PHONES, channels="both", intensity=0.5)
@@ -134,7 +166,10 @@ def test_bad_message_gets_error_and_1008(server, bad, field):
 
 def test_bad_start_and_limits(server):
     for start, field in (({"model": "nope"}, "nope"), ({"method": "dominance"}, "method"),
-                         ({"lookahead_ms": -5}, "lookahead_ms"), ({"blinks": True}, "blinks")):
+                         ({"lookahead_ms": -5}, "lookahead_ms"), ({"blinks": True}, "blinks"),
+                         ({"context_phones": "some"}, "context_phones"),
+                         ({"context_phones": 9}, "context_phones"),
+                         ({"final_ahead": 2}, "final_ahead")):
         with connect(ws_url(server)) as ws:
             ws.send(json.dumps({"type": "start"} | start))
             err = json.loads(ws.recv(timeout=10))
