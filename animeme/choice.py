@@ -122,7 +122,8 @@ def choose(model: Model, phones, subs: dict, method: str, inventory: str,
     """Every phone's statistics by the context rule (``phones``: (unit, start, end), every unit in
     the inventory; ``subs``: the stand-ins, {position: (asked, used)}). ``open_end``: the phones
     after the last are not known yet (a stream's provisional frames): a context that reaches
-    past the end reads them as unknown (``unknown_right``), not as the utterance's end."""
+    past the end reads them as unknown (``unknown_right``), not as the utterance's end; unless
+    the newest phone is a silence: what follows a pause may be the end, as offline reads it."""
     names = [p[0] for p in phones]
     c, ctx = request_contexts(model, names, subs, method, inventory)
     if method in ("flat", "dominance"):
@@ -132,7 +133,7 @@ def choose(model: Model, phones, subs: dict, method: str, inventory: str,
     min_count = model.params.min_count
     which, rows = c.choose(ctx, levels, min_count)
     coef, var = c.stats(ctx, levels, which, rows, model)
-    if open_end and method == "cstv":
+    if open_end and method == "cstv" and names and names[-1] != silence_unit(inventory):
         which, coef, var = unknown_right(model, c, ctx, subs, levels, which, rows, coef, var)
     gain = float(model.params.duration_gain)
     if method == "cstv" and gain and c.duration is not None:          # how far each phone reaches

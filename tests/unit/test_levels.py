@@ -205,6 +205,7 @@ def test_a_streams_newest_phone_reads_its_right_context_as_unknown(models) -> No
     model = models["synthetic"]
     inv = model.inventories["phones"]
     m = model.with_params(model.params.replace(contexts="paper"))
+    add = models["with classes"].with_params(models["with classes"].params.replace(contexts="additive"))
     tri = [_split(k) for k in inv.triphone.keys if not k.endswith("+SIL") and "SIL" not in k]
     rng = np.random.default_rng(2)
     checked = 0
@@ -218,6 +219,11 @@ def test_a_streams_newest_phone_reads_its_right_context_as_unknown(models) -> No
         assert opened.levels[2] == ref[0]
         np.testing.assert_array_equal(opened.coef[:2], closed.coef[:2])
         checked += closed.levels[2] == "triphone"        # closed: the triphone with SIL after
+        paused = phones + [("SIL", 0.4, 0.6)]             # a pause may be the end: read as closed
+        np.testing.assert_array_equal(choose(add, paused, {}, "cstv", "phones", open_end=True).coef,
+                                      choose(add, paused, {}, "cstv", "phones").coef)
+        assert not np.array_equal(choose(add, phones, {}, "cstv", "phones", open_end=True).coef,
+                                  choose(add, phones, {}, "cstv", "phones").coef)
     assert checked > 0
 
 
