@@ -99,7 +99,8 @@ def test_chunked_phonemes_equal_offline_within_bound(server):
 
 
 def frames_held_back(stack: Stack, inputs: list[dict], **start) -> tuple[int, int]:
-    """Send start and the inputs, read until the server has been quiet for 1.5 s, then end:
+    """Send start and the inputs, read until the server has been quiet for 0.8 s (the
+    fixture's idle timeout is 1.5 s), then end:
     how many frames were still held back before ``end``, and how many there were in all."""
     with connect(ws_url(stack)) as ws:
         ws.send(json.dumps({"type": "start", "model": "grid-s1-arkit", "fps": 60,
@@ -109,7 +110,7 @@ def frames_held_back(stack: Stack, inputs: list[dict], **start) -> tuple[int, in
             ws.send(json.dumps(msg))
         while True:
             try:
-                got.append(json.loads(ws.recv(timeout=1.5)))
+                got.append(json.loads(ws.recv(timeout=0.8)))
             except TimeoutError:
                 break
         before = sum(len(m["frames"]) for m in got if m["type"] == "frames")
