@@ -13,6 +13,10 @@ const MODEL = 'grid-s1-arkit';
 const FPS = 60;
 const LOOKAHEAD_MS = 150;
 const WORD_GAP_MS = 260; // how fast the "TTS" hands over words
+// A voice agent's rule: a frame leaves once one phone follows its own, by the look-ahead, not
+// once every phone its context reads has arrived (docs/service.md, "Low latency, against the
+// captured face": it scores almost as the offline result against capture)
+const SENDING_RULE = { context_phones: 1, final_ahead: 0 };
 
 /** A neutral GLB of the model (a short silence), whose morph targets the frames drive. */
 async function neutralFace() {
@@ -105,7 +109,7 @@ function run(panel, text, status) {
     };
     ws.onopen = async () => {
       const key = getApiKey();
-      ws.send(JSON.stringify({ type: 'start', model: MODEL, fps: FPS, lookahead_ms: LOOKAHEAD_MS, method: 'cstv', channels: 'model', blinks: null, ...(key ? { api_key: key } : {}) }));
+      ws.send(JSON.stringify({ type: 'start', model: MODEL, fps: FPS, lookahead_ms: LOOKAHEAD_MS, ...SENDING_RULE, method: 'cstv', channels: 'model', blinks: null, ...(key ? { api_key: key } : {}) }));
       for (const w of words) {
         ws.send(JSON.stringify({ type: 'text', text: w }));
         st.sent += 1;
