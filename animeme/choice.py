@@ -24,6 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from animeme.additive import OUTER_DEPTH
 from animeme.animemes import CONTEXTS, PAPER_LEVELS
 from animeme.codes import Contexts, encode
 from animeme.compiled import KEY_SLOTS, CompiledInventory, compiled
@@ -163,20 +164,25 @@ def unknown_right(model: Model, c: CompiledInventory, ctx, subs: dict, levels, w
     additive level whose farther right phones (next2, next3) lie past the end takes those terms'
     expectations. Returns ``which`` (the blind level's index into ``levels``), coef and var."""
     L = ctx.ph.size
-    skip = near(subs) if model.params.missing_context == "skip" else []
-    keep = np.setdiff1d(np.arange(L), np.asarray(skip, dtype=np.int64))
-    ahead = keep.size - np.searchsorted(keep, np.arange(L), side="right")   # kept phones after each
+    skip = set(near(subs)) if model.params.missing_context == "skip" else set()
+    ahead, n = {}, 0                       # kept phones after each of the last positions
+    for i in range(L - 1, -1, -1):
+        ahead[i] = n
+        n += i not in skip
+        if n > OUTER_DEPTH + 1:
+            break
     coef, var, which = np.array(coef), np.array(var), which.copy()
     add = c.levels.get("additive")
     if "additive" in levels and add is not None and add.slopes is not None:
-        w = float(model.params.additive_blend)
-        at = np.flatnonzero((which == levels.index("additive")) & (ahead >= 1))
-        for j in range(1, add.slopes.shape[0], 2):                 # next2, next3: sides 1, 3
-            far = at[ahead[at] < (j + 1) // 2 + 1]                  # next_{d} past the end
-            if far.size:
-                dev = add.expected[j] - add.slopes[j][ctx.outer[far, j]]
-                coef[far] += w * dev.reshape((far.size,) + coef.shape[1:])
-    last = np.flatnonzero(ahead == 0)
+        w, at = float(model.params.additive_blend), levels.index("additive")
+        for i, k in ahead.items():
+            if k == 0 or which[i] != at:
+                continue
+            for j in range(1, add.slopes.shape[0], 2):             # next2, next3: sides 1, 3
+                if k < (j + 1) // 2 + 1:                           # next_{d} past the end
+                    dev = add.expected[j] - add.slopes[j][ctx.outer[i, j]]
+                    coef[i] += w * dev.reshape(coef.shape[1:])
+    last = np.array(sorted(i for i, k in ahead.items() if k == 0), dtype=np.intp)
     blind = [lv for lv in levels if lv == "additive" or not reads_right(lv)]
     sub = Contexts(ctx.ph[last], ctx.prev[last], ctx.next[last], ctx.outer[last], ctx.cls)
     bw, brows = c.choose(sub, blind, int(model.params.min_count))
