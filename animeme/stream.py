@@ -150,7 +150,7 @@ class Stream:
 
     def __init__(self, model: Model, fps: float = 60.0, method: str = "cstv",
                  lookahead_s: float = 0.15, lam: float | None = None,
-                 context_phones: int | None = None, final_ahead: float = 0.5) -> None:
+                 context_phones: int | None = None, final_ahead: float = 1.0) -> None:
         if method not in STREAM_METHODS:
             raise InvalidInput(f"`method` must be one of {', '.join(STREAM_METHODS)} for a stream; "
                                f"got {method!r}")
@@ -254,21 +254,26 @@ class Stream:
         return max(0, int(np.ceil(e * self.rate - 1e-9)))
 
     def _final_phones(self, ended: bool, need: int) -> int:
-        """How many phones (globally) have final statistics when each reads ``need`` phones
-        ahead: those followed by ``need`` phones that are someone's context (a skipped missing
-        phone is no one's)."""
+        """How many phones (globally) have final statistics when each reads up to ``need``
+        phones ahead: those followed by as many phones that are someone's context (a skipped
+        missing phone is no one's) as their own level reads, and at most ``need``: the
+        ``additive`` level reads ``reach`` (its pose terms on next2, next3), every other level
+        the next phone only (which also decides the level); the newest phone's level is not
+        known yet."""
         L = self.n_phones
         if ended:
             return L
         skip = set(near(self.subs)) if (self.method == "cstv"
                                         and self.model.params.missing_context == "skip") else set()
-        q = L
-        while q > self.base and need > 0:
-            q -= 1
-            if q not in skip:
-                need -= 1
-        return max(q, self.base)
-
+        first, after = L, 0                  # the first phone not final; kept phones after g
+        for g in range(L - 1, self.base - 1, -1):
+            own = self.reach if self.levels.get(g, "additive") == "additive" else 1
+            if after < min(need, own):
+                first = g
+            if after >= need:
+                break
+            after += g not in skip
+        return first
     def _final_frame(self, nf: int) -> int:
         """First grid frame whose data may change while phones ``nf ..`` may: the first frame
         phone nf owns, earlier by a bilabial's closure keypose held +-closure_hold_s from its

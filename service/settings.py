@@ -112,7 +112,7 @@ class Settings(BaseSettings):
     stream_context_phones: Annotated[int, Field(ge=0, le=8)] | Literal["all"] = Field(
         "all", description="Phones that must follow the phone owning a streamed frame before it "
         "is sent (`all`: every phone its context reads; docs/service.md, Streaming).")
-    stream_final_ahead: float = Field(0.5, ge=0, le=1, description="Share of the look-ahead "
+    stream_final_ahead: float = Field(1.0, ge=0, le=1, description="Share of the look-ahead "
                                       "after a streamed frame whose data must be final too.")
     stream_idle_timeout_s: float = Field(30.0, gt=0, description="A stream that sends nothing "
                                          "this long is closed (1008).")

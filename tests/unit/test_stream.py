@@ -142,3 +142,35 @@ def test_shipped_weights_model_streams_as_offline():
     assert st.solver.P > 0 and sum(len(o.times) for o in out if o is not None) > 60
     got = np.concatenate([o.weights for o in out + [st.finish()] if o is not None])
     np.testing.assert_allclose(got, want, atol=1e-9)
+
+
+@pytest.fixture(scope="module")
+def additive_model(synthetic_train):
+    """The synthetic speaker with the additive level consulted after the triphone."""
+    from animeme.assemble import build_untuned
+    from animeme.params import Params
+
+    m = build_untuned(synthetic_train, name="a", params=Params(contexts="classes+right"))
+    assert m.inventories["phones"].additive is not None
+    return m.with_params(m.params.replace(contexts="additive"))
+
+
+def test_a_phone_waits_for_the_phones_its_own_level_reads(additive_model):
+    """The additive level reads next2 and next3 (its pose terms), the triphone only the next
+    phone: a triphone's frames are final once one phone follows it, an additive phone's once
+    three do; streamed one phone at a time, a long look-ahead equals the offline result (the
+    frames eliminated as final were final)."""
+    m = additive_model
+    phones = [(p, s + k * 1.5, e + k * 1.5) for k in range(3) for p, s, e in PHONES]
+    want = synthesize(m, phones, fps=60).weights
+    np.testing.assert_allclose(streamed(m, phones, lookahead_s=2.0), want, atol=1e-9)
+    st = Stream(m, lookahead_s=0.15)
+    earlier = 0
+    for i, p in enumerate(phones):
+        st.push([p])
+        n = i + 1                                         # phones so far (none skipped here)
+        reads = {g: 3 if st.levels.get(g, "additive") == "additive" else 1 for g in range(n)}
+        want = min([g for g in range(n) if n - 1 - g < reads[g]], default=n)
+        assert st._final_phones(False, st.reach) == want, i
+        earlier += want > n - 3                           # before three phones followed
+    assert earlier > 0
