@@ -298,8 +298,10 @@ def _multiprocess_metrics(folder: Any) -> None:
 def cmd_worker(args: argparse.Namespace) -> int:
     from service.runtime import queue_config
     from service.settings import get_settings
-    from worker import tasks
+    from worker import malloc, memtrace, tasks
 
+    malloc.tune()  # few malloc arenas, free pages given back (worker/malloc.py)
+    memtrace.start("worker")  # debug only: ANIMEME_MEMTRACE_DIR
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(levelname)s %(message)s")
     tasks.install_outage_log_filter()
     settings = get_settings()

@@ -22,6 +22,7 @@ from service.routers import batch, health, jobs, models, speech, stream, synthes
 from service.runtime import Runtime
 from service.settings import Settings, get_settings
 from service.uploads import BodyLimitMiddleware
+from worker import malloc, memtrace
 
 STATIC_DIR = Path(__file__).resolve().parent / "static"
 # gzip for a client that sends `Accept-Encoding: gzip` (docs/service.md). Replies at level 1:
@@ -95,6 +96,8 @@ def app_factory() -> FastAPI:
     serve_pid = os.environ.get(SERVE_PID_ENV)
     if serve_pid and os.getppid() == int(serve_pid):
         die_with_parent(int(serve_pid))
+    malloc.tune()  # before the threads that allocate: few arenas, free pages given back
+    memtrace.start("api")  # debug only: ANIMEME_MEMTRACE_DIR
     app = create_app()
     gc.collect()
     gc.freeze()  # what was loaded at start (modules, the app) is never scanned again
