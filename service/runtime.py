@@ -32,7 +32,8 @@ def queue_config(settings: Settings) -> tasks.QueueConfig:
         queue_name=settings.queue_name, stale_s=settings.job_stale_s,
         heartbeat_s=settings.job_heartbeat_s, max_attempts=settings.job_max_attempts,
         ttl_s=settings.job_ttl_s, result_ttl_s=settings.result_ttl_s,
-        max_results_bytes=settings.max_results_bytes, maintain_s=settings.job_maintain_s)
+        max_results_bytes=settings.max_results_bytes, max_records=settings.max_job_records,
+        maintain_s=settings.job_maintain_s)
 
 
 class Runtime:

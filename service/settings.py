@@ -53,6 +53,9 @@ class Settings(BaseSettings):
     max_results_bytes: int = Field(1 << 30, ge=0, description="Stored results (compressed) are "
                                    "kept within this many bytes, the oldest read ones dropped "
                                    "first; unread ones filling it: new jobs answer 503.")
+    max_job_records: int = Field(100_000, ge=1, description="Finished job records are kept "
+                                 "within this count (besides `job_ttl_s`), the oldest dropped "
+                                 "first, never one whose result nobody has read.")
     job_maintain_s: float = Field(60.0, gt=0, description="How often retention and the result "
                                   "cap are applied (off the event loop, in small batches).")
 

@@ -72,10 +72,11 @@ def resend_stranded(ctx: WorkerContext) -> list[tuple[str, str]]:
 
 
 def maintain(ctx: WorkerContext) -> dict[str, int]:
-    """Retention and the result cap (``JobStore.maintain``, in short batches), and the
-    temporary files a killed registration left in the model directory."""
+    """Retention, the result cap and the record cap (``JobStore.maintain``, in short
+    batches), and the temporary files a killed registration left in the model directory."""
     c = ctx.config
-    done = ctx.jobs.maintain(c.ttl_s, c.result_ttl_s, c.max_results_bytes)
+    done = ctx.jobs.maintain(c.ttl_s, c.result_ttl_s, c.max_results_bytes,
+                             max_records=c.max_records)
     if any(done.values()):
         logger.info("store maintenance: %d job record(s), %d result(s) dropped",
                     done["jobs"], done["results"])

@@ -41,6 +41,7 @@ class QueueConfig:
     ttl_s: float = 7 * 86400.0
     result_ttl_s: float = 86400.0
     max_results_bytes: int = 1 << 30
+    max_records: int | None = 100_000
     maintain_s: float = 60.0
 
 

@@ -96,9 +96,9 @@ def test_purged_jobs_give_their_disk_back(tmp_path):
 def test_results_are_dropped_by_age_and_cap_oldest_first(tmp_path, builtin_dir):
     path = tmp_path / "jobs.db"
     store, ids = _finished_store(path, 40, 10_000)
+    t0 = time.time()
     for i, job_id in enumerate(ids):  # finished one second apart, ids[0] the oldest
-        store._all("UPDATE jobs SET finished_at = ? WHERE id = ?",
-                   (time.time() - 1000 + i, job_id))
+        store._all("UPDATE jobs SET finished_at = ? WHERE id = ?", (t0 - 1000 + i, job_id))
     for job_id in ids:  # the cap drops read results only (issue 26 item 6)
         store.result(job_id)
     cap = 200_000  # room for about 20 of the 40
@@ -110,9 +110,32 @@ def test_results_are_dropped_by_age_and_cap_oldest_first(tmp_path, builtin_dir):
     with pytest.raises(ResultExpired):
         store.result(ids[0])
     assert store.get(ids[0]).status == "succeeded"  # the record stays until job_ttl_s
-    store.maintain(ttl_s=1e6, result_ttl_s=963.5, max_results_bytes=cap)  # by age: i >= 37
+    # by age: i >= 37 kept (the cutoff from t0: the steps above may take seconds when loaded)
+    store.maintain(ttl_s=1e6, result_ttl_s=time.time() - (t0 - 1000 + 36.5), max_results_bytes=cap)
     left = [j for j in ids if store._one("SELECT 1 FROM results WHERE id = ?", (j,))]
     assert left == ids[-3:]
+
+
+def test_finished_records_are_kept_within_the_count_cap_oldest_first(tmp_path):
+    """max_records bounds the job table by count (besides job_ttl_s): the oldest finished
+    records go first, with their results; a running job and a record whose result nobody
+    has read stay (the result cap bounds those)."""
+    store, ids = _finished_store(tmp_path / "jobs.db", 30, 100)
+    for i, job_id in enumerate(ids):  # finished one second apart, ids[0] the oldest
+        store._all("UPDATE jobs SET finished_at = ? WHERE id = ?", (time.time() - 100 + i, job_id))
+        if i != 2:
+            store.result(job_id)
+    running = store.create("synthesize", {})
+    store.claim(running.id, "w")
+    failed = store.create("synthesize", {})
+    store.fail(failed.id, "bad input")  # finished now: the newest record
+    done = store.maintain(ttl_s=1e6, result_ttl_s=1e6, max_results_bytes=1 << 40,
+                          max_records=10, batch=7)
+    left = {r[0] for r in store._all("SELECT id FROM jobs")}
+    assert left == {ids[2], *ids[-8:], failed.id, running.id} and done["jobs"] == 21
+    assert {r[0] for r in store._all("SELECT id FROM results")} == {ids[2], *ids[-8:]}
+    assert store.maintain(ttl_s=1e6, result_ttl_s=1e6, max_results_bytes=1 << 40,
+                          max_records=10)["jobs"] == 0
 
 
 def test_an_expired_result_is_410_naming_the_retention(tmp_path, builtin_dir):

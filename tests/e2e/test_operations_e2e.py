@@ -334,3 +334,36 @@ def test_redis_results_are_compressed_capped_oldest_first_and_queued_jobs_indexe
     assert store.result(ids[-1])[1] == b"[" + b"0.125," * 4000 + b"1]"
     queued = store.create("synthesize", {})
     assert store.fail(queued.id, "cancelled") and store.queued_before(time.time() + 1) == []
+
+
+def test_redis_finished_records_are_kept_within_the_count_cap_oldest_first(redis_db):
+    """max_records bounds the job hashes by count (besides their TTL): the oldest finished
+    go first with their results; a running job and a record whose result nobody has read
+    stay; index entries of records that expired by their TTL are dropped."""
+    from worker.jobs import RedisJobStore
+
+    store = RedisJobStore(REDIS_URL, ttl_s=3600)
+    ids = []
+    for i in range(30):
+        job = store.create("synthesize", {})
+        store.claim(job.id, "w")
+        store.finish(job.id, "w", "application/json", b"[1]")
+        if i != 2:
+            store.result(job.id)
+        ids.append(job.id)
+    running = store.create("synthesize", {})
+    store.claim(running.id, "w")
+    failed = store.create("synthesize", {})
+    store.fail(failed.id, "bad input")  # the newest finished record
+    redis_db.zadd("animeme:finished", {"expired-long-ago": time.time() - 7200})
+    done = store.maintain(ttl_s=3600, result_ttl_s=3600, max_results_bytes=1 << 40,
+                          max_records=10, batch=7)
+    left = {k.decode().split(":")[2] for k in redis_db.scan_iter("animeme:job:*")
+            if not k.endswith(b":result")}
+    assert left == {ids[2], *ids[-8:], failed.id, running.id} and done["jobs"] == 21
+    results = {k.decode().split(":")[2] for k in redis_db.scan_iter("animeme:job:*:result")}
+    assert results == {ids[2], *ids[-8:]}
+    assert store.result_bytes() == 9 * int(redis_db.hget("animeme:results:sizes", ids[2]))
+    assert redis_db.zcard("animeme:finished") == 10
+    assert store.maintain(ttl_s=3600, result_ttl_s=3600, max_results_bytes=1 << 40,
+                          max_records=10)["jobs"] == 0

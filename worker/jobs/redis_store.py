@@ -28,8 +28,8 @@ from worker.queue import KEY_PREFIX
 PROBE_TIMEOUT_S = 1.0
 
 # KEYS of every script: [job hash, running set, queued zset, result key, results zset,
-# result sizes hash, result bytes counter, read results zset, unread bytes counter];
-# see RedisJobStore._keys.
+# result sizes hash, result bytes counter, read results zset, unread bytes counter,
+# finished records zset]; see RedisJobStore._keys.
 _CLAIM = """
 if redis.call('HGET', KEYS[1], 'status') ~= 'queued' then return 0 end
 redis.call('HSET', KEYS[1], 'status', 'running', 'stage', 'starting', 'worker', ARGV[1],
@@ -64,6 +64,7 @@ redis.call('HSET', KEYS[1], 'status', 'succeeded', 'progress', '1', 'stage', 'do
            'result_encoding', 'gzip')
 redis.call('EXPIRE', KEYS[1], ARGV[6])
 redis.call('SREM', KEYS[2], ARGV[7])
+redis.call('ZADD', KEYS[10], ARGV[5], ARGV[7])
 local size = string.len(ARGV[2])
 redis.call('ZADD', KEYS[5], ARGV[5], ARGV[7])
 redis.call('HSET', KEYS[6], ARGV[7], size)
@@ -88,6 +89,7 @@ redis.call('HSET', KEYS[1], 'status', 'failed', 'stage', 'failed', 'error', ARGV
 redis.call('EXPIRE', KEYS[1], ARGV[4])
 redis.call('SREM', KEYS[2], ARGV[5])
 redis.call('ZREM', KEYS[3], ARGV[5])
+redis.call('ZADD', KEYS[10], ARGV[3], ARGV[5])
 return 1
 """
 _REQUEUE = """
@@ -98,10 +100,7 @@ redis.call('SREM', KEYS[2], ARGV[2])
 redis.call('ZADD', KEYS[3], ARGV[3], ARGV[2])
 return 1
 """
-# Drop results, oldest first: any older than ARGV[1] (unread ones too), then read ones
-# while their total passes ARGV[2] (an unread result is never dropped for the cap); at most
-# ARGV[3] of them. ARGV[4]: the job key prefix.
-_EVICT = """
+_DROP_RESULT = """
 local function drop(id)
   local size = tonumber(redis.call('HGET', KEYS[6], id) or '0')
   if redis.call('ZREM', KEYS[8], id) == 0 then redis.call('DECRBY', KEYS[9], size) end
@@ -110,6 +109,34 @@ local function drop(id)
   redis.call('DECRBY', KEYS[7], size)
   redis.call('DEL', ARGV[4] .. id .. ':result')
 end
+"""
+# The count cap on finished records: while more than ARGV[1] are indexed, drop the oldest
+# (record and result), at most ARGV[2] of them; one whose result nobody has read is kept
+# (those are bounded by the result cap). ARGV[3]: records finished before it have expired
+# by their TTL (only their index entries are left). ARGV[4]: the job key prefix.
+_TRIM = _DROP_RESULT + """
+redis.call('ZREMRANGEBYSCORE', KEYS[10], '-inf', '(' .. ARGV[3])
+local excess = redis.call('ZCARD', KEYS[10]) - tonumber(ARGV[1])
+local n, i = 0, 0
+while n < excess and n < tonumber(ARGV[2]) do
+  local first = redis.call('ZRANGE', KEYS[10], i, i)
+  if #first == 0 then break end
+  local id = first[1]
+  if redis.call('ZSCORE', KEYS[5], id) and not redis.call('ZSCORE', KEYS[8], id) then
+    i = i + 1
+  else
+    if redis.call('ZSCORE', KEYS[5], id) then drop(id) end
+    redis.call('DEL', ARGV[4] .. id)
+    redis.call('ZREM', KEYS[10], id)
+    n = n + 1
+  end
+end
+return n
+"""
+# Drop results, oldest first: any older than ARGV[1] (unread ones too), then read ones
+# while their total passes ARGV[2] (an unread result is never dropped for the cap); at most
+# ARGV[3] of them. ARGV[4]: the job key prefix.
+_EVICT = _DROP_RESULT + """
 local n = 0
 while n < tonumber(ARGV[3]) do
   local first = redis.call('ZRANGE', KEYS[5], 0, 0, 'WITHSCORES')
@@ -132,7 +159,8 @@ class RedisJobStore(JobStore):
     """Jobs as Redis hashes ``{prefix}:job:{id}``; running ids in ``{prefix}:running``,
     queued ones in the sorted set ``{prefix}:queued`` (score: when queued), results as
     ``{prefix}:job:{id}:result`` with their sizes in ``{prefix}:results`` (by finish time),
-    ``{prefix}:results:sizes`` and the total in ``{prefix}:results:bytes``."""
+    ``{prefix}:results:sizes`` and the total in ``{prefix}:results:bytes``; finished ids
+    in ``{prefix}:finished`` (score: when finished), for the count cap on records."""
 
     def __init__(self, url: str, prefix: str = KEY_PREFIX, ttl_s: float = 7 * 86400,
                  result_ttl_s: float | None = None, max_results_bytes: int | None = None) -> None:
@@ -152,6 +180,7 @@ class RedisJobStore(JobStore):
         self._requeue = self.r.register_script(_REQUEUE)
         self._evict = self.r.register_script(_EVICT)
         self._read = self.r.register_script(_READ)
+        self._trim = self.r.register_script(_TRIM)
         self.max_results_bytes = max_results_bytes
 
     def _k(self, job_id: str) -> str:
@@ -165,7 +194,7 @@ class RedisJobStore(JobStore):
         p = self.prefix
         return [self._k(job_id), self._running, f"{p}:queued", self._k(job_id) + ":result",
                 f"{p}:results", f"{p}:results:sizes", f"{p}:results:bytes",
-                f"{p}:results:read", f"{p}:results:unread"]
+                f"{p}:results:read", f"{p}:results:unread", f"{p}:finished"]
 
     def create(self, kind: str, params: dict[str, Any]) -> Job:
         job = Job(id=new_job_id(), kind=kind, params=params, created_at=time.time())
@@ -227,9 +256,17 @@ class RedisJobStore(JobStore):
     def unread_bytes(self) -> int:
         return int(self.r.get(f"{self.prefix}:results:unread") or 0)
 
-    def maintain(self, ttl_s, result_ttl_s, max_results_bytes, batch=200, pause_s=0.005):
-        # records expire by their TTL; results by theirs, and here by age and the cap
+    def maintain(self, ttl_s, result_ttl_s, max_results_bytes, batch=200, pause_s=0.005,
+                 max_records=None):
+        # records expire by their TTL (and here by the count cap); results by theirs, and
+        # here by age and the cap
         done = {"jobs": 0, "results": 0}
+        expired = time.time() - self.ttl  # these records' hashes have expired by now
+        while n := int(self._trim(keys=self._keys(""), args=[
+                2**62 if max_records is None else int(max_records), batch, expired,
+                f"{self.prefix}:job:"])):
+            done["jobs"] += n
+            time.sleep(pause_s)
         cutoff = time.time() - min(result_ttl_s, self.result_ttl)
         while n := int(self._evict(keys=self._keys(""), args=[
                 cutoff, int(max_results_bytes), batch, f"{self.prefix}:job:"])):

@@ -32,6 +32,10 @@ _COLUMNS = [f for f in Job.__dataclass_fields__]
 # not claimed since still names that worker: its heartbeat or result takes it back.
 _MINE = "worker=? AND status IN ('running','queued')"
 _JSON_COLUMNS = {"params", "summary"}
+_FINISHED = "status IN ('succeeded','failed')"
+# A finished record the count cap may drop: no result nobody has read (those are bounded by
+# max_results_bytes, and dropping one would lose work nobody collected).
+_DROPPABLE = (f"{_FINISHED} AND (COALESCE(result_bytes, 0) = 0 OR result_read_at IS NOT NULL)")
 
 
 class SqliteJobStore(JobStore):
@@ -270,7 +274,8 @@ class SqliteJobStore(JobStore):
                     db.execute(f"UPDATE jobs SET result_bytes=0 WHERE id IN ({marks})", ids)
         return len(ids)
 
-    def maintain(self, ttl_s, result_ttl_s, max_results_bytes, batch=200, pause_s=0.005):
+    def maintain(self, ttl_s, result_ttl_s, max_results_bytes, batch=200, pause_s=0.005,
+                 max_records=None):
         now = time.time()
         done = {"jobs": 0, "results": 0}
         finished = "status IN ('succeeded','failed') AND finished_at < ?"
@@ -278,6 +283,12 @@ class SqliteJobStore(JobStore):
                                (now - ttl_s, batch), records=True):
             done["jobs"] += n
             time.sleep(pause_s)  # let a waiting writer in between batches
+        while max_records is not None and (n := self._batch(
+                f"SELECT id FROM jobs WHERE {_DROPPABLE} ORDER BY finished_at LIMIT "
+                f"MAX(0, MIN(?, (SELECT COUNT(*) FROM jobs WHERE {_FINISHED}) - ?))",
+                (batch, max_records), records=True)):
+            done["jobs"] += n
+            time.sleep(pause_s)
         while n := self._batch("SELECT id FROM jobs WHERE result_bytes > 0 AND finished_at < ? "
                                "LIMIT ?", (now - result_ttl_s, batch), records=False):
             done["results"] += n

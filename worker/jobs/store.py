@@ -165,8 +165,11 @@ class JobStore:
         ...
 
     def maintain(self, ttl_s: float, result_ttl_s: float, max_results_bytes: int,
-                 batch: int = 200, pause_s: float = 0.005) -> dict[str, int]:
-        """Apply retention and the result cap in short batches; {"jobs": n, "results": n}."""
+                 batch: int = 200, pause_s: float = 0.005,
+                 max_records: int | None = None) -> dict[str, int]:
+        """Apply retention, the result cap and, with ``max_records``, the count cap on
+        finished job records (the oldest first, never one whose result nobody has read) in
+        short batches; {"jobs": n, "results": n}."""
         ...
 
     def purge(self, ttl_s: float) -> int:
