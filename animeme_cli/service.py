@@ -300,7 +300,7 @@ def cmd_worker(args: argparse.Namespace) -> int:
     from service.settings import get_settings
     from worker import malloc, memtrace, tasks
 
-    malloc.tune()  # few malloc arenas, free pages given back (worker/malloc.py)
+    malloc.tune()  # few malloc arenas, large blocks mmapped (worker/malloc.py)
     memtrace.start("worker")  # debug only: ANIMEME_MEMTRACE_DIR
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(levelname)s %(message)s")
     tasks.install_outage_log_filter()

@@ -96,7 +96,7 @@ def app_factory() -> FastAPI:
     serve_pid = os.environ.get(SERVE_PID_ENV)
     if serve_pid and os.getppid() == int(serve_pid):
         die_with_parent(int(serve_pid))
-    malloc.tune()  # before the threads that allocate: few arenas, free pages given back
+    malloc.tune()  # before the threads that allocate: few arenas, large blocks mmapped
     memtrace.start("api")  # debug only: ANIMEME_MEMTRACE_DIR
     app = create_app()
     gc.collect()

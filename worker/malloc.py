@@ -1,70 +1,54 @@
-"""glibc's allocator in the long-running processes (API and workers): few arenas, and free
-memory given back to the system.
+"""glibc's allocator in the long-running processes (API and workers): few arenas, and large
+blocks given back to the system when freed.
 
 Found by the issue 26 soak with ``worker/memtrace.py``: the API processes' RSS grew while the
 bytes Python had allocated (tracemalloc) and the bytes malloc had handed out stayed flat;
-what grew was memory *free* inside malloc's heaps. glibc gives each thread that allocates
-under contention an arena of its own, up to 8 per core (16 here: anyio's pool of 40 threads,
-the text pool, the reaper), and a freed chunk stays in its arena, where other threads'
-requests cannot use it and from which the heap's top is seldom freed whole.
+what grew was memory *free* inside malloc's heaps (81 -> 132 MB in 400 s in one process).
+Two glibc defaults make it so:
 
-``tune()`` caps the arenas (``mallopt(M_ARENA_MAX)``, as ``MALLOC_ARENA_MAX`` would, but
-for arenas made from now on: call it first thing in the process) and starts a thread that
-calls ``malloc_trim(0)`` every ``trim_s`` seconds: glibc then returns every whole free page
-of every arena to the kernel (``madvise``), not only the heap's top. Both are no-ops where
-the C library is not glibc. An operator's own ``MALLOC_ARENA_MAX`` is left as it is.
+- each thread that allocates gets an arena of its own, up to 8 per core (16 here: anyio's
+  pool of 40 threads, the text pool, the reaper), and a freed chunk stays in its arena,
+  where other threads' requests cannot use it;
+- a block over ``M_MMAP_THRESHOLD`` (128 KiB) is mmapped and unmapped on free, but the
+  first such free raises the threshold to that block's size (up to 32 MiB): from then on
+  the replies, request bodies and arrays of a few MB are carved from the heaps, and one
+  small block still in use above them keeps the pages from going back.
+
+``tune()`` caps the arenas at ``ARENAS`` and fixes the threshold at ``MMAP_THRESHOLD``
+(``mallopt``, as ``MALLOC_ARENA_MAX`` / ``MALLOC_MMAP_THRESHOLD_`` would; it applies to
+arenas made from then on: call it first thing in the process). An operator's own
+environment variables win. A no-op where the C library is not glibc.
 """
 
 from __future__ import annotations
 
 import ctypes
 import ctypes.util
-import logging
 import os
-import threading
 
-logger = logging.getLogger("animeme.malloc")
-
-M_ARENA_MAX = -8   # glibc's malloc.h
+M_MMAP_THRESHOLD, M_ARENA_MAX = -3, -8   # glibc's malloc.h
 ARENAS = 2
-TRIM_S = 30.0
+MMAP_THRESHOLD = 256 * 1024
 
-_started = False
+_done = False
 
 
-def _libc() -> ctypes.CDLL | None:
+def tune(arenas: int = ARENAS, mmap_threshold: int = MMAP_THRESHOLD) -> bool:
+    """Cap malloc's arenas and fix its mmap threshold (unless ``MALLOC_ARENA_MAX`` or
+    ``MALLOC_MMAP_THRESHOLD_`` is set); True if glibc took them. Once per process."""
+    global _done
+    if _done:
+        return False
     try:
         libc = ctypes.CDLL(ctypes.util.find_library("c") or "libc.so.6")
-        libc.mallopt.argtypes = [ctypes.c_int, ctypes.c_int]
-        libc.malloc_trim.argtypes = [ctypes.c_size_t]
-        return libc
+        mallopt = libc.mallopt
     except (OSError, AttributeError):  # not glibc (musl, macOS)
-        return None
-
-
-def trim() -> bool:
-    """Give every whole free page of malloc's heaps back to the kernel; True if any was."""
-    libc = _libc()
-    return bool(libc is not None and libc.malloc_trim(0))
-
-
-def tune(arenas: int = ARENAS, trim_s: float | None = TRIM_S) -> bool:
-    """Cap malloc's arenas at ``arenas`` (unless ``MALLOC_ARENA_MAX`` is set) and trim every
-    ``trim_s`` seconds in a daemon thread (None: never). True if glibc took the settings;
-    a second call in the same process does nothing."""
-    global _started
-    libc = _libc()
-    if libc is None or _started:
         return False
-    _started = True
+    mallopt.argtypes = [ctypes.c_int, ctypes.c_int]
+    _done = True
+    ok = True
     if "MALLOC_ARENA_MAX" not in os.environ:
-        libc.mallopt(M_ARENA_MAX, arenas)
-    if trim_s:
-        stop = threading.Event()  # never set: the thread ends with the process
-
-        def run() -> None:
-            while not stop.wait(trim_s):
-                libc.malloc_trim(0)
-
-        threading.Thread(target=run, daemon=True, name="animeme-malloc-trim").start()
-    return True
+        ok &= mallopt(M_ARENA_MAX, arenas) == 1
+    if "MALLOC_MMAP_THRESHOLD_" not in os.environ:
+        ok &= mallopt(M_MMAP_THRESHOLD, mmap_threshold) == 1
+    return ok

@@ -1,5 +1,6 @@
-"""worker/malloc.py: the long-running processes cap glibc's arenas and give free pages back
-(issue 26's soak: the API processes' RSS grew with memory free inside 16 malloc arenas)."""
+"""worker/malloc.py: the long-running processes cap glibc's arenas and give large freed
+blocks back (issue 26's soak: the API processes' RSS grew with memory free inside 16 malloc
+arenas)."""
 
 from __future__ import annotations
 
@@ -12,21 +13,27 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 
-# Threads that allocate 2 kB blocks (malloc's, not Python's small-object allocator), keep one
-# in 50 and free the rest: the heap's top stays pinned, so plain free() returns nothing.
+# Threads that allocate 512 kB blocks (reply-sized) and 200-byte-ish small ones, keep one
+# block in 25 and a small object after each, and free the rest: glibc's default raises its
+# mmap threshold after the first free, carves the next blocks from the heap, and the kept
+# ones pin the pages between them.
 PROGRAM = """
-import json, os, sys, threading, time
+import json, sys, threading, time
 from worker import malloc, memtrace
 if sys.argv[1] == "tuned":
-    malloc.tune(trim_s=0.2)
+    assert malloc.tune()
 kept = []
 def churn():
-    blocks = [bytes(2048) for _ in range(30_000)]
-    kept.extend(blocks[::50])
+    for _ in range(4):
+        blocks = []
+        for i in range(100):
+            blocks.append(bytearray(512 * 1024))
+            blocks.append(bytearray(600))
+        kept.extend(blocks[::50] + blocks[1::50])
+        del blocks
 ts = [threading.Thread(target=churn) for _ in range(6)]
 for t in ts: t.start()
 for t in ts: t.join()
-time.sleep(1.0)
 print(json.dumps({"rss": memtrace.rss_bytes(), "arenas": memtrace._arenas()}))
 """
 
@@ -39,10 +46,10 @@ def _run(mode: str) -> dict:
 
 
 @pytest.mark.skipif(not sys.platform.startswith("linux"), reason="glibc only")
-def test_tuned_processes_keep_few_arenas_and_give_free_pages_back():
+def test_tuned_processes_keep_few_arenas_and_give_large_freed_blocks_back():
     plain, tuned = _run("plain"), _run("tuned")
     if plain["arenas"] < 0:
         pytest.skip("not glibc")
     assert tuned["arenas"] <= 2 < plain["arenas"], (plain, tuned)
-    # 6 x 30,000 x 2 kB = 369 MB allocated, 2 % of it kept
-    assert tuned["rss"] < plain["rss"] - 150 * 2**20, (plain, tuned)
+    # 6 threads x 4 rounds x 100 x 512 kB = 1.2 GB allocated, 2 % of it kept (24 MB)
+    assert tuned["rss"] < plain["rss"] / 2, (plain, tuned)
