@@ -1,29 +1,41 @@
 """Soak: N clients for S seconds against a real ``animeme serve``, a share of them long
-(queued) jobs, a share text requests, and bursts of job reads; open files, RSS and the
-store's size sampled every 10 s; then every job must be done once, the store within its
-cap, the samples flat, and no error.
+(queued) jobs, a share text requests, and bursts of job reads; open files, RSS (in all and
+per kind of process: ``api``, ``worker``, ``serve``) and the store's size sampled every 10 s;
+then every job must be done once, the store within its bounds, the samples flat, and no
+error.
 
-    OPENBLAS_NUM_THREADS=1 .venv/bin/python bench/soak.py                      # embedded
-    .venv/bin/python bench/soak.py --backend redis --clients 50 --seconds 60 --long 0.2
+    OPENBLAS_NUM_THREADS=1 .venv/bin/python bench/soak.py --seconds 600                  # embedded
+    .venv/bin/python bench/soak.py --backend redis --clients 50 --seconds 600 --long 0.2
     .venv/bin/python bench/soak.py --repo /work/main --python /work/main/.venv/bin/python
+    .venv/bin/python bench/soak.py --env MALLOC_ARENA_MAX=8 --env ANIMEME_MEMTRACE_DIR=/tmp/t
 
 ``--backend redis`` starts a private ``redis-server`` on a free port and two ``animeme
 worker`` processes. Its store figure is the service's own keys (``MEMORY USAGE`` of each
-``animeme:*`` key): the results' (what the cap bounds, judged flat) and the rest; Redis's
-``used_memory`` is printed beside it but not judged (buffers, allocator slack, clients).
+``animeme:*`` key): the results' (what the cap bounds) and the rest (records, indexes,
+queue), both judged flat; Redis's ``used_memory`` is printed beside them but not judged
+(buffers, allocator slack, clients).
 
 Short requests (a 3 s utterance) and text requests (a sentence) are solved inline; long ones
-(15 s, over ``INLINE_MAX_DURATION_S``) are jobs: the request waits for its result (``wait_s`` default)
-and, when answered 202, the client polls the job and reads ``/v1/jobs/{id}/result``. The
-server runs with a small result cap (``--cap-mb``) and a short maintenance period so the
-retention path runs under load. Prints figures; exits 1 when a check fails. Not part of
-the test suite (it takes a minute); its figures are in docs/service.md and the issue note.
+(15 s, over ``INLINE_MAX_DURATION_S``) are jobs: the request waits for its result (``wait_s``
+default) and, when answered 202, the client polls the job and reads ``/v1/jobs/{id}/result``.
+The server runs with a small result cap (``--cap-mb``), a short maintenance period and a
+short ``JOB_TTL_S`` (``--job-ttl-s``, 120 s) so that retention runs under load and the job
+records reach their steady state (about TTL x rate) within the soak: at every sample they
+must be within the jobs accepted in the TTL (plus a maintenance period and a job's run
+time) before it, and flat. Each job's record is read when the job is done (status,
+attempts) and again at the end (a record gone before its TTL: lost). Growth of RSS after
+the first third is printed per kind of process (least squares, MB per 10 min); the flat
+check is the last third against the middle third's peak. ``--env`` passes e.g.
+``ANIMEME_MEMTRACE_DIR`` (``worker/memtrace.py``) to the server and workers. Prints figures;
+exits 1 when a check fails. Not part of the test suite; its figures are in docs/service.md
+and the issue note.
 """
 
 from __future__ import annotations
 
 import argparse
 import asyncio
+import bisect
 import contextlib
 import json
 import os
@@ -42,6 +54,9 @@ from bench.service import utterance  # noqa: E402
 from worker.queue import KEY_PREFIX  # noqa: E402
 
 SAMPLE_S = 10.0
+MAINTAIN_S = 5.0      # the server's ANIMEME_JOB_MAINTAIN_S
+RECORD_SLACK_S = 60.0  # a job's longest time from accepted to finished, plus one pass
+STRANDED_S = 300.0   # a job not done this long after it was accepted is stranded
 BURST_S, BURST_READS = 13.0, 60   # a burst of job reads every 13 s (anyio's idle threads go)
 TEXT = "Place the red ball at the end of the table, please, and bring the blue one back."
 
@@ -62,7 +77,9 @@ def store_bytes(redis_url: str | None, data_dir: Path) -> dict[str, int]:
             pipe.memory_usage(k, samples=0)
         sizes = dict(zip(keys, pipe.execute()))
         results = sum(v or 0 for k, v in sizes.items() if k.endswith(b":result"))
-        return {"results_mem": results, "other_keys_mem": sum(v or 0 for v in sizes.values())
+        records = sum(k.startswith(f"{KEY_PREFIX}:job:".encode()) and not k.endswith(b":result")
+                      for k in keys)
+        return {"job_records": records, "results_mem": results, "other_keys_mem": sum(v or 0 for v in sizes.values())
                 - results, "n_keys": len(keys),
                 "result_bytes": int(r.get(f"{KEY_PREFIX}:results:bytes") or 0),
                 "redis_used_memory": int(r.info("memory")["used_memory"])}
@@ -75,6 +92,7 @@ def store_bytes(redis_url: str | None, data_dir: Path) -> dict[str, int]:
                                                 uri=True, timeout=10)) as db:
             out["result_bytes"] = int(db.execute("SELECT COALESCE(SUM(LENGTH(body)), 0) FROM "
                                                  "results").fetchone()[0])
+            out["job_records"] = int(db.execute("SELECT COUNT(*) FROM jobs").fetchone()[0])
     return out
 
 
@@ -98,9 +116,23 @@ def _tree(pids: list[int]) -> list[int]:
     return out
 
 
+def role(pid: int) -> str:
+    """What a process of the soak is: ``serve`` (uvicorn's supervisor), ``api`` (a uvicorn
+    worker process), ``worker`` (a job worker) or ``other`` (multiprocessing's tracker)."""
+    try:
+        cmd = open(f"/proc/{pid}/cmdline").read().split("\0")
+    except OSError:
+        return "other"
+    if "worker" in cmd:
+        return "worker"
+    if "serve" in cmd:
+        return "serve"
+    return "api" if any("spawn_main" in c for c in cmd) else "other"
+
+
 class Sampler:
     """Every ``SAMPLE_S``: open files and RSS summed over the server's process tree (and the
-    Redis workers), and the store's size."""
+    Redis workers), the RSS of each kind of process (``role``), and the store's size."""
 
     def __init__(self, pids: list[int], redis_url: str | None, data: Path) -> None:
         self.pids, self.redis_url, self.data = pids, redis_url, data
@@ -109,9 +141,16 @@ class Sampler:
         self._thread = threading.Thread(target=self._run, daemon=True)
 
     def sample(self, t0: float) -> None:
-        figs = [_proc_figures(p) for p in _tree(self.pids)]
-        self.rows.append({"t": round(time.monotonic() - t0), "files": sum(f for f, _ in figs),
+        pids = _tree(self.pids)
+        figs = [_proc_figures(p) for p in pids]
+        by_role: dict[str, float] = {}
+        for p, (_, rss) in zip(pids, figs):
+            by_role[role(p)] = by_role.get(role(p), 0.0) + rss
+        self.rows.append({"t": round(time.monotonic() - t0), "wall": time.time(),
+                          "files": sum(f for f, _ in figs),
                           "rss_mb": round(sum(r for _, r in figs)),
+                          **{f"{k}_mb": round(v) for k, v in sorted(by_role.items())
+                             if k != "other"},
                           **store_bytes(self.redis_url, self.data)})
 
     def _run(self) -> None:
@@ -130,12 +169,16 @@ class Sampler:
 
 
 async def soak(url: str, clients: int, seconds: float, long_share: float, model: str,
-               text_share: float = 0.1, seed: int = 0) -> dict:
+               text_share: float = 0.1, seed: int = 0, ttl_s: float = 7 * 86400) -> dict:
+    """The load; each job's record is read as soon as the job is done (its status and
+    attempts, before ``ttl_s`` can drop it) and again at the end: a record gone before
+    ``ttl_s`` is a lost job, one done twice or changed since a doubled one."""
     short = json.dumps({"phonemes": utterance(3.0), "model": model}).encode()
     long = json.dumps({"phonemes": utterance(15.0), "model": model}).encode()
     text = json.dumps({"text": TEXT, "model": model}).encode()
     rng = random.Random(seed)
-    stats = {"short": [], "long": [], "text": [], "errors": {}, "jobs": [], "reads": 0}
+    stats = {"short": [], "long": [], "text": [], "errors": {}, "jobs": [], "reads": 0,
+             "seen": {}, "created": {}, "finished": {}}
     limits = httpx.Limits(max_connections=clients + 5, max_keepalive_connections=clients + 5)
     hdrs = {"content-type": "application/json"}
 
@@ -145,12 +188,24 @@ async def soak(url: str, clients: int, seconds: float, long_share: float, model:
     async with httpx.AsyncClient(base_url=url, limits=limits, timeout=120) as c:
         t_end = time.perf_counter() + seconds
 
-        async def finish_job(job_id: str) -> bool:
+        async def record(job_id: str) -> dict:
+            """The job's record once done (or after STRANDED_S: stranded)."""
+            deadline = time.perf_counter() + STRANDED_S
             while True:
                 job = (await c.get(f"/v1/jobs/{job_id}")).json()
-                if job["status"] in ("succeeded", "failed"):
+                if job["status"] in ("succeeded", "failed") or time.perf_counter() > deadline:
                     break
                 await asyncio.sleep(0.1)
+            stats["seen"][job_id] = (job["status"], job.get("attempts", 1))
+            stats["created"][job_id] = job.get("created_at", time.time())
+            stats["finished"][job_id] = job.get("finished_at") or time.time()
+            return job
+
+        def accepted(job_id: str) -> None:
+            stats["jobs"].append(job_id)
+
+        async def finish_job(job_id: str) -> bool:
+            job = await record(job_id)
             if job["status"] != "succeeded":
                 error(f"job {job['status']}: {job.get('error')}")
                 return False
@@ -183,14 +238,15 @@ async def soak(url: str, clients: int, seconds: float, long_share: float, model:
                                                                 "short": short}[kind],
                                      headers=hdrs)
                     if r.status_code == 202:
-                        stats["jobs"].append(r.json()["id"])
+                        accepted(r.json()["id"])
                         ok = await finish_job(r.json()["id"])
                     else:
                         ok = r.status_code == 200
                         if not ok:
                             error(f"HTTP {r.status_code}: {r.text[:120]}")
                         elif "x-animeme-job" in r.headers:
-                            stats["jobs"].append(r.headers["x-animeme-job"])
+                            accepted(r.headers["x-animeme-job"])
+                            await record(r.headers["x-animeme-job"])
                 except httpx.HTTPError as e:
                     ok = False
                     error(type(e).__name__)
@@ -201,12 +257,19 @@ async def soak(url: str, clients: int, seconds: float, long_share: float, model:
         await asyncio.gather(bursts(), *(client() for _ in range(clients)))
         stats["wall_s"] = time.perf_counter() - t0
         statuses: dict[str, int] = {}
-        doubled = 0
+        doubled = expired = 0
         for job_id in stats["jobs"]:   # lost: not succeeded; doubled: run more than once
-            job = (await c.get(f"/v1/jobs/{job_id}")).json()
-            statuses[job["status"]] = statuses.get(job["status"], 0) + 1
-            doubled += job.get("attempts", 1) > 1
-        stats["job_statuses"], stats["doubled"] = statuses, doubled
+            status, attempts = stats["seen"].get(job_id, ("never seen", 0))
+            statuses[status] = statuses.get(status, 0) + 1
+            r = await c.get(f"/v1/jobs/{job_id}")
+            if r.status_code == 404 and stats["finished"].get(job_id, 0) < time.time() - ttl_s:
+                expired += 1   # its record was kept job_ttl_s, as designed
+            elif r.status_code != 200:
+                statuses[f"record {r.status_code}"] = statuses.get(f"record {r.status_code}",
+                                                                   0) + 1
+            doubled += attempts > 1 or (r.status_code == 200 and (
+                r.json()["status"], r.json().get("attempts", 1)) != (status, attempts))
+        stats["job_statuses"], stats["doubled"], stats["expired"] = statuses, doubled, expired
         stats["distinct_jobs"] = len(set(stats["jobs"]))
     return stats
 
@@ -219,6 +282,15 @@ def flat(rows: list[dict], key: str, slack: float) -> bool:
         return True
     mid = max(r[key] for r in rows[n // 3: 2 * n // 3])
     return max(r[key] for r in rows[2 * n // 3:]) <= mid * (1 + slack) + 8
+
+
+def slope(rows: list[dict], key: str) -> float:
+    """Least-squares growth of ``key`` per second over the last two thirds of the samples."""
+    pts = [(r["t"], r[key]) for r in rows[len(rows) // 3:]]
+    if len(pts) < 3:
+        return float("nan")
+    mt, mv = sum(t for t, _ in pts) / len(pts), sum(v for _, v in pts) / len(pts)
+    return sum((t - mt) * (v - mv) for t, v in pts) / sum((t - mt) ** 2 for t, _ in pts)
 
 
 def pct(xs: list[float], p: float) -> float:
@@ -237,14 +309,22 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--workers", type=int, default=2, help="worker processes")
     ap.add_argument("--api-workers", type=int, default=2)
     ap.add_argument("--cap-mb", type=float, default=8.0, help="ANIMEME_MAX_RESULTS_BYTES")
+    ap.add_argument("--job-ttl-s", type=float, default=120.0,
+                    help="ANIMEME_JOB_TTL_S (and RESULT_TTL_S): short, so that the job records "
+                    "reach their steady state (about TTL x rate) within the soak")
     ap.add_argument("--repo", type=Path, default=Path(__file__).resolve().parents[1],
                     help="the checkout to run (first on PYTHONPATH)")
     ap.add_argument("--python", default=sys.executable)
+    ap.add_argument("--env", action="append", default=[], metavar="NAME=VALUE",
+                    help="extra environment of the server and workers (e.g. MALLOC_ARENA_MAX=2, "
+                    "ANIMEME_MEMTRACE_DIR=/tmp/trace: worker/memtrace.py); repeatable")
     args = ap.parse_args(argv)
 
     cap = int(args.cap_mb * 2**20)
-    limits = dict(ANIMEME_MAX_RESULTS_BYTES=str(cap), ANIMEME_JOB_MAINTAIN_S="5",
-                  ANIMEME_JOB_STALE_S="30", ANIMEME_JOB_HEARTBEAT_S="2")
+    limits = dict(ANIMEME_MAX_RESULTS_BYTES=str(cap), ANIMEME_JOB_MAINTAIN_S=str(MAINTAIN_S),
+                  ANIMEME_JOB_STALE_S="30", ANIMEME_JOB_HEARTBEAT_S="2",
+                  ANIMEME_JOB_TTL_S=str(args.job_ttl_s), ANIMEME_RESULT_TTL_S=str(args.job_ttl_s))
+    limits.update(kv.split("=", 1) for kv in args.env)
     with tempfile.TemporaryDirectory(prefix="animeme-soak-") as tmp:
         data = Path(tmp)
         env = Env(args.repo.resolve(), args.python, data)
@@ -262,7 +342,7 @@ def main(argv: list[str] | None = None) -> int:
             with Sampler([srv.pid] + [w.pid for w in workers],
                          redis.url if redis else None, data) as sampler:
                 res = asyncio.run(soak(url, args.clients, args.seconds, args.long, args.model,
-                                       args.text))
+                                       args.text, ttl_s=args.job_ttl_s))
                 time.sleep(6)  # one maintenance pass after the load
             size = store_bytes(redis.url if redis else None, data)
         finally:
@@ -282,20 +362,35 @@ def main(argv: list[str] | None = None) -> int:
     print(f"  requests/s {(n_short + n_long + n_text) / res['wall_s']:.1f}; errors "
           f"{sum(res['errors'].values())} {res['errors'] or ''}")
     print(f"  jobs: {len(res['jobs'])} accepted, {res['distinct_jobs']} distinct, "
-          f"{res['doubled']} run more than once")
+          f"{res['doubled']} run more than once; {res['expired']} records gone at the end "
+          f"after their JOB_TTL_S ({args.job_ttl_s:g} s), as designed")
     print(f"  store after the run: {size}; result cap {cap} bytes")
-    print("  samples every 10 s (t s: open files, RSS MB, store):")
+    # records at a sample: at most the jobs created (the record's created_at) within TTL + a
+    # maintenance period + the longest a job takes to finish (slack) before it
+    horizon = args.job_ttl_s + MAINTAIN_S + RECORD_SLACK_S
+    accepted = sorted(res["created"].values())
     for r in sampler.rows:
-        print("   ", " ".join(f"{k}={v}" for k, v in r.items()))
-    # Redis: the results' own memory (what the cap bounds), not the server's used_memory
-    store_key = "results_mem" if redis else "jobs_db_bytes"
+        r["record_bound"] = bisect.bisect_right(accepted, r["wall"]) - bisect.bisect_left(
+            accepted, r["wall"] - horizon)
+    over = [r["t"] for r in sampler.rows if r["job_records"] > r["record_bound"]]
+    print("  samples every 10 s (t s: open files, RSS MB in all and per kind of process, "
+          "store; record_bound: jobs created in the JOB_TTL_S + "
+          f"{MAINTAIN_S + RECORD_SLACK_S:g} s before):")
+    for r in sampler.rows:
+        print("   ", " ".join(f"{k}={v}" for k, v in r.items() if k != "wall"))
+    print("  RSS growth after the first third, MB per 10 min (least squares):",
+          {k: round(slope(sampler.rows, k) * 600, 1) for k in sampler.rows[-1]
+           if k.endswith("_mb")})
+    # Redis: the service's own keys (results: what the cap bounds; the rest: records,
+    # indexes, queue), not the server's used_memory
+    store_keys = ("results_mem", "other_keys_mem") if redis else ("jobs_db_bytes",)
     steady = {k: flat(sampler.rows, k, slack) for k, slack in
-              (("files", 0.1), ("rss_mb", 0.15), (store_key, 0.25))}
-    # the cap is on results; SQLite's file also holds the job records (kept JOB_TTL_S)
+              (("files", 0.1), ("rss_mb", 0.05), ("job_records", 0.25),
+               *((k, 0.25) for k in store_keys))}
     ok = (not res["errors"] and set(res["job_statuses"]) <= {"succeeded"} and not res["doubled"]
-          and res["distinct_jobs"] == len(res["jobs"]) and all(steady.values())
+          and res["distinct_jobs"] == len(res["jobs"]) and all(steady.values()) and not over
           and size.get("result_bytes", size.get("jobs_db_bytes", 0)) <= cap + 8 * 2**20)
-    print(f"  flat: {steady}")
+    print(f"  flat: {steady}; job records over their bound at t = {over or 'never'}")
     print("  checks:", "all jobs done once, store within its cap, flat, 0 errors" if ok
           else "FAILED")
     return 0 if ok else 1
