@@ -372,6 +372,8 @@ def main(argv: list[str] | None = None) -> int:
     for r in sampler.rows:
         r["record_bound"] = bisect.bisect_right(accepted, r["wall"]) - bisect.bisect_left(
             accepted, r["wall"] - horizon)
+        if redis:
+            r["other_per_record"] = round(r["other_keys_mem"] / max(1, r["job_records"]))
     over = [r["t"] for r in sampler.rows if r["job_records"] > r["record_bound"]]
     print("  samples every 10 s (t s: open files, RSS MB in all and per kind of process, "
           "store; record_bound: jobs created in the JOB_TTL_S + "
@@ -381,12 +383,13 @@ def main(argv: list[str] | None = None) -> int:
     print("  RSS growth after the first third, MB per 10 min (least squares):",
           {k: round(slope(sampler.rows, k) * 600, 1) for k in sampler.rows[-1]
            if k.endswith("_mb")})
-    # Redis: the service's own keys (results: what the cap bounds; the rest: records,
-    # indexes, queue), not the server's used_memory
-    store_keys = ("results_mem", "other_keys_mem") if redis else ("jobs_db_bytes",)
+    # Flat: files, RSS, and the store: SQLite's file; Redis's own keys (the results, what the
+    # cap bounds; the rest, records, indexes and queue, per record), not its used_memory. The
+    # records' count follows the rate of jobs, which a shared box changes (it rose by half in
+    # the last third of one run): it is judged against its bound instead.
+    store_keys = ("results_mem", "other_per_record") if redis else ("jobs_db_bytes",)
     steady = {k: flat(sampler.rows, k, slack) for k, slack in
-              (("files", 0.1), ("rss_mb", 0.05), ("job_records", 0.25),
-               *((k, 0.25) for k in store_keys))}
+              (("files", 0.1), ("rss_mb", 0.05), *((k, 0.25) for k in store_keys))}
     ok = (not res["errors"] and set(res["job_statuses"]) <= {"succeeded"} and not res["doubled"]
           and res["distinct_jobs"] == len(res["jobs"]) and all(steady.values()) and not over
           and size.get("result_bytes", size.get("jobs_db_bytes", 0)) <= cap + 8 * 2**20)

@@ -13,7 +13,8 @@ Records and results survive a restart of every process (SQLite file; Redis persi
 **Storage is bounded.** A result is stored gzip-compressed (``result_raw`` hands the
 compressed bytes to a client that accepts gzip); ``maintain`` (run by the reaper thread, off
 the event loop, in short transactions of ``batch`` rows) forgets finished jobs after
-``ttl_s``, drops results after ``result_ttl_s`` or, oldest first, once their total passes
+``ttl_s`` (and the oldest beyond ``max_records``, never one with an unread result), drops
+results after ``result_ttl_s`` or, oldest first, once their total passes
 ``max_results_bytes`` (results already read only: an unread one stays until
 ``result_ttl_s``; a new result makes room the same way as it is written), and gives the
 freed pages back to the file system (SQLite ``auto_vacuum=INCREMENTAL``). Redis keys carry
