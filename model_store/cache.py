@@ -8,9 +8,13 @@ from __future__ import annotations
 
 import json
 import threading
+from collections import OrderedDict
 from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
+
+# Models kept loaded per process (the built-in ones are 2; each holds its arrays in memory).
+MAX_MODELS = 8
 
 if TYPE_CHECKING:  # the model (numpy) loads with the first model, not at import
     from animeme.model import Model
@@ -19,11 +23,18 @@ if TYPE_CHECKING:  # the model (numpy) loads with the first model, not at import
 class ModelCache:
     """Loaded models by file (path, size, mtime), per process; counts hits and misses.
 
+    Bounded: a file that changed (a rewritten version) replaces its old entry, and at most
+    ``max_models`` are kept, the least recently used dropped first (a process that served
+    many uploaded versions kept every one, and every rewrite of one, for its lifetime).
+    A request that holds a model keeps it alive until it ends, whatever the cache drops.
+
     ``on_lookup(hit)`` is called on every lookup (the service counts them as metrics)."""
 
-    def __init__(self, on_lookup: Callable[[bool], None] | None = None) -> None:
-        self._models: dict[tuple[str, int, float], Model] = {}
+    def __init__(self, on_lookup: Callable[[bool], None] | None = None,
+                 max_models: int = MAX_MODELS) -> None:
+        self._models: OrderedDict[tuple[str, int, float], Model] = OrderedDict()
         self._lock = threading.Lock()
+        self.max_models = max_models
         self.hits = 0
         self.misses = 0
         self.on_lookup = on_lookup
@@ -33,14 +44,21 @@ class ModelCache:
 
         st = path.stat()
         key = (str(path), st.st_size, st.st_mtime)
-        model = self._models.get(key)
+        with self._lock:
+            model = self._models.get(key)
+            if model is not None:
+                self._models.move_to_end(key)
         hit = model is not None
         if not hit:
             with self._lock:
                 model = self._models.get(key)
                 if model is None:
                     model = load_model(path)
+                    for old in [k for k in self._models if k[0] == key[0]]:
+                        del self._models[old]   # the same file before it changed
                     self._models[key] = model
+                    while len(self._models) > self.max_models:
+                        self._models.popitem(last=False)
         self.hits += hit
         self.misses += not hit
         if self.on_lookup is not None:

@@ -149,3 +149,29 @@ def test_models_cli(tmp_path: Path, builtin: Path, monkeypatch, capsys) -> None:
         assert main(["models", "add", "bad", str(builtin / "grid-s1.h5")]) == 2  # not a model
     finally:
         get_settings.cache_clear()
+
+
+def test_the_model_cache_is_bounded_and_drops_a_file_that_changed(tmp_path, builtin_dir):
+    """At most max_models loaded, the least recently used dropped first; a rewritten file
+    replaces its old entry (issue 26: the cache kept every version and rewrite forever)."""
+    import shutil
+
+    from model_store.cache import ModelCache
+
+    paths = [tmp_path / f"m{i}.h5" for i in range(3)]
+    for p in paths:
+        shutil.copy(builtin_dir / "grid-s1.h5", p)
+    cache = ModelCache(max_models=2)
+    a = cache.get(paths[0])
+    cache.get(paths[1])
+    assert cache.get(paths[0]) is a           # a hit: m0 is now the most recent
+    cache.get(paths[2])                       # m1, the least recent, goes
+    assert len(cache) == 2 and (cache.hits, cache.misses) == (1, 3)
+    assert cache.get(paths[0]) is a and cache.misses == 3
+    cache.get(paths[1])
+    assert cache.misses == 4 and len(cache) == 2
+    st = paths[1].stat()
+    os.utime(paths[1], ns=(st.st_atime_ns, st.st_mtime_ns + 10**9))   # rewritten
+    cache.get(paths[1])
+    assert cache.misses == 5 and len(cache) == 2
+    assert sum(k[0] == str(paths[1]) for k in cache._models) == 1
