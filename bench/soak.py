@@ -146,12 +146,14 @@ class Sampler:
         by_role: dict[str, float] = {}
         for p, (_, rss) in zip(pids, figs):
             by_role[role(p)] = by_role.get(role(p), 0.0) + rss
-        self.rows.append({"t": round(time.monotonic() - t0), "wall": time.time(),
+        store = store_bytes(self.redis_url, self.data)
+        self.rows.append({"t": round(time.monotonic() - t0),
+                          "wall": time.time(),  # after the store was read: its records' bound
                           "files": sum(f for f, _ in figs),
                           "rss_mb": round(sum(r for _, r in figs)),
                           **{f"{k}_mb": round(v) for k, v in sorted(by_role.items())
                              if k != "other"},
-                          **store_bytes(self.redis_url, self.data)})
+                          **store})
 
     def _run(self) -> None:
         t0 = time.monotonic()
