@@ -2,7 +2,6 @@
 concurrent real-time streams.
 
     OPENBLAS_NUM_THREADS=1 .venv/bin/python bench/stream.py errors            # the table
-    OPENBLAS_NUM_THREADS=1 .venv/bin/python bench/stream.py truth             # against capture
     .venv/bin/python bench/stream.py load --streams 100 --lookahead-ms 150     # starts a server
     .venv/bin/python bench/stream.py load --url http://127.0.0.1:8000          # a running one
 
@@ -12,11 +11,7 @@ timings, ``utterances``) in process, chunked by phone and by word, per sending r
 channels, the range being each channel's spread over all offline results (channels that never
 move are left out), and the latency the rule itself costs (no compute: ``streamed``).
 
-``truth`` streams each utterance of captured corpora (``--corpus``: CREMA-D's six clips, GRID s1's
-held-out part) phone by phone under each rule and scores the streamed jawOpen and mouth channels
-against the captured face, as ``animeme report-free-english`` scores the offline synthesis
-(speech-frame Pearson r, ``animeme.speech_r``): what a rule that waits less costs where users
-are, not only against the offline result.
+``bench/stream_truth.py`` scores the rules against the captured face instead.
 
 ``load`` opens N sockets at once (starts spread over the first second), each streaming
 utterances chained into ``--seconds`` of speech, word by word, each word sent when the wall
@@ -154,46 +149,6 @@ def errors(args) -> None:
                       f"{100 * np.percentile(e.max(axis=1), 99):.2f} | {100 * e.mean():.3f} | "
                       f"{1000 * np.median(lat):.0f} / {1000 * np.percentile(lat, 90):.0f} ms |",
                       flush=True)
-
-
-# ---- truth ---------------------------------------------------------------------------------
-def truth(args) -> None:
-    import numpy as np
-
-    from animeme import speech_r as R
-    from animeme.stream import Stream
-    from animeme.synthesis import synthesize
-    from model_store.corpus import load_corpus
-    from model_store.format import load_model
-    from model_store.registry import resolve_model
-
-    model = load_model(resolve_model(args.model))
-    mc = list(model.channels)
-    print(f"model {args.model}; look-ahead {args.lookahead_ms:g} ms, phone by phone; speech-frame "
-          "Pearson r against the captured face, mean over utterances")
-    print("| corpus | utts | rule | jaw r | mouth r |\n|---|---|---|---|---|")
-    for path in args.corpus:
-        corpus = load_corpus(path, kind="weights")
-        ch = list(corpus.channels)
-        shared = [c for c in R.MOUTH if c in ch and c in mc]
-        utts = [u for u in corpus.utterances if R.speech_mask(u).sum() >= R.MIN_FRAMES]
-        for r in ["offline", *args.rules]:
-            jaw, mouth = [], []
-            for u in utts:
-                if r == "offline":
-                    y = synthesize(model, u.phones, fps=u.fps, n_frames=u.n_frames).values
-                else:
-                    st = Stream(model, fps=u.fps, lookahead_s=args.lookahead_ms / 1000, **rule(r))
-                    out = [st.push([p]) for p in u.phones] + [st.finish()]
-                    y = model.decode(np.concatenate([f.weights for f in out if f is not None]))
-                    y = np.vstack([y, np.repeat(y[-1:], max(u.n_frames - len(y), 0), axis=0)])[:u.n_frames]
-                sm = R.speech_mask(u)
-                cap, y = u.X[sm], y[sm]
-                jaw.append(R.pearson(cap[:, ch.index(R.JAW)], y[:, mc.index(R.JAW)]))
-                moving = [c for c in shared if cap[:, ch.index(c)].std() > 1e-6]
-                mouth.append(np.mean([R.pearson(cap[:, ch.index(c)], y[:, mc.index(c)]) for c in moving]))
-            print(f"| {Path(path).name} | {len(utts)} | {r} | {np.mean(jaw):.3f} | {np.mean(mouth):.3f} |",
-                  flush=True)
 
 
 # ---- load ----------------------------------------------------------------------------------
@@ -390,12 +345,6 @@ def main() -> None:
     e.add_argument("--source", choices=("auto", "heldout", "align"), default="auto",
                    help="the ingested held-out split's phones (auto: when there is one) or GRID's "
                         ".align word timings with lexicon phones")
-    tr = sub.add_parser("truth")
-    tr.add_argument("--model", default="grid-s1-arkit")
-    tr.add_argument("--corpus", nargs="+", default=[str(REPO / "var" / "corpora" / "crema-d-1001"),
-                                                    str(HELDOUT)])
-    tr.add_argument("--lookahead-ms", type=float, default=150)
-    tr.add_argument("--rules", nargs="+", default=["all/0.5", "2/0.5", "1/0.5", "1/0", "0/0"])
     ld = sub.add_parser("load")
     ld.add_argument("--url")
     ld.add_argument("--model", default="grid-s1-arkit")
@@ -412,7 +361,7 @@ def main() -> None:
                     "to compare); no server lag then (its rule may differ)")
     ld.add_argument("--key", help="an API key for a running server (--url)")
     args = ap.parse_args()
-    {"errors": errors, "truth": truth, "load": load}[args.cmd](args)
+    errors(args) if args.cmd == "errors" else load(args)
 
 
 if __name__ == "__main__":
