@@ -170,15 +170,19 @@ class AdditiveLevel(ContextLevel):
         rows[hit & (compiled.intercept.count[np.maximum(rows, 0)] < min_count)] = -1
         return rows
 
-    def targets(self, compiled, ctx: Contexts, sel, rows, model, inv_c):
+    def targets(self, compiled, ctx: Contexts, sel, rows, model, inv_c, right_known: bool = True):
+        """(n, 6, N) mean coefficients and (n, G, N) V of the phones ``sel``. ``right_known``
+        False: the right neighbour and the phones beyond it are not known yet (a stream's newest
+        phone, ``animeme.choice.unknown_right``): each term that reads them at its expectation
+        over the corpus's units."""
         a = compiled.tables
         ph, pv, nx = ctx.ph[sel], ctx.prev[sel], ctx.next[sel]
         U = compiled.n_units
         coef = compiled.IL[pv * U + ph]                                       # (n, 6N)
-        coef += compiled.R[ph * U + nx]
+        coef += compiled.R[ph * U + nx] if right_known else compiled.R_expected[ph]
         if compiled.slopes is not None:                                        # (k - 2, U, 6N)
-            for j, P in enumerate(compiled.slopes):
-                coef += P[ctx.outer[sel, j]]
+            for j, P in enumerate(compiled.slopes):                            # prev2, next2, ...
+                coef += P[ctx.outer[sel, j]] if right_known or j % 2 == 0 else compiled.expected[j]
         N = a.intercept.coef.shape[2]
         coef = coef.reshape(len(sel), N_COEF, N)
         var = np.asarray(a.intercept.var[rows], dtype=np.float64) * float(model.params.additive_var)
@@ -189,24 +193,8 @@ class AdditiveLevel(ContextLevel):
         return coef, var
 
     def right_blind(self, compiled, ctx: Contexts, sel, rows, model, inv_c):
-        """``targets`` with the right neighbour and the phones beyond it not known yet (a
-        stream's newest phone, ``animeme.choice.choose``'s ``open_end``): each term that reads
-        them at its expectation over the corpus's units."""
-        a = compiled.tables
-        ph, pv = ctx.ph[sel], ctx.prev[sel]
-        U = compiled.n_units
-        coef = compiled.IL[pv * U + ph] + compiled.R_expected[ph]
-        if compiled.slopes is not None:
-            for j, P in enumerate(compiled.slopes):
-                coef += P[ctx.outer[sel, j]] if j % 2 == 0 else compiled.expected[j]
-        N = a.intercept.coef.shape[2]
-        coef = coef.reshape(len(sel), N_COEF, N)
-        var = np.asarray(a.intercept.var[rows], dtype=np.float64) * float(model.params.additive_var)
-        w = float(model.params.additive_blend)
-        if w != 1.0:
-            fb = compiled.fallback(inv_c, int(model.params.min_count))
-            coef = w * coef + (1.0 - w) * fb[pv * U + ph].reshape(coef.shape)
-        return coef, var
+        """``targets`` with nothing after the phones known (``right_known=False``)."""
+        return self.targets(compiled, ctx, sel, rows, model, inv_c, right_known=False)
 
 
 @dataclass(frozen=True)

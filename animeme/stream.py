@@ -274,6 +274,7 @@ class Stream:
                 break
             after += g not in skip
         return first
+
     def _final_frame(self, nf: int) -> int:
         """First grid frame whose data may change while phones ``nf ..`` may: the first frame
         phone nf owns, earlier by a bilabial's closure keypose held +-closure_hold_s from its
