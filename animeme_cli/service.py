@@ -300,7 +300,7 @@ def cmd_worker(args: argparse.Namespace) -> int:
     from service.settings import get_settings
     from worker import malloc, memtrace, tasks
 
-    malloc.tune()  # few malloc arenas, large blocks mmapped (worker/malloc.py)
+    malloc.tune(mmap_threshold=None)  # few malloc arenas (worker/malloc.py: builds' large arrays)
     memtrace.start("worker")  # debug only: ANIMEME_MEMTRACE_DIR
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(levelname)s %(message)s")
     tasks.install_outage_log_filter()

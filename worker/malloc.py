@@ -14,7 +14,8 @@ Two glibc defaults make it so:
   the replies, request bodies and arrays of a few MB are carved from the heaps, and one
   small block still in use above them keeps the pages from going back.
 
-``tune()`` caps the arenas at ``ARENAS`` and fixes the threshold at ``MMAP_THRESHOLD``
+``tune()`` caps the arenas at ``ARENAS`` and fixes the threshold at ``MMAP_THRESHOLD`` (the
+API processes; the workers keep the dynamic one, ``tune``)
 (``mallopt``, as ``MALLOC_ARENA_MAX`` / ``MALLOC_MMAP_THRESHOLD_`` would; it applies to
 arenas made from then on: call it first thing in the process). An operator's own
 environment variables win. A no-op where the C library is not glibc.
@@ -33,9 +34,16 @@ MMAP_THRESHOLD = 256 * 1024
 _done = False
 
 
-def tune(arenas: int = ARENAS, mmap_threshold: int = MMAP_THRESHOLD) -> bool:
+def tune(arenas: int = ARENAS, mmap_threshold: int | None = MMAP_THRESHOLD) -> bool:
     """Cap malloc's arenas and fix its mmap threshold (unless ``MALLOC_ARENA_MAX`` or
-    ``MALLOC_MMAP_THRESHOLD_`` is set); True if glibc took them. Once per process."""
+    ``MALLOC_MMAP_THRESHOLD_`` is set; ``mmap_threshold`` None: leave glibc's dynamic one);
+    True if glibc took them. Once per process.
+
+    The fixed threshold costs arrays over it: every numpy temporary of more than 256 KiB is
+    mapped and unmapped, its pages faulted in anew (a loop over 2 MB temporaries: 1.3-1.6 s
+    plain, 2.0-3.0 s with it, on this 2-core box): the API processes take it (their arrays are
+    small, their replies and bodies are the blocks that pinned the heaps), the workers, whose
+    builds and long texts are numpy on large arrays, cap the arenas only."""
     global _done
     if _done:
         return False
@@ -49,6 +57,6 @@ def tune(arenas: int = ARENAS, mmap_threshold: int = MMAP_THRESHOLD) -> bool:
     ok = True
     if "MALLOC_ARENA_MAX" not in os.environ:
         ok &= mallopt(M_ARENA_MAX, arenas) == 1
-    if "MALLOC_MMAP_THRESHOLD_" not in os.environ:
+    if mmap_threshold is not None and "MALLOC_MMAP_THRESHOLD_" not in os.environ:
         ok &= mallopt(M_MMAP_THRESHOLD, mmap_threshold) == 1
     return ok
