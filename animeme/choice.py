@@ -111,11 +111,16 @@ class Choice:
     v_scale: np.ndarray | None = None
 
 
+def skipped(model: Model, subs: dict, method: str) -> list[int]:
+    """Positions that are no one's context: the stand-ins that do not look alike, under cstv
+    with ``missing_context = "skip"`` (their neighbours see each other across them)."""
+    return near(subs) if method == "cstv" and model.params.missing_context == "skip" else []
+
+
 def request_contexts(model: Model, names, subs: dict, method: str, inventory: str) -> tuple[CompiledInventory, Contexts]:
     """The compiled inventory and the request's contexts (the missing-phone skip applied)."""
     c = compiled(model.inventories[inventory], silence_unit(inventory))
-    skip = near(subs) if method == "cstv" and model.params.missing_context == "skip" else ()
-    return c, c.contexts(names, skip)
+    return c, c.contexts(names, skipped(model, subs, method))
 
 
 def choose(model: Model, phones, subs: dict, method: str, inventory: str,
@@ -150,21 +155,16 @@ def choose(model: Model, phones, subs: dict, method: str, inventory: str,
     return out
 
 
-def reads_right(level: str) -> bool:
-    """Whether ``level``'s statistics depend on the phones after the one they name."""
-    return level == "additive" or bool({"next", "cnext"} & set(LEVEL_OBJECTS[level].slots))
-
-
 def unknown_right(model: Model, c: CompiledInventory, ctx, subs: dict, levels, which, rows, coef, var):
     """The statistics of phones whose right context reaches past the last phone known (a
     stream's newest; ``choose``'s ``open_end``), read as not known rather than as silence: the
     phone right before the end takes the first of the model's levels that reads no right
     context, the additive level in its right-blind form (each term on the phones after it at
-    its expectation over the corpus's units, ``AdditiveLevel.right_blind``); a phone at the
+    its expectation over the corpus's units, ``AdditiveLevel.targets``); a phone at the
     additive level whose farther right phones (next2, next3) lie past the end takes those terms'
     expectations. Returns ``which`` (the blind level's index into ``levels``), coef and var."""
     L = ctx.ph.size
-    skip = set(near(subs)) if model.params.missing_context == "skip" else set()
+    skip = set(skipped(model, subs, "cstv"))
     ahead, n = {}, 0                       # kept phones after each of the last positions
     for i in range(L - 1, -1, -1):
         ahead[i] = n
@@ -183,16 +183,15 @@ def unknown_right(model: Model, c: CompiledInventory, ctx, subs: dict, levels, w
                     dev = add.expected[j] - add.slopes[j][ctx.outer[i, j]]
                     coef[i] += w * dev.reshape(coef.shape[1:])
     last = np.array(sorted(i for i, k in ahead.items() if k == 0), dtype=np.intp)
-    blind = [lv for lv in levels if lv == "additive" or not reads_right(lv)]
+    blind = [lv for lv in levels if LEVEL_OBJECTS[lv].answers_without_right]
     sub = Contexts(ctx.ph[last], ctx.prev[last], ctx.next[last], ctx.outer[last], ctx.cls)
     bw, brows = c.choose(sub, blind, int(model.params.min_count))
     for i, name in enumerate(blind):
         sel = np.flatnonzero(bw == i)
         if sel.size == 0:
             continue
-        lv = LEVEL_OBJECTS[name]
-        get = lv.right_blind if name == "additive" else lv.targets
-        coef[last[sel]], var[last[sel]] = get(c.levels[name], sub, sel, brows[sel], model, c)
+        coef[last[sel]], var[last[sel]] = LEVEL_OBJECTS[name].targets(
+            c.levels[name], sub, sel, brows[sel], model, c, right_known=False)
         which[last[sel]] = levels.index(name)
     return which, coef, var
 

@@ -88,8 +88,16 @@ class ContextLevel:
             rows[hit & (table.count[np.maximum(rows, 0)] < min_count)] = -1
         return rows
 
-    def targets(self, compiled, ctx: Contexts, sel: np.ndarray, rows: np.ndarray, model, inv_c):
-        """(n, 6, N) mean coefficients and (n, G, N) V of the phones ``sel`` at ``rows``."""
+    @property
+    def answers_without_right(self) -> bool:
+        """Whether the level can answer while the phones after its own are not known yet (a
+        stream's newest phone, ``animeme.choice.unknown_right``): it reads no right context."""
+        return not {"next", "cnext"} & set(self.slots)
+
+    def targets(self, compiled, ctx: Contexts, sel: np.ndarray, rows: np.ndarray, model, inv_c,
+                right_known: bool = True):
+        """(n, 6, N) mean coefficients and (n, G, N) V of the phones ``sel`` at ``rows``
+        (``right_known``: only the additive level answers without it)."""
         _, t = compiled
         return t.coef[rows], t.var[rows]
 
@@ -170,6 +178,11 @@ class AdditiveLevel(ContextLevel):
         rows[hit & (compiled.intercept.count[np.maximum(rows, 0)] < min_count)] = -1
         return rows
 
+    @property
+    def answers_without_right(self) -> bool:
+        """It does: each term on the phones after its own at its expectation (``targets``)."""
+        return True
+
     def targets(self, compiled, ctx: Contexts, sel, rows, model, inv_c, right_known: bool = True):
         """(n, 6, N) mean coefficients and (n, G, N) V of the phones ``sel``. ``right_known``
         False: the right neighbour and the phones beyond it are not known yet (a stream's newest
@@ -191,10 +204,6 @@ class AdditiveLevel(ContextLevel):
             fb = compiled.fallback(inv_c, int(model.params.min_count))
             coef = w * coef + (1.0 - w) * fb[pv * U + ph].reshape(coef.shape)
         return coef, var
-
-    def right_blind(self, compiled, ctx: Contexts, sel, rows, model, inv_c):
-        """``targets`` with nothing after the phones known (``right_known=False``)."""
-        return self.targets(compiled, ctx, sel, rows, model, inv_c, right_known=False)
 
 
 @dataclass(frozen=True)

@@ -34,7 +34,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from animeme.additive import OUTER_DEPTH
-from animeme.choice import choose, context_levels, near, silence_unit
+from animeme.choice import choose, context_levels, silence_unit, skipped
 from animeme.errors import InvalidInput
 from animeme.model import Model
 from animeme.params import FPS_MAX
@@ -263,8 +263,7 @@ class Stream:
         L = self.n_phones
         if ended:
             return L
-        skip = set(near(self.subs)) if (self.method == "cstv"
-                                        and self.model.params.missing_context == "skip") else set()
+        skip = set(skipped(self.model, self.subs, self.method))
         first, after = L, 0                  # the first phone not final; kept phones after g
         for g in range(L - 1, self.base - 1, -1):
             own = self.reach if self.levels.get(g, "additive") == "additive" else 1

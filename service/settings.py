@@ -21,6 +21,10 @@ SCOPES: tuple[str, ...] = ("synthesize", "admin")
 LOOPBACK_HOSTS = ("localhost", "127.0.0.1", "::1")
 
 
+# the most phones a streamed frame may wait for (``stream_context_phones``, ``start``'s own)
+STREAM_CONTEXT_PHONES_MAX = 8
+
+
 class Settings(BaseSettings):
     """animeme service settings; each field is read from ``ANIMEME_<FIELD>``."""
 
@@ -112,7 +116,7 @@ class Settings(BaseSettings):
     max_streams: int = Field(200, ge=1, description="Most open `/v1/stream` sockets per process.")
     max_stream_message_bytes: int = Field(256 * 1024, ge=1, description="Largest message a "
                                           "stream client may send.")
-    stream_context_phones: Annotated[int, Field(ge=0, le=8)] | Literal["all"] = Field(
+    stream_context_phones: Annotated[int, Field(ge=0, le=STREAM_CONTEXT_PHONES_MAX)] | Literal["all"] = Field(
         "all", description="Phones that must follow the phone owning a streamed frame before it "
         "is sent (`all`: every phone its context reads; docs/service.md, Streaming).")
     stream_final_ahead: float = Field(1.0, ge=0, le=1, description="Share of the look-ahead "

@@ -40,13 +40,13 @@ from animeme.segments import parse_phonemes, segments_from_triples
 from animeme_formats.limits import size_limits
 from service.auth import admit
 from service.errors import AuthError, LimitExceeded
+from service.settings import STREAM_CONTEXT_PHONES_MAX
 
 router = APIRouter(tags=["stream"])
 log = logging.getLogger(__name__)
 
 START_FIELDS = {"type", "model", "fps", "lookahead_ms", "method", "channels", "intensity",
                 "blinks", "seed", "api_key", "context_phones", "final_ahead"}
-CONTEXT_PHONES_MAX = 8
 INPUT_TYPES = ("phonemes", "words", "text", "end")
 STEP_THREADS = 1          # per process: the GIL runs one stream's work at a time anyway
 INLINE_BYTES = 4096       # smaller messages (~50 phones, a few ms of work) run on the loop
@@ -58,9 +58,9 @@ def _sending_rule(msg: dict, s) -> tuple[int | None, float]:
     ``stream_context_phones`` and ``stream_final_ahead`` where absent) as ``Stream`` takes them."""
     ctx = msg.get("context_phones", s.stream_context_phones)
     if ctx != "all" and (isinstance(ctx, bool) or not isinstance(ctx, int)
-                         or not 0 <= ctx <= CONTEXT_PHONES_MAX):
+                         or not 0 <= ctx <= STREAM_CONTEXT_PHONES_MAX):
         raise InvalidInput(f"`context_phones` must be \"all\" or an integer from 0 to "
-                           f"{CONTEXT_PHONES_MAX}, got {ctx!r}")
+                           f"{STREAM_CONTEXT_PHONES_MAX}, got {ctx!r}")
     ahead = msg.get("final_ahead", s.stream_final_ahead)
     if isinstance(ahead, bool) or not isinstance(ahead, (int, float)) or not 0 <= ahead <= 1:
         raise InvalidInput(f"`final_ahead` must be a number from 0 to 1, got {ahead!r}")

@@ -193,7 +193,7 @@ def test_right_blind_additive_is_the_reference_prediction_expected_over_the_phon
     ctx.outer[:] = [[ids[p2], c.edge, ids[p3], c.edge] for p2, p3 in left]
     level = LEVEL_OBJECTS["additive"]
     rows = level.find(c.levels["additive"], ctx, 1)
-    coef, _ = level.right_blind(c.levels["additive"], ctx, np.arange(len(pairs)), rows, m, c)
+    coef, _ = level.targets(c.levels["additive"], ctx, np.arange(len(pairs)), rows, m, c, right_known=False)
     want = np.array(want)
     np.testing.assert_allclose(coef, want, rtol=1e-9, atol=1e-9 * np.abs(want).max())
 
